@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.25)
+project(foldkit VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+option(FOLDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FOLDKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOLDKIT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+find_package(PkgConfig REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(ompl REQUIRED)
+find_package(Boost REQUIRED COMPONENTS filesystem serialization system)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
+pkg_check_modules(BULLET IMPORTED_TARGET bullet)
+pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
+
+# Warnings and sanitizers live on this interface target; every foldkit target links it.
+add_library(foldkit_options INTERFACE)
+target_compile_options(foldkit_options INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+target_compile_definitions(foldkit_options INTERFACE
+  FOLDKIT_VERSION="${PROJECT_VERSION}"
+  FOLDKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FOLDKIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+if(FOLDKIT_SANITIZE)
+  target_compile_options(foldkit_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(foldkit_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# foldkit_area_library(NAME DIR DEPS...): a static library from every .cpp in DIR.
+function(foldkit_area_library name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} PUBLIC foldkit_options ${ARGN})
+  else()  # a stage not written yet: headers only
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(${name} INTERFACE foldkit_options ${ARGN})
+  endif()
+endfunction()
+
+add_subdirectory(src)
+add_subdirectory(plotter)
+
+if(FOLDKIT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FOLDKIT_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+add_subdirectory(tools)

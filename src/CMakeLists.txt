@@ -1,0 +1,25 @@
+# One static library per stage, each from the .cpp files of its folder.
+foldkit_area_library(foldkit_io ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/io)
+foldkit_area_library(foldkit_mesh ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/mesh
+  foldkit_io OpenMeshCore OpenMeshTools TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json CGAL::CGAL)
+foldkit_area_library(foldkit_net ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/net
+  foldkit_mesh nlohmann_json::nlohmann_json CGAL::CGAL)
+foldkit_area_library(foldkit_fold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/fold
+  foldkit_net foldkit_ompl_deps TBB::tbb)
+# OMPL has no CMake targets (see ../shared/docs/dependencies.md); its Boost deps are undeclared.
+foldkit_area_library(foldkit_ompl_deps ${CMAKE_CURRENT_SOURCE_DIR}/none
+  ${OMPL_LIBRARIES} Boost::filesystem Boost::serialization Boost::system)
+target_include_directories(foldkit_ompl_deps SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+foldkit_area_library(foldkit_unfold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/unfold
+  foldkit_fold Eigen3::Eigen TBB::tbb)
+foldkit_area_library(foldkit_layout ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/layout
+  foldkit_net CGAL::CGAL nlohmann_json::nlohmann_json)
+foldkit_area_library(foldkit_render ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/render
+  foldkit_layout PkgConfig::CAIRO)
+foldkit_area_library(foldkit_kit ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/kit
+  foldkit_unfold foldkit_render foldkit_plotter tomlplusplus::tomlplusplus)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(foldkit ${cli_sources})
+target_link_libraries(foldkit PRIVATE foldkit_kit foldkit_unfold foldkit_render foldkit_plotter
+  CLI11::CLI11 nlohmann_json::nlohmann_json)

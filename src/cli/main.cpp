@@ -1,0 +1,94 @@
+// The foldkit command-line program: the only place that prints errors and picks exit codes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "command_registry.hpp"
+#include "foldkit/error.hpp"
+
+namespace foldkit::cli {
+
+namespace {
+std::vector<std::pair<int, CommandSetup>>& registry() {
+  static std::vector<std::pair<int, CommandSetup>> r;
+  return r;
+}
+CancelToken g_cancel;
+extern "C" void on_signal(int) { g_cancel.request(); }
+}  // namespace
+
+CommandRegistrar::CommandRegistrar(int order, CommandSetup setup) {
+  registry().emplace_back(order, std::move(setup));
+}
+
+ProgressCallback stderr_progress(const CommandContext& ctx) {
+  const bool tty = ctx.stderr_is_terminal;
+  return [tty](const ProgressEvent& e) {
+    std::string line = e.stage;
+    if (e.fraction >= 0) {
+      const int width = 20;
+      const int filled = std::clamp(static_cast<int>(e.fraction * width + 0.5), 0, width);
+      line += " [" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
+    }
+    if (!e.message.empty()) line += " " + e.message;
+    if (tty)
+      std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    else
+      std::fprintf(stderr, "%s\n", line.c_str());
+    if (tty && e.fraction >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace foldkit::cli
+
+int main(int argc, char** argv) {
+  using namespace foldkit;
+  using namespace foldkit::cli;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  CLI::App app{"foldkit: linearly foldable paper nets from 3D models, printed and cut"};
+  app.set_version_flag("--version", std::string("foldkit ") + FOLDKIT_VERSION);
+  app.require_subcommand(1);
+  CommandContext ctx;
+  ctx.cancel = &g_cancel;
+  ctx.stderr_is_terminal = isatty(fileno(stderr));
+  auto& reg = registry();
+  std::stable_sort(reg.begin(), reg.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [order, setup] : reg) setup(app, ctx);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kBadUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "foldkit: " << e.what() << "\n";
+    return kBadUsage;
+  } catch (const InputError& e) {
+    std::cerr << "foldkit: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const OutputError& e) {
+    std::cerr << "foldkit: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "foldkit: internal error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  if (g_cancel.requested() && ctx.exit_code == kOk) return kInterrupted;
+  return ctx.exit_code;
+}

@@ -1,0 +1,413 @@
+#include "foldkit/fold/certify_path.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "foldkit/net/flat_overlap.hpp"
+
+namespace foldkit {
+
+namespace {
+
+enum class PairKind : std::uint8_t { General, TouchAtEnd, Wedge };
+
+struct Pair {
+  int a, b;
+  int c;          // lowest common ancestor
+  PairKind kind;
+  int va = -1, vb = -1;  // corner index of the shared net vertex in a and b (Wedge)
+};
+
+// Angle between unit vectors, robust for small angles.
+double angle_between(Vec3 u, Vec3 v) { return std::atan2(norm(cross(u, v)), dot(u, v)); }
+
+// Angular distance from unit vector p to the great-circle arc u->w (arc shorter than pi).
+double point_arc_distance(Vec3 p, Vec3 u, Vec3 w) {
+  const Vec3 n = cross(u, w);
+  const double nn = norm(n);
+  if (nn > 1e-15) {
+    const Vec3 nh = (1.0 / nn) * n;
+    const Vec3 q = p - dot(p, nh) * nh;  // projection onto the arc's plane
+    if (dot(cross(u, q), nh) >= 0 && dot(cross(q, w), nh) >= 0 && norm(q) > 0)
+      return std::atan2(std::abs(dot(p, nh)), norm(q));
+  }
+  return std::min(angle_between(p, u), angle_between(p, w));
+}
+
+bool on_arc(Vec3 x, Vec3 u, Vec3 w, Vec3 n) { return dot(cross(u, x), n) >= 0 && dot(cross(x, w), n) >= 0; }
+
+// Angular gap between two arcs (0 when they cross).
+double arc_gap(Vec3 u1, Vec3 w1, Vec3 u2, Vec3 w2) {
+  const Vec3 n1 = cross(u1, w1), n2 = cross(u2, w2);
+  const Vec3 d = cross(n1, n2);
+  const double dn = norm(d);
+  if (dn > 1e-15) {
+    const Vec3 x = (1.0 / dn) * d;
+    if ((on_arc(x, u1, w1, n1) && on_arc(x, u2, w2, n2)) || (on_arc(-x, u1, w1, n1) && on_arc(-x, u2, w2, n2)))
+      return 0.0;
+  }
+  return std::min({point_arc_distance(u1, u2, w2), point_arc_distance(w1, u2, w2), point_arc_distance(u2, u1, w1),
+                   point_arc_distance(w2, u1, w1)});
+}
+
+// Rotate unit vector u towards unit vector w by angle eps (along their great circle).
+Vec3 towards(Vec3 u, Vec3 w, double eps) {
+  const Vec3 perp = w - dot(u, w) * u;
+  const double pn = norm(perp);
+  if (pn <= 0) return u;
+  return std::cos(eps) * u + (std::sin(eps) / pn) * perp;
+}
+
+// The corner arc of a posed triangle at its corner k, shortened by eps at both ends.
+void corner_arc(const Triangle3& t, int k, double eps, Vec3& u, Vec3& w) {
+  const Vec3 v = t[k];
+  u = normalized(t[(k + 1) % 3] - v);
+  w = normalized(t[(k + 2) % 3] - v);
+  const double len = angle_between(u, w);
+  const double e = std::min(eps, 0.25 * len);
+  const Vec3 u2 = towards(u, w, e), w2 = towards(w, u, e);
+  u = u2;
+  w = w2;
+}
+
+class Certifier {
+ public:
+  Certifier(const Net& net, const ArticulatedNet& an, FoldPath path, const CertifyOptions& o)
+      : net_(net), an_(an), path_(path), o_(o) {
+    tol_ = o.contact_tolerance_relative * an.size;
+    margin_ = o.rounding_margin_relative * an.size;
+    n_ = an.num_faces;
+    theta_sum_.resize(n_);
+    lambda_sum_.resize(n_);
+    world_.resize(n_);
+    speed_.resize(n_);
+  }
+
+  CertifyResult run() {
+    const auto start = std::chrono::steady_clock::now();
+    CertifyResult res;
+    FlatOverlapOptions fo;
+    res.flat_overlaps = flat_overlaps(net_, fo);
+    if (!res.flat_overlaps.empty()) {
+      for (const auto& [a, b] : res.flat_overlaps) res.collisions.push_back({a, b, 0.0});
+      res.verdict.status = PathVerdict::Status::Collides;
+      res.verdict.face_a = res.flat_overlaps.front().first;
+      res.verdict.face_b = res.flat_overlaps.front().second;
+      res.verdict.time = 0;
+      res.verdict.colliding_pairs = static_cast<int>(res.flat_overlaps.size());
+      res.verdict.note = "flat layout overlaps";
+      if (o_.stop_at_first_collision) {
+        finish(res, start);
+        return res;
+      }
+      for (const auto& [a, b] : res.flat_overlaps) colliding_.push_back(key(a, b));
+      std::sort(colliding_.begin(), colliding_.end());
+    }
+    interval(0.0, 1.0, nullptr, 0);
+    res.pair_tests = pair_tests_;
+    for (const Collision& c : collisions_) res.collisions.push_back(c);
+    if (!res.collisions.empty()) {
+      res.verdict.status = PathVerdict::Status::Collides;
+      // Earliest collision first.
+      const auto first = std::min_element(res.collisions.begin(), res.collisions.end(),
+                                          [](const Collision& x, const Collision& y) { return x.time < y.time; });
+      res.verdict.face_a = first->face_a;
+      res.verdict.face_b = first->face_b;
+      res.verdict.time = first->time;
+      res.verdict.colliding_pairs = static_cast<int>(res.collisions.size());
+      if (res.verdict.note.empty() && !unknown_note_.empty()) res.verdict.note = unknown_note_;
+    } else if (!unknown_note_.empty()) {
+      res.verdict.status = PathVerdict::Status::Unknown;
+      res.verdict.note = unknown_note_;
+      res.verdict.face_a = unknown_pair_.first;
+      res.verdict.face_b = unknown_pair_.second;
+      res.verdict.time = unknown_time_;
+    } else {
+      res.verdict.status = PathVerdict::Status::Free;
+    }
+    finish(res, start);
+    return res;
+  }
+
+  // Dense sampling with the same pair semantics: t = k / samples, k = 1..samples-1, plus the
+  // exact flat check at t = 0. Proves nothing between samples (the baseline and the oracle's
+  // cheap twin).
+  CertifyResult run_sampled(int samples) {
+    const auto start = std::chrono::steady_clock::now();
+    CertifyResult res;
+    res.flat_overlaps = flat_overlaps(net_, FlatOverlapOptions{});
+    for (const auto& [a, b] : res.flat_overlaps) {
+      res.collisions.push_back({a, b, 0.0});
+      colliding_.push_back(key(a, b));
+    }
+    std::sort(colliding_.begin(), colliding_.end());
+    std::vector<Pair> candidates;
+    for (int k = 1; k < samples && (res.collisions.empty() || !o_.stop_at_first_collision); ++k) {
+      const double t = static_cast<double>(k) / samples;
+      prepare(t, t);
+      candidates.clear();
+      broad_phase(0.0, candidates, static_cast<size_t>(-1));
+      ++intervals_;
+      for (const Pair& p : candidates) {
+        if (already_colliding(p.a, p.b)) continue;
+        if (test(p, 0.0, t) == Outcome::Collides) {
+          record(p, t);
+          res.collisions.push_back(collisions_.back());
+          if (o_.stop_at_first_collision) break;
+        }
+      }
+    }
+    res.pair_tests = pair_tests_;
+    res.verdict.status = res.collisions.empty() ? PathVerdict::Status::Free : PathVerdict::Status::Collides;
+    if (!res.collisions.empty()) {
+      res.verdict.face_a = res.collisions.front().face_a;
+      res.verdict.face_b = res.collisions.front().face_b;
+      res.verdict.time = res.collisions.front().time;
+      res.verdict.colliding_pairs = static_cast<int>(res.collisions.size());
+    }
+    res.verdict.note = "sampled (" + std::to_string(samples) + " samples): not a proof";
+    finish(res, start);
+    return res;
+  }
+
+ private:
+  static std::uint64_t key(int a, int b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+  }
+
+  void finish(CertifyResult& res, std::chrono::steady_clock::time_point start) {
+    res.verdict.intervals = intervals_;
+    res.verdict.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  bool done() const {
+    if (!unknown_note_.empty()) return true;
+    if (o_.stop_at_first_collision && !collisions_.empty() && stop_now_) return true;
+    return static_cast<int>(collisions_.size()) >= o_.max_colliding_pairs;
+  }
+
+  bool already_colliding(int a, int b) const {
+    if (colliding_.empty()) return false;
+    return std::binary_search(colliding_.begin(), colliding_.end(), key(a, b));
+  }
+
+  // Pose, per-face speed prefix sums on [t0, t1] at the midpoint.
+  void prepare(double t0, double t1) {
+    const double tm = 0.5 * (t0 + t1);
+    an_.pose(path_, tm, world_);
+    for (int f : an_.order) {
+      const int p = an_.parent[f];
+      if (p < 0) {
+        theta_sum_[f] = 0;
+        lambda_sum_[f] = 0;
+      } else {
+        const double w = an_.rate(path_, f, t0, t1);
+        theta_sum_[f] = theta_sum_[p] + w;
+        lambda_sum_[f] = lambda_sum_[p] + w * an_.chain_length[f];
+      }
+      // Speed of F's points relative to its piece root.
+      speed_[f] = (an_.chain_length[f] + an_.reach[f]) * theta_sum_[f] - lambda_sum_[f];
+    }
+  }
+
+  double relative_speed(int f, int anc) const {
+    return (an_.chain_length[f] + an_.reach[f]) * (theta_sum_[f] - theta_sum_[anc]) -
+           (lambda_sum_[f] - lambda_sum_[anc]);
+  }
+
+  bool classify(int a, int b, Pair& p) const {
+    if (an_.piece[a] != an_.piece[b]) return false;
+    if (an_.parent[a] == b || an_.parent[b] == a) return false;  // hinge neighbours meet only at +-pi
+    p.a = a;
+    p.b = b;
+    p.c = an_.lca(a, b);
+    p.kind = PairKind::General;
+    const Face& fa = net_.mesh.faces[a];
+    const Face& fb = net_.mesh.faces[b];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (an_.net_vertex[a][i] == an_.net_vertex[b][j]) {
+          p.kind = PairKind::Wedge;
+          p.va = i;
+          p.vb = j;
+          return true;
+        }
+        if (fa[i] == fb[j]) p.kind = PairKind::TouchAtEnd;
+      }
+    return true;
+  }
+
+  enum class Outcome { Free, Open, Collides };
+
+  Outcome test(const Pair& p, double h, double tm) {
+    ++pair_tests_;
+    if (p.kind == PairKind::Wedge) {
+      Vec3 u1, w1, u2, w2;
+      corner_arc(transform(world_[p.a], an_.rest[p.a]), p.va, o_.wedge_shrink_rad, u1, w1);
+      corner_arc(transform(world_[p.b], an_.rest[p.b]), p.vb, o_.wedge_shrink_rad, u2, w2);
+      const double gap = arc_gap(u1, w1, u2, w2) - 1e-12;
+      if (gap <= 0) return Outcome::Collides;
+      const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
+      return gap > omega * h ? Outcome::Free : Outcome::Open;
+    }
+    const auto& ta = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.a] : an_.rest[p.a];
+    const auto& tb = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.b] : an_.rest[p.b];
+    const double d = triangle_distance(transform(world_[p.a], ta), transform(world_[p.b], tb)) - margin_;
+    if (d <= tol_) return Outcome::Collides;
+    const double v = relative_speed(p.a, p.c) + relative_speed(p.b, p.c);
+    return d - tol_ > v * h ? Outcome::Free : Outcome::Open;
+  }
+
+  void record(const Pair& p, double tm) {
+    collisions_.push_back({std::min(p.a, p.b), std::max(p.a, p.b), tm});
+    colliding_.insert(std::upper_bound(colliding_.begin(), colliding_.end(), key(p.a, p.b)), key(p.a, p.b));
+  }
+
+  // Broad phase over all faces on [t0,t1]: boxes inflated by each face's speed bound.
+  // Returns false when there are too many candidates (the caller splits the interval).
+  bool broad_phase(double h, std::vector<Pair>& out, size_t limit) {
+    boxes_.resize(n_);
+    for (int f = 0; f < n_; ++f) {
+      const Triangle3 t = transform(world_[f], an_.rest[f]);
+      const double r = speed_[f] * h + tol_ + margin_;
+      auto lo = [&](double a, double b, double c) { return static_cast<float>(std::min({a, b, c}) - r); };
+      auto hi = [&](double a, double b, double c) { return static_cast<float>(std::max({a, b, c}) + r); };
+      // Boxes are floats for a cache-friendly sweep: pad by far more than float rounding.
+      const float pad = static_cast<float>(1e-6 * an_.size);
+      boxes_[f] = {lo(t[0].x, t[1].x, t[2].x) - pad, hi(t[0].x, t[1].x, t[2].x) + pad,
+                   lo(t[0].y, t[1].y, t[2].y) - pad, hi(t[0].y, t[1].y, t[2].y) + pad,
+                   lo(t[0].z, t[1].z, t[2].z) - pad, hi(t[0].z, t[1].z, t[2].z) + pad};
+    }
+    sweep_.resize(n_);
+    std::iota(sweep_.begin(), sweep_.end(), 0);
+    std::sort(sweep_.begin(), sweep_.end(), [&](int a, int b) { return boxes_[a].x0 < boxes_[b].x0; });
+    Pair p;
+    for (int i = 0; i < n_; ++i) {
+      const int a = sweep_[i];
+      const auto& A = boxes_[a];
+      for (int j = i + 1; j < n_; ++j) {
+        const int b = sweep_[j];
+        const auto& B = boxes_[b];
+        if (B.x0 > A.x1) break;
+        if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) continue;
+        if (!classify(a, b, p)) continue;
+        if (already_colliding(a, b)) continue;
+        out.push_back(p);
+        if (out.size() > limit) return false;
+      }
+    }
+    return true;
+  }
+
+  // Certifies [t0,t1] for `pairs` (nullptr = all pairs, found by the broad phase).
+  void interval(double t0, double t1, const std::vector<Pair>* pairs, int depth) {
+    if (done()) return;
+    if (o_.cancel && (intervals_ & 63) == 0 && o_.cancel->cancelled()) {
+      set_unknown("cancelled", -1, -1, t0);
+      return;
+    }
+    if (++intervals_ > o_.max_intervals) {
+      set_unknown("interval limit reached", -1, -1, t0);
+      return;
+    }
+    const double h = 0.5 * (t1 - t0), tm = 0.5 * (t0 + t1);
+    prepare(t0, t1);
+    std::vector<Pair> candidates;
+    const std::vector<Pair>* work = pairs;
+    if (!pairs) {
+      const size_t limit = static_cast<size_t>(8) * static_cast<size_t>(n_) + 64;
+      if (!broad_phase(h, candidates, limit) && h > 1.0 / 4096) {
+        interval(t0, tm, nullptr, depth + 1);
+        if (!done() && !(o_.stop_at_first_collision && !collisions_.empty())) interval(tm, t1, nullptr, depth + 1);
+        return;
+      }
+      work = &candidates;
+    }
+    std::vector<Pair> open;
+    bool hit = false;
+    for (const Pair& p : *work) {
+      if (already_colliding(p.a, p.b)) continue;
+      switch (test(p, h, tm)) {
+        case Outcome::Free: break;
+        case Outcome::Open: open.push_back(p); break;
+        case Outcome::Collides:
+          record(p, tm);
+          hit = true;
+          break;
+      }
+      if (static_cast<int>(collisions_.size()) >= o_.max_colliding_pairs) return;
+    }
+    if (open.empty()) return;
+    if (h < o_.min_interval) {
+      set_unknown("pair could not be certified at the resolution limit", open.front().a, open.front().b, tm);
+      return;
+    }
+    // Left half first so that collisions are found in time order; after a hit in stop-first
+    // mode only the left half can hold an earlier one.
+    interval(t0, tm, &open, depth + 1);
+    if (o_.stop_at_first_collision && (hit || !collisions_.empty())) {
+      stop_now_ = true;
+      return;
+    }
+    interval(tm, t1, &open, depth + 1);
+  }
+
+  void set_unknown(const char* why, int a, int b, double t) {
+    if (!unknown_note_.empty()) return;
+    unknown_note_ = why;
+    unknown_pair_ = {a, b};
+    unknown_time_ = t;
+  }
+
+  const Net& net_;
+  const ArticulatedNet& an_;
+  FoldPath path_;
+  const CertifyOptions& o_;
+  int n_ = 0;
+  double tol_ = 0, margin_ = 0;
+  std::vector<double> theta_sum_, lambda_sum_, speed_;
+  std::vector<Rigid> world_;
+  struct BoxF { float x0, x1, y0, y1, z0, z1; };
+  std::vector<BoxF> boxes_;
+  std::vector<int> sweep_;
+  std::vector<Collision> collisions_;
+  std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
+  std::int64_t intervals_ = 0, pair_tests_ = 0;
+  bool stop_now_ = false;
+  std::string unknown_note_;
+  std::pair<int, int> unknown_pair_{-1, -1};
+  double unknown_time_ = -1;
+};
+
+}  // namespace
+
+CertifyResult certify_path(const Net& net, const ArticulatedNet& an, FoldPath path, const CertifyOptions& options) {
+  Certifier c(net, an, path, options);
+  return c.run();
+}
+
+ArticulatedNet articulated_net_for(const Net& net, const CertifyOptions& options) {
+  ArticulatedNet an = make_articulated_net(net, 0.0);
+  for (int f = 0; f < an.num_faces; ++f)
+    an.shrunk[f] = shrink_triangle(an.rest[f], options.face_shrink_relative * an.size);
+  return an;
+}
+
+CertifyResult certify_path(const Net& net, FoldPath path, const CertifyOptions& options) {
+  return certify_path(net, articulated_net_for(net, options), path, options);
+}
+
+CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
+                          const CertifyOptions& options) {
+  Certifier c(net, an, path, options);
+  return c.run_sampled(samples);
+}
+
+CertifyResult sample_path(const Net& net, FoldPath path, int samples, const CertifyOptions& options) {
+  return sample_path(net, articulated_net_for(net, options), path, samples, options);
+}
+
+}  // namespace foldkit

@@ -1,0 +1,62 @@
+// Certified collision checks of a whole folding path t in [0,1] (linear or uniform). A net is
+// called free only when every t is proven free: exact 2D overlap test of the flat state, then
+// conservative advancement with articulated speed bounds (Schwarzer, Saha & Latombe 2005), with
+// wedge tests for faces that share a net vertex. See docs/foldability.md.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "foldkit/fold/articulated_net.hpp"
+#include "foldkit/net/net.hpp"
+#include "foldkit/progress.hpp"
+
+namespace foldkit {
+
+struct CertifyOptions {
+  // Faces closer than this (fraction of the mesh's bounding-box diagonal) count as colliding.
+  double contact_tolerance_relative = 1e-6;
+  // Faces that meet only at t = 1 (they share a mesh vertex or edge across a cut) are tested
+  // shrunk inwards by this fraction of the diagonal (at most a quarter of their inradius), so
+  // that closing the model is not a collision. Penetrations shallower than this are not seen.
+  double face_shrink_relative = 1e-4;
+  // Faces around one net vertex are tested by their corner arcs on a sphere round the vertex;
+  // arcs are shortened by this angle at both ends (the fan closes exactly at t = 1).
+  double wedge_shrink_rad = 1e-3;
+  // Floating-point margin subtracted from every distance (fraction of the diagonal).
+  double rounding_margin_relative = 1e-10;
+  // Stop at the first collision (fast rejection). When false, keep going and count every
+  // colliding pair (up to max_colliding_pairs) — the search uses the count as a fitness.
+  bool stop_at_first_collision = true;
+  int max_colliding_pairs = 1 << 30;
+  // Resolution limit: an interval shorter than this that still cannot be certified ends the
+  // check with status Unknown (never Free).
+  double min_interval = 1e-9;
+  std::int64_t max_intervals = 50'000'000;  // Unknown beyond this
+  const CancelToken* cancel = nullptr;      // Unknown when cancelled
+};
+
+struct Collision {
+  int face_a = -1, face_b = -1;
+  double time = 0;  // path parameter where the checker saw them within tolerance
+};
+
+struct CertifyResult {
+  PathVerdict verdict;
+  std::vector<std::pair<int, int>> flat_overlaps;  // when the flat state overlaps (time 0)
+  std::vector<Collision> collisions;               // distinct pairs, in order found
+  std::int64_t pair_tests = 0;                     // narrow-phase distance/wedge tests
+};
+
+CertifyResult certify_path(const Net& net, FoldPath path, const CertifyOptions& options = {});
+// The articulated net with the face shrink of `options` applied.
+ArticulatedNet articulated_net_for(const Net& net, const CertifyOptions& options);
+
+// Baseline: the same collision semantics checked only at t = k / samples (not a proof).
+CertifyResult sample_path(const Net& net, FoldPath path, int samples, const CertifyOptions& options = {});
+CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
+                          const CertifyOptions& options);
+// Same, reusing a precomputed articulated net (its shrink must match options).
+CertifyResult certify_path(const Net& net, const ArticulatedNet& an, FoldPath path, const CertifyOptions& options);
+
+}  // namespace foldkit

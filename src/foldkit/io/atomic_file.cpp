@@ -1,0 +1,82 @@
+#include "foldkit/io/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "foldkit/error.hpp"
+
+namespace foldkit {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string temp_name_for(const std::string& path) {
+  std::random_device rd;
+  const fs::path p(path);
+  // Keep the extension last so that libraries choosing a format by suffix still work.
+  return (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(rd() % 1000000) +
+                             p.extension().string()))
+      .string();
+}
+}  // namespace
+
+void produce_file_atomic(const std::string& path,
+                         const std::function<void(const std::string&)>& produce) {
+  const fs::path target(path);
+  if (fs::is_directory(target)) throw OutputError(path, "is a directory");
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(dir)) throw OutputError(path, "folder " + dir.string() + " does not exist");
+  const std::string temp = temp_name_for(path);
+  try {
+    produce(temp);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(temp, ec);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw OutputError(path, "cannot replace file: " + ec.message());
+  }
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  produce_file_atomic(path, [&](const std::string& temp) {
+    FILE* f = std::fopen(temp.c_str(), "wb");
+    if (!f) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
+    const size_t written = std::fwrite(content.data(), 1, content.size(), f);
+    const bool flushed = std::fflush(f) == 0 && fsync(fileno(f)) == 0;
+    const int saved_errno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (written != content.size() || !flushed || !closed)
+      throw OutputError(path, std::string("write failed: ") + std::strerror(saved_errno ? saved_errno : EIO));
+  });
+}
+
+std::string read_file(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError(path, "is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, std::string("cannot open: ") + std::strerror(errno));
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0) throw InputError(path, "cannot read");
+  if (static_cast<std::size_t>(size) > max_bytes)
+    throw InputError(path, "file is " + std::to_string(size) + " bytes, larger than the limit of " +
+                               std::to_string(max_bytes));
+  in.seekg(0);
+  std::string data(static_cast<size_t>(size), '\0');
+  in.read(data.data(), size);
+  if (!in) throw InputError(path, "read failed");
+  return data;
+}
+
+}  // namespace foldkit

@@ -1,0 +1,35 @@
+// Reading models: OBJ, OFF, PLY, STL through OpenMesh; glTF 2.0 (.gltf, .glb) through tinygltf.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "foldkit/mesh/triangle_mesh.hpp"
+
+namespace foldkit {
+
+struct LoadOptions {
+  double unit_mm = 1.0;  // millimetres per model unit (--unit mm=1, cm=10, m=1000, in=25.4)
+  std::size_t max_file_bytes = std::size_t(512) << 20;  // refuse larger files
+  int max_faces = 5'000'000;                             // refuse absurd counts
+  int max_vertices = 15'000'000;                         // refuse absurd counts
+  int max_node_depth = 64;           // glTF: deepest node nesting accepted
+  int max_node_instances = 100'000;  // glTF: most node visits (a DAG can repeat subtrees)
+};
+
+// Loads every triangle of the model (polygons triangulated, glTF node transforms applied),
+// scaled to mm, as a raw triangle soup or indexed mesh exactly as the file has it (no welding).
+// Throws InputError naming the file and the problem.
+TriangleMesh load_mesh(const std::string& path, const LoadOptions& options = {});
+
+// The same from bytes already in memory (fuzz targets, tests). `format` is the lower-case
+// extension without dot ("obj", "off", "ply", "stl", "gltf", "glb"); `where` names the input in
+// messages; external glTF files are looked up in `base_dir` only (empty: refused).
+TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format,
+                                   const std::string& where, const LoadOptions& options = {},
+                                   const std::string& base_dir = "");
+
+// Millimetres per unit for "mm", "cm", "m", "in"; throws UsageError otherwise.
+double unit_to_mm(const std::string& unit);
+
+}  // namespace foldkit

@@ -1,0 +1,137 @@
+#include "foldkit/net/build_net.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <string>
+
+#include "foldkit/error.hpp"
+
+namespace foldkit {
+
+namespace {
+
+Vec3 normal_of(const TriangleMesh& m, int f) {
+  const auto& t = m.faces[f];
+  return normalized(cross(m.vertices[t[1]] - m.vertices[t[0]], m.vertices[t[2]] - m.vertices[t[0]]));
+}
+
+// Local edge index of `edge` in face f.
+int local_edge(const MeshTopology& topo, int f, int edge) { return topo.local_index(edge, f); }
+
+// The mesh edge shared by two faces, or -1.
+int shared_edge(const MeshTopology& topo, int a, int b) {
+  for (int k = 0; k < 3; ++k)
+    if (topo.neighbor(a, k) == b) return topo.face_edges[a][k];
+  return -1;
+}
+
+}  // namespace
+
+double signed_fold_angle(const TriangleMesh& mesh, int parent, int child) {
+  // theta = atan2(e . (n_p x n_c), n_p . n_c), e the shared edge as ordered in the parent face.
+  const auto& tp = mesh.faces[parent];
+  const auto& tc = mesh.faces[child];
+  int a = -1, b = -1;
+  for (int k = 0; k < 3; ++k) {
+    const int u = tp[k], v = tp[(k + 1) % 3];
+    for (int j = 0; j < 3; ++j)
+      if (tc[j] == v && tc[(j + 1) % 3] == u) a = u, b = v;
+  }
+  if (a < 0) return 0.0;
+  const Vec3 e = normalized(mesh.vertices[b] - mesh.vertices[a]);
+  const Vec3 np = normal_of(mesh, parent), nc = normal_of(mesh, child);
+  return std::atan2(dot(e, cross(np, nc)), dot(np, nc));
+}
+
+Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
+              double piece_gap_mm) {
+  const int nf = mesh.num_faces();
+  if (static_cast<int>(parent.size()) != nf)
+    throw InputError("", "parent list has " + std::to_string(parent.size()) + " entries for " +
+                             std::to_string(nf) + " faces");
+  Net net;
+  net.mesh = mesh;
+  net.parent = parent;
+  net.parent_edge.assign(nf, -1);
+  net.fold_angle.assign(nf, 0.0);
+  net.flat.assign(nf, FlatTriangle{});
+
+  std::vector<std::vector<int>> children(nf);
+  std::vector<int> roots;
+  for (int f = 0; f < nf; ++f) {
+    const int p = parent[f];
+    if (p < 0) {
+      if (p != -1) throw InputError("", "parent of face " + std::to_string(f) + " is " + std::to_string(p));
+      roots.push_back(f);
+      continue;
+    }
+    if (p >= nf) throw InputError("", "parent of face " + std::to_string(f) + " out of range");
+    const int e = shared_edge(topo, f, p);
+    if (e < 0)
+      throw InputError("", "face " + std::to_string(f) + " and its parent " + std::to_string(p) +
+                               " share no edge");
+    net.parent_edge[f] = e;
+    net.fold_angle[f] = signed_fold_angle(mesh, p, f);
+    children[p].push_back(f);
+  }
+
+  std::vector<char> placed(nf, 0);
+  double next_x = 0;
+  for (int r : roots) {
+    // Root frame: u along its first edge, v = n x u, so the flat triangle stays counter-clockwise.
+    const auto& t = mesh.faces[r];
+    const Vec3 p0 = mesh.vertices[t[0]];
+    const Vec3 u = normalized(mesh.vertices[t[1]] - p0);
+    const Vec3 v = cross(normal_of(mesh, r), u);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = mesh.vertices[t[k]] - p0;
+      net.flat[r][k] = Vec2{dot(d, u), dot(d, v)};
+    }
+    placed[r] = 1;
+    std::vector<int> piece{r};
+    for (size_t i = 0; i < piece.size(); ++i) {
+      const int p = piece[i];
+      for (int c : children[p]) {
+        if (placed[c]) throw InputError("", "parent links form a cycle at face " + std::to_string(c));
+        const int e = net.parent_edge[c];
+        const int kp = local_edge(topo, p, e), kc = local_edge(topo, c, e);
+        const int a = mesh.faces[p][kp], b = mesh.faces[p][(kp + 1) % 3];
+        const int rv = mesh.faces[c][(kc + 2) % 3];
+        const Vec2 A = net.flat[p][kp], B = net.flat[p][(kp + 1) % 3];
+        const Vec3 ab = mesh.vertices[b] - mesh.vertices[a];
+        const Vec3 ar = mesh.vertices[rv] - mesh.vertices[a];
+        const double len3 = norm(ab);
+        const double along = dot(ar, ab) / len3;
+        const double perp = norm(ar - (along / len3) * ab);
+        const Vec2 e2 = (1.0 / norm(B - A)) * (B - A);
+        const Vec2 right{e2.y, -e2.x};  // the child lies right of a->b: left of its own b->a
+        net.flat[c][kc] = B;
+        net.flat[c][(kc + 1) % 3] = A;
+        net.flat[c][(kc + 2) % 3] = A + along * e2 + perp * right;
+        placed[c] = 1;
+        piece.push_back(c);
+      }
+    }
+    // Place the piece to the right of the previous ones.
+    double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx;
+    for (int f : piece)
+      for (const Vec2& q : net.flat[f]) minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
+    for (int f : piece)
+      for (Vec2& q : net.flat[f]) q = Vec2{q.x - minx + next_x, q.y - miny};
+    next_x += (maxx - minx) + piece_gap_mm;
+  }
+  for (int f = 0; f < nf; ++f)
+    if (!placed[f]) throw InputError("", "parent links form a cycle through face " + std::to_string(f));
+  return net;
+}
+
+std::vector<bool> crease_mask(const Net& net, const MeshTopology& topo) {
+  std::vector<bool> crease(topo.num_edges(), false);
+  for (int e : net.parent_edge)
+    if (e >= 0) crease[e] = true;
+  return crease;
+}
+
+}  // namespace foldkit

@@ -1,0 +1,26 @@
+// Spanning forest of the dual graph -> net: crease/cut edges, signed fold angles, and the flat
+// layout obtained by unfolding every face into its piece root's plane along the tree.
+#pragma once
+
+#include <vector>
+
+#include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/net/net.hpp"
+
+namespace foldkit {
+
+// `parent[f]` is the parent face of f (-1 for the root of each piece); parent[f] must be a
+// dual-graph neighbour of f and the parent links must form a forest. Throws InputError when
+// they do not. Each piece's root lies with its own 3D shape in the plane; pieces are placed
+// side by side along +x with a gap of `piece_gap_mm` so that they never overlap.
+Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
+              double piece_gap_mm = 10.0);
+
+// The signed fold angle (rad) that turns `child` from coplanar with `parent` to its mesh
+// position: > 0 for a convex (mountain) crease, < 0 for a concave (valley) one.
+double signed_fold_angle(const TriangleMesh& mesh, int parent, int child);
+
+// Whether mesh edge e is a crease of the net (shared by a face and its parent).
+std::vector<bool> crease_mask(const Net& net, const MeshTopology& topo);
+
+}  // namespace foldkit

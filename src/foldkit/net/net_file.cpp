@@ -1,0 +1,242 @@
+#include "foldkit/net/net_file.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "foldkit/error.hpp"
+#include "foldkit/io/atomic_file.hpp"
+#include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/net/build_net.hpp"
+
+namespace foldkit {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "foldkit-net";
+constexpr int kVersion = 1;
+
+json verdict_to_json(const PathVerdict& v) {
+  json j{{"status", to_string(v.status)},
+         {"colliding_pairs", v.colliding_pairs},
+         {"seconds", v.seconds},
+         {"intervals", v.intervals}};
+  if (v.status == PathVerdict::Status::Collides)
+    j["first_collision"] = {{"faces", {v.face_a, v.face_b}}, {"time", v.time}};
+  if (!v.note.empty()) j["note"] = v.note;
+  return j;
+}
+
+// Field access that turns nlohmann's type errors into InputError naming the field.
+struct Reader {
+  const std::string& where;
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(where, what); }
+  const json& field(const json& obj, const char* name) const {
+    if (!obj.is_object()) fail("expected a JSON object");
+    auto it = obj.find(name);
+    if (it == obj.end()) fail(std::string("missing field \"") + name + "\"");
+    return *it;
+  }
+  double number(const json& j, const std::string& what) const {
+    if (!j.is_number()) fail(what + " must be a number");
+    const double d = j.get<double>();
+    if (!std::isfinite(d)) fail(what + " is not finite");
+    return d;
+  }
+  long long integer(const json& j, const std::string& what) const {
+    if (!j.is_number_integer()) fail(what + " must be an integer");
+    return j.get<long long>();
+  }
+  const json& array(const json& j, const std::string& what, size_t size = 0) const {
+    if (!j.is_array()) fail(what + " must be an array");
+    if (size && j.size() != size) fail(what + " must have " + std::to_string(size) + " entries");
+    return j;
+  }
+};
+
+}  // namespace
+
+std::string net_to_json(const Net& net) {
+  json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  j["name"] = net.mesh.name;
+  j["source"] = net.source;
+  j["generator"] = net.generator;
+  j["units"] = "mm";
+  if (net.seed) j["seed"] = *net.seed;
+  json verts = json::array();
+  for (const Vec3& v : net.mesh.vertices) verts.push_back({v.x, v.y, v.z});
+  j["vertices"] = std::move(verts);
+  json faces = json::array();
+  for (const Face& f : net.mesh.faces) faces.push_back({f[0], f[1], f[2]});
+  j["faces"] = std::move(faces);
+  j["parent"] = net.parent;
+  json flat = json::array();
+  for (const FlatTriangle& t : net.flat)
+    flat.push_back({{t[0].x, t[0].y}, {t[1].x, t[1].y}, {t[2].x, t[2].y}});
+  j["flat"] = std::move(flat);
+  j["fold_angle"] = net.fold_angle;
+  // Convenience lists for other tools (derived; ignored on reading).
+  json creases = json::array();
+  for (int f = 0; f < net.num_faces(); ++f) {
+    if (net.parent[f] < 0) continue;
+    creases.push_back({{"faces", {net.parent[f], f}},
+                       {"angle", net.fold_angle[f]},
+                       {"kind", net.fold_angle[f] >= 0 ? "mountain" : "valley"}});
+  }
+  j["creases"] = std::move(creases);
+  if (!net.mesh.face_colors.empty()) {
+    json colors = json::array();
+    for (const Color& c : net.mesh.face_colors) colors.push_back({c.r, c.g, c.b, c.a});
+    j["face_colors"] = std::move(colors);
+  }
+  if (!net.mesh.source_face.empty()) j["source_face"] = net.mesh.source_face;
+  json verdicts = json::object();
+  for (const auto& [path, v] : net.verdicts) verdicts[path] = verdict_to_json(v);
+  j["verdicts"] = std::move(verdicts);
+  j["quality"] = net.quality;
+  json extras = json::parse(net.extras_json.empty() ? "{}" : net.extras_json, nullptr, false);
+  j["extras"] = extras.is_discarded() ? json::object() : extras;
+  return j.dump(1) + "\n";
+}
+
+Net net_from_json(const std::string& text, const std::string& where) {
+  const Reader r{where};
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) r.fail("not valid JSON");
+  if (!j.is_object()) r.fail("expected a JSON object at the top level");
+  if (j.contains("format") && j["format"] != kFormat) r.fail("not a foldkit net file (format field)");
+
+  Net net;
+  const json& verts = r.array(r.field(j, "vertices"), "\"vertices\"");
+  const json& faces = r.array(r.field(j, "faces"), "\"faces\"");
+  if (verts.size() > 50'000'000 || faces.size() > 10'000'000) r.fail("absurd vertex or face count");
+  for (size_t i = 0; i < verts.size(); ++i) {
+    const std::string what = "vertices[" + std::to_string(i) + "]";
+    const json& v = r.array(verts[i], what, 3);
+    net.mesh.vertices.push_back({r.number(v[0], what), r.number(v[1], what), r.number(v[2], what)});
+  }
+  const long long nv = static_cast<long long>(verts.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const std::string what = "faces[" + std::to_string(i) + "]";
+    const json& f = r.array(faces[i], what, 3);
+    Face face;
+    for (int k = 0; k < 3; ++k) {
+      const long long idx = r.integer(f[k], what);
+      if (idx < 0 || idx >= nv) r.fail(what + " refers to vertex " + std::to_string(idx) + " of " + std::to_string(nv));
+      face[k] = static_cast<int>(idx);
+    }
+    net.mesh.faces.push_back(face);
+  }
+  const int nf = net.mesh.num_faces();
+  const json& parent = r.array(r.field(j, "parent"), "\"parent\"", 0);
+  if (static_cast<int>(parent.size()) != nf) r.fail("\"parent\" must have one entry per face");
+  std::vector<int> par(nf);
+  for (int f = 0; f < nf; ++f) {
+    const long long p = r.integer(parent[f], "parent[" + std::to_string(f) + "]");
+    if (p < -1 || p >= nf) r.fail("parent[" + std::to_string(f) + "] out of range");
+    par[f] = static_cast<int>(p);
+  }
+  if (j.contains("name") && j["name"].is_string()) net.mesh.name = j["name"];
+  if (j.contains("face_colors")) {
+    const json& cs = r.array(j["face_colors"], "\"face_colors\"");
+    if (static_cast<int>(cs.size()) != nf) r.fail("\"face_colors\" must have one entry per face");
+    for (size_t i = 0; i < cs.size(); ++i) {
+      const json& c = r.array(cs[i], "face_colors[" + std::to_string(i) + "]", 4);
+      net.mesh.face_colors.push_back(Color{static_cast<float>(r.number(c[0], "colour")), static_cast<float>(r.number(c[1], "colour")),
+                                           static_cast<float>(r.number(c[2], "colour")), static_cast<float>(r.number(c[3], "colour"))});
+    }
+  }
+  if (j.contains("source_face")) {
+    const json& sf = r.array(j["source_face"], "\"source_face\"");
+    if (static_cast<int>(sf.size()) != nf) r.fail("\"source_face\" must have one entry per face");
+    for (const json& s : sf) net.mesh.source_face.push_back(static_cast<int>(r.integer(s, "source_face entry")));
+  }
+
+  // Rebuild the net from the tree (validates the tree against the mesh), then take the file's
+  // flat layout after checking it is an exact unfolding: congruent, counter-clockwise, creases shared.
+  MeshTopology topo;
+  Net built;
+  try {
+    topo = build_topology(net.mesh, where);
+    built = build_net(net.mesh, topo, par);
+  } catch (const InputError& e) {
+    throw InputError(where, e.what());
+  }
+  built.mesh = std::move(net.mesh);
+  net = std::move(built);
+  const json& flat = r.array(r.field(j, "flat"), "\"flat\"");
+  if (static_cast<int>(flat.size()) != nf) r.fail("\"flat\" must have one entry per face");
+  double scale = 0;
+  for (const Vec3& v : net.mesh.vertices) scale = std::max({scale, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  const double tol = 1e-6 * std::max(1.0, scale);
+  for (int f = 0; f < nf; ++f) {
+    const std::string what = "flat[" + std::to_string(f) + "]";
+    const json& t = r.array(flat[f], what, 3);
+    FlatTriangle tri;
+    for (int k = 0; k < 3; ++k) {
+      const json& p = r.array(t[k], what, 2);
+      tri[k] = Vec2{r.number(p[0], what), r.number(p[1], what)};
+    }
+    const auto& face = net.mesh.faces[f];
+    for (int k = 0; k < 3; ++k) {
+      const double l3 = norm(net.mesh.vertices[face[(k + 1) % 3]] - net.mesh.vertices[face[k]]);
+      const double l2 = norm(tri[(k + 1) % 3] - tri[k]);
+      if (std::abs(l3 - l2) > tol) r.fail(what + " is not congruent with face " + std::to_string(f));
+    }
+    if (cross(tri[1] - tri[0], tri[2] - tri[0]) <= 0)
+      r.fail(what + " is clockwise: the layout is mirrored or degenerate");
+    net.flat[f] = tri;
+  }
+  for (int f = 0; f < nf; ++f) {
+    const int p = net.parent[f];
+    if (p < 0) continue;
+    const int e = net.parent_edge[f];
+    const int kp = topo.local_index(e, p), kc = topo.local_index(e, f);
+    if (norm(net.flat[p][kp] - net.flat[f][(kc + 1) % 3]) > tol ||
+        norm(net.flat[p][(kp + 1) % 3] - net.flat[f][kc]) > tol)
+      r.fail("flat[" + std::to_string(f) + "] does not share its crease with its parent face " + std::to_string(p));
+  }
+
+  if (j.contains("source") && j["source"].is_string()) net.source = j["source"];
+  if (j.contains("generator") && j["generator"].is_string()) net.generator = j["generator"];
+  if (j.contains("seed") && j["seed"].is_number_unsigned()) net.seed = j["seed"].get<std::uint64_t>();
+  if (j.contains("verdicts") && j["verdicts"].is_object()) {
+    for (const auto& [path, v] : j["verdicts"].items()) {
+      PathVerdict pv;
+      if (!v.is_object() || !v.contains("status") || !v["status"].is_string()) r.fail("verdict \"" + path + "\" malformed");
+      try {
+        pv.status = path_status_from_string(v["status"]);
+      } catch (const std::exception&) {
+        r.fail("verdict \"" + path + "\" has an unknown status");
+      }
+      if (v.contains("colliding_pairs") && v["colliding_pairs"].is_number_integer()) pv.colliding_pairs = v["colliding_pairs"];
+      if (v.contains("seconds") && v["seconds"].is_number()) pv.seconds = v["seconds"];
+      if (v.contains("intervals") && v["intervals"].is_number_integer()) pv.intervals = v["intervals"];
+      if (v.contains("note") && v["note"].is_string()) pv.note = v["note"];
+      if (v.contains("first_collision") && v["first_collision"].is_object()) {
+        const json& fc = v["first_collision"];
+        if (fc.contains("faces") && fc["faces"].is_array() && fc["faces"].size() == 2 && fc["faces"][0].is_number_integer() &&
+            fc["faces"][1].is_number_integer()) {
+          pv.face_a = fc["faces"][0];
+          pv.face_b = fc["faces"][1];
+        }
+        if (fc.contains("time") && fc["time"].is_number()) pv.time = fc["time"];
+      }
+      net.verdicts[path] = pv;
+    }
+  }
+  if (j.contains("quality") && j["quality"].is_object())
+    for (const auto& [k, v] : j["quality"].items())
+      if (v.is_number()) net.quality[k] = v.get<double>();
+  if (j.contains("extras") && j["extras"].is_object()) net.extras_json = j["extras"].dump();
+  return net;
+}
+
+Net read_net_file(const std::string& path) { return net_from_json(read_file(path, std::size_t(1) << 30), path); }
+
+void write_net_file(const std::string& path, const Net& net) { write_file_atomic(path, net_to_json(net)); }
+
+}  // namespace foldkit

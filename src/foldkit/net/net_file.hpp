@@ -1,0 +1,20 @@
+// Reading and writing the net file (docs/net-format.md). Every stage that takes a net reads
+// it with read_net_file, and writes results with write_net_file (atomically).
+#pragma once
+
+#include <string>
+
+#include "foldkit/net/net.hpp"
+
+namespace foldkit {
+
+// Serialises a net to the JSON text of the net file.
+std::string net_to_json(const Net& net);
+// Parses and validates net JSON (shape of every field, index ranges, tree structure,
+// congruence of the flat triangles with the 3D faces). Throws InputError naming `where`.
+Net net_from_json(const std::string& text, const std::string& where);
+
+Net read_net_file(const std::string& path);
+void write_net_file(const std::string& path, const Net& net);
+
+}  // namespace foldkit
