@@ -1,0 +1,105 @@
+// foldkit layout NET.json [--height MM | --width MM | --scale S] [--paper A4] -o OUT.pdf|svg|png
+// Printable sheets of a net (glue tabs, seam labels, fold lines, glue order) and the layout
+// file (docs/layout-format.md) the plotter and kit commands read.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "command_registry.hpp"
+#include "foldkit/error.hpp"
+#include "foldkit/io/atomic_file.hpp"
+#include "foldkit/layout/layout_net.hpp"
+#include "foldkit/layout/layout_to_json.hpp"
+#include "foldkit/layout/paper_size.hpp"
+#include "foldkit/net/net_file.hpp"
+#include "foldkit/render/render_layout.hpp"
+
+namespace foldkit::cli {
+namespace {
+
+struct LayoutArgs {
+  std::string net, out, layout_path, paper = "A4", labels = "letters", up = "y";
+  double height = 0, width = 0, scale = 0, margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
+         rotation_step = 5;
+  bool hide_flat = false, color = false;
+};
+
+std::string templates_dir() {
+  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return std::string(env) + "/paper";
+  return std::string(FOLDKIT_SOURCE_DIR) + "/templates/paper";
+}
+
+CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
+  auto a = std::make_shared<LayoutArgs>();
+  auto* cmd = app.add_subcommand("layout", "Lay out a net on pages with glue tabs, labels and fold lines");
+  cmd->add_option("NET", a->net, "Net file (JSON, see docs/net-format.md)")->required();
+  cmd->add_option("-o,--output", a->out, "Sheets to write: .pdf (all pages), .svg or .png (one file per page)")
+      ->required();
+  cmd->add_option("--layout", a->layout_path, "Layout file to write (default: OUT.layout.json beside OUT)");
+  auto* h = cmd->add_option("--height", a->height, "Height (mm) of the folded model along the up axis");
+  auto* w = cmd->add_option("--width", a->width, "Width (mm) of the folded model along x");
+  auto* s = cmd->add_option("--scale", a->scale, "Printed mm per model mm");
+  h->excludes(w)->excludes(s);
+  w->excludes(s);
+  cmd->add_option("--up", a->up, "Model axis that --height measures: x, y, z")
+      ->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
+  cmd->add_option("--paper", a->paper, "Paper: A4, Letter, A3 (templates/paper) or WxH in mm")->capture_default_str();
+  cmd->add_option("--margin", a->margin, "Margin (mm) on every side")->capture_default_str();
+  cmd->add_option("--tab-width", a->tab_width, "Glue tab width (mm at print size); 0: no tabs")->capture_default_str();
+  cmd->add_option("--flat-crease-deg", a->flat_crease_deg, "Creases flatter than this are drawn lightly")
+      ->capture_default_str();
+  cmd->add_flag("--hide-flat-creases", a->hide_flat, "Leave flat creases out");
+  cmd->add_option("--labels", a->labels, "Seam labels: letters (A, B, .. with the glue order number) or numbers")
+      ->check(CLI::IsMember({"letters", "numbers"}))->capture_default_str();
+  cmd->add_option("--rotation-step", a->rotation_step, "Rotations (deg) tried for the best fit")->capture_default_str();
+  cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
+  cmd->add_flag("--color", a->color, "Fill faces with the model's face colours");
+  cmd->callback([a, &ctx]() {
+    const Net net = read_net_file(a->net);
+    LayoutOptions lo;
+    lo.paper = paper_from_spec(a->paper, templates_dir());
+    lo.margin_mm = a->margin;
+    if (a->height > 0 || a->width > 0 || a->scale > 0) {
+      lo.size = a->height > 0 ? LayoutOptions::Size::Height
+              : a->width > 0  ? LayoutOptions::Size::Width
+                              : LayoutOptions::Size::Scale;
+      lo.size_value = a->height > 0 ? a->height : a->width > 0 ? a->width : a->scale;
+    } else if (a->height < 0 || a->width < 0 || a->scale < 0) {
+      throw UsageError("--height, --width and --scale must be > 0");
+    }
+    lo.up_axis = a->up == "x" ? 0 : a->up == "y" ? 1 : 2;
+    lo.tab_width_mm = a->tab_width;
+    lo.flat_crease_deg = a->flat_crease_deg;
+    lo.hide_flat_creases = a->hide_flat;
+    lo.labels = a->labels == "numbers" ? LabelStyle::Numbers : LabelStyle::Letters;
+    lo.rotation_step_deg = a->rotation_step;
+    lo.net_name = std::filesystem::path(a->net).filename().string();
+    lo.cancel = ctx.cancel;
+    lo.progress = stderr_progress(ctx);
+    const LayoutResult layout = layout_net(net, lo);
+
+    RenderOptions ro;
+    ro.dpi = a->dpi;
+    ro.color_faces = a->color;
+    std::string layout_path = a->layout_path;
+    if (layout_path.empty()) {
+      std::filesystem::path p(a->out);
+      layout_path = (p.parent_path() / (p.stem().string() + ".layout.json")).string();
+    }
+    const std::vector<std::string> files = render_layout(layout, ro, a->out);
+    write_file_atomic(layout_path, layout_to_json(layout));
+
+    std::cout << "layout: " << to_string(layout.status) << ", " << layout.pages.size() << " page(s), "
+              << layout.pieces.size() << " piece(s)";
+    if (layout.pieces_split > 0)
+      std::cout << " (net split into " << layout.pieces.size() << " pieces to fit the paper)";
+    std::cout << ", scale " << layout.scale << " mm/mm, " << layout.seams.size() << " seams, "
+              << layout.tabs.size() << " tabs, " << layout.untabbed_seams << " untabbed\n";
+    for (const auto& wmsg : layout.warnings) std::cout << "warning: " << wmsg << "\n";
+    for (const auto& f : files) std::cout << f << "\n";
+    std::cout << layout_path << "\n";
+  });
+});
+
+}  // namespace
+}  // namespace foldkit::cli

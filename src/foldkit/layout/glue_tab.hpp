@@ -1,0 +1,34 @@
+// Glue tab geometry and the exact 2D overlap test that keeps tabs off the faces and off each
+// other. A tab is a trapezoid on a cut edge a-b, pointing away from its own face; its side
+// angles stay below those of the face it is glued under, so that it hides inside that face.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "foldkit/geometry/vec.hpp"
+
+namespace foldkit {
+
+// Corner angle (rad) at corner `i` of triangle t.
+double corner_angle(const std::array<Vec2, 3>& t, int i);
+
+// Largest tab height on an edge of length `edge_len` with side angles (rad, from the edge)
+// angle_a and angle_b such that the outer side keeps `min_top_fraction` of the edge length.
+double max_tab_height(double edge_len, double angle_a, double angle_b, double min_top_fraction = 0.15);
+
+// The trapezoid {a, top near a, top near b, b} on edge a-b, on the side away from `inside`
+// (a point of the tab's own face), `height` tall, with side angles angle_a / angle_b (rad).
+std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, double angle_a,
+                                  double angle_b);
+
+// Exact test (CGAL orientation predicates on the given double coordinates) whether the
+// interiors of two convex polygons overlap. Touching along an edge or at a point is not an
+// overlap. Either orientation is accepted; polygons need at least three corners.
+bool convex_interiors_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+
+// The convex polygon with every edge moved inwards by `d` (d small against the polygon).
+// Used to ignore the sub-micron mismatch of corners that the net shares between faces.
+std::vector<Vec2> inset_convex(const std::vector<Vec2>& poly, double d);
+
+}  // namespace foldkit

@@ -1,0 +1,418 @@
+#include "foldkit/layout/layout_net.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "foldkit/error.hpp"
+#include "foldkit/layout/best_rotation.hpp"
+#include "foldkit/layout/fold_order.hpp"
+#include "foldkit/layout/glue_tab.hpp"
+#include "foldkit/layout/net_outline.hpp"
+#include "foldkit/layout/seam_label.hpp"
+#include "foldkit/layout/split_to_fit.hpp"
+#include "foldkit/mesh/mesh_topology.hpp"
+
+namespace foldkit {
+
+const char* to_string(LayoutResult::Status s) {
+  switch (s) {
+    case LayoutResult::Status::Fits: return "fits";
+    case LayoutResult::Status::Split: return "split";
+  }
+  return "?";
+}
+
+double model_extent(const TriangleMesh& mesh, int axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec3& v : mesh.vertices) {
+    const double c = axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+    lo = std::min(lo, c), hi = std::max(hi, c);
+  }
+  return mesh.vertices.empty() ? 0.0 : hi - lo;
+}
+
+namespace {
+
+// Tabs are checked against a copy shrunk by this much (mm at print size): faces that share a
+// corner in the net store it separately, and those copies differ by rounding (~1e-12 mm).
+constexpr double kContactTolerance_mm = 1e-3;
+
+struct Box2 {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box2& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+template <class Pts>
+Box2 box_of(const Pts& pts) {
+  Box2 b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const Vec2& p : pts) b.x0 = std::min(b.x0, p.x), b.y0 = std::min(b.y0, p.y), b.x1 = std::max(b.x1, p.x), b.y1 = std::max(b.y1, p.y);
+  return b;
+}
+
+std::string format_scale(double s) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", s);
+  return buf;
+}
+
+void check_cancel(const LayoutOptions& o) {
+  if (o.cancel && o.cancel->cancelled()) throw UsageError("layout cancelled");
+}
+
+}  // namespace
+
+LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
+  const TriangleMesh& mesh = net.mesh;
+  const int nf = mesh.num_faces();
+  if (nf == 0) throw InputError(o.net_name, "the net has no faces");
+  if (static_cast<int>(net.parent.size()) != nf || static_cast<int>(net.flat.size()) != nf ||
+      static_cast<int>(net.parent_edge.size()) != nf)
+    throw InputError(o.net_name, "net arrays do not match the face count");
+  if (!(o.margin_mm >= 0)) throw UsageError("--margin must be >= 0");
+  if (!(o.tab_width_mm >= 0)) throw UsageError("--tab-width must be >= 0");
+  if (!(o.rotation_step_deg > 0 && o.rotation_step_deg <= 180)) throw UsageError("rotation step must be in (0, 180]");
+  const MeshTopology topo = build_topology(mesh, o.net_name);
+
+  LayoutResult res;
+  res.model = mesh.name;
+  res.net = o.net_name;
+  res.seed = net.seed;
+  res.paper = o.paper;
+  res.margin_mm = o.margin_mm;
+  res.face_colors = mesh.face_colors;
+
+  // Printable box for the net's faces: tabs may stick out of the outline by their width.
+  const double box_w = o.paper.width_mm - 2 * o.margin_mm - 2 * o.tab_width_mm;
+  const double box_h = o.paper.height_mm - 2 * o.margin_mm - o.title_band_mm - 2 * o.tab_width_mm;
+  if (box_w <= 0 || box_h <= 0)
+    throw UsageError("the paper minus margins, title band and tab width leaves no room for the net");
+
+  auto points_of = [&](const std::vector<int>& faces) {
+    std::vector<Vec2> pts;
+    pts.reserve(3 * faces.size());
+    for (int f : faces)
+      for (const Vec2& p : net.flat[f]) pts.push_back(p);
+    return pts;
+  };
+  auto faces_by_piece = [&](const std::vector<int>& parent) {
+    // Pieces in the order of their root faces.
+    std::vector<int> root(nf, -1);
+    for (int f = 0; f < nf; ++f) {
+      int g = f, steps = 0;
+      while (parent[g] >= 0 && steps++ <= nf) g = parent[g];
+      root[f] = g;
+    }
+    std::vector<int> index(nf, -1);
+    std::vector<std::vector<int>> pieces;
+    for (int f = 0; f < nf; ++f)
+      if (parent[f] < 0) index[f] = static_cast<int>(pieces.size()), pieces.emplace_back();
+    for (int f = 0; f < nf; ++f) pieces[index[root[f]]].push_back(f);
+    return pieces;
+  };
+
+  // 1. Scale.
+  const std::vector<std::vector<int>> net_pieces = faces_by_piece(net.parent);
+  res.pieces_in_net = static_cast<int>(net_pieces.size());
+  report(o.progress, "layout", 0.0, "scaling");
+  switch (o.size) {
+    case LayoutOptions::Size::FitPage: {
+      double s = std::numeric_limits<double>::infinity();
+      for (const auto& piece : net_pieces)
+        s = std::min(s, max_scale_rotation(points_of(piece), box_w, box_h, o.rotation_step_deg).scale);
+      res.scale = s * (1 - 1e-9);  // stay inside the box despite rounding
+      break;
+    }
+    case LayoutOptions::Size::Height:
+    case LayoutOptions::Size::Width: {
+      if (!(o.size_value > 0)) throw UsageError("--height/--width must be > 0");
+      const int axis = o.size == LayoutOptions::Size::Width ? 0 : o.up_axis;
+      const double extent = model_extent(mesh, axis);
+      if (!(extent > 0)) throw InputError(o.net_name, "the model has no extent along the size axis");
+      res.scale = o.size_value / extent;
+      break;
+    }
+    case LayoutOptions::Size::Scale:
+      if (!(o.size_value > 0)) throw UsageError("--scale must be > 0");
+      res.scale = o.size_value;
+      break;
+  }
+  check_cancel(o);
+
+  // 2. Split pieces that do not fit into subtrees that do.
+  report(o.progress, "layout", 0.1, "splitting");
+  auto fits = [&](const std::vector<int>& faces) {
+    return fit_rotation(points_of(faces), res.scale, box_w, box_h, o.rotation_step_deg).fits;
+  };
+  int cuts = 0;
+  res.parent = split_to_fit(net.parent, fits, &cuts);
+  res.pieces_split = cuts;
+  res.status = cuts > 0 ? LayoutResult::Status::Split : LayoutResult::Status::Fits;
+  check_cancel(o);
+
+  // Creases of the laid-out forest (a tree link whose crease was cut by the split is a seam).
+  std::vector<bool> crease(topo.num_edges(), false);
+  for (int f = 0; f < nf; ++f)
+    if (res.parent[f] >= 0) crease[net.parent_edge[f]] = true;
+
+  // 3. Place: one piece per page, rotated for the smallest box, centred in the printable box.
+  const std::vector<std::vector<int>> pieces = faces_by_piece(res.parent);
+  const int npages = static_cast<int>(pieces.size());
+  res.face_points.assign(nf, {});
+  res.face_page.assign(nf, -1);
+  res.face_piece.assign(nf, -1);
+  for (int p = 0; p < npages; ++p) {
+    const RotationFit fit = fit_rotation(points_of(pieces[p]), res.scale, box_w, box_h, o.rotation_step_deg);
+    const double a = fit.angle_deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+    double minx = std::numeric_limits<double>::infinity(), maxy = -minx;
+    auto rot = [&](Vec2 q) { return Vec2{res.scale * (c * q.x - s * q.y), res.scale * (s * q.x + c * q.y)}; };
+    for (int f : pieces[p])
+      for (const Vec2& q : net.flat[f]) {
+        const Vec2 r = rot(q);
+        minx = std::min(minx, r.x), maxy = std::max(maxy, r.y);
+      }
+    const double x0 = o.margin_mm + o.tab_width_mm + (box_w - fit.width) / 2;
+    const double y0 = o.margin_mm + o.title_band_mm + o.tab_width_mm + (box_h - fit.height) / 2;
+    for (int f : pieces[p]) {
+      for (int i = 0; i < 3; ++i) {
+        const Vec2 r = rot(net.flat[f][i]);
+        // y flips: the net's frame is y up, the page's y down; the picture is not mirrored.
+        res.face_points[f][i] = {x0 + (r.x - minx), y0 + (maxy - r.y)};
+      }
+      res.face_page[f] = p;
+      res.face_piece[f] = p;
+    }
+    PlacedPiece placed;
+    placed.index = p;
+    placed.root = pieces[p].front();
+    for (int f : pieces[p])
+      if (res.parent[f] < 0) placed.root = f;
+    placed.faces = pieces[p];
+    placed.page = p;
+    placed.rotation_deg = fit.angle_deg;
+    res.pieces.push_back(std::move(placed));
+  }
+
+  // 4. Seams and their glue order.
+  report(o.progress, "layout", 0.3, "seams");
+  const std::vector<int> depth = tree_depth(res.parent);
+  std::vector<int> seam_edges;
+  std::vector<SeamForOrder> for_order;
+  for (int e = 0; e < topo.num_edges(); ++e)
+    if (!crease[e]) {
+      seam_edges.push_back(e);
+      for_order.push_back({{topo.edges[e].f0, topo.edges[e].f1}, {topo.edges[e].v0, topo.edges[e].v1}});
+    }
+  const std::vector<int> order = glue_order(for_order, depth);
+  const bool letters = o.labels == LabelStyle::Letters;
+  for (int i = 0; i < static_cast<int>(order.size()); ++i) {
+    const int e = seam_edges[order[i]];
+    Seam s;
+    s.index = i;
+    s.label = seam_label_text(i, letters);
+    s.edge = e;
+    s.faces = {topo.edges[e].f0, topo.edges[e].f1};
+    s.pages = {res.face_page[s.faces[0]], res.face_page[s.faces[1]]};
+    s.order = i + 1;
+    s.between_pieces = res.face_piece[s.faces[0]] != res.face_piece[s.faces[1]];
+    res.seams.push_back(s);
+  }
+  check_cancel(o);
+
+  // 5. Glue tabs, greedily in glue order, each checked exactly against every face and every
+  // tab already placed on its page.
+  report(o.progress, "layout", 0.4, "glue tabs");
+  std::vector<std::vector<int>> faces_on_page(npages);
+  for (int f = 0; f < nf; ++f) faces_on_page[res.face_page[f]].push_back(f);
+  std::vector<Box2> face_box(nf);
+  for (int f = 0; f < nf; ++f) face_box[f] = box_of(res.face_points[f]);
+  std::vector<std::vector<int>> tabs_on_page(npages);
+  std::vector<Box2> tab_box;
+  const double max_angle = o.tab_max_angle_deg * M_PI / 180.0;
+
+  auto tab_is_free = [&](const std::array<Vec2, 4>& tab, int page) {
+    const std::vector<Vec2> probe = inset_convex({tab.begin(), tab.end()}, kContactTolerance_mm);
+    const Box2 b = box_of(probe);
+    for (int f : faces_on_page[page]) {
+      if (!b.overlaps(face_box[f])) continue;
+      const std::vector<Vec2> tri(res.face_points[f].begin(), res.face_points[f].end());
+      if (convex_interiors_overlap(probe, tri)) return false;
+    }
+    for (int t : tabs_on_page[page]) {
+      if (!b.overlaps(tab_box[t])) continue;
+      const auto& q = res.tabs[t].corners;
+      if (convex_interiors_overlap(probe, {q.begin(), q.end()})) return false;
+    }
+    return true;
+  };
+
+  struct Side {
+    int face, k, other;
+    double angle_a, angle_b, max_h;
+  };
+  auto side_of = [&](int e, int face) {
+    Side sd;
+    sd.face = face;
+    sd.k = topo.local_index(e, face);
+    sd.other = topo.other_face(e, face);
+    // The tab is glued under the other face: its side angles stay within that face's corner
+    // angles at the same two mesh vertices.
+    const int va = mesh.faces[face][sd.k], vb = mesh.faces[face][(sd.k + 1) % 3];
+    auto angle_at = [&](int v) {
+      for (int i = 0; i < 3; ++i)
+        if (mesh.faces[sd.other][i] == v) return corner_angle(net.flat[sd.other], i);
+      return 0.0;
+    };
+    sd.angle_a = std::min(max_angle, o.tab_corner_fraction * angle_at(va));
+    sd.angle_b = std::min(max_angle, o.tab_corner_fraction * angle_at(vb));
+    const auto& pts = res.face_points[face];
+    const double len = norm(pts[(sd.k + 1) % 3] - pts[sd.k]);
+    sd.max_h = sd.angle_a > 0 && sd.angle_b > 0 ? std::min(o.tab_width_mm, max_tab_height(len, sd.angle_a, sd.angle_b)) : 0;
+    return sd;
+  };
+
+  for (Seam& s : res.seams) {
+    if (o.tab_width_mm <= 0) break;
+    Side sides[2] = {side_of(s.edge, s.faces[0]), side_of(s.edge, s.faces[1])};
+    if (sides[1].max_h > sides[0].max_h * (1 + 1e-9)) std::swap(sides[0], sides[1]);
+    bool placed = false;
+    for (double frac : {1.0, 0.7, 0.45, 0.25}) {
+      for (double angle_frac : {1.0, 0.6}) {
+        for (const Side& sd : sides) {
+          const double h = sd.max_h * frac;
+          if (h < o.min_tab_mm) continue;
+          const auto& pts = res.face_points[sd.face];
+          const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
+          const auto tab = tab_trapezoid(a, b, inside, h, sd.angle_a * angle_frac, sd.angle_b * angle_frac);
+          const int page = res.face_page[sd.face];
+          if (!tab_is_free(tab, page)) continue;
+          GlueTab t;
+          t.seam = s.index;
+          t.face = sd.face;
+          t.edge = s.edge;
+          t.page = page;
+          t.height_mm = h;
+          t.corners = tab;
+          s.tab = static_cast<int>(res.tabs.size());
+          s.tab_on_face = sd.face;
+          tabs_on_page[page].push_back(s.tab);
+          tab_box.push_back(box_of(tab));
+          res.tabs.push_back(t);
+          placed = true;
+          break;
+        }
+        if (placed) break;
+      }
+      if (placed) break;
+    }
+    if (!placed) {
+      ++res.untabbed_seams;
+      res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) +
+                             ") has no glue tab: none fits without overlapping");
+    }
+  }
+  check_cancel(o);
+
+  // 6. Pages: outlines with tabs, creases by kind, labels.
+  report(o.progress, "layout", 0.7, "pages");
+  std::vector<int> seam_of_edge(topo.num_edges(), -1);
+  for (const Seam& s : res.seams) seam_of_edge[s.edge] = s.index;
+  for (int p = 0; p < npages; ++p) {
+    LayoutPage page;
+    page.index = p;
+    page.width_mm = o.paper.width_mm;
+    page.height_mm = o.paper.height_mm;
+    page.pieces = {p};
+    const PlacedPiece& piece = res.pieces[p];
+
+    LayoutPath cut;
+    cut.op = PathOp::Cut;
+    cut.closed = true;
+    cut.piece = p;
+    for (const BoundarySide& side : piece_boundary(topo, crease, piece.root)) {
+      const auto& pts = res.face_points[side.face];
+      cut.points.push_back(pts[side.k]);
+      const Seam& s = res.seams[seam_of_edge[topo.face_edges[side.face][side.k]]];
+      if (s.tab >= 0 && res.tabs[s.tab].face == side.face) {
+        cut.points.push_back(res.tabs[s.tab].corners[1]);
+        cut.points.push_back(res.tabs[s.tab].corners[2]);
+      }
+    }
+    page.paths.push_back(std::move(cut));
+
+    for (int f : piece.faces) {
+      if (res.parent[f] < 0) continue;
+      const double angle = net.fold_angle[f];
+      const bool flat = std::abs(angle) < o.flat_crease_deg * M_PI / 180.0;
+      if (flat && o.hide_flat_creases) continue;
+      const int e = net.parent_edge[f];
+      const int k = topo.local_index(e, f);
+      LayoutPath score;
+      score.op = PathOp::Score;
+      score.kind = angle >= 0 ? CreaseKind::Mountain : CreaseKind::Valley;
+      score.flat = flat;
+      score.piece = p;
+      score.edge = e;
+      score.points = {res.face_points[f][k], res.face_points[f][(k + 1) % 3]};
+      page.paths.push_back(std::move(score));
+    }
+
+    for (int f : piece.faces)
+      for (int k = 0; k < 3; ++k) {
+        const int e = topo.face_edges[f][k];
+        if (crease[e]) continue;
+        const Seam& s = res.seams[seam_of_edge[e]];
+        const auto& pts = res.face_points[f];
+        const std::string order_text = letters ? std::to_string(s.order) : std::string();
+        constexpr double kOrderRatio = 0.7;  // the order number is set smaller than the label
+        const double gap_em = order_text.empty() ? 0.0 : 0.25;
+        const double width_em = text_width_em(s.label) + gap_em + kOrderRatio * text_width_em(order_text);
+        const LabelPlacement pl = place_label_along_edge(pts[k], pts[(k + 1) % 3], pts[(k + 2) % 3],
+                                                         width_em, o.min_label_mm, o.max_label_mm);
+        if (!pl.fits) ++res.labels_not_fitting;
+        // Split the box: label on the left, order number on the right (in reading direction).
+        const double left_edge = -0.5 * width_em * pl.size_mm;
+        LayoutLabel lab;
+        lab.role = LayoutLabel::Role::Seam;
+        lab.text = s.label;
+        lab.size_mm = pl.size_mm;
+        lab.angle_deg = pl.angle_deg;
+        lab.pos = pl.center + (left_edge + 0.5 * text_width_em(s.label) * pl.size_mm) * pl.along;
+        lab.underline = reads_differently_rotated(s.label);
+        lab.seam = s.index;
+        lab.face = f;
+        lab.fits = pl.fits;
+        page.labels.push_back(lab);
+        if (!order_text.empty()) {
+          LayoutLabel num = lab;
+          num.role = LayoutLabel::Role::Order;
+          num.text = order_text;
+          num.size_mm = kOrderRatio * pl.size_mm;
+          const double start = left_edge + (text_width_em(s.label) + gap_em) * pl.size_mm;
+          num.pos = pl.center + (start + 0.5 * text_width_em(order_text) * num.size_mm) * pl.along;
+          // Same cap line as the label would be nicer; the box centre keeps it simple and inside.
+          num.underline = reads_differently_rotated(order_text);
+          page.labels.push_back(num);
+        }
+      }
+
+    std::string title = (res.model.empty() ? std::string("model") : res.model) + " - piece " +
+                        std::to_string(p + 1) + "/" + std::to_string(npages) + " - scale " +
+                        format_scale(res.scale) + " mm/mm - page " + std::to_string(p + 1) + "/" +
+                        std::to_string(npages);
+    title += " - seed " + (res.seed ? std::to_string(*res.seed) : std::string("none"));
+    page.title = title;
+    res.pages.push_back(std::move(page));
+  }
+  if (res.status == LayoutResult::Status::Split)
+    res.warnings.push_back("the net does not fit one page at this size: split into " +
+                           std::to_string(npages) + " pieces");
+  if (res.labels_not_fitting > 0)
+    res.warnings.push_back(std::to_string(res.labels_not_fitting) +
+                           " labels do not fit their face at the minimum size");
+  report(o.progress, "layout", 1.0, std::to_string(npages) + " pages");
+  return res;
+}
+
+}  // namespace foldkit

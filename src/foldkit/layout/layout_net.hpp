@@ -1,0 +1,51 @@
+// The layout stage: scale a net for print, rotate each piece for the best fit, split pieces
+// that do not fit a page into subtrees, add glue tabs, seam labels, crease lines and the glue
+// order. See docs/layout.md for the conventions.
+#pragma once
+
+#include <string>
+
+#include "foldkit/layout/layout_result.hpp"
+#include "foldkit/net/net.hpp"
+#include "foldkit/progress.hpp"
+
+namespace foldkit {
+
+enum class LabelStyle { Letters, Numbers };
+
+struct LayoutOptions {
+  PaperSize paper;                  // A4 portrait
+  double margin_mm = 10;            // unprinted border on every side
+  double title_band_mm = 12;        // top band inside the margin for the title and legend
+
+  // Print size. FitPage: the largest scale at which every piece of the net fits one page.
+  enum class Size { FitPage, Height, Width, Scale };
+  Size size = Size::FitPage;
+  double size_value = 0;            // mm of the folded model (Height/Width) or mm per mm (Scale)
+  int up_axis = 1;                  // model axis measured by Height (0 x, 1 y, 2 z); Width is x
+  double rotation_step_deg = 5;     // rotations tried for the best fit
+
+  double tab_width_mm = 5;          // glue tab height at print size
+  double tab_max_angle_deg = 45;    // side angle of a tab (from the edge) at most this
+  double tab_corner_fraction = 0.8; // ... and at most this fraction of the matching face's corner
+  double min_tab_mm = 1.0;          // smaller tabs are not worth printing: leave the seam untabbed
+
+  double flat_crease_deg = 2;       // creases flatter than this are drawn lightly ...
+  bool hide_flat_creases = false;   // ... or left out
+
+  LabelStyle labels = LabelStyle::Letters;
+  double max_label_mm = 4.5;        // font size range of seam labels
+  double min_label_mm = 1.2;
+
+  std::string net_name;             // recorded as "net" in the layout file
+  ProgressCallback progress;
+  const CancelToken* cancel = nullptr;
+};
+
+// Throws UsageError when the options are impossible (size <= 0, a face larger than the page).
+LayoutResult layout_net(const Net& net, const LayoutOptions& options = {});
+
+// Extent (mm) of the folded model along `axis` (0 x, 1 y, 2 z).
+double model_extent(const TriangleMesh& mesh, int axis);
+
+}  // namespace foldkit

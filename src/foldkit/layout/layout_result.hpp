@@ -1,0 +1,115 @@
+// What the layout stage produces: pages with the pieces of a net placed on them, in page
+// millimetres (origin top-left, y down, as in docs/layout-format.md), with cut outlines
+// including glue tabs, crease lines by kind, seam labels and the glue (fold) order. Pure data:
+// render/ draws it, layout_to_json() writes it, plotter/ cuts it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foldkit/geometry/vec.hpp"
+#include "foldkit/layout/paper_size.hpp"
+#include "foldkit/mesh/triangle_mesh.hpp"
+
+namespace foldkit {
+
+enum class PathOp { Cut, Score, Draw };
+enum class CreaseKind { Mountain, Valley };
+
+struct LayoutPath {
+  PathOp op = PathOp::Cut;
+  CreaseKind kind = CreaseKind::Mountain;  // for Score
+  bool flat = false;        // Score only: crease flatter than LayoutOptions::flat_crease_deg
+  bool closed = false;      // last point joins the first
+  int piece = -1;           // piece it belongs to
+  int edge = -1;            // Score: the mesh edge of the crease
+  std::vector<Vec2> points;  // page mm
+};
+
+struct LayoutLabel {
+  enum class Role { Seam, Order };
+  Role role = Role::Seam;
+  std::string text;
+  Vec2 pos;                 // centre of the text box, page mm
+  double angle_deg = 0;     // baseline direction, from page +x towards +y (clockwise on paper)
+  double size_mm = 3;       // font size (em) in mm
+  bool underline = false;   // text reads as a different valid label when turned 180 degrees
+  int seam = -1;
+  int face = -1;            // face the label is printed in
+  bool fits = true;         // false when even the minimum size does not fit inside the face
+};
+
+// A trapezoid on one side of a seam: corners[0] and corners[3] are the ends of the cut edge
+// (the base), corners[1] and corners[2] the outer corners; page mm.
+struct GlueTab {
+  int seam = -1;
+  int face = -1;            // face whose edge carries the tab
+  int edge = -1;            // mesh edge
+  int page = -1;
+  double height_mm = 0;
+  std::array<Vec2, 4> corners;
+};
+
+struct Seam {
+  int index = -1;
+  std::string label;
+  int edge = -1;                       // mesh edge (MeshTopology index)
+  std::array<int, 2> faces{-1, -1};    // f0, f1 of the edge
+  std::array<int, 2> pages{-1, -1};    // page of each side
+  int order = 0;                       // 1-based glue order
+  int tab = -1;                        // index into LayoutResult::tabs, -1 when untabbed
+  int tab_on_face = -1;
+  bool between_pieces = false;         // the two sides lie on different pieces
+};
+
+struct PlacedPiece {
+  int index = -1;
+  int root = -1;             // root face (after splitting)
+  std::vector<int> faces;
+  int page = -1;
+  double rotation_deg = 0;   // applied to the net's flat layout (counter-clockwise, y up)
+};
+
+struct LayoutPage {
+  int index = 0;
+  double width_mm = 0, height_mm = 0;
+  std::vector<int> pieces;
+  std::vector<LayoutPath> paths;
+  std::vector<LayoutLabel> labels;
+  std::string title;         // model, piece, scale, page n/N, seed
+};
+
+struct LayoutResult {
+  enum class Status {
+    Fits,   // every piece of the net fits a page as it is
+    Split,  // pieces were split into subtrees to fit (see pieces_split)
+  };
+  Status status = Status::Fits;
+  std::string model;
+  std::string net;           // net file the layout came from
+  std::optional<std::uint64_t> seed;
+  double scale = 1;          // printed mm per model mm
+  PaperSize paper;
+  double margin_mm = 10;
+  int pieces_in_net = 0;     // pieces of the input net
+  int pieces_split = 0;      // extra pieces made by splitting
+  std::vector<PlacedPiece> pieces;
+  std::vector<LayoutPage> pages;
+  std::vector<Seam> seams;   // sorted by order
+  std::vector<GlueTab> tabs;
+  std::vector<int> parent;   // the net's tree after splitting (-1 at every piece root)
+  std::vector<std::array<Vec2, 3>> face_points;  // each face's corners on its page (mm)
+  std::vector<int> face_page;
+  std::vector<int> face_piece;
+  std::vector<Color> face_colors;  // copied from the mesh (may be empty)
+  int untabbed_seams = 0;
+  int labels_not_fitting = 0;
+  std::vector<std::string> warnings;
+};
+
+const char* to_string(LayoutResult::Status s);
+
+}  // namespace foldkit

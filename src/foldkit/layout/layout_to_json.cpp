@@ -1,0 +1,100 @@
+#include "foldkit/layout/layout_to_json.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace foldkit {
+
+namespace {
+using nlohmann::json;
+
+// Micrometre precision is plenty for paper and keeps the file readable.
+double r6(double v) { return std::round(v * 1e6) / 1e6; }
+json point(Vec2 p) { return json::array({r6(p.x), r6(p.y)}); }
+
+json path_json(const LayoutPath& p) {
+  json j;
+  j["op"] = p.op == PathOp::Cut ? "cut" : p.op == PathOp::Score ? "score" : "draw";
+  if (p.op == PathOp::Score) {
+    j["kind"] = p.kind == CreaseKind::Mountain ? "mountain" : "valley";
+    if (p.flat) j["flat"] = true;
+    j["edge"] = p.edge;
+  }
+  j["closed"] = p.closed;
+  j["piece"] = p.piece;
+  json pts = json::array();
+  for (const Vec2& q : p.points) pts.push_back(point(q));
+  j["points"] = std::move(pts);
+  return j;
+}
+}  // namespace
+
+std::string layout_to_json(const LayoutResult& L) {
+  json j;
+  j["format"] = "foldkit-layout";
+  j["version"] = 1;
+  j["net"] = L.net;
+  j["model"] = L.model;
+  j["scale"] = L.scale;
+  j["paper"] = {{"name", L.paper.name},
+                {"width_mm", L.paper.width_mm},
+                {"height_mm", L.paper.height_mm},
+                {"margin_mm", L.margin_mm}};
+  j["status"] = to_string(L.status);
+  j["pieces_in_net"] = L.pieces_in_net;
+  j["pieces_split"] = L.pieces_split;
+  j["untabbed_seams"] = L.untabbed_seams;
+  json pieces = json::array();
+  for (const PlacedPiece& p : L.pieces)
+    pieces.push_back({{"index", p.index}, {"root", p.root}, {"page", p.page},
+                      {"rotation_deg", p.rotation_deg}, {"faces", p.faces}});
+  j["pieces"] = std::move(pieces);
+  json pages = json::array();
+  for (const LayoutPage& pg : L.pages) {
+    json page;
+    page["index"] = pg.index;
+    page["width_mm"] = pg.width_mm;
+    page["height_mm"] = pg.height_mm;
+    page["pieces"] = pg.pieces;
+    page["title"] = pg.title;
+    json paths = json::array();
+    for (const LayoutPath& p : pg.paths) paths.push_back(path_json(p));
+    page["paths"] = std::move(paths);
+    json labels = json::array();
+    for (const LayoutLabel& l : pg.labels)
+      labels.push_back({{"text", l.text},
+                        {"x", r6(l.pos.x)},
+                        {"y", r6(l.pos.y)},
+                        {"angle_deg", r6(l.angle_deg)},
+                        {"size_mm", r6(l.size_mm)},
+                        {"role", l.role == LayoutLabel::Role::Seam ? "seam" : "order"},
+                        {"underline", l.underline},
+                        {"seam", l.seam},
+                        {"face", l.face}});
+    page["labels"] = std::move(labels);
+    page["registration_marks"] = false;
+    pages.push_back(std::move(page));
+  }
+  j["pages"] = std::move(pages);
+  json seams = json::array();
+  for (const Seam& s : L.seams) {
+    json js = {{"label", s.label}, {"edge", s.edge},         {"faces", s.faces},
+               {"order", s.order}, {"pages", s.pages},       {"between_pieces", s.between_pieces}};
+    js["tab_on_face"] = s.tab_on_face >= 0 ? json(s.tab_on_face) : json(nullptr);
+    seams.push_back(std::move(js));
+  }
+  j["seams"] = std::move(seams);
+  json tabs = json::array();
+  for (const GlueTab& t : L.tabs) {
+    json c = json::array();
+    for (const Vec2& p : t.corners) c.push_back(point(p));
+    tabs.push_back({{"seam", t.seam}, {"face", t.face}, {"edge", t.edge}, {"page", t.page},
+                    {"height_mm", r6(t.height_mm)}, {"corners", std::move(c)}});
+  }
+  j["tabs"] = std::move(tabs);
+  j["warnings"] = L.warnings;
+  j["seed"] = L.seed ? json(*L.seed) : json(nullptr);
+  return j.dump(1) + "\n";
+}
+
+}  // namespace foldkit
