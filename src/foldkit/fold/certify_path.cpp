@@ -82,6 +82,13 @@ class Certifier {
     theta_sum_.resize(n_);
     lambda_sum_.resize(n_);
     world_.resize(n_);
+    centre_.resize(n_);
+    radius_.resize(n_);
+    for (int f = 0; f < n_; ++f) {
+      const Triangle3& t = an.rest[f];
+      centre_[f] = (1.0 / 3.0) * (t[0] + t[1] + t[2]);
+      radius_[f] = std::max({norm(t[0] - centre_[f]), norm(t[1] - centre_[f]), norm(t[2] - centre_[f])});
+    }
     speed_.resize(n_);
   }
 
@@ -253,11 +260,16 @@ class Certifier {
       const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
       return gap > omega * h ? Outcome::Free : Outcome::Open;
     }
+    const double v = relative_speed(p.a, p.c) + relative_speed(p.b, p.c);
+    // Bounding spheres first: most candidate pairs are settled without a triangle distance.
+    const double centres = norm(world_[p.a].apply(centre_[p.a]) - world_[p.b].apply(centre_[p.b]));
+    if (centres - radius_[p.a] - radius_[p.b] - margin_ - tol_ > v * h) return Outcome::Free;
     const auto& ta = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.a] : an_.rest[p.a];
     const auto& tb = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.b] : an_.rest[p.b];
-    const double d = triangle_distance(transform(world_[p.a], ta), transform(world_[p.b], tb)) - margin_;
+    const Triangle3 wa = transform(world_[p.a], ta), wb = transform(world_[p.b], tb);
+    if (h == 0 && tol_ == 0) return triangles_intersect(wa, wb) ? Outcome::Collides : Outcome::Free;
+    const double d = triangle_distance(wa, wb) - margin_;
     if (d <= tol_) return Outcome::Collides;
-    const double v = relative_speed(p.a, p.c) + relative_speed(p.b, p.c);
     return d - tol_ > v * h ? Outcome::Free : Outcome::Open;
   }
 
@@ -318,7 +330,7 @@ class Certifier {
     std::vector<Pair> candidates;
     const std::vector<Pair>* work = pairs;
     if (!pairs) {
-      const size_t limit = static_cast<size_t>(8) * static_cast<size_t>(n_) + 64;
+      const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
       if (!broad_phase(h, candidates, limit) && h > 1.0 / 4096) {
         interval(t0, tm, nullptr, depth + 1);
         if (!done() && !(o_.stop_at_first_collision && !collisions_.empty())) interval(tm, t1, nullptr, depth + 1);
@@ -345,14 +357,16 @@ class Certifier {
       set_unknown("pair could not be certified at the resolution limit", open.front().a, open.front().b, tm);
       return;
     }
+    // Many open pairs: a fresh broad phase on the halves is cheaper than testing them all again.
+    const std::vector<Pair>* next = open.size() > static_cast<size_t>(2 * n_) ? nullptr : &open;
     // Left half first so that collisions are found in time order; after a hit in stop-first
     // mode only the left half can hold an earlier one.
-    interval(t0, tm, &open, depth + 1);
+    interval(t0, tm, next, depth + 1);
     if (o_.stop_at_first_collision && (hit || !collisions_.empty())) {
       stop_now_ = true;
       return;
     }
-    interval(tm, t1, &open, depth + 1);
+    interval(tm, t1, next, depth + 1);
   }
 
   void set_unknown(const char* why, int a, int b, double t) {
@@ -370,6 +384,8 @@ class Certifier {
   double tol_ = 0, margin_ = 0;
   std::vector<double> theta_sum_, lambda_sum_, speed_;
   std::vector<Rigid> world_;
+  std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
+  std::vector<double> radius_;
   struct BoxF { float x0, x1, y0, y1, z0, z1; };
   std::vector<BoxF> boxes_;
   std::vector<int> sweep_;
