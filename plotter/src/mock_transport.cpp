@@ -1,0 +1,31 @@
+#include "foldkit/plotter/mock_transport.hpp"
+
+namespace foldkit::plotter {
+
+MockTransport::MockTransport(MockTransportOptions options)
+    : options_(std::move(options)), device_(options_.device) {}
+
+void MockTransport::write(std::string_view bytes) {
+  if (vanished_) throw DeviceError("mock plotter: device disconnected");
+  ++writes_;
+  if (options_.vanish_after_bytes && bytes_ + bytes.size() > *options_.vanish_after_bytes) {
+    const std::size_t accepted = *options_.vanish_after_bytes - bytes_;
+    device_.receive(bytes.substr(0, accepted));
+    bytes_ += accepted;
+    vanished_ = true;
+    throw DeviceError("mock plotter: device disconnected after " + std::to_string(bytes_) + " bytes");
+  }
+  device_.receive(bytes);
+  bytes_ += bytes.size();
+}
+
+std::string MockTransport::read(std::chrono::milliseconds) {
+  if (vanished_) throw DeviceError("mock plotter: device disconnected");
+  return device_.take_replies();
+}
+
+TransportStatus MockTransport::status() const {
+  return TransportStatus{!vanished_, true, false, "mock Silhouette (" + options_.device.fg_reply + ")"};
+}
+
+}  // namespace foldkit::plotter
