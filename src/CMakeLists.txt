@@ -12,6 +12,16 @@ foldkit_area_library(foldkit_ompl_deps ${CMAKE_CURRENT_SOURCE_DIR}/none
 target_include_directories(foldkit_ompl_deps SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 foldkit_area_library(foldkit_unfold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/unfold
   foldkit_fold Eigen3::Eigen TBB::tbb)
+# The founding paper's method (genetic unfolder, net features, CMA-ES learning, planner APPT).
+foldkit_area_library(foldkit_learn ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/learn
+  foldkit_fold Eigen3::Eigen TBB::tbb)
+# Hinge simulation with Bullet (optional: only when Debian's libbullet-dev is present).
+if(BULLET_FOUND)
+  foldkit_area_library(foldkit_simulate ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/simulate
+    foldkit_fold PkgConfig::BULLET)
+else()
+  add_library(foldkit_simulate INTERFACE)
+endif()
 foldkit_area_library(foldkit_layout ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/layout
   foldkit_net CGAL::CGAL nlohmann_json::nlohmann_json)
 foldkit_area_library(foldkit_render ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/render
@@ -21,5 +31,5 @@ foldkit_area_library(foldkit_kit ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/kit
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(foldkit ${cli_sources})
-target_link_libraries(foldkit PRIVATE foldkit_kit foldkit_unfold foldkit_render foldkit_plotter
+target_link_libraries(foldkit PRIVATE foldkit_kit foldkit_learn foldkit_simulate foldkit_unfold foldkit_render foldkit_plotter
   CLI11::CLI11 nlohmann_json::nlohmann_json)
