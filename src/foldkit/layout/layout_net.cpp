@@ -280,11 +280,13 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     for (double frac : {1.0, 0.7, 0.45, 0.25}) {
       for (double angle_frac : {1.0, 0.6}) {
         for (const Side& sd : sides) {
-          const double h = sd.max_h * frac;
-          if (h < o.min_tab_mm) continue;
           const auto& pts = res.face_points[sd.face];
           const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
-          const auto tab = tab_trapezoid(a, b, inside, h, sd.angle_a * angle_frac, sd.angle_b * angle_frac);
+          const double angle_a = sd.angle_a * angle_frac, angle_b = sd.angle_b * angle_frac;
+          // Steeper sides take less height before the tab's top closes up.
+          const double h = std::min(sd.max_h * frac, max_tab_height(norm(b - a), angle_a, angle_b));
+          if (h < o.min_tab_mm) continue;
+          const auto tab = tab_trapezoid(a, b, inside, h, angle_a, angle_b);
           const int page = res.face_page[sd.face];
           if (!tab_is_free(tab, page)) continue;
           GlueTab t;

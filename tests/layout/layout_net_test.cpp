@@ -1,0 +1,363 @@
+// layout_net on real nets: tabs, labels, scale, splitting, fold order, page bounds.
+#include "foldkit/layout/layout_net.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "foldkit/error.hpp"
+#include "foldkit/layout/glue_tab.hpp"
+#include "foldkit/layout/layout_to_json.hpp"
+#include "test_nets.hpp"
+
+namespace foldkit {
+namespace {
+
+using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+using ETriangle = EK::Triangle_2;
+
+ETriangle exact_triangle(Vec2 a, Vec2 b, Vec2 c) {
+  return {EK::Point_2(a.x, a.y), EK::Point_2(b.x, b.y), EK::Point_2(c.x, c.y)};
+}
+
+// Interiors overlap when the exact intersection has positive area (a triangle or polygon);
+// a point or a segment is mere contact.
+bool exact_overlap(const ETriangle& a, const ETriangle& b) {
+  const auto r = CGAL::intersection(a, b);
+  if (!r) return false;
+  if (const auto* t = boost::get<ETriangle>(&*r)) return t->area() != 0;
+  if (const auto* v = boost::get<std::vector<EK::Point_2>>(&*r)) return v->size() >= 3;
+  return false;
+}
+
+std::vector<ETriangle> fan(const std::vector<Vec2>& convex) {
+  std::vector<ETriangle> out;
+  for (std::size_t i = 1; i + 1 < convex.size(); ++i) out.push_back(exact_triangle(convex[0], convex[i], convex[i + 1]));
+  return out;
+}
+
+// Independent of the layout code's own check (separating edges with exact predicates): exact
+// triangle-triangle intersection constructions (Epeck). The tab is shrunk by 1 micrometre
+// first, the contact tolerance documented in docs/layout.md (shared net corners are stored per
+// face and may differ by rounding).
+void expect_tabs_clear(const LayoutResult& L) {
+  for (std::size_t t = 0; t < L.tabs.size(); ++t) {
+    const GlueTab& tab = L.tabs[t];
+    const auto probe = fan(inset_convex({tab.corners.begin(), tab.corners.end()}, 1e-3));
+    for (std::size_t f = 0; f < L.face_points.size(); ++f) {
+      if (L.face_page[f] != tab.page) continue;
+      const auto& p = L.face_points[f];
+      const ETriangle face = exact_triangle(p[0], p[1], p[2]);
+      for (const auto& tri : probe)
+        EXPECT_FALSE(exact_overlap(tri, face))
+            << "tab " << t << " (face " << tab.face << ") overlaps face " << f << "; own check says "
+            << convex_interiors_overlap(inset_convex({tab.corners.begin(), tab.corners.end()}, 1e-3),
+                                        {p.begin(), p.end()});
+    }
+    for (std::size_t u = 0; u < L.tabs.size(); ++u) {
+      if (u == t || L.tabs[u].page != tab.page) continue;
+      const auto other = fan({L.tabs[u].corners.begin(), L.tabs[u].corners.end()});
+      for (const auto& a : probe)
+        for (const auto& b : other) EXPECT_FALSE(exact_overlap(a, b)) << "tab " << t << " overlaps tab " << u;
+    }
+  }
+}
+
+// The independent check itself can fail.
+TEST(ExactOverlap, SeesOverlapAndContact) {
+  const ETriangle a = exact_triangle({0, 0}, {1, 0}, {0, 1});
+  EXPECT_FALSE(exact_overlap(a, exact_triangle({1, 0}, {1, 1}, {0, 1})));
+  EXPECT_TRUE(exact_overlap(a, exact_triangle({0.5, 0.1}, {1, 1}, {0.1, 0.5})));
+}
+
+void expect_one_tab_per_seam_or_reported(const LayoutResult& L) {
+  std::map<int, int> tabs_of_seam;
+  for (const GlueTab& t : L.tabs) ++tabs_of_seam[t.seam];
+  int untabbed = 0;
+  for (const Seam& s : L.seams) {
+    const int n = tabs_of_seam.count(s.index) ? tabs_of_seam[s.index] : 0;
+    EXPECT_LE(n, 1) << "seam " << s.label;
+    if (n == 0) {
+      ++untabbed;
+      EXPECT_EQ(s.tab, -1);
+    } else {
+      ASSERT_GE(s.tab, 0);
+      EXPECT_EQ(L.tabs[s.tab].seam, s.index);
+      EXPECT_TRUE(s.tab_on_face == s.faces[0] || s.tab_on_face == s.faces[1]);
+    }
+  }
+  EXPECT_EQ(untabbed, L.untabbed_seams);
+  int reported = 0;
+  for (const auto& w : L.warnings) reported += w.find("has no glue tab") != std::string::npos;
+  EXPECT_EQ(reported, untabbed);
+}
+
+void expect_tab_angles_within(const LayoutResult& L, const Net& net, double max_deg) {
+  const MeshTopology topo = build_topology(net.mesh);
+  for (const GlueTab& t : L.tabs) {
+    const auto& c = t.corners;
+    const Vec2 base = c[3] - c[0];
+    const double ang_a = std::acos(dot(base, c[1] - c[0]) / (norm(base) * norm(c[1] - c[0])));
+    const double ang_b = std::acos(dot(-1.0 * base, c[2] - c[3]) / (norm(base) * norm(c[2] - c[3])));
+    EXPECT_LE(ang_a, max_deg * M_PI / 180 + 1e-9);
+    EXPECT_LE(ang_b, max_deg * M_PI / 180 + 1e-9);
+    // Below the corner angle of the face the tab is glued under, at the same mesh vertex.
+    const Seam& s = L.seams[t.seam];
+    const int other = s.faces[0] == t.face ? s.faces[1] : s.faces[0];
+    const int k = topo.local_index(t.edge, t.face);
+    const auto& tf = net.mesh.faces[t.face];
+    const auto& of = net.mesh.faces[other];
+    auto corner_of_other = [&](int v) {
+      for (int i = 0; i < 3; ++i)
+        if (of[i] == v) return corner_angle(net.flat[other], i);
+      ADD_FAILURE() << "vertex not in the other face";
+      return 0.0;
+    };
+    EXPECT_LT(ang_a, corner_of_other(tf[k]));
+    EXPECT_LT(ang_b, corner_of_other(tf[(k + 1) % 3]));
+    EXPECT_GT(norm(c[2] - c[1]), 0);
+  }
+}
+
+void expect_labels_pair_up(const LayoutResult& L) {
+  std::map<int, std::vector<const LayoutLabel*>> by_seam;
+  for (const LayoutPage& p : L.pages)
+    for (const LayoutLabel& l : p.labels)
+      if (l.role == LayoutLabel::Role::Seam) by_seam[l.seam].push_back(&l);
+  EXPECT_EQ(by_seam.size(), L.seams.size());
+  std::set<std::string> names;
+  for (const Seam& s : L.seams) {
+    const auto& v = by_seam[s.index];
+    ASSERT_EQ(v.size(), 2u) << s.label;
+    EXPECT_EQ(v[0]->text, s.label);
+    EXPECT_EQ(v[1]->text, s.label);
+    EXPECT_EQ(std::set<int>({v[0]->face, v[1]->face}), std::set<int>({s.faces[0], s.faces[1]}));
+    EXPECT_TRUE(names.insert(s.label).second) << "label used twice: " << s.label;
+    // The label centre lies inside its face.
+    for (const LayoutLabel* l : v) {
+      const auto& t = L.face_points[l->face];
+      const double o = cross(t[1] - t[0], t[2] - t[0]);
+      for (int i = 0; i < 3; ++i) EXPECT_GT(cross(t[(i + 1) % 3] - t[i], l->pos - t[i]) * o, 0);
+    }
+  }
+}
+
+void expect_everything_on_the_page(const LayoutResult& L) {
+  const double m = L.margin_mm;
+  for (const LayoutPage& p : L.pages) {
+    for (const LayoutPath& path : p.paths) {
+      for (const Vec2& q : path.points) {
+        EXPECT_GE(q.x, m - 1e-9);
+        EXPECT_GE(q.y, m - 1e-9);
+        EXPECT_LE(q.x, p.width_mm - m + 1e-9);
+        EXPECT_LE(q.y, p.height_mm - m + 1e-9);
+      }
+    }
+  }
+}
+
+// The printed net is congruent to the model at the layout's scale.
+void expect_scale_honoured(const LayoutResult& L, const Net& net) {
+  for (int f = 0; f < net.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 a = net.mesh.vertices[net.mesh.faces[f][i]], b = net.mesh.vertices[net.mesh.faces[f][(i + 1) % 3]];
+      EXPECT_NEAR(norm(L.face_points[f][(i + 1) % 3] - L.face_points[f][i]), L.scale * norm(b - a), 1e-6);
+    }
+}
+
+void expect_glue_order_grows(const LayoutResult& L, const Net& net) {
+  std::set<int> closed_vertices;
+  for (std::size_t i = 0; i < L.seams.size(); ++i) EXPECT_EQ(L.seams[i].order, static_cast<int>(i) + 1);
+  const MeshTopology topo = build_topology(net.mesh);
+  for (std::size_t i = 0; i < L.seams.size(); ++i) {
+    const MeshEdge& e = topo.edges[L.seams[i].edge];
+    // On a closed genus-0 mesh the cut edges form a spanning tree of the vertices, so every
+    // seam after the first can close beside an already closed one.
+    if (i > 0) EXPECT_TRUE(closed_vertices.count(e.v0) || closed_vertices.count(e.v1)) << "seam " << i;
+    closed_vertices.insert(e.v0);
+    closed_vertices.insert(e.v1);
+  }
+}
+
+void expect_well_formed(const LayoutResult& L, const Net& net) {
+  expect_one_tab_per_seam_or_reported(L);
+  expect_tabs_clear(L);
+  expect_tab_angles_within(L, net, 45);
+  expect_labels_pair_up(L);
+  expect_everything_on_the_page(L);
+  expect_scale_honoured(L, net);
+  const MeshTopology topo = build_topology(net.mesh);
+  EXPECT_EQ(static_cast<int>(L.seams.size()), topo.num_edges() - (net.num_faces() - static_cast<int>(L.pieces.size())));
+}
+
+TEST(LayoutNet, CubeFitsOnePageWithTabsAndMountainFolds) {
+  const Net net = test::bfs_net("classic/cube.off");
+  const LayoutResult L = layout_net(net);
+  EXPECT_EQ(L.status, LayoutResult::Status::Fits);
+  ASSERT_EQ(L.pages.size(), 1u);
+  expect_well_formed(L, net);
+  expect_glue_order_grows(L, net);
+  EXPECT_EQ(L.untabbed_seams, 0);
+  int mountain = 0, valley = 0, flat = 0, cut = 0;
+  for (const LayoutPath& p : L.pages[0].paths) {
+    if (p.op == PathOp::Cut) ++cut;
+    if (p.op != PathOp::Score) continue;
+    if (p.flat) ++flat;
+    else if (p.kind == CreaseKind::Mountain) ++mountain;
+    else ++valley;
+  }
+  EXPECT_EQ(cut, 1);
+  EXPECT_EQ(valley, 0);  // a cube is convex: every crease folds the printed side out
+  EXPECT_EQ(mountain + flat, net.num_faces() - 1);
+  EXPECT_GT(flat, 0);  // the diagonals of the cube's square sides are flat creases
+  // The cut outline visits every boundary side once, plus two corners per tab.
+  EXPECT_EQ(L.pages[0].paths[0].points.size(), 2 * L.seams.size() + 2 * L.tabs.size());
+}
+
+TEST(LayoutNet, HideFlatCreases) {
+  const Net net = test::bfs_net("classic/cube.off");
+  LayoutOptions o;
+  o.hide_flat_creases = true;
+  const LayoutResult L = layout_net(net, o);
+  for (const LayoutPath& p : L.pages[0].paths) EXPECT_FALSE(p.flat);
+}
+
+TEST(LayoutNet, OctahedronAndDfsNetsAreWellFormed) {
+  for (TreeKind kind : {TreeKind::BreadthFirst, TreeKind::DepthFirst}) {
+    const Net net = test::bfs_net("classic/octahedron.off", kind);
+    const LayoutResult L = layout_net(net);
+    expect_well_formed(L, net);
+    expect_glue_order_grows(L, net);
+  }
+}
+
+TEST(LayoutNet, Bunny128BfsNet) {
+  const Net net = test::bfs_net("paper/bunny-128.off");
+  const LayoutResult L = layout_net(net);
+  expect_well_formed(L, net);
+  expect_glue_order_grows(L, net);
+  // Reported, not silently lost: most seams get a tab.
+  EXPECT_LT(L.untabbed_seams, static_cast<int>(L.seams.size()) / 4);
+  int valley = 0;
+  for (const LayoutPath& p : L.pages[0].paths) valley += p.op == PathOp::Score && !p.flat && p.kind == CreaseKind::Valley;
+  EXPECT_GT(valley, 0);  // the bunny is not convex
+}
+
+TEST(LayoutNet, HeightIsHonoured) {
+  const Net net = test::bfs_net("classic/octahedron.off");
+  LayoutOptions o;
+  o.size = LayoutOptions::Size::Height;
+  o.size_value = 60;
+  const LayoutResult L = layout_net(net, o);
+  EXPECT_NEAR(L.scale * model_extent(net.mesh, 1), 60, 1e-9);
+  expect_scale_honoured(L, net);
+  o.size = LayoutOptions::Size::Scale;
+  o.size_value = 0.5;
+  EXPECT_DOUBLE_EQ(layout_net(net, o).scale, 0.5);
+}
+
+TEST(LayoutNet, SplitsIntoSubtreesThatEachFit) {
+  const Net net = test::bfs_net("paper/bunny-128.off");
+  LayoutOptions fit;
+  const double fit_scale = layout_net(net, fit).scale;
+  LayoutOptions o;
+  o.size = LayoutOptions::Size::Scale;
+  o.size_value = 2.5 * fit_scale;
+  const LayoutResult L = layout_net(net, o);
+  EXPECT_EQ(L.status, LayoutResult::Status::Split);
+  EXPECT_GT(L.pages.size(), 1u);
+  EXPECT_EQ(L.pieces_split + L.pieces_in_net, static_cast<int>(L.pieces.size()));
+  // Each piece is a subtree of the net: a single root, and every other face keeps its parent.
+  for (const PlacedPiece& p : L.pieces) {
+    int roots = 0;
+    for (int f : p.faces) {
+      if (L.parent[f] < 0) {
+        ++roots;
+      } else {
+        EXPECT_EQ(L.parent[f], net.parent[f]);
+        EXPECT_EQ(L.face_piece[L.parent[f]], p.index);
+      }
+    }
+    EXPECT_EQ(roots, 1);
+  }
+  expect_well_formed(L, net);
+  // Each tree link cut by the split became a seam between two pieces.
+  std::set<int> seam_edges;
+  for (const Seam& s : L.seams) {
+    seam_edges.insert(s.edge);
+    EXPECT_EQ(s.between_pieces, L.face_piece[s.faces[0]] != L.face_piece[s.faces[1]]);
+  }
+  int cut_links = 0;
+  for (int f = 0; f < net.num_faces(); ++f)
+    if (net.parent[f] >= 0 && L.parent[f] < 0) {
+      ++cut_links;
+      EXPECT_TRUE(seam_edges.count(net.parent_edge[f]));
+    }
+  EXPECT_EQ(cut_links, L.pieces_split);
+}
+
+TEST(LayoutNet, RotationImprovesOrKeepsTheScale) {
+  for (const char* model : {"classic/cube.off", "classic/octahedron.off", "paper/bunny-128.off"}) {
+    const Net net = test::bfs_net(model);
+    LayoutOptions only0;
+    only0.rotation_step_deg = 180;
+    LayoutOptions rotated;
+    EXPECT_GE(layout_net(net, rotated).scale, layout_net(net, only0).scale * (1 - 1e-9)) << model;
+  }
+}
+
+TEST(LayoutNet, RefusesImpossibleSizes) {
+  const Net net = test::bfs_net("classic/cube.off");
+  LayoutOptions o;
+  o.size = LayoutOptions::Size::Height;
+  o.size_value = 5000;  // a cube side of 5 m
+  EXPECT_THROW(layout_net(net, o), UsageError);
+  o.size_value = -1;
+  EXPECT_THROW(layout_net(net, o), UsageError);
+}
+
+TEST(LayoutToJson, FollowsTheLayoutFormat) {
+  const Net net = test::bfs_net("classic/octahedron.off");
+  LayoutOptions o;
+  o.net_name = "octahedron.net.json";
+  const LayoutResult L = layout_net(net, o);
+  const auto j = nlohmann::json::parse(layout_to_json(L));
+  EXPECT_EQ(j["format"], "foldkit-layout");
+  EXPECT_EQ(j["version"], 1);
+  EXPECT_EQ(j["net"], "octahedron.net.json");
+  EXPECT_DOUBLE_EQ(j["scale"].get<double>(), L.scale);
+  EXPECT_EQ(j["paper"]["name"], "A4");
+  ASSERT_EQ(j["pages"].size(), L.pages.size());
+  int cut = 0, score = 0;
+  for (const auto& page : j["pages"]) {
+    for (const auto& p : page["paths"]) {
+      const std::string op = p["op"];
+      cut += op == "cut";
+      score += op == "score";
+      if (op == "score") EXPECT_TRUE(p["kind"] == "mountain" || p["kind"] == "valley");
+      for (const auto& q : p["points"]) {
+        EXPECT_GE(q[0].get<double>(), 0);
+        EXPECT_LE(q[0].get<double>(), page["width_mm"].get<double>());
+        EXPECT_GE(q[1].get<double>(), 0);
+        EXPECT_LE(q[1].get<double>(), page["height_mm"].get<double>());
+      }
+    }
+    EXPECT_EQ(page["labels"].size(), L.pages[page["index"].get<int>()].labels.size());
+  }
+  EXPECT_EQ(cut, 1);
+  EXPECT_EQ(score, net.num_faces() - 1);
+  ASSERT_EQ(j["seams"].size(), L.seams.size());
+  for (std::size_t i = 0; i < L.seams.size(); ++i) {
+    EXPECT_EQ(j["seams"][i]["order"], static_cast<int>(i) + 1);
+    EXPECT_EQ(j["seams"][i]["label"], L.seams[i].label);
+  }
+  EXPECT_EQ(j["seed"], 1);
+}
+
+}  // namespace
+}  // namespace foldkit
