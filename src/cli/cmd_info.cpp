@@ -1,0 +1,109 @@
+// `foldkit info MODEL`: what the mesh is (counts, components, genus, holes, size) and what
+// repair did. Works on open and broken-topology meshes: it reports, it does not refuse.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
+
+namespace foldkit::cli {
+
+namespace {
+
+struct InfoArgs {
+  std::string model;
+  std::string unit = "mm";
+  bool json = false;
+};
+
+void run_info(const InfoArgs& args) {
+  LoadOptions load;
+  load.unit_mm = unit_to_mm(args.unit);
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriangleMesh raw = load_mesh(args.model, load);
+  const auto t1 = std::chrono::steady_clock::now();
+  MeshReport r;
+  repair_mesh(raw, RepairOptions{}, &r);
+  const auto t2 = std::chrono::steady_clock::now();
+  const double load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  const double repair_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
+  const Vec3 size = r.bbox_max - r.bbox_min;
+
+  if (args.json) {
+    nlohmann::json j;
+    j["file"] = args.model;
+    j["unit_mm"] = load.unit_mm;
+    j["file_vertices"] = raw.num_vertices();
+    j["file_faces"] = raw.num_faces();
+    j["vertices"] = r.vertices;
+    j["faces"] = r.faces;
+    j["edges"] = r.edges;
+    j["components"] = r.components;
+    j["component_faces"] = r.component_faces;
+    j["component_genus"] = r.component_genus;
+    j["genus"] = r.genus;
+    j["closed"] = r.closed_manifold;
+    j["boundary_edges"] = r.boundary_edges;
+    j["non_manifold_edges"] = r.non_manifold_edges;
+    j["inconsistent_edges"] = r.inconsistent_edges;
+    j["non_manifold_vertices"] = r.non_manifold_vertices;
+    j["first_problem"] = r.first_problem;
+    j["bbox_size_mm"] = {size.x, size.y, size.z};
+    j["area_mm2"] = r.area_mm2;
+    j["volume_mm3"] = r.volume_mm3;
+    j["has_colors"] = !raw.face_colors.empty();
+    j["repair"] = {{"welded_vertices", r.welded_vertices},
+                   {"dropped_faces", r.dropped_faces},
+                   {"reoriented_faces", r.reoriented_faces},
+                   {"flipped_components", r.flipped_components}};
+    j["load_ms"] = load_ms;
+    j["repair_ms"] = repair_ms;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::printf("file:        %s\n", args.model.c_str());
+  std::printf("read:        %d vertices, %d triangles%s\n", raw.num_vertices(), raw.num_faces(),
+              raw.face_colors.empty() ? "" : " (with colours)");
+  std::printf("repair:      welded %d vertices, dropped %d faces, reoriented %d faces, turned %d "
+              "components outward\n",
+              r.welded_vertices, r.dropped_faces, r.reoriented_faces, r.flipped_components);
+  std::printf("mesh:        %d vertices, %d faces, %d edges\n", r.vertices, r.faces, r.edges);
+  std::printf("components:  %d\n", r.components);
+  std::printf("closed:      %s\n", r.closed_manifold ? "yes (oriented 2-manifold)" : "no");
+  if (r.closed_manifold) {
+    std::printf("genus:       %d", r.genus);
+    if (r.components > 1) {
+      std::printf(" (per component:");
+      for (int g : r.component_genus) std::printf(" %d", g);
+      std::printf(")");
+    }
+    std::printf("\n");
+  }
+  std::printf("boundary edges:      %d\n", r.boundary_edges);
+  std::printf("non-manifold edges:  %d\n", r.non_manifold_edges);
+  if (r.inconsistent_edges) std::printf("inconsistent edges:  %d\n", r.inconsistent_edges);
+  if (r.non_manifold_vertices) std::printf("non-manifold vertices: %d\n", r.non_manifold_vertices);
+  if (!r.first_problem.empty()) std::printf("first problem: %s\n", r.first_problem.c_str());
+  std::printf("size:        %.3f x %.3f x %.3f mm\n", size.x, size.y, size.z);
+  std::printf("area:        %.3f mm^2\n", r.area_mm2);
+  if (r.closed_manifold) std::printf("volume:      %.3f mm^3\n", r.volume_mm3);
+  std::printf("time:        load %.1f ms, repair %.1f ms\n", load_ms, repair_ms);
+}
+
+const CommandRegistrar registrar(10, [](CLI::App& app, CommandContext&) {
+  auto args = std::make_shared<InfoArgs>();
+  CLI::App* cmd = app.add_subcommand("info", "Describe a model: counts, components, genus, holes, size");
+  cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
+  cmd->add_flag("--json", args->json, "print the report as JSON");
+  cmd->add_option("--unit", args->unit, "model unit: mm, cm, m or in (default mm)")
+      ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
+  cmd->callback([args] { run_info(*args); });
+});
+
+}  // namespace
+
+}  // namespace foldkit::cli

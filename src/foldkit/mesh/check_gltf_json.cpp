@@ -1,0 +1,246 @@
+#include "foldkit/mesh/check_gltf_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "foldkit/error.hpp"
+
+namespace foldkit {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr int kMaxNesting = 128;  // real glTF nests < 10 deep
+
+// Bracket depth outside strings, so neither parser recurses into a pathological document.
+void check_nesting(const std::string& s, const std::string& where) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting)
+        throw InputError(where, "JSON nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+class Checker {
+ public:
+  explicit Checker(const std::string& where) : where_(where) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what, const json& got) const {
+    std::string shown = got.dump();
+    if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+    throw InputError(where_, "JSON: " + path + " must be " + what + " (got " + shown + ")");
+  }
+
+  void object(const json& j, const std::string& p) const {
+    if (!j.is_object()) fail(p, "an object", j);
+    common(j, p);
+  }
+  void uint(const json& o, const char* key, const std::string& p) const {
+    if (!o.contains(key)) return;
+    const json& v = o[key];
+    if (!(v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0)))
+      fail(p + "." + key, "a non-negative integer", v);
+  }
+  void number(const json& o, const char* key, const std::string& p) const {
+    if (o.contains(key) && !o[key].is_number()) fail(p + "." + key, "a number", o[key]);
+  }
+  void boolean(const json& o, const char* key, const std::string& p) const {
+    if (o.contains(key) && !o[key].is_boolean()) fail(p + "." + key, "true or false", o[key]);
+  }
+  void string(const json& o, const char* key, const std::string& p) const {
+    if (o.contains(key) && !o[key].is_string()) fail(p + "." + key, "a string", o[key]);
+  }
+  void numbers(const json& o, const char* key, const std::string& p, std::size_t n = 0) const {
+    if (!o.contains(key)) return;
+    const json& a = o[key];
+    if (!a.is_array()) fail(p + "." + key, "an array of numbers", a);
+    if (n && a.size() != n) fail(p + "." + key, "an array of " + std::to_string(n) + " numbers", a);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!a[i].is_number()) fail(p + "." + key + "[" + std::to_string(i) + "]", "a number", a[i]);
+  }
+  void uints(const json& o, const char* key, const std::string& p) const {
+    if (!o.contains(key)) return;
+    const json& a = o[key];
+    if (!a.is_array()) fail(p + "." + key, "an array of indices", a);
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!(a[i].is_number_unsigned() || (a[i].is_number_integer() && a[i].get<long long>() >= 0)))
+        fail(p + "." + key + "[" + std::to_string(i) + "]", "a non-negative integer", a[i]);
+  }
+  // An array of objects, each checked by `each`.
+  template <class F>
+  void objects(const json& o, const char* key, const std::string& p, F each) const {
+    if (!o.contains(key)) return;
+    const json& a = o[key];
+    if (!a.is_array()) fail(p + "." + key, "an array", a);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string ip = p + "." + key + "[" + std::to_string(i) + "]";
+      object(a[i], ip);
+      each(a[i], ip);
+    }
+  }
+  void texture_info(const json& o, const char* key, const std::string& p) const {
+    if (!o.contains(key)) return;
+    const std::string tp = p + "." + key;
+    object(o[key], tp);
+    uint(o[key], "index", tp);
+    uint(o[key], "texCoord", tp);
+    number(o[key], "scale", tp);
+    number(o[key], "strength", tp);
+  }
+
+ private:
+  // Rules that hold for every glTF object.
+  void common(const json& j, const std::string& p) const {
+    string(j, "name", p);
+    if (j.contains("extensions")) {
+      const json& e = j["extensions"];
+      if (!e.is_object()) fail(p + ".extensions", "an object", e);
+      for (auto it = e.begin(); it != e.end(); ++it)
+        if (!it.value().is_object()) fail(p + ".extensions." + it.key(), "an object", it.value());
+    }
+  }
+  const std::string& where_;
+};
+
+bool has_draco(const json& doc) {
+  // Only a required extension means there is no uncompressed fallback to read instead.
+  for (const char* list : {"extensionsRequired"})
+    if (doc.contains(list) && doc[list].is_array())
+      for (const auto& e : doc[list])
+        if (e.is_string() && e.get<std::string>() == "KHR_draco_mesh_compression") return true;
+  return false;
+}
+
+}  // namespace
+
+void check_gltf_json(const std::string& text, const std::string& where) {
+  check_nesting(text, where);
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    std::string msg = e.what();
+    const auto colon = msg.find("] ");
+    if (colon != std::string::npos) msg = msg.substr(colon + 2);
+    throw InputError(where, "invalid JSON: " + msg);
+  }
+  const Checker c(where);
+  c.object(doc, "$");
+  if (!doc.contains("asset")) throw InputError(where, "JSON: $.asset is missing (not a glTF 2.0 file)");
+  c.object(doc["asset"], "$.asset");
+  c.string(doc["asset"], "version", "$.asset");
+  if (doc["asset"].contains("version") && doc["asset"]["version"].get<std::string>().rfind("2.", 0) != 0)
+    throw InputError(where, "glTF version " + doc["asset"]["version"].get<std::string>() +
+                                " is not supported (only glTF 2.0)");
+  for (const char* list : {"extensionsRequired", "extensionsUsed"})
+    if (doc.contains(list)) {
+      if (!doc[list].is_array()) c.fail(std::string("$.") + list, "an array of strings", doc[list]);
+      for (const auto& e : doc[list])
+        if (!e.is_string()) c.fail(std::string("$.") + list, "an array of strings", e);
+    }
+  c.uint(doc, "scene", "$");
+  c.objects(doc, "scenes", "$", [&](const json& s, const std::string& p) { c.uints(s, "nodes", p); });
+  c.objects(doc, "nodes", "$", [&](const json& n, const std::string& p) {
+    c.uints(n, "children", p);
+    c.uint(n, "mesh", p);
+    c.uint(n, "camera", p);
+    c.uint(n, "skin", p);
+    c.numbers(n, "matrix", p, 16);
+    c.numbers(n, "translation", p, 3);
+    c.numbers(n, "rotation", p, 4);
+    c.numbers(n, "scale", p, 3);
+    c.numbers(n, "weights", p);
+  });
+  c.objects(doc, "meshes", "$", [&](const json& m, const std::string& p) {
+    if (!m.contains("primitives")) throw InputError(where, "JSON: " + p + ".primitives is missing");
+    c.objects(m, "primitives", p, [&](const json& pr, const std::string& pp) {
+      if (!pr.contains("attributes")) throw InputError(where, "JSON: " + pp + ".attributes is missing");
+      c.object(pr["attributes"], pp + ".attributes");
+      for (auto it = pr["attributes"].begin(); it != pr["attributes"].end(); ++it)
+        if (!(it.value().is_number_unsigned() ||
+              (it.value().is_number_integer() && it.value().get<long long>() >= 0)))
+          c.fail(pp + ".attributes." + it.key(), "a non-negative integer", it.value());
+      c.uint(pr, "indices", pp);
+      c.uint(pr, "material", pp);
+      c.uint(pr, "mode", pp);
+      if (pr.contains("extensions") && pr["extensions"].contains("KHR_draco_mesh_compression") && has_draco(doc))
+        throw InputError(where, pp + " is Draco-compressed (KHR_draco_mesh_compression), which foldkit cannot "
+                                     "decode; export the model without Draco compression");
+    });
+    c.numbers(m, "weights", p);
+  });
+  c.objects(doc, "accessors", "$", [&](const json& a, const std::string& p) {
+    for (const char* k : {"bufferView", "byteOffset", "componentType", "count"}) c.uint(a, k, p);
+    c.boolean(a, "normalized", p);
+    c.string(a, "type", p);
+    c.numbers(a, "max", p);
+    c.numbers(a, "min", p);
+    if (a.contains("sparse")) {
+      const json& s = a["sparse"];
+      const std::string sp = p + ".sparse";
+      c.object(s, sp);
+      c.uint(s, "count", sp);
+      for (const char* part : {"indices", "values"}) {
+        if (!s.contains(part)) throw InputError(where, "JSON: " + sp + "." + part + " is missing");
+        c.object(s[part], sp + "." + part);
+        for (const char* k : {"bufferView", "byteOffset", "componentType"}) c.uint(s[part], k, sp + "." + part);
+      }
+    }
+  });
+  c.objects(doc, "bufferViews", "$", [&](const json& v, const std::string& p) {
+    for (const char* k : {"buffer", "byteOffset", "byteLength", "byteStride", "target"}) c.uint(v, k, p);
+  });
+  c.objects(doc, "buffers", "$", [&](const json& b, const std::string& p) {
+    c.string(b, "uri", p);
+    c.uint(b, "byteLength", p);
+  });
+  c.objects(doc, "materials", "$", [&](const json& m, const std::string& p) {
+    if (m.contains("pbrMetallicRoughness")) {
+      const std::string pp = p + ".pbrMetallicRoughness";
+      const json& pbr = m["pbrMetallicRoughness"];
+      c.object(pbr, pp);
+      c.numbers(pbr, "baseColorFactor", pp, 4);
+      c.number(pbr, "metallicFactor", pp);
+      c.number(pbr, "roughnessFactor", pp);
+      c.texture_info(pbr, "baseColorTexture", pp);
+      c.texture_info(pbr, "metallicRoughnessTexture", pp);
+    }
+    c.texture_info(m, "normalTexture", p);
+    c.texture_info(m, "occlusionTexture", p);
+    c.texture_info(m, "emissiveTexture", p);
+    c.numbers(m, "emissiveFactor", p, 3);
+    c.string(m, "alphaMode", p);
+    c.number(m, "alphaCutoff", p);
+    c.boolean(m, "doubleSided", p);
+  });
+  c.objects(doc, "textures", "$", [&](const json& t, const std::string& p) {
+    c.uint(t, "sampler", p);
+    c.uint(t, "source", p);
+  });
+  c.objects(doc, "images", "$", [&](const json& i, const std::string& p) {
+    c.string(i, "uri", p);
+    c.string(i, "mimeType", p);
+    c.uint(i, "bufferView", p);
+  });
+  c.objects(doc, "samplers", "$", [&](const json& s, const std::string& p) {
+    for (const char* k : {"magFilter", "minFilter", "wrapS", "wrapT"}) c.uint(s, k, p);
+  });
+  for (const char* list : {"cameras", "skins", "animations"})
+    c.objects(doc, list, "$", [](const json&, const std::string&) {});
+  if (has_draco(doc))
+    throw InputError(where, "the model uses Draco mesh compression (KHR_draco_mesh_compression), which "
+                            "foldkit cannot decode; export it without Draco compression");
+}
+
+}  // namespace foldkit

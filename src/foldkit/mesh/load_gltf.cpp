@@ -1,0 +1,601 @@
+// tinygltf parses the JSON and the buffers; everything it leaves unchecked (accessor bounds,
+// strides, sparse indices, index ranges, node cycles) is checked here before a byte is read,
+// because hostile files are expected. External files go through our own file callbacks, which
+// only open files inside the model's folder (no "../", no absolute paths, no symlinks out).
+#include "foldkit/mesh/load_gltf.hpp"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "foldkit/error.hpp"
+#include "foldkit/mesh/check_gltf_json.hpp"
+
+namespace foldkit {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---- file access policy ---------------------------------------------------------------
+
+struct FilePolicy {
+  std::string base;  // absolute folder with trailing '/', or empty: no external files
+  std::size_t max_bytes = 0;
+  std::string refusal;  // why the last file was refused, for the error message
+};
+
+std::string expand_path(const std::string& path, void*) { return path; }  // no ~ or $VAR expansion
+
+bool allowed_relative(const std::string& rel) {
+  if (rel.empty() || rel.front() == '/' || rel.find('\\') != std::string::npos ||
+      rel.find(':') != std::string::npos)
+    return false;
+  for (const auto& part : fs::path(rel))
+    if (part == "..") return false;
+  return true;
+}
+
+bool file_exists(const std::string& abs, void* user) {
+  auto* p = static_cast<FilePolicy*>(user);
+  if (p->base.empty()) {
+    if (p->refusal.empty()) p->refusal = "external file '" + abs + "' cannot be read (model given from memory)";
+    return false;
+  }
+  if (abs.compare(0, p->base.size(), p->base) != 0) return false;  // tinygltf also tries "./"
+  const std::string rel = abs.substr(p->base.size());
+  if (!allowed_relative(rel)) {
+    p->refusal = "refusing URI '" + rel + "': it points outside the model's folder";
+    return false;
+  }
+  std::error_code ec;
+  const fs::path canon = fs::weakly_canonical(abs, ec);
+  const fs::path base_canon = fs::weakly_canonical(p->base, ec);
+  const std::string c = canon.string(), b = base_canon.string();
+  if (ec || c.compare(0, b.size(), b) != 0) {
+    p->refusal = "refusing URI '" + rel + "': it resolves outside the model's folder";
+    return false;
+  }
+  if (!fs::is_regular_file(canon, ec)) {
+    p->refusal = "missing file '" + rel + "' (referenced by the model)";
+    return false;
+  }
+  return true;
+}
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void* user) {
+  auto* p = static_cast<FilePolicy*>(user);
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) {
+    if (err) *err += "cannot stat " + path;
+    return false;
+  }
+  if (size > p->max_bytes) {
+    p->refusal = "file '" + path + "' is larger than the limit of " + std::to_string(p->max_bytes) + " bytes";
+    if (err) *err += p->refusal;
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    if (err) *err += "cannot open " + path;
+    return false;
+  }
+  out->resize(static_cast<size_t>(size));
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  return static_cast<bool>(in) || size == 0;
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "writing is disabled";
+  return false;
+}
+
+// Images are never needed for folding; skip decoding them (and the attack surface of stb_image).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
+// ---- GLB container check ----------------------------------------------------------------
+
+std::uint32_t u32(const std::string& b, size_t at) {
+  std::uint32_t v;
+  std::memcpy(&v, b.data() + at, 4);
+  return v;
+}
+
+void check_glb_container(const std::string& b, const std::string& where) {
+  if (b.size() < 20) throw InputError(where, "GLB file is truncated (" + std::to_string(b.size()) + " bytes)");
+  if (u32(b, 4) != 2) throw InputError(where, "GLB version " + std::to_string(u32(b, 4)) + " is not glTF 2.0");
+  const std::uint64_t length = u32(b, 8);
+  if (length > b.size())
+    throw InputError(where, "GLB header says " + std::to_string(length) + " bytes but the file has " +
+                                std::to_string(b.size()) + " (truncated)");
+  if (length < 20) throw InputError(where, "GLB header length is too small");
+  const std::uint64_t json_len = u32(b, 12);
+  if (u32(b, 16) != 0x4E4F534Au) throw InputError(where, "GLB first chunk is not JSON");
+  if (20 + json_len > length) throw InputError(where, "GLB JSON chunk runs past the end of the file");
+  std::uint64_t at = 20 + json_len;
+  if (at + 8 <= length) {
+    const std::uint64_t bin_len = u32(b, static_cast<size_t>(at));
+    if (at + 8 + bin_len > length) throw InputError(where, "GLB binary chunk runs past the end of the file");
+  }
+}
+
+// ---- accessors ------------------------------------------------------------------------
+
+int component_size(int type) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+    case TINYGLTF_COMPONENT_TYPE_INT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
+    default: return 0;
+  }
+}
+
+int component_count(int type) {
+  switch (type) {
+    case TINYGLTF_TYPE_SCALAR: return 1;
+    case TINYGLTF_TYPE_VEC2: return 2;
+    case TINYGLTF_TYPE_VEC3: return 3;
+    case TINYGLTF_TYPE_VEC4: return 4;
+    case TINYGLTF_TYPE_MAT2: return 4;
+    case TINYGLTF_TYPE_MAT3: return 9;
+    case TINYGLTF_TYPE_MAT4: return 16;
+    default: return 0;
+  }
+}
+
+double read_component(const unsigned char* p, int type, bool normalized) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      std::int8_t v;
+      std::memcpy(&v, p, 1);
+      return normalized ? std::max(v / 127.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? std::max(v / 32767.0, -1.0) : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t v;
+      std::memcpy(&v, p, 2);
+      return normalized ? v / 65535.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_INT: {
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t v;
+      std::memcpy(&v, p, 4);
+      return normalized ? v / 4294967295.0 : v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float v;
+      std::memcpy(&v, p, 4);
+      return v;
+    }
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE: {
+      double v;
+      std::memcpy(&v, p, 8);
+      return v;
+    }
+    default: return 0;
+  }
+}
+
+class GltfReader {
+ public:
+  GltfReader(const tinygltf::Model& model, const std::string& where, const LoadOptions& options)
+      : m_(model), where_(where), opt_(options) {}
+
+  // Bytes [offset, offset+length) of a buffer view, checked against its buffer.
+  const unsigned char* view_bytes(int view_index, std::size_t& length, const std::string& what) const {
+    if (view_index < 0 || view_index >= static_cast<int>(m_.bufferViews.size()))
+      fail(what + ": bufferView " + std::to_string(view_index) + " does not exist");
+    const auto& bv = m_.bufferViews[view_index];
+    if (bv.buffer < 0 || bv.buffer >= static_cast<int>(m_.buffers.size()))
+      fail(what + ": bufferView " + std::to_string(view_index) + " refers to missing buffer " +
+           std::to_string(bv.buffer));
+    const auto& data = m_.buffers[bv.buffer].data;
+    if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
+      fail(what + ": bufferView " + std::to_string(view_index) + " (offset " +
+           std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
+           ") runs past its buffer of " + std::to_string(data.size()) + " bytes" +
+           (data.empty() ? " (buffer missing or not loaded)" : ""));
+    length = bv.byteLength;
+    return data.data() + bv.byteOffset;
+  }
+
+  // All components of an accessor as doubles (count x ncomp), sparse substitution applied.
+  std::vector<double> read(int index, const std::string& what, std::initializer_list<int> types,
+                           int& ncomp_out) const {
+    if (index < 0 || index >= static_cast<int>(m_.accessors.size()))
+      fail(what + ": accessor " + std::to_string(index) + " does not exist");
+    const auto& a = m_.accessors[index];
+    const std::string name = what + " accessor " + std::to_string(index);
+    if (std::find(types.begin(), types.end(), a.type) == types.end())
+      fail(name + " has the wrong type (" + std::to_string(a.type) + ")");
+    const int ncomp = component_count(a.type);
+    const int csize = component_size(a.componentType);
+    if (csize == 0) fail(name + " has an invalid componentType " + std::to_string(a.componentType));
+    const std::size_t limit = static_cast<std::size_t>(opt_.max_faces) * 3 + 3;
+    if (a.count > limit) fail(name + " claims " + std::to_string(a.count) + " elements, above the limit");
+    ncomp_out = ncomp;
+    std::vector<double> out(a.count * ncomp, 0.0);
+    const std::size_t elem = static_cast<std::size_t>(csize) * ncomp;
+    if (a.bufferView >= 0) {
+      std::size_t len = 0;
+      const unsigned char* base = view_bytes(a.bufferView, len, name);
+      const std::size_t declared = m_.bufferViews[a.bufferView].byteStride;
+      const std::size_t stride = declared ? declared : elem;
+      if (stride < elem) fail(name + ": byteStride " + std::to_string(stride) + " is smaller than an element");
+      if (a.count > 0 && (a.byteOffset > len || (a.count - 1) > (len - a.byteOffset) / stride ||
+                          (a.count - 1) * stride + elem > len - a.byteOffset))
+        fail(name + " (" + std::to_string(a.count) + " elements, offset " +
+             std::to_string(a.byteOffset) + ", stride " + std::to_string(stride) +
+             ") runs past its bufferView of " + std::to_string(len) + " bytes");
+      for (std::size_t i = 0; i < a.count; ++i) {
+        const unsigned char* e = base + a.byteOffset + i * stride;
+        for (int c = 0; c < ncomp; ++c)
+          out[i * ncomp + c] = read_component(e + c * csize, a.componentType, a.normalized);
+      }
+    }
+    if (a.sparse.isSparse) apply_sparse(a, name, ncomp, csize, out);
+    return out;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
+
+ private:
+  void apply_sparse(const tinygltf::Accessor& a, const std::string& name, int ncomp, int csize,
+                    std::vector<double>& out) const {
+    const auto& s = a.sparse;
+    if (s.count < 0 || static_cast<std::size_t>(s.count) > a.count)
+      fail(name + ": sparse count " + std::to_string(s.count) + " exceeds the accessor count");
+    const int isize = component_size(s.indices.componentType);
+    if (s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(name + ": sparse indices have an invalid componentType");
+    std::size_t ilen = 0, vlen = 0;
+    const unsigned char* ib = view_bytes(s.indices.bufferView, ilen, name + " sparse indices");
+    const unsigned char* vb = view_bytes(s.values.bufferView, vlen, name + " sparse values");
+    const std::size_t n = static_cast<std::size_t>(s.count);
+    const std::size_t ioff = static_cast<std::size_t>(std::max(0, s.indices.byteOffset));
+    const std::size_t voff = static_cast<std::size_t>(std::max(0, s.values.byteOffset));
+    const std::size_t velem = static_cast<std::size_t>(csize) * ncomp;
+    if (ioff > ilen || n > (ilen - ioff) / isize) fail(name + ": sparse indices run past their bufferView");
+    if (voff > vlen || n > (vlen - voff) / velem) fail(name + ": sparse values run past their bufferView");
+    for (std::size_t i = 0; i < n; ++i) {
+      const double target = read_component(ib + ioff + i * isize, s.indices.componentType, false);
+      if (target < 0 || target >= static_cast<double>(a.count))
+        fail(name + ": sparse index " + std::to_string(static_cast<long long>(target)) + " out of range");
+      const std::size_t t = static_cast<std::size_t>(target);
+      for (int c = 0; c < ncomp; ++c)
+        out[t * ncomp + c] = read_component(vb + voff + i * velem + c * csize, a.componentType, a.normalized);
+    }
+  }
+
+  const tinygltf::Model& m_;
+  const std::string& where_;
+  const LoadOptions& opt_;
+};
+
+// ---- transforms -----------------------------------------------------------------------
+
+using Mat4 = std::array<double, 16>;  // column-major, as glTF stores it
+
+Mat4 identity() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int c = 0; c < 4; ++c)
+    for (int row = 0; row < 4; ++row) {
+      double s = 0;
+      for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
+      r[c * 4 + row] = s;
+    }
+  return r;
+}
+
+Mat4 local_transform(const tinygltf::Node& n, const GltfReader& r, int index) {
+  const std::string name = "node " + std::to_string(index);
+  if (!n.matrix.empty()) {
+    if (n.matrix.size() != 16) r.fail(name + ": matrix must have 16 numbers");
+    Mat4 m;
+    std::copy(n.matrix.begin(), n.matrix.end(), m.begin());
+    for (double v : m)
+      if (!std::isfinite(v)) r.fail(name + ": matrix is not finite");
+    return m;
+  }
+  double t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
+  if (!n.translation.empty()) {
+    if (n.translation.size() != 3) r.fail(name + ": translation must have 3 numbers");
+    std::copy(n.translation.begin(), n.translation.end(), t);
+  }
+  if (!n.rotation.empty()) {
+    if (n.rotation.size() != 4) r.fail(name + ": rotation must have 4 numbers");
+    std::copy(n.rotation.begin(), n.rotation.end(), q);
+  }
+  if (!n.scale.empty()) {
+    if (n.scale.size() != 3) r.fail(name + ": scale must have 3 numbers");
+    std::copy(n.scale.begin(), n.scale.end(), s);
+  }
+  for (double v : {t[0], t[1], t[2], q[0], q[1], q[2], q[3], s[0], s[1], s[2]})
+    if (!std::isfinite(v)) r.fail(name + ": transform is not finite");
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (qn > 0)
+    for (double& v : q) v /= qn;
+  else
+    q[3] = 1;
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),
+                       2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
+                       2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y)};
+  // column-major R, each column scaled by s
+  Mat4 m{};
+  for (int c = 0; c < 3; ++c)
+    for (int row = 0; row < 3; ++row) m[c * 4 + row] = R[c * 3 + row] * s[c];
+  m[12] = t[0], m[13] = t[1], m[14] = t[2], m[15] = 1;
+  return m;
+}
+
+double det3(const Mat4& m) {
+  return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
+         m[8] * (m[1] * m[6] - m[5] * m[2]);
+}
+
+Vec3 apply(const Mat4& m, double x, double y, double z) {
+  return {m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13],
+          m[2] * x + m[6] * y + m[10] * z + m[14]};
+}
+
+// ---- scene walk -----------------------------------------------------------------------
+
+class SceneBuilder {
+ public:
+  SceneBuilder(const tinygltf::Model& m, const std::string& where, const LoadOptions& opt)
+      : m_(m), reader_(m, where, opt), opt_(opt), on_path_(m.nodes.size(), false) {}
+
+  void visit(int node, const Mat4& parent, int depth) {
+    if (node < 0 || node >= static_cast<int>(m_.nodes.size()))
+      reader_.fail("node " + std::to_string(node) + " does not exist");
+    if (on_path_[node]) reader_.fail("node graph has a cycle through node " + std::to_string(node));
+    if (depth > opt_.max_node_depth)
+      reader_.fail("node hierarchy deeper than " + std::to_string(opt_.max_node_depth) + " levels");
+    if (++instances_ > opt_.max_node_instances)
+      reader_.fail("more than " + std::to_string(opt_.max_node_instances) + " node instances");
+    const auto& n = m_.nodes[node];
+    const Mat4 world = multiply(parent, local_transform(n, reader_, node));
+    if (n.mesh >= 0) {
+      if (n.mesh >= static_cast<int>(m_.meshes.size()))
+        reader_.fail("node " + std::to_string(node) + " refers to missing mesh " + std::to_string(n.mesh));
+      add_mesh(n.mesh, world);
+    } else if (n.mesh < -1) {
+      reader_.fail("node " + std::to_string(node) + " has an invalid mesh index");
+    }
+    on_path_[node] = true;
+    for (int child : n.children) visit(child, world, depth + 1);
+    on_path_[node] = false;
+  }
+
+  TriangleMesh mesh;
+  bool has_color = false;
+
+ private:
+  void add_mesh(int mesh_index, const Mat4& world) {
+    const auto& gm = m_.meshes[mesh_index];
+    for (std::size_t p = 0; p < gm.primitives.size(); ++p)
+      add_primitive(gm.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p), world);
+  }
+
+  void add_primitive(const tinygltf::Primitive& prim, const std::string& name, const Mat4& world) {
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+        mode == TINYGLTF_MODE_LINE_STRIP)
+      reader_.fail(name + " draws points or lines (mode " + std::to_string(mode) +
+                   "); only triangle meshes can become paper nets");
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        mode != TINYGLTF_MODE_TRIANGLE_FAN)
+      reader_.fail(name + " has an unknown mode " + std::to_string(mode));
+    const auto pos_it = prim.attributes.find("POSITION");
+    if (pos_it == prim.attributes.end()) reader_.fail(name + " has no POSITION attribute");
+    int nc = 0;
+    const std::vector<double> pos = reader_.read(pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
+    const std::size_t nv = pos.size() / 3;
+    std::vector<int> corners;  // vertex index per triangle-list corner
+    if (prim.indices >= 0) {
+      const auto& acc = prim.indices < static_cast<int>(m_.accessors.size()) ? &m_.accessors[prim.indices] : nullptr;
+      if (acc && acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+          acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+          acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+        reader_.fail(name + ": indices must be unsigned integers");
+      const std::vector<double> idx = reader_.read(prim.indices, name + " indices", {TINYGLTF_TYPE_SCALAR}, nc);
+      corners.reserve(idx.size());
+      for (std::size_t i = 0; i < idx.size(); ++i) {
+        if (idx[i] < 0 || idx[i] >= static_cast<double>(nv))
+          reader_.fail(name + ": index " + std::to_string(static_cast<long long>(idx[i])) + " at position " +
+                       std::to_string(i) + " is out of range (" + std::to_string(nv) + " vertices)");
+        corners.push_back(static_cast<int>(idx[i]));
+      }
+    } else {
+      corners.resize(nv);
+      for (std::size_t i = 0; i < nv; ++i) corners[i] = static_cast<int>(i);
+    }
+    std::vector<Face> tris;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+      if (corners.size() % 3 != 0)
+        reader_.fail(name + ": " + std::to_string(corners.size()) + " indices is not a multiple of 3");
+      for (std::size_t i = 0; i + 2 < corners.size(); i += 3) tris.push_back({corners[i], corners[i + 1], corners[i + 2]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      for (std::size_t i = 0; i + 2 < corners.size(); ++i)
+        tris.push_back(i % 2 == 0 ? Face{corners[i], corners[i + 1], corners[i + 2]}
+                                  : Face{corners[i + 1], corners[i], corners[i + 2]});
+    } else {
+      for (std::size_t i = 1; i + 1 < corners.size(); ++i) tris.push_back({corners[0], corners[i], corners[i + 1]});
+    }
+    if (mesh.faces.size() + tris.size() > static_cast<std::size_t>(opt_.max_faces))
+      reader_.fail("more than " + std::to_string(opt_.max_faces) + " triangles");
+    if (mesh.vertices.size() + nv > static_cast<std::size_t>(opt_.max_vertices))
+      reader_.fail("more than " + std::to_string(opt_.max_vertices) + " vertices");
+
+    // Colour: material baseColorFactor times the face's average COLOR_0.
+    Color base;
+    bool colored = false;
+    if (prim.material >= 0) {
+      if (prim.material >= static_cast<int>(m_.materials.size()))
+        reader_.fail(name + " refers to missing material " + std::to_string(prim.material));
+      const auto& f = m_.materials[prim.material].pbrMetallicRoughness.baseColorFactor;
+      if (f.size() == 4) base = Color{float(f[0]), float(f[1]), float(f[2]), float(f[3])};
+      colored = true;
+    }
+    std::vector<double> vcol;
+    int vcomp = 0;
+    const auto col_it = prim.attributes.find("COLOR_0");
+    if (col_it != prim.attributes.end()) {
+      vcol = reader_.read(col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
+      if (vcol.size() / vcomp != nv) reader_.fail(name + ": COLOR_0 count differs from POSITION count");
+      colored = true;
+    }
+    if (colored && !has_color) {
+      mesh.face_colors.assign(mesh.faces.size(), Color{});
+      has_color = true;
+    }
+
+    const int offset = static_cast<int>(mesh.vertices.size());
+    for (std::size_t i = 0; i < nv; ++i) mesh.vertices.push_back(apply(world, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+    const bool mirror = det3(world) < 0;  // a mirroring transform turns CCW into CW
+    for (Face t : tris) {
+      Color c = base;
+      if (!vcol.empty()) {
+        double s[4] = {0, 0, 0, 0};
+        for (int v : t)
+          for (int k = 0; k < 4; ++k) s[k] += k < vcomp ? vcol[v * vcomp + k] : 1.0;
+        c = Color{float(base.r * s[0] / 3), float(base.g * s[1] / 3), float(base.b * s[2] / 3),
+                  float(base.a * s[3] / 3)};
+      }
+      if (mirror) std::swap(t[1], t[2]);
+      mesh.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+      if (has_color) mesh.face_colors.push_back(c);
+    }
+  }
+
+  const tinygltf::Model& m_;
+  GltfReader reader_;
+  const LoadOptions& opt_;
+  std::vector<bool> on_path_;
+  int instances_ = 0;
+};
+
+std::string first_lines(const std::string& s, std::size_t max_lines = 2) {
+  std::istringstream in(s);
+  std::string line, out;
+  for (std::size_t i = 0; i < max_lines && std::getline(in, line);) {
+    if (line.empty()) continue;
+    if (!out.empty()) out += "; ";
+    out += line;
+    ++i;
+  }
+  return out;
+}
+
+}  // namespace
+
+TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const std::string& base_dir,
+                       const LoadOptions& options) {
+  const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+  if (bytes.empty()) throw InputError(where, "file is empty");
+  if (binary) {
+    check_glb_container(bytes, where);
+    check_gltf_json(bytes.substr(20, u32(bytes, 12)), where);
+  } else {
+    check_gltf_json(bytes, where);
+  }
+
+  FilePolicy policy;
+  if (!base_dir.empty()) {
+    std::error_code ec;
+    std::string b = fs::absolute(base_dir, ec).lexically_normal().string();
+    if (b.empty() || b.back() != '/') b += '/';
+    policy.base = b;
+  }
+  policy.max_bytes = options.max_file_bytes;
+
+  tinygltf::TinyGLTF loader;
+  tinygltf::FsCallbacks cb{};
+  cb.FileExists = &file_exists;
+  cb.ExpandFilePath = &expand_path;
+  cb.ReadWholeFile = &read_whole_file;
+  cb.WriteWholeFile = &write_whole_file;
+  cb.user_data = &policy;
+  loader.SetFsCallbacks(cb);
+  loader.SetImageLoader(&skip_image, nullptr);
+
+  tinygltf::Model model;
+  std::string err, warn;
+  // tinygltf strips the trailing separator itself when joining; give it the folder without one.
+  std::string tg_base = policy.base.empty() ? std::string() : policy.base.substr(0, policy.base.size() - 1);
+  bool ok = false;
+  try {
+    if (binary)
+      ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                       static_cast<unsigned int>(bytes.size()), tg_base);
+    else
+      ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                      tg_base);
+  } catch (const std::bad_alloc&) {
+    throw InputError(where, "out of memory while parsing glTF");
+  } catch (const std::exception& e) {
+    throw InputError(where, std::string("glTF parser failed: ") + e.what());
+  }
+  if (!policy.refusal.empty() && (!ok || model.buffers.empty() ||
+                                  std::any_of(model.buffers.begin(), model.buffers.end(),
+                                              [](const tinygltf::Buffer& b) { return b.data.empty(); })))
+    throw InputError(where, policy.refusal);
+  if (!ok) throw InputError(where, "invalid glTF: " + (err.empty() ? std::string("unknown error") : first_lines(err)));
+  for (const auto& ext : model.extensionsRequired)
+    if (ext == "KHR_draco_mesh_compression")
+      throw InputError(where, "the model is Draco-compressed (KHR_draco_mesh_compression), which foldkit cannot "
+                              "decode; export it without Draco compression");
+
+  SceneBuilder builder(model, where, options);
+  std::vector<int> roots;
+  int scene = model.defaultScene;
+  if (scene >= static_cast<int>(model.scenes.size())) throw InputError(where, "default scene " + std::to_string(scene) + " does not exist");
+  if (scene < 0 && !model.scenes.empty()) scene = 0;
+  if (scene >= 0) {
+    roots = model.scenes[scene].nodes;
+  } else {
+    std::vector<bool> is_child(model.nodes.size(), false);
+    for (const auto& n : model.nodes)
+      for (int c : n.children)
+        if (c >= 0 && c < static_cast<int>(is_child.size())) is_child[c] = true;
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+      if (!is_child[i]) roots.push_back(static_cast<int>(i));
+  }
+  for (int r : roots) builder.visit(r, identity(), 0);
+  if (builder.mesh.faces.empty()) throw InputError(where, "the scene has no triangles");
+  return std::move(builder.mesh);
+}
+
+}  // namespace foldkit

@@ -1,0 +1,442 @@
+// OpenMesh's readers fill an importer; ours keeps the file exactly as written (a polygon soup,
+// no half-edge structure), so non-manifold or badly indexed files still reach validation and
+// get a precise message instead of being silently patched by OpenMesh's ImporterT. Before the
+// reader runs, a cheap pre-scan checks what the readers trust blindly (header counts against
+// the file size, OBJ number syntax and index ranges), so hostile files cannot make them loop
+// for billions of elements or index out of range.
+#include "foldkit/mesh/load_polygon_file.hpp"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+#include "foldkit/error.hpp"
+#include "foldkit/mesh/triangulate_polygon.hpp"
+
+namespace foldkit {
+
+namespace {
+
+namespace OMIO = OpenMesh::IO;
+using OpenMesh::EdgeHandle;
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+
+// Thrown from inside the importer to stop a reader that would go on for too long.
+struct ImportAbort {
+  std::string message;
+};
+
+Color to_color(float r, float g, float b, float a) { return Color{r, g, b, a}; }
+
+class SoupImporter : public OMIO::BaseImporter {
+ public:
+  SoupImporter(std::size_t max_vertices, std::size_t max_polygons)
+      : max_vertices_(max_vertices), max_polygons_(max_polygons) {}
+
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> polygons;
+  std::vector<std::optional<Color>> face_color;    // per polygon
+  std::vector<std::optional<Color>> vertex_color;  // per vertex
+  bool any_face_color = false, any_vertex_color = false;
+  std::string first_error;
+
+  VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
+    return add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2]));
+  }
+  VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
+    if (points.size() >= max_vertices_)
+      throw ImportAbort{"more than " + std::to_string(max_vertices_) + " vertices"};
+    points.push_back({p[0], p[1], p[2]});
+    vertex_color.emplace_back();
+    return VertexHandle(static_cast<int>(points.size() - 1));
+  }
+  VertexHandle add_vertex() override { return add_vertex(OpenMesh::Vec3d(0, 0, 0)); }
+  HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
+  FaceHandle add_face(const VHandles& idx) override {
+    if (polygons.size() >= max_polygons_)
+      throw ImportAbort{"more than " + std::to_string(max_polygons_) + " faces"};
+    std::vector<int> poly;
+    poly.reserve(idx.size());
+    for (const VertexHandle& vh : idx) {
+      if (vh.idx() < 0 || static_cast<std::size_t>(vh.idx()) >= points.size()) {
+        if (first_error.empty())
+          first_error = "face " + std::to_string(polygons.size() + 1) +
+                        " refers to vertex " + std::to_string(vh.idx() + 1) + " but there are " +
+                        std::to_string(points.size()) + " vertices";
+        poly.clear();
+        break;
+      }
+      poly.push_back(vh.idx());
+    }
+    polygons.push_back(std::move(poly));  // empty when invalid: keeps face numbering
+    face_color.emplace_back();
+    return FaceHandle(static_cast<int>(polygons.size() - 1));
+  }
+  FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<OpenMesh::Vec2f>&) override {}
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<OpenMesh::Vec3f>&) override {}
+  void set_face_texindex(FaceHandle, int) override {}
+  void set_point(VertexHandle vh, const OpenMesh::Vec3f& p) override {
+    if (valid_vertex(vh)) points[vh.idx()] = {p[0], p[1], p[2]};
+  }
+  void set_halfedge(VertexHandle, HalfedgeHandle) override {}
+  void set_normal(VertexHandle, const OpenMesh::Vec3f&) override {}
+  void set_normal(VertexHandle, const OpenMesh::Vec3d&) override {}
+  void set_color(VertexHandle vh, const OpenMesh::Vec3uc& c) override {
+    set_vcolor(vh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1));
+  }
+  void set_color(VertexHandle vh, const OpenMesh::Vec4uc& c) override {
+    set_vcolor(vh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, c[3] / 255.f));
+  }
+  void set_color(VertexHandle vh, const OpenMesh::Vec3f& c) override {
+    set_vcolor(vh, to_color(c[0], c[1], c[2], 1));
+  }
+  void set_color(VertexHandle vh, const OpenMesh::Vec4f& c) override {
+    set_vcolor(vh, to_color(c[0], c[1], c[2], c[3]));
+  }
+  void set_texcoord(VertexHandle, const OpenMesh::Vec2f&) override {}
+  void set_status(VertexHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_next(HalfedgeHandle, HalfedgeHandle) override {}
+  void set_face(HalfedgeHandle, FaceHandle) override {}
+  void request_face_texcoords2D() override {}
+  void set_texcoord(HalfedgeHandle, const OpenMesh::Vec2f&) override {}
+  void set_texcoord(VertexHandle, const OpenMesh::Vec3f&) override {}
+  void set_texcoord(HalfedgeHandle, const OpenMesh::Vec3f&) override {}
+  void set_status(HalfedgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_color(EdgeHandle, const OpenMesh::Vec3uc&) override {}
+  void set_color(EdgeHandle, const OpenMesh::Vec4uc&) override {}
+  void set_color(EdgeHandle, const OpenMesh::Vec3f&) override {}
+  void set_color(EdgeHandle, const OpenMesh::Vec4f&) override {}
+  void set_status(EdgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void set_normal(FaceHandle, const OpenMesh::Vec3f&) override {}
+  void set_normal(FaceHandle, const OpenMesh::Vec3d&) override {}
+  void set_color(FaceHandle fh, const OpenMesh::Vec3uc& c) override {
+    set_fcolor(fh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, 1));
+  }
+  void set_color(FaceHandle fh, const OpenMesh::Vec4uc& c) override {
+    set_fcolor(fh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, c[3] / 255.f));
+  }
+  void set_color(FaceHandle fh, const OpenMesh::Vec3f& c) override {
+    set_fcolor(fh, to_color(c[0], c[1], c[2], 1));
+  }
+  void set_color(FaceHandle fh, const OpenMesh::Vec4f& c) override {
+    set_fcolor(fh, to_color(c[0], c[1], c[2], c[3]));
+  }
+  void set_status(FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
+  void add_texture_information(int, std::string) override {}
+  bool is_triangle_mesh() const override { return false; }
+  size_t n_vertices() const override { return points.size(); }
+  size_t n_faces() const override { return polygons.size(); }
+  size_t n_edges() const override { return 0; }
+
+ private:
+  bool valid_vertex(VertexHandle vh) const {
+    return vh.idx() >= 0 && static_cast<std::size_t>(vh.idx()) < points.size();
+  }
+  void set_vcolor(VertexHandle vh, Color c) {
+    if (!valid_vertex(vh)) return;
+    vertex_color[vh.idx()] = c;
+    any_vertex_color = true;
+  }
+  void set_fcolor(FaceHandle fh, Color c) {
+    if (fh.idx() < 0 || static_cast<std::size_t>(fh.idx()) >= face_color.size()) return;
+    face_color[fh.idx()] = c;
+    any_face_color = true;
+  }
+  std::size_t max_vertices_, max_polygons_;
+};
+
+// ---- pre-scans -------------------------------------------------------------------------
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split_ws(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    size_t j = i;
+    while (j < s.size() && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+bool parse_double(std::string_view t, double& out) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+bool parse_long(std::string_view t, long long& out) {
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), out);
+  return r.ec == std::errc() && r.ptr == t.data() + t.size();
+}
+
+// OBJ: OpenMesh parses numbers with operator>> and stops silently at garbage ("3.1+e2" reads as
+// 3.1), and trusts face indices; both are checked here, line by line.
+void prescan_obj(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
+  long long nv = 0, nvt = 0, nvn = 0, nf = 0;
+  size_t line_no = 0, pos = 0;
+  while (pos < bytes.size()) {
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) end = bytes.size();
+    std::string_view line(bytes.data() + pos, end - pos);
+    pos = end + 1;
+    ++line_no;
+    const auto hash = line.find('#');
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    const auto tok = split_ws(line);
+    if (tok.empty()) continue;
+    const auto at = [&](const std::string& what) {
+      return InputError(where, "line " + std::to_string(line_no) + ": " + what);
+    };
+    if (tok[0] == "v" || tok[0] == "vt" || tok[0] == "vn") {
+      const size_t need = tok[0] == "vt" ? 1 : 3;
+      if (tok.size() < need + 1) throw at("'" + std::string(tok[0]) + "' line has too few numbers");
+      for (size_t i = 1; i < tok.size(); ++i) {
+        double d;
+        if (!parse_double(tok[i], d))
+          throw at("malformed number '" + std::string(tok[i].substr(0, 40)) + "'");
+        if (tok[0] == "v" && i <= 3 && !std::isfinite(d))
+          throw at("vertex coordinate is not finite ('" + std::string(tok[i].substr(0, 40)) + "')");
+      }
+      if (tok[0] == "v") {
+        if (++nv > opt.max_vertices)
+          throw at("more than " + std::to_string(opt.max_vertices) + " vertices");
+      } else if (tok[0] == "vt") {
+        ++nvt;
+      } else {
+        ++nvn;
+      }
+    } else if (tok[0] == "f") {
+      if (tok.size() < 4) throw at("face needs at least 3 corners");
+      if (++nf > opt.max_faces) throw at("more than " + std::to_string(opt.max_faces) + " faces");
+      for (size_t i = 1; i < tok.size(); ++i) {
+        // v, v/vt, v//vn, v/vt/vn
+        std::string_view c = tok[i];
+        const long long counts[3] = {nv, nvt, nvn};
+        for (int part = 0; part < 3 && !c.empty(); ++part) {
+          const auto slash = c.find('/');
+          const std::string_view num = c.substr(0, slash);
+          c = slash == std::string_view::npos ? std::string_view() : c.substr(slash + 1);
+          if (num.empty()) {
+            if (part == 0) throw at("face corner '" + std::string(tok[i].substr(0, 40)) + "' has no vertex index");
+            continue;
+          }
+          long long idx;
+          if (!parse_long(num, idx))
+            throw at("malformed index '" + std::string(tok[i].substr(0, 40)) + "'");
+          static const char* names[3] = {"vertex", "texture coordinate", "normal"};
+          if (idx == 0 || idx > counts[part] || -idx > counts[part])
+            throw at(std::string(names[part]) + " index " + std::to_string(idx) +
+                     " out of range (" + std::to_string(counts[part]) + " defined so far)");
+        }
+      }
+    }
+  }
+}
+
+// OFF: header "OFF" (maybe with C/N/4/ST prefixes) then "nv nf ne". A corrupt count would make
+// the reader loop that many times, so counts are bounded by what the file can hold.
+void prescan_off(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
+  std::istringstream in(bytes.substr(0, std::min<size_t>(bytes.size(), 4096)));
+  std::string magic;
+  in >> magic;
+  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+    throw InputError(where, "not an OFF file (no OFF header)");
+  bool binary = false;
+  std::string tok;
+  std::vector<long long> counts;
+  while (counts.size() < 3 && in >> tok) {
+    if (tok == "BINARY") {
+      binary = true;
+      continue;
+    }
+    if (tok[0] == '#') {
+      std::string rest;
+      std::getline(in, rest);
+      continue;
+    }
+    long long v;
+    if (!parse_long(tok, v) || v < 0) throw InputError(where, "OFF header: bad count '" + tok.substr(0, 40) + "'");
+    counts.push_back(v);
+  }
+  if (counts.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
+  if (magic.find("4") != std::string::npos || magic.find("n") != std::string::npos)
+    throw InputError(where, "OFF variant '" + magic + "' (4D or n-dimensional) is not supported");
+  const long long per_vertex = binary ? 12 : 6, per_face = binary ? 16 : 8;
+  if (counts[0] > opt.max_vertices || counts[1] > opt.max_faces)
+    throw InputError(where, "OFF header claims " + std::to_string(counts[0]) + " vertices and " +
+                                std::to_string(counts[1]) + " faces, above the limits");
+  if (counts[0] * per_vertex + counts[1] * per_face > static_cast<long long>(bytes.size()) + 64)
+    throw InputError(where, "OFF header claims " + std::to_string(counts[0]) + " vertices and " +
+                                std::to_string(counts[1]) +
+                                " faces, more than the file can hold (truncated?)");
+}
+
+// PLY: element counts in the header against the file size.
+void prescan_ply(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
+  if (bytes.compare(0, 3, "ply") != 0) throw InputError(where, "not a PLY file (no 'ply' header)");
+  const auto end = bytes.find("end_header");
+  if (end == std::string::npos) throw InputError(where, "PLY header has no end_header");
+  std::istringstream in(bytes.substr(0, end));
+  std::string line;
+  long long total = 0;
+  while (std::getline(in, line)) {
+    const auto tok = split_ws(line);
+    if (tok.size() >= 3 && tok[0] == "element") {
+      long long n;
+      if (!parse_long(tok[2], n) || n < 0)
+        throw InputError(where, "PLY header: bad element count '" + std::string(tok[2].substr(0, 40)) + "'");
+      if ((tok[1] == "vertex" && n > opt.max_vertices) || (tok[1] == "face" && n > opt.max_faces))
+        throw InputError(where, "PLY header claims " + std::to_string(n) + " " +
+                                    std::string(tok[1]) + " elements, above the limit");
+      total += n;
+      if (total > static_cast<long long>(bytes.size()))
+        throw InputError(where, "PLY header claims more elements than the file can hold (truncated?)");
+    }
+  }
+}
+
+// STL: binary when the size matches 84 + 50 n exactly, ASCII when it starts with "solid".
+bool stl_is_binary(const std::string& bytes, const std::string& where) {
+  if (bytes.size() >= 84) {
+    std::uint32_t n;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (84 + 50ull * n == bytes.size()) return true;
+  }
+  if (bytes.compare(0, 5, "solid") == 0 && bytes.find("facet") != std::string::npos) return false;
+  if (bytes.size() < 84) throw InputError(where, "STL file is truncated (" + std::to_string(bytes.size()) + " bytes)");
+  std::uint32_t n;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  throw InputError(where, "binary STL header says " + std::to_string(n) + " triangles (" +
+                              std::to_string(84 + 50ull * n) + " bytes) but the file has " +
+                              std::to_string(bytes.size()) + " bytes");
+}
+
+// OpenMesh reports through omerr/omlog; the library never prints, so capture them.
+class CapturedOpenMeshLog {
+ public:
+  CapturedOpenMeshLog() {
+    for (auto* s : streams()) {
+      s->disconnect(std::cerr);
+      s->disconnect(std::cout);
+      s->connect(text_);
+    }
+  }
+  ~CapturedOpenMeshLog() {
+    for (auto* s : streams()) s->disconnect(text_);
+  }
+  std::string first_line() const {
+    std::string t = text_.str();
+    const auto nl = t.find('\n');
+    return trim_copy(nl == std::string::npos ? t : t.substr(0, nl));
+  }
+
+ private:
+  static std::string trim_copy(const std::string& s) { return std::string(trim(s)); }
+  static std::vector<OpenMesh::mostream*> streams() { return {&omerr(), &omlog(), &omout()}; }
+  std::ostringstream text_;
+};
+
+std::mutex& openmesh_mutex() {
+  static std::mutex m;  // the readers and their log streams are process-wide singletons
+  return m;
+}
+
+}  // namespace
+
+TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format,
+                               const std::string& where, const LoadOptions& options) {
+  if (bytes.empty()) throw InputError(where, "file is empty");
+  OMIO::Options opt;
+  if (format == "obj") {
+    prescan_obj(bytes, where, options);
+  } else if (format == "off") {
+    prescan_off(bytes, where, options);
+  } else if (format == "ply") {
+    prescan_ply(bytes, where, options);
+  } else if (format == "stl") {
+    if (stl_is_binary(bytes, where)) opt += OMIO::Options::Binary;
+  } else {
+    throw InputError(where, "unknown mesh format '" + format + "'");
+  }
+
+  SoupImporter importer(static_cast<std::size_t>(options.max_vertices),
+                        static_cast<std::size_t>(options.max_faces));
+  bool ok = false;
+  std::string log;
+  {
+    std::lock_guard<std::mutex> lock(openmesh_mutex());
+    CapturedOpenMeshLog capture;
+    std::istringstream in(bytes, std::ios::in | std::ios::binary);
+    try {
+      ok = OMIO::IOManager().read(in, format, importer, opt);
+    } catch (const ImportAbort& a) {
+      throw InputError(where, a.message);
+    } catch (const std::bad_alloc&) {
+      throw InputError(where, "out of memory while reading (absurd counts?)");
+    } catch (const std::exception& e) {
+      throw InputError(where, std::string("reader failed: ") + e.what());
+    }
+    log = capture.first_line();
+  }
+  if (!importer.first_error.empty()) throw InputError(where, importer.first_error);
+  if (!ok)
+    throw InputError(where, "OpenMesh could not read this " + format + " file" +
+                                (log.empty() ? std::string() : " (" + log + ")"));
+
+  TriangleMesh mesh;
+  mesh.vertices = std::move(importer.points);
+  bool polygons_split = false;
+  const bool colors = importer.any_face_color || importer.any_vertex_color;
+  for (std::size_t p = 0; p < importer.polygons.size(); ++p) {
+    const auto& poly = importer.polygons[p];
+    if (poly.size() < 3) continue;  // the reader passed a point or a line: nothing to fold
+    const auto tris = triangulate_polygon(mesh.vertices, poly);
+    if (tris.size() != 1) polygons_split = true;
+    for (const Face& t : tris) {
+      mesh.faces.push_back(t);
+      mesh.source_face.push_back(static_cast<int>(p));
+      if (colors) {
+        Color c;
+        if (importer.face_color[p]) {
+          c = *importer.face_color[p];
+        } else {
+          Color sum{0, 0, 0, 0};
+          int n = 0;
+          for (int v : t)
+            if (importer.vertex_color[v]) {
+              const Color& vc = *importer.vertex_color[v];
+              sum.r += vc.r, sum.g += vc.g, sum.b += vc.b, sum.a += vc.a, ++n;
+            }
+          if (n > 0) c = Color{sum.r / n, sum.g / n, sum.b / n, sum.a / n};
+        }
+        mesh.face_colors.push_back(c);
+      }
+    }
+    if (static_cast<long long>(mesh.faces.size()) > options.max_faces)
+      throw InputError(where, "more than " + std::to_string(options.max_faces) + " triangles");
+  }
+  // One triangle per file face, none skipped: the identity map is implied.
+  if (!polygons_split && mesh.faces.size() == importer.polygons.size()) mesh.source_face.clear();
+  return mesh;
+}
+
+}  // namespace foldkit

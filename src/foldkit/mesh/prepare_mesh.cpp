@@ -1,0 +1,437 @@
+// Repair is deliberately conservative: weld what coincides, drop what has no area or repeats a
+// face, orient consistently where the surface allows it, turn closed shells outward. Anything
+// else (holes, non-manifold edges) is reported, never guessed at: a paper net of a guessed
+// surface would fold into something the user did not model.
+#include "foldkit/mesh/prepare_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+#include "foldkit/error.hpp"
+
+namespace foldkit {
+
+namespace {
+
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+std::uint64_t edge_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// One use of an undirected edge by a face: forward when the face runs lo -> hi.
+struct EdgeUse {
+  int face;
+  int local;  // local edge index k: faces[face][k] -> faces[face][(k+1)%3]
+  bool forward;
+};
+
+using EdgeUses = std::unordered_map<std::uint64_t, std::vector<EdgeUse>>;
+
+EdgeUses collect_edges(const TriangleMesh& m) {
+  EdgeUses uses;
+  uses.reserve(m.faces.size() * 2);
+  for (int f = 0; f < m.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.faces[f][k], b = m.faces[f][(k + 1) % 3];
+      if (a == b) continue;
+      uses[edge_key(a, b)].push_back({f, k, a < b});
+    }
+  return uses;
+}
+
+void bounding_box(const TriangleMesh& m, Vec3& lo, Vec3& hi) {
+  lo = {0, 0, 0}, hi = {0, 0, 0};
+  bool first = true;
+  for (const Face& f : m.faces)
+    for (int v : f) {
+      const Vec3 p = m.vertices[v];
+      if (first) {
+        lo = hi = p;
+        first = false;
+      }
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+}
+
+// Face components through shared (undirected) edges; labels ordered by first face.
+std::vector<int> face_components(const TriangleMesh& m, const EdgeUses& uses, int& count) {
+  DisjointSets ds(m.faces.size());
+  for (const auto& [key, list] : uses)
+    for (std::size_t i = 1; i < list.size(); ++i) ds.unite(list[0].face, list[i].face);
+  std::vector<int> label(m.faces.size(), -1);
+  std::unordered_map<int, int> root_label;
+  count = 0;
+  for (int f = 0; f < m.num_faces(); ++f) {
+    const int r = ds.find(f);
+    auto it = root_label.find(r);
+    if (it == root_label.end()) it = root_label.emplace(r, count++).first;
+    label[f] = it->second;
+  }
+  return label;
+}
+
+double triangle_area(const TriangleMesh& m, const Face& f) {
+  return 0.5 * norm(cross(m.vertices[f[1]] - m.vertices[f[0]], m.vertices[f[2]] - m.vertices[f[0]]));
+}
+
+double signed_volume6(const TriangleMesh& m, const Face& f) {
+  return dot(m.vertices[f[0]], cross(m.vertices[f[1]], m.vertices[f[2]]));
+}
+
+std::string edge_name(int a, int b) { return std::to_string(a) + "-" + std::to_string(b); }
+
+// Makes neighbouring faces agree in winding wherever every edge has at most two faces; a
+// component that cannot be oriented (Möbius-like) is left as it is and reported by analysis.
+int orient_consistently(TriangleMesh& m) {
+  const EdgeUses uses = collect_edges(m);
+  for (const auto& [key, list] : uses)
+    if (list.size() > 2) return 0;  // non-manifold: orientation is not well defined
+  std::vector<std::vector<std::pair<int, int>>> adj(m.faces.size());  // (neighbour, edge same-direction?)
+  for (const auto& [key, list] : uses)
+    if (list.size() == 2) {
+      const bool same = list[0].forward == list[1].forward;  // same direction: one must flip
+      adj[list[0].face].push_back({list[1].face, same});
+      adj[list[1].face].push_back({list[0].face, same});
+    }
+  std::vector<int> flip(m.faces.size(), -1);
+  std::vector<int> stack;
+  int flipped = 0;
+  for (int s = 0; s < m.num_faces(); ++s) {
+    if (flip[s] != -1) continue;
+    std::vector<int> comp;
+    flip[s] = 0;
+    stack.push_back(s);
+    bool ok = true;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      comp.push_back(f);
+      for (auto [g, same] : adj[f]) {
+        const int want = flip[f] ^ (same ? 1 : 0);
+        if (flip[g] == -1) {
+          flip[g] = want;
+          stack.push_back(g);
+        } else if (flip[g] != want) {
+          ok = false;
+        }
+      }
+    }
+    if (!ok) {
+      for (int f : comp) flip[f] = 2;  // leave untouched
+      continue;
+    }
+    // Keep the majority's winding: flip the minority.
+    const long long ones = std::count_if(comp.begin(), comp.end(), [&](int f) { return flip[f] == 1; });
+    const int minority = 2 * ones > static_cast<long long>(comp.size()) ? 0 : 1;
+    for (int f : comp)
+      if (flip[f] == minority) {
+        std::swap(m.faces[f][1], m.faces[f][2]);
+        ++flipped;
+      }
+  }
+  return flipped;
+}
+
+}  // namespace
+
+MeshReport analyze_mesh(const TriangleMesh& mesh) {
+  MeshReport r;
+  r.faces = mesh.num_faces();
+  std::vector<bool> used(mesh.vertices.size(), false);
+  for (const Face& f : mesh.faces) {
+    for (int v : f) used[v] = true;
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) ++r.degenerate_faces;
+  }
+  r.vertices = static_cast<int>(std::count(used.begin(), used.end(), true));
+  bounding_box(mesh, r.bbox_min, r.bbox_max);
+  double vol6 = 0;
+  for (const Face& f : mesh.faces) {
+    r.area_mm2 += triangle_area(mesh, f);
+    vol6 += signed_volume6(mesh, f);
+  }
+  r.volume_mm3 = vol6 / 6.0;
+
+  const EdgeUses uses = collect_edges(mesh);
+  r.edges = static_cast<int>(uses.size());
+  // Deterministic "first problem": scan edges in face order.
+  std::string boundary_msg, nonman_msg, incons_msg, vertex_msg, degen_msg;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const Face& t = mesh.faces[f];
+    if (degen_msg.empty() && (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]))
+      degen_msg = "face " + std::to_string(f) + " repeats a vertex";
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (a == b) continue;
+      const auto& list = uses.at(edge_key(a, b));
+      if (list[0].face != f || list[0].local != k) continue;  // count each edge once
+      if (list.size() == 1) {
+        if (r.boundary_edges++ == 0)
+          boundary_msg = "boundary edge " + edge_name(a, b) + " at face " + std::to_string(f) + " (a hole)";
+      } else if (list.size() > 2) {
+        if (r.non_manifold_edges++ == 0)
+          nonman_msg = "non-manifold edge " + edge_name(a, b) + " shared by " + std::to_string(list.size()) +
+                       " faces (first face " + std::to_string(f) + ")";
+      } else if (list[0].forward == list[1].forward) {
+        if (r.inconsistent_edges++ == 0)
+          incons_msg = "edge " + edge_name(a, b) + ": faces " + std::to_string(list[0].face) + " and " +
+                       std::to_string(list[1].face) + " wind the same way (inconsistent orientation)";
+      }
+    }
+  }
+  // Non-manifold vertices: the faces around a vertex must form one fan through manifold edges.
+  {
+    const int nc = mesh.num_faces() * 3;
+    DisjointSets corners(static_cast<std::size_t>(nc));
+    for (const auto& [key, list] : uses) {
+      if (list.size() != 2) continue;
+      for (int end = 0; end < 2; ++end) {
+        const int v = end == 0 ? static_cast<int>(key >> 32) : static_cast<int>(key & 0xffffffffu);
+        int c[2];
+        for (int i = 0; i < 2; ++i) {
+          const Face& t = mesh.faces[list[i].face];
+          const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+          c[i] = list[i].face * 3 + k;
+        }
+        corners.unite(c[0], c[1]);
+      }
+    }
+    std::unordered_map<int, std::set<int>> fans;
+    for (int f = 0; f < mesh.num_faces(); ++f)
+      for (int k = 0; k < 3; ++k) fans[mesh.faces[f][k]].insert(corners.find(f * 3 + k));
+    int first_v = -1;
+    for (const auto& [v, roots] : fans)
+      if (roots.size() > 1) {
+        ++r.non_manifold_vertices;
+        if (first_v < 0 || v < first_v) first_v = v;
+      }
+    // Open fans at boundary vertices are one fan each; only a vertex where fans meet counts.
+    if (first_v >= 0)
+      vertex_msg = "vertex " + std::to_string(first_v) + " joins separate surface sheets (non-manifold vertex)";
+  }
+
+  int ncomp = 0;
+  const std::vector<int> label = face_components(mesh, uses, ncomp);
+  r.components = ncomp;
+  r.component_faces.assign(ncomp, 0);
+  std::vector<std::set<int>> comp_vertices(ncomp);
+  std::vector<int> comp_edges(ncomp, 0);
+  std::vector<bool> comp_closed(ncomp, true);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    ++r.component_faces[label[f]];
+    for (int v : mesh.faces[f]) comp_vertices[label[f]].insert(v);
+  }
+  for (const auto& [key, list] : uses) {
+    const int c = label[list[0].face];
+    ++comp_edges[c];
+    if (list.size() != 2 || list[0].forward == list[1].forward) comp_closed[c] = false;
+  }
+  r.closed_manifold = r.faces > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0 &&
+                      r.inconsistent_edges == 0 && r.non_manifold_vertices == 0 && r.degenerate_faces == 0;
+  r.genus = r.closed_manifold ? 0 : -1;
+  for (int c = 0; c < ncomp; ++c) {
+    const int chi = static_cast<int>(comp_vertices[c].size()) - comp_edges[c] + r.component_faces[c];
+    const int g = comp_closed[c] && r.closed_manifold ? (2 - chi) / 2 : -1;
+    r.component_genus.push_back(g);
+    if (r.closed_manifold) r.genus += g;
+  }
+  for (const std::string* m : {&degen_msg, &boundary_msg, &nonman_msg, &incons_msg, &vertex_msg})
+    if (!m->empty()) {
+      r.first_problem = *m;
+      break;
+    }
+  return r;
+}
+
+TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options, MeshReport* report) {
+  const int nv = mesh.num_vertices();
+  Vec3 lo, hi;
+  bounding_box(mesh, lo, hi);
+  const double diag = norm(hi - lo);
+  const double tol = options.weld_tolerance_relative * diag;
+
+  // Weld: hash vertices into cells of size tol and merge with any earlier vertex within tol in
+  // the 27 neighbouring cells. Vertices keep the position of the first one seen.
+  std::vector<bool> used(nv, false);
+  for (const Face& f : mesh.faces)
+    for (int v : f) used[v] = true;
+  std::vector<int> rep(nv, -1);
+  int welded = 0;
+  {
+    const double cell = tol > 0 ? tol : 1.0;
+    struct CellKey {
+      long long x, y, z;
+      bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
+    };
+    struct CellHash {
+      std::size_t operator()(const CellKey& k) const {
+        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+      }
+    };
+    std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
+    grid.reserve(static_cast<std::size_t>(nv));
+    auto cell_of = [&](const Vec3& p) {
+      return CellKey{static_cast<long long>(std::floor((p.x - lo.x) / cell)),
+                     static_cast<long long>(std::floor((p.y - lo.y) / cell)),
+                     static_cast<long long>(std::floor((p.z - lo.z) / cell))};
+    };
+    for (int v = 0; v < nv; ++v) {
+      if (!used[v]) continue;
+      const Vec3 p = mesh.vertices[v];
+      const CellKey c = cell_of(p);
+      int found = -1;
+      for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+        for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+          for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+            auto it = grid.find(CellKey{c.x + dx, c.y + dy, c.z + dz});
+            if (it == grid.end()) continue;
+            for (int w : it->second)
+              if (squared_norm(mesh.vertices[w] - p) <= tol * tol) {
+                found = w;
+                break;
+              }
+          }
+      if (found >= 0) {
+        rep[v] = found;
+        ++welded;
+      } else {
+        rep[v] = v;
+        grid[c].push_back(v);
+      }
+    }
+  }
+
+  // Faces: remap, drop repeated-vertex, zero-area and duplicate (same cyclic order) faces.
+  const double min_area = options.min_area_relative * diag * diag;
+  TriangleMesh out;
+  out.name = mesh.name;
+  std::vector<int> new_index(nv, -1);
+  std::set<std::array<int, 3>> seen;
+  int dropped = 0;
+  const bool has_colors = mesh.face_colors.size() == mesh.faces.size();
+  const bool has_source = mesh.source_face.size() == mesh.faces.size();
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    Face t{rep[mesh.faces[f][0]], rep[mesh.faces[f][1]], rep[mesh.faces[f][2]]};
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++dropped;
+      continue;
+    }
+    const Vec3 a = mesh.vertices[t[0]], b = mesh.vertices[t[1]], c = mesh.vertices[t[2]];
+    if (!(0.5 * norm(cross(b - a, c - a)) > min_area)) {
+      ++dropped;
+      continue;
+    }
+    // Canonical rotation so the same face in the same winding is found once.
+    std::array<int, 3> key = t;
+    std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+    if (!seen.insert(key).second) {
+      ++dropped;
+      continue;
+    }
+    for (int& v : t) {
+      if (new_index[v] < 0) {
+        new_index[v] = out.num_vertices();
+        out.vertices.push_back(mesh.vertices[v]);
+      }
+      v = new_index[v];
+    }
+    out.faces.push_back(t);
+    if (has_colors) out.face_colors.push_back(mesh.face_colors[f]);
+    out.source_face.push_back(has_source ? mesh.source_face[f] : f);
+  }
+  const int reoriented = orient_consistently(out);
+
+  // Closed, consistently oriented components with negative volume are inside out.
+  int flipped_components = 0;
+  {
+    const EdgeUses uses = collect_edges(out);
+    int ncomp = 0;
+    const std::vector<int> label = face_components(out, uses, ncomp);
+    std::vector<bool> closed(ncomp, true);
+    for (const auto& [key, list] : uses)
+      if (list.size() != 2 || list[0].forward == list[1].forward) closed[label[list[0].face]] = false;
+    std::vector<double> vol(ncomp, 0.0);
+    for (int f = 0; f < out.num_faces(); ++f) vol[label[f]] += signed_volume6(out, out.faces[f]);
+    for (int c = 0; c < ncomp; ++c)
+      if (closed[c] && vol[c] < 0) ++flipped_components;
+    if (flipped_components > 0)
+      for (int f = 0; f < out.num_faces(); ++f)
+        if (closed[label[f]] && vol[label[f]] < 0) std::swap(out.faces[f][1], out.faces[f][2]);
+  }
+  if (report) {
+    *report = analyze_mesh(out);
+    report->welded_vertices = welded;
+    report->dropped_faces = dropped;
+    report->reoriented_faces = reoriented;
+    report->flipped_components = flipped_components;
+  }
+  return out;
+}
+
+TriangleMesh prepare_closed_mesh(const TriangleMesh& mesh, const std::string& where,
+                                 const RepairOptions& options) {
+  MeshReport r;
+  TriangleMesh out = repair_mesh(mesh, options, &r);
+  if (r.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");
+  if (!r.closed_manifold) {
+    std::string counts;
+    auto add = [&](int n, const std::string& what) {
+      if (n == 0) return;
+      if (!counts.empty()) counts += ", ";
+      counts += std::to_string(n) + " " + what;
+    };
+    add(r.boundary_edges, "boundary edges");
+    add(r.non_manifold_edges, "non-manifold edges");
+    add(r.inconsistent_edges, "inconsistently wound edges");
+    add(r.non_manifold_vertices, "non-manifold vertices");
+    add(r.degenerate_faces, "degenerate faces");
+    throw InputError(where, "mesh is not a closed 2-manifold (" + counts + "); first: " + r.first_problem);
+  }
+  return out;
+}
+
+std::vector<TriangleMesh> split_components(const TriangleMesh& mesh) {
+  const EdgeUses uses = collect_edges(mesh);
+  int ncomp = 0;
+  const std::vector<int> label = face_components(mesh, uses, ncomp);
+  std::vector<TriangleMesh> parts(ncomp);
+  std::vector<std::unordered_map<int, int>> remap(ncomp);
+  const bool has_colors = mesh.face_colors.size() == mesh.faces.size();
+  const bool has_source = mesh.source_face.size() == mesh.faces.size();
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const int c = label[f];
+    TriangleMesh& part = parts[c];
+    Face t;
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] = remap[c].emplace(mesh.faces[f][k], part.num_vertices());
+      if (inserted) part.vertices.push_back(mesh.vertices[mesh.faces[f][k]]);
+      t[k] = it->second;
+    }
+    part.faces.push_back(t);
+    if (has_colors) part.face_colors.push_back(mesh.face_colors[f]);
+    part.source_face.push_back(has_source ? mesh.source_face[f] : f);
+  }
+  for (int c = 0; c < ncomp; ++c)
+    parts[c].name = ncomp == 1 ? mesh.name : mesh.name + "-" + std::to_string(c + 1);
+  return parts;
+}
+
+}  // namespace foldkit
