@@ -55,7 +55,11 @@ class Session {
     try {
       t_.write(bytes);
     } catch (const DeviceError& e) {
-      fail(e.what(), at, job_bytes ? at + bytes.size() : at);
+      if (job_bytes)
+        fail(std::string(e.what()) + " while sending job bytes " + std::to_string(at) + ".." +
+                 std::to_string(at + bytes.size()),
+             at, at + bytes.size());
+      fail(e.what(), at);
     }
   }
 
