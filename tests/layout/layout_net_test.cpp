@@ -195,11 +195,53 @@ void expect_well_formed(const LayoutResult& L, const Net& net) {
   EXPECT_EQ(static_cast<int>(L.seams.size()), topo.num_edges() - (net.num_faces() - static_cast<int>(L.pieces.size())));
 }
 
+bool collides_independently(const LayoutResult& L, const std::array<Vec2, 4>& tab, int page) {
+  const auto probe = fan(inset_convex({tab.begin(), tab.end()}, 1e-3));
+  for (std::size_t f = 0; f < L.face_points.size(); ++f) {
+    if (L.face_page[f] != page) continue;
+    const auto& p = L.face_points[f];
+    for (const auto& tri : probe)
+      if (exact_overlap(tri, exact_triangle(p[0], p[1], p[2]))) return true;
+  }
+  for (const GlueTab& t : L.tabs) {
+    if (t.page != page) continue;
+    for (const auto& a : probe)
+      for (const auto& b : fan({t.corners.begin(), t.corners.end()}))
+        if (exact_overlap(a, b)) return true;
+  }
+  return false;
+}
+
+void expect_untabbed_justified(const LayoutResult& L, const Net& net) {
+  const MeshTopology topo = build_topology(net.mesh);
+  for (const Seam& s : L.seams) {
+    if (s.tab >= 0) continue;
+    for (int face : s.faces) {
+      const int k = topo.local_index(s.edge, face);
+      const auto& p = L.face_points[face];
+      // The smallest tab the layout's rules allow: 1 mm, sides at 0.35 x min(45 deg, 0.8 x the
+      // corner of the face it is glued under).
+      const int other = s.faces[0] == face ? s.faces[1] : s.faces[0];
+      auto side_angle = [&](int v) {
+        for (int i = 0; i < 3; ++i)
+          if (net.mesh.faces[other][i] == v) return 0.35 * std::min(M_PI / 4, 0.8 * corner_angle(net.flat[other], i));
+        return 0.0;
+      };
+      const double a = side_angle(net.mesh.faces[face][k]), b = side_angle(net.mesh.faces[face][(k + 1) % 3]);
+      if (max_tab_height(norm(p[(k + 1) % 3] - p[k]), a, b) < 1.0) continue;  // edge too short
+      EXPECT_TRUE(collides_independently(L, tab_trapezoid(p[k], p[(k + 1) % 3], p[(k + 2) % 3], 1.0, a, b),
+                                         L.face_page[face]))
+          << "seam " << s.label << " left untabbed although a small tab fits on face " << face;
+    }
+  }
+}
+
 TEST(LayoutNet, CubeFitsOnePageWithTabsAndMountainFolds) {
   const Net net = test::bfs_net("classic/cube.off");
   const LayoutResult L = layout_net(net);
   EXPECT_EQ(L.status, LayoutResult::Status::Fits);
   ASSERT_EQ(L.pages.size(), 1u);
+  expect_untabbed_justified(L, net);
   expect_well_formed(L, net);
   expect_glue_order_grows(L, net);
   EXPECT_EQ(L.untabbed_seams, 0);
@@ -241,11 +283,22 @@ TEST(LayoutNet, Bunny128BfsNet) {
   const LayoutResult L = layout_net(net);
   expect_well_formed(L, net);
   expect_glue_order_grows(L, net);
-  // Reported, not silently lost: most seams get a tab.
-  EXPECT_LT(L.untabbed_seams, static_cast<int>(L.seams.size()) / 4);
+  // A BFS net of the bunny overlaps itself (faces on faces), so some seams cannot have a tab;
+  // each untabbed one must be justified: even a 1 mm tab with steep sides collides on both sides.
+  expect_untabbed_justified(L, net);
   int valley = 0;
   for (const LayoutPath& p : L.pages[0].paths) valley += p.op == PathOp::Score && !p.flat && p.kind == CreaseKind::Valley;
   EXPECT_GT(valley, 0);  // the bunny is not convex
+}
+
+// A valid (non-overlapping) net with many small faces: the BFS net of the 320-face sphere.
+TEST(LayoutNet, Sphere320BfsNet) {
+  const Net net = test::bfs_net("classic/sphere.off");
+  const LayoutResult L = layout_net(net);
+  expect_well_formed(L, net);
+  expect_glue_order_grows(L, net);
+  expect_untabbed_justified(L, net);
+  EXPECT_GT(L.tabs.size(), L.seams.size() / 2);
 }
 
 TEST(LayoutNet, HeightIsHonoured) {

@@ -38,6 +38,8 @@ namespace {
 // Tabs are checked against a copy shrunk by this much (mm at print size): faces that share a
 // corner in the net store it separately, and those copies differ by rounding (~1e-12 mm).
 constexpr double kContactTolerance_mm = 1e-3;
+// The flattest tab sides tried, as a fraction of the allowed side angle.
+constexpr double kSteepestTabFraction = 0.35;
 
 struct Box2 {
   double x0, y0, x1, y1;
@@ -277,14 +279,17 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     Side sides[2] = {side_of(s.edge, s.faces[0]), side_of(s.edge, s.faces[1])};
     if (sides[1].max_h > sides[0].max_h * (1 + 1e-9)) std::swap(sides[0], sides[1]);
     bool placed = false;
-    for (double frac : {1.0, 0.7, 0.45, 0.25}) {
-      for (double angle_frac : {1.0, 0.6}) {
+    // Largest first: heights as fractions of the full tab, the last one the smallest tab worth
+    // printing; flatter sides (smaller angles) keep clear of the neighbours at the corners.
+    for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
+      for (double angle_frac : {1.0, 0.6, kSteepestTabFraction}) {
         for (const Side& sd : sides) {
           const auto& pts = res.face_points[sd.face];
           const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
           const double angle_a = sd.angle_a * angle_frac, angle_b = sd.angle_b * angle_frac;
-          // Steeper sides take less height before the tab's top closes up.
-          const double h = std::min(sd.max_h * frac, max_tab_height(norm(b - a), angle_a, angle_b));
+          // Flatter sides take less height before the tab's top closes up.
+          const double wanted = frac > 0 ? sd.max_h * frac : o.min_tab_mm;
+          const double h = std::min(wanted, max_tab_height(norm(b - a), angle_a, angle_b));
           if (h < o.min_tab_mm) continue;
           const auto tab = tab_trapezoid(a, b, inside, h, angle_a, angle_b);
           const int page = res.face_page[sd.face];
