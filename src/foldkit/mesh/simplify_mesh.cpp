@@ -1,22 +1,21 @@
-// Quadric edge-collapse decimation with OpenMesh's Decimater (see docs/mesh-input.md for why
-// OpenMesh rather than CGAL). Half-edge collapses keep every output vertex on an input vertex;
-// OpenMesh's collapse check (link condition) keeps the mesh a closed 2-manifold, and two binary
-// modules veto collapses that would flip a face (normal deviation) or create slivers
-// (roundness). When those vetoes stop the decimation above the target, the limits are relaxed
-// step by step: reaching a papercraft-sized face count matters more than the last degree.
+// Edge-collapse decimation with CGAL's Surface_mesh_simplification and the Lindstrom-Turk
+// cost and placement (a quadric-type error that also preserves volume and boundary), see
+// docs/mesh-input.md for why this rather than OpenMesh's Decimater. CGAL's collapse checks the
+// link condition, so the mesh stays a closed 2-manifold; our filter vetoes collapses that turn a
+// face normal too far (no flips) or create a triangle angle below the limit (no slivers). When
+// those vetoes stop the decimation above the target, the limits are relaxed step by step:
+// reaching a papercraft-sized face count matters more than the last degree.
 #include "foldkit/mesh/simplify_mesh.hpp"
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
-#include <OpenMesh/Tools/Decimater/ModRoundnessT.hh>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/LindstromTurk_placement.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,81 +27,108 @@ namespace foldkit {
 
 namespace {
 
-struct DecimationTraits : public OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-  typedef OpenMesh::Vec3d Normal;
-  VertexAttributes(OpenMesh::Attributes::Status);
-  EdgeAttributes(OpenMesh::Attributes::Status);
-  FaceAttributes(OpenMesh::Attributes::Status | OpenMesh::Attributes::Normal);
-};
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<DecimationTraits>;
+using K = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
+namespace SMS = CGAL::Surface_mesh_simplification;
 
-OMesh to_openmesh(const TriangleMesh& in) {
-  OMesh m;
-  std::vector<OMesh::VertexHandle> vh;
+SurfaceMesh to_surface_mesh(const TriangleMesh& in) {
+  SurfaceMesh m;
+  std::vector<SurfaceMesh::Vertex_index> vh;
   vh.reserve(in.vertices.size());
-  for (const Vec3& p : in.vertices) vh.push_back(m.add_vertex(OMesh::Point(p.x, p.y, p.z)));
+  for (const Vec3& p : in.vertices) vh.push_back(m.add_vertex(K::Point_3(p.x, p.y, p.z)));
   for (int f = 0; f < in.num_faces(); ++f) {
     const Face& t = in.faces[f];
-    if (!m.add_face(vh[t[0]], vh[t[1]], vh[t[2]]).is_valid())
+    if (m.add_face(vh[t[0]], vh[t[1]], vh[t[2]]) == SurfaceMesh::null_face())
       throw InputError(in.name, "cannot simplify: face " + std::to_string(f) +
                                     " makes the mesh non-manifold (run it through prepare_closed_mesh)");
   }
   return m;
 }
 
-TriangleMesh from_openmesh(OMesh& m) {
-  m.garbage_collection();
+TriangleMesh from_surface_mesh(SurfaceMesh& m) {
+  m.collect_garbage();
   TriangleMesh out;
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
-    out.vertices.push_back({p[0], p[1], p[2]});
+    out.vertices.push_back({p.x(), p.y(), p.z()});
   }
   for (auto f : m.faces()) {
     Face t;
     int k = 0;
-    for (auto v : m.fv_range(f)) t[k++] = v.idx();
+    for (auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = static_cast<int>(v.idx());
     out.faces.push_back(t);
   }
   return out;
 }
 
+double smallest_angle_deg(Vec3 a, Vec3 b, Vec3 c) {
+  const Vec3 p[3] = {a, b, c};
+  double best = 180;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    const double nu = norm(u), nv = norm(v);
+    if (nu == 0 || nv == 0) return 0;
+    best = std::min(best, std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * 180.0 / M_PI);
+  }
+  return best;
+}
+
 double min_angle_deg(const TriangleMesh& m) {
   double best = 180;
   for (const Face& f : m.faces)
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 a = m.vertices[f[k]], b = m.vertices[f[(k + 1) % 3]], c = m.vertices[f[(k + 2) % 3]];
-      const Vec3 u = b - a, v = c - a;
-      const double nu = norm(u), nv = norm(v);
-      if (nu == 0 || nv == 0) return 0;
-      const double cosang = std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0);
-      best = std::min(best, std::acos(cosang) * 180.0 / M_PI);
-    }
+    best = std::min(best, smallest_angle_deg(m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]));
   return best;
 }
 
 struct Limits {
-  double min_angle_deg;       // roundness veto; 0 disables it
+  double min_angle_deg;       // no triangle around the new vertex may have a smaller angle
   double max_normal_dev_deg;  // a collapse may turn a face normal at most this much
 };
 
-TriangleMesh decimate(const TriangleMesh& in, int target, const Limits& lim) {
-  OMesh m = to_openmesh(in);
-  using Decimater = OpenMesh::Decimater::DecimaterT<OMesh>;
-  Decimater dec(m);
-  OpenMesh::Decimater::ModQuadricT<OMesh>::Handle quadric;
-  OpenMesh::Decimater::ModNormalFlippingT<OMesh>::Handle flipping;
-  OpenMesh::Decimater::ModRoundnessT<OMesh>::Handle roundness;
-  dec.add(quadric);  // the priority: quadric error, unbounded
-  dec.add(flipping);
-  dec.module(flipping).set_max_normal_deviation(lim.max_normal_dev_deg);
-  if (lim.min_angle_deg > 0) {
-    dec.add(roundness);
-    dec.module(roundness).set_min_angle(static_cast<float>(lim.min_angle_deg), true);
+// CGAL edge-collapse filter: sees the placement before the collapse is done and can veto it.
+class QualityFilter {
+ public:
+  explicit QualityFilter(Limits lim)
+      : min_angle_(lim.min_angle_deg), cos_max_dev_(std::cos(lim.max_normal_dev_deg * M_PI / 180.0)) {}
+
+  template <typename Profile>
+  boost::optional<typename Profile::Point> operator()(const Profile& profile,
+                                                      boost::optional<typename Profile::Point> op) const {
+    if (!op) return op;
+    const auto& vpm = profile.vertex_point_map();
+    auto vec = [](const K::Point_3& p) { return Vec3{p.x(), p.y(), p.z()}; };
+    const Vec3 q2 = vec(*op);
+    auto it = profile.triangles().begin();
+    // The first triangles are the ones the collapse removes.
+    if (profile.left_face_exists()) ++it;
+    if (profile.right_face_exists()) ++it;
+    for (; it != profile.triangles().end(); ++it) {
+      // v1 is the vertex that moves to the placement.
+      const Vec3 p = vec(get(vpm, it->v0)), q = vec(get(vpm, it->v1)), r = vec(get(vpm, it->v2));
+      const Vec3 n1 = cross(q - p, r - p), n2 = cross(q2 - p, r - p);
+      const double l1 = norm(n1), l2 = norm(n2);
+      if (!(l2 > 0)) return boost::none;
+      if (l1 > 0 && dot(n1, n2) < cos_max_dev_ * l1 * l2) return boost::none;
+      if (min_angle_ > 0 && smallest_angle_deg(p, q2, r) < min_angle_) return boost::none;
+    }
+    return op;
   }
-  if (!dec.initialize()) throw InputError(in.name, "the decimater could not be initialised");
-  dec.decimate_to_faces(0, static_cast<std::size_t>(target));
-  return from_openmesh(m);
+
+ private:
+  double min_angle_, cos_max_dev_;
+};
+
+TriangleMesh decimate(const TriangleMesh& in, int target, const Limits& lim) {
+  SurfaceMesh m = to_surface_mesh(in);
+  // Closed triangle mesh: E = 3F/2, and each collapse removes 3 edges and 2 faces. The predicate
+  // stops once fewer than `threshold` edges remain, i.e. exactly at the target's edge count.
+  const std::size_t target_edges = static_cast<std::size_t>(target) * 3 / 2;
+  SMS::Count_stop_predicate<SurfaceMesh> stop(target_edges + 1);
+  SMS::edge_collapse(m, stop,
+                     CGAL::parameters::get_cost(SMS::LindstromTurk_cost<SurfaceMesh>())
+                         .get_placement(SMS::LindstromTurk_placement<SurfaceMesh>())
+                         .filter(QualityFilter(lim)));
+  return from_surface_mesh(m);
 }
 
 // Maps each output face to the input face nearest to its centroid: output vertices are input

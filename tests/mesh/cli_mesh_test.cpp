@@ -1,0 +1,121 @@
+// The info and simplify commands run as a user would: exit codes 0/1/2 and messages on stderr.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
+#include "mesh_test_support.hpp"
+
+namespace foldkit {
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string err_file = (dir / ("foldkit-cli-err-" + std::to_string(::getpid()))).string();
+  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_file;
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  FILE* e = std::fopen(err_file.c_str(), "r");
+  if (e) {
+    while ((n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+    std::fclose(e);
+  }
+  std::remove(err_file.c_str());
+  return r;
+}
+
+TEST(CliInfo, ReportsAClosedMeshAsJson) {
+  const CliRun r = run("info " + test::model("organs/stomach_unindexed.glb") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["faces"], 1810);
+  EXPECT_EQ(j["closed"], true);
+  EXPECT_EQ(j["components"], 1);
+  EXPECT_EQ(j["genus"], 0);
+  EXPECT_GT(j["repair"]["welded_vertices"].get<int>(), 4000);
+}
+
+TEST(CliInfo, OpenMeshIsReportedNotRefused) {
+  const CliRun r = run("info " + test::model("gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("closed:      no"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("boundary edges:      3"), std::string::npos) << r.out;
+}
+
+TEST(CliInfo, UnitScalesTheSize) {
+  const CliRun r = run("info " + test::model("classic/cube.off") + " --unit in --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double x = j["bbox_size_mm"][0];
+  const MeshReport rep = analyze_mesh(load_mesh(test::model("classic/cube.off")));
+  EXPECT_NEAR(x, 25.4 * (rep.bbox_max.x - rep.bbox_min.x), 1e-9);
+}
+
+TEST(CliInfo, BadInputExitsOneWithTheFileInTheMessage) {
+  const std::string f = test::model("broken/RecursiveNodes/RecursiveNodes.gltf");
+  const CliRun r = run("info " + f);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(f + ": node graph has a cycle"), std::string::npos) << r.err;
+  EXPECT_EQ(run("info /nonexistent.obj").code, 1);
+}
+
+TEST(CliInfo, BadUsageExitsTwo) {
+  EXPECT_EQ(run("info").code, 2);
+  EXPECT_EQ(run("info " + test::model("classic/cube.off") + " --unit parsec").code, 2);
+  const CliRun h = run("info --help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("--json"), std::string::npos);
+}
+
+TEST(CliSimplify, WritesAValidMeshAtomically) {
+  const auto dir = test::temp_dir("cli-simplify");
+  for (const char* ext : {".obj", ".off", ".ply", ".stl"}) {
+    const std::string out = (dir / (std::string("kidney") + ext)).string();
+    const CliRun r = run("simplify " + test::model("organs/kidney_left.obj") + " --faces 200 -o " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("200 faces"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("min angle"), std::string::npos) << r.out;
+    const MeshReport rep = analyze_mesh(repair_mesh(load_mesh(out)));
+    EXPECT_TRUE(rep.closed_manifold) << ext << ": " << rep.first_problem;
+    EXPECT_EQ(rep.faces, 200) << ext;
+  }
+  // No temporary files are left beside the outputs.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 4);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliSimplify, ExitCodes) {
+  const auto dir = test::temp_dir("cli-simplify-codes");
+  const std::string out = (dir / "x.obj").string();
+  EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " -o " + out).code, 2) << "--faces missing";
+  EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " --faces 2 -o " + out).code, 2);
+  EXPECT_EQ(run("simplify " + test::model("organs/stomach.obj") + " --faces 100 -o " + (dir / "x.xyz").string()).code, 2);
+  const CliRun open = run("simplify " + test::model("gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf") +
+                       " --faces 100 -o " + out);
+  EXPECT_EQ(open.code, 1);
+  EXPECT_NE(open.err.find("not a closed 2-manifold"), std::string::npos) << open.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(run("simplify --help").code, 0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace foldkit
