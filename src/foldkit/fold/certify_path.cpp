@@ -38,6 +38,16 @@ double point_arc_distance(Vec3 p, Vec3 u, Vec3 w) {
 
 bool on_arc(Vec3 x, Vec3 u, Vec3 w, Vec3 n) { return dot(cross(u, x), n) >= 0 && dot(cross(x, w), n) >= 0; }
 
+// Do the arcs cross? 1 yes, 0 no, -1 undecided (nearly co-circular: use arc_gap).
+int arcs_cross(Vec3 u1, Vec3 w1, Vec3 u2, Vec3 w2) {
+  const Vec3 n1 = cross(u1, w1), n2 = cross(u2, w2);
+  const Vec3 d = cross(n1, n2);
+  const double dn = norm(d);
+  if (dn <= 1e-12) return -1;
+  const Vec3 x = (1.0 / dn) * d;
+  return (on_arc(x, u1, w1, n1) && on_arc(x, u2, w2, n2)) || (on_arc(-x, u1, w1, n1) && on_arc(-x, u2, w2, n2));
+}
+
 // Angular gap between two arcs (0 when they cross).
 double arc_gap(Vec3 u1, Vec3 w1, Vec3 u2, Vec3 w2) {
   const Vec3 n1 = cross(u1, w1), n2 = cross(u2, w2);
@@ -60,7 +70,7 @@ Vec3 towards(Vec3 u, Vec3 w, double eps) {
   return std::cos(eps) * u + (std::sin(eps) / pn) * perp;
 }
 
-// The corner arc of a posed triangle at its corner k, shortened by eps at both ends.
+// The corner arc of a triangle at its corner k, shortened by eps at both ends.
 void corner_arc(const Triangle3& t, int k, double eps, Vec3& u, Vec3& w) {
   const Vec3 v = t[k];
   u = normalized(t[(k + 1) % 3] - v);
@@ -82,10 +92,15 @@ class Certifier {
     theta_sum_.resize(n_);
     lambda_sum_.resize(n_);
     world_.resize(n_);
+    axis_point_.resize(n_);
+    axis_dir_.resize(n_);
     centre_.resize(n_);
     radius_.resize(n_);
+    arc_u_.resize(n_);
+    arc_w_.resize(n_);
     for (int f = 0; f < n_; ++f) {
       const Triangle3& t = an.rest[f];
+      for (int k = 0; k < 3; ++k) corner_arc(t, k, o.wedge_shrink_rad, arc_u_[f][k], arc_w_[f][k]);
       centre_[f] = (1.0 / 3.0) * (t[0] + t[1] + t[2]);
       radius_[f] = std::max({norm(t[0] - centre_[f]), norm(t[1] - centre_[f]), norm(t[2] - centre_[f])});
     }
@@ -217,7 +232,34 @@ class Certifier {
       }
       // Speed of F's points relative to its piece root.
       speed_[f] = (an_.chain_length[f] + an_.reach[f]) * theta_sum_[f] - lambda_sum_[f];
+      // The hinge to the parent, posed (fixed in the parent's frame).
+      if (p >= 0) {
+        const Rigid& m = world_[p];
+        const Vec3 d = an_.axis_dir[f];
+        axis_point_[f] = m.apply(an_.axis_point[f]);
+        axis_dir_[f] = Vec3{m.R[0] * d.x + m.R[1] * d.y + m.R[2] * d.z, m.R[3] * d.x + m.R[4] * d.y + m.R[5] * d.z,
+                            m.R[6] * d.x + m.R[7] * d.y + m.R[8] * d.z};
+      }
     }
+  }
+
+  // Speed bound of face f's points relative to ancestor `anc` on the current interval:
+  // sum over hinges j in (anc, f] of rate_j * (distance of f's corners from axis j at the
+  // midpoint + how far they can move relative to that axis in h). Falls back to the chain bound.
+  double lever_speed(int f, int anc, double h) const {
+    const double chain = relative_speed(f, anc);
+    if (an_.depth[f] - an_.depth[anc] > 48) return chain;
+    const Triangle3 t = transform(world_[f], an_.rest[f]);
+    double v = 0;
+    for (int j = f; j != anc; j = an_.parent[j]) {
+      const double w = theta_sum_[j] - theta_sum_[an_.parent[j]];
+      if (w <= 0) continue;
+      const Vec3 a = axis_point_[j], e = axis_dir_[j];
+      double r = 0;
+      for (const Vec3& q : t) r = std::max(r, norm(cross(q - a, e)));
+      v += w * (r + relative_speed(f, j) * h);
+    }
+    return std::min(v, chain);
   }
 
   double relative_speed(int f, int anc) const {
@@ -252,9 +294,10 @@ class Certifier {
   Outcome test(const Pair& p, double h, double tm) {
     ++pair_tests_;
     if (p.kind == PairKind::Wedge) {
+      if (h == 0) return wedges_cross(p) ? Outcome::Collides : Outcome::Free;
       Vec3 u1, w1, u2, w2;
-      corner_arc(transform(world_[p.a], an_.rest[p.a]), p.va, o_.wedge_shrink_rad, u1, w1);
-      corner_arc(transform(world_[p.b], an_.rest[p.b]), p.vb, o_.wedge_shrink_rad, u2, w2);
+      posed_arc(p.a, p.va, u1, w1);
+      posed_arc(p.b, p.vb, u2, w2);
       const double gap = arc_gap(u1, w1, u2, w2) - 1e-12;
       if (gap <= 0) return Outcome::Collides;
       const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
@@ -267,10 +310,34 @@ class Certifier {
     const auto& ta = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.a] : an_.rest[p.a];
     const auto& tb = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.b] : an_.rest[p.b];
     const Triangle3 wa = transform(world_[p.a], ta), wb = transform(world_[p.b], tb);
-    if (h == 0 && tol_ == 0) return triangles_intersect(wa, wb) ? Outcome::Collides : Outcome::Free;
+    if (h == 0) return triangles_intersect(wa, wb) ? Outcome::Collides : Outcome::Free;
     const double d = triangle_distance(wa, wb) - margin_;
     if (d <= tol_) return Outcome::Collides;
-    return d - tol_ > v * h ? Outcome::Free : Outcome::Open;
+    if (d - tol_ > v * h) return Outcome::Free;
+    // The chain bound is loose for faces far apart in the tree; bound each hinge's lever arm
+    // by the face's actual distance from that hinge's axis instead.
+    const double vt = lever_speed(p.a, p.c, h) + lever_speed(p.b, p.c, h);
+    return d - tol_ > vt * h ? Outcome::Free : Outcome::Open;
+  }
+
+  // Sampling only needs a yes/no: do the shortened corner arcs cross? (no trigonometry)
+  bool wedges_cross(const Pair& p) const {
+    Vec3 u1, w1, u2, w2;
+    posed_arc(p.a, p.va, u1, w1);
+    posed_arc(p.b, p.vb, u2, w2);
+    const int c = arcs_cross(u1, w1, u2, w2);
+    return c < 0 ? arc_gap(u1, w1, u2, w2) <= 0 : c == 1;
+  }
+
+  // Shortened corner arcs are fixed in each face's frame: rotate them, don't recompute them.
+  void posed_arc(int f, int k, Vec3& u, Vec3& w) const {
+    const Rigid& m = world_[f];
+    auto rot = [&](Vec3 d) {
+      return Vec3{m.R[0] * d.x + m.R[1] * d.y + m.R[2] * d.z, m.R[3] * d.x + m.R[4] * d.y + m.R[5] * d.z,
+                  m.R[6] * d.x + m.R[7] * d.y + m.R[8] * d.z};
+    };
+    u = rot(arc_u_[f][k]);
+    w = rot(arc_w_[f][k]);
   }
 
   void record(const Pair& p, double tm) {
@@ -297,6 +364,7 @@ class Certifier {
     std::iota(sweep_.begin(), sweep_.end(), 0);
     std::sort(sweep_.begin(), sweep_.end(), [&](int a, int b) { return boxes_[a].x0 < boxes_[b].x0; });
     Pair p;
+    size_t general = 0;
     for (int i = 0; i < n_; ++i) {
       const int a = sweep_[i];
       const auto& A = boxes_[a];
@@ -308,7 +376,9 @@ class Certifier {
         if (!classify(a, b, p)) continue;
         if (already_colliding(a, b)) continue;
         out.push_back(p);
-        if (out.size() > limit) return false;
+        // Faces around shared mesh vertices are candidates at every scale: only the other
+        // pairs tell whether a smaller interval would prune better.
+        if (p.kind == PairKind::General && ++general > limit) return false;
       }
     }
     return true;
@@ -357,8 +427,9 @@ class Certifier {
       set_unknown("pair could not be certified at the resolution limit", open.front().a, open.front().b, tm);
       return;
     }
-    // Many open pairs: a fresh broad phase on the halves is cheaper than testing them all again.
-    const std::vector<Pair>* next = open.size() > static_cast<size_t>(2 * n_) ? nullptr : &open;
+    // Only the open pairs go down: a fresh broad phase would bring back pairs already
+    // certified on this whole interval (neighbours' boxes always overlap).
+    const std::vector<Pair>* next = &open;
     // Left half first so that collisions are found in time order; after a hit in stop-first
     // mode only the left half can hold an earlier one.
     interval(t0, tm, next, depth + 1);
@@ -384,8 +455,10 @@ class Certifier {
   double tol_ = 0, margin_ = 0;
   std::vector<double> theta_sum_, lambda_sum_, speed_;
   std::vector<Rigid> world_;
+  std::vector<Vec3> axis_point_, axis_dir_;  // posed hinge axes of the current interval
   std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
   std::vector<double> radius_;
+  std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
   struct BoxF { float x0, x1, y0, y1, z0, z1; };
   std::vector<BoxF> boxes_;
   std::vector<int> sweep_;
