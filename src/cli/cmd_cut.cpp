@@ -230,12 +230,12 @@ void run_cut(const CutArgs& a, CommandContext& ctx) {
                 << (r.device_model.empty() ? "" : ", plotter says \"" + r.device_model + "\"") << ")\n";
     } catch (const DeviceError& e) {
       std::cerr << "foldkit cut: " << e.what() << "\n";
-      ctx.exit_code = kBadInput;
+      ctx.exit_code = ctx.cancel && ctx.cancel->requested() ? kInterrupted : kBadInput;
       return;
     }
     if (auto* m = dynamic_cast<MockTransport*>(transport.get())) {
       // The mock keeps what it got: decode it back as a self-check of the whole chain.
-      const DecodedGpgl d = hpgl ? DecodedGpgl{} : decode_gpgl(m->device().job_bytes());
+      const DecodedGpgl d = hpgl ? DecodedGpgl{} : m->device().decoded();
       if (!hpgl)
         std::cout << "mock plotter decoded " << d.strokes.size() << " strokes so far"
                   << (d.ended ? ", end of job seen" : "") << "\n";

@@ -66,7 +66,8 @@ TEST(SendJob, MockPlotterReceivesTheWholeJobInEtxChunks) {
   // One status poll before the job, one before every later chunk.
   EXPECT_EQ(t.mock.device().status_polls(), r.chunks);
   // The decoded bytes give back the strokes of the plan.
-  EXPECT_EQ(decode_gpgl(t.mock.device().job_bytes()).strokes.size(), job.spans.size());
+  EXPECT_EQ(t.mock.device().decoded().strokes.size(), job.spans.size());
+  EXPECT_TRUE(t.mock.device().decoded().ended);
 }
 
 TEST(SendJob, WaitsWhileThePlotterIsMoving) {

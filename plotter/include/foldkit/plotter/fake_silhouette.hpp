@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "foldkit/plotter/decode_gpgl.hpp"
+
 namespace foldkit::plotter {
 
 struct FakeSilhouetteOptions {
@@ -31,6 +33,8 @@ class FakeSilhouette {
   // Every byte received, escapes included, and the job alone (escapes removed).
   const std::string& received() const { return received_; }
   const std::string& job_bytes() const { return job_; }
+  // The job so far as tool-tagged strokes (what the plotter would cut).
+  DecodedGpgl decoded() const { return decode_gpgl(job_.substr(0, job_.size() - pending_.size())); }
   int status_polls() const { return status_polls_; }
   int inits() const { return inits_; }
 

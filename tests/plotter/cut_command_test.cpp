@@ -1,0 +1,109 @@
+// `foldkit cut` end to end: runs the real executable (FOLDKIT_BINARY).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include "test_helpers.hpp"
+
+namespace foldkit::plotter {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct CliRun {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(FOLDKIT_BINARY) + " cut " + args + " 2>&1 </dev/null";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CutCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(FOLDKIT_BINARY)) GTEST_SKIP() << "foldkit not built: " << FOLDKIT_BINARY;
+    dir_ = std::filesystem::temp_directory_path() / ("foldkit-cut-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::string two_pieces() const { return test::data("layout/two-pieces.layout.json"); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(CutCommand, DryRunReportsTravelBeforeAndAfter) {
+  const CliRun r = run(test::data("layout/hexagon-grid.layout.json") + " --dry-run");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(travel ([0-9.]+) mm in layout order -> ([0-9.]+) mm planned)")))
+      << r.output;
+  EXPECT_LT(std::stod(m[2]), std::stod(m[1]));
+  EXPECT_THAT(r.output, HasSubstr("dry run"));
+}
+
+TEST_F(CutCommand, WritesTheSameBytesAsTheLibraryGolden) {
+  const std::string out = (dir_ / "job.gpgl").string();
+  const CliRun r = run(two_pieces() + " --page 1 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(read_file(out), read_file(test::data("plotter/two-pieces-p1.cameo3.card-160gsm.gpgl")));
+}
+
+TEST_F(CutCommand, SendsToTheMockPlotter) {
+  const CliRun r = run(two_pieces() + " --transport mock");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("sent page 2"));
+  EXPECT_THAT(r.output, HasSubstr("plotter says \"CAMEO 3 V1.60\""));
+}
+
+TEST_F(CutCommand, VanishingPlotterFailsNamingThePath) {
+  const CliRun r = run(two_pieces() + " --transport mock:vanish-after=300");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("page 1, path "));
+  EXPECT_THAT(r.output, HasSubstr("disconnected"));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("sent page 1")));
+}
+
+TEST_F(CutCommand, ExitCodes) {
+  EXPECT_EQ(run(two_pieces() + " --page 0 --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --page 3 --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --device nosuch --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --transport carrier-pigeon").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --material vellum --dry-run").code, 1);
+  EXPECT_EQ(run((dir_ / "missing.json").string() + " --dry-run").code, 1);
+  const std::string bad = (dir_ / "bad.layout.json").string();
+  write_file_atomic(bad, R"({"format":"foldkit-layout","version":1,"pages":[{"width_mm":10,"height_mm":10,"paths":[{"op":"cut","points":[[0,0],[20,0]]}]}]})");
+  const CliRun r = run(bad + " --dry-run");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.output, HasSubstr("off the page"));
+  // A Portrait 3 has one holder, card-160gsm scores with a tool in holder 2: refused.
+  EXPECT_EQ(run(two_pieces() + " --device portrait3 --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --device portrait3 --material copy-paper-80gsm --dry-run").code, 0);
+}
+
+TEST_F(CutCommand, ListsDevicesAndMaterials) {
+  const CliRun d = run("--list-devices");
+  EXPECT_EQ(d.code, 0);
+  EXPECT_THAT(d.output, HasSubstr("cameo3        0b4d:112f"));
+  const CliRun m = run("--list-materials");
+  EXPECT_EQ(m.code, 0);
+  EXPECT_THAT(m.output, HasSubstr("copy-paper-80gsm"));
+}
+
+}  // namespace
+}  // namespace foldkit::plotter
