@@ -178,7 +178,9 @@ void expect_glue_order_grows(const LayoutResult& L, const Net& net) {
     const MeshEdge& e = topo.edges[L.seams[i].edge];
     // On a closed genus-0 mesh the cut edges form a spanning tree of the vertices, so every
     // seam after the first can close beside an already closed one.
-    if (i > 0) EXPECT_TRUE(closed_vertices.count(e.v0) || closed_vertices.count(e.v1)) << "seam " << i;
+    if (i > 0) {
+      EXPECT_TRUE(closed_vertices.count(e.v0) || closed_vertices.count(e.v1)) << "seam " << i;
+    }
     closed_vertices.insert(e.v0);
     closed_vertices.insert(e.v1);
   }
@@ -392,7 +394,9 @@ TEST(LayoutToJson, FollowsTheLayoutFormat) {
       const std::string op = p["op"];
       cut += op == "cut";
       score += op == "score";
-      if (op == "score") EXPECT_TRUE(p["kind"] == "mountain" || p["kind"] == "valley");
+      if (op == "score") {
+        EXPECT_TRUE(p["kind"] == "mountain" || p["kind"] == "valley");
+      }
       for (const auto& q : p["points"]) {
         EXPECT_GE(q[0].get<double>(), 0);
         EXPECT_LE(q[0].get<double>(), page["width_mm"].get<double>());

@@ -1,0 +1,95 @@
+// The `foldkit layout` command end to end: net file in, sheets and layout file out.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int code = -1;
+  std::string out;
+};
+
+RunResult run(const std::string& args) {
+  RunResult r;
+  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buf;
+  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CliLayout : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(FOLDKIT_BINARY)) GTEST_SKIP() << "foldkit binary not built";
+    dir = fs::temp_directory_path() / ("foldkit-cli-layout-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    net = (dir / "oct.net.json").string();
+    ASSERT_EQ(run("net " + std::string(FOLDKIT_SHARED_MODELS) + "/classic/octahedron.off -o " + net).code, 0);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+  std::string net;
+};
+
+TEST_F(CliLayout, WritesSheetsAndLayoutFileBesideThem) {
+  const RunResult r = run("layout " + net + " -o " + (dir / "oct.pdf").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("layout: fits, 1 page(s)"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(dir / "oct.pdf"));
+  ASSERT_TRUE(fs::exists(dir / "oct.layout.json"));
+  std::ifstream in(dir / "oct.layout.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["format"], "foldkit-layout");
+  EXPECT_EQ(j["net"], "oct.net.json");
+  EXPECT_EQ(j["seams"].size(), 5u);  // octahedron: 12 edges - 7 creases
+}
+
+TEST_F(CliLayout, HeightAndSplitAreReported) {
+  const std::string layout = (dir / "custom.json").string();
+  const RunResult r = run("layout " + net + " --height 200 --paper A4 --layout " + layout + " -o " + (dir / "big.svg").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("layout: split"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("net split into"), std::string::npos) << r.out;
+  std::ifstream in(layout);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["status"], "split");
+  EXPECT_GT(j["pages"].size(), 1u);
+  EXPECT_TRUE(fs::exists(dir / "big.svg"));
+  EXPECT_TRUE(fs::exists(dir / "big-2.svg"));
+}
+
+TEST_F(CliLayout, BadOptionsExitWithUsageError) {
+  EXPECT_EQ(run("layout " + net + " --paper B17 -o " + (dir / "x.pdf").string()).code, 2);
+  EXPECT_EQ(run("layout " + net + " --height 50 --scale 2 -o " + (dir / "x.pdf").string()).code, 2);
+  EXPECT_EQ(run("layout " + net + " -o " + (dir / "x.doc").string()).code, 2);
+  EXPECT_EQ(run("layout " + (dir / "missing.json").string() + " -o " + (dir / "x.pdf").string()).code, 1);
+  EXPECT_FALSE(fs::exists(dir / "x.pdf"));
+}
+
+TEST_F(CliLayout, CustomPaperSize) {
+  const RunResult r = run("layout " + net + " --paper 300x200 --margin 5 -o " + (dir / "w.png").string() + " --dpi 50");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(dir / "w.layout.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_DOUBLE_EQ(j["paper"]["width_mm"].get<double>(), 300);
+  EXPECT_DOUBLE_EQ(j["paper"]["height_mm"].get<double>(), 200);
+  EXPECT_DOUBLE_EQ(j["paper"]["margin_mm"].get<double>(), 5);
+}
+
+}  // namespace
