@@ -124,7 +124,7 @@ void expect_tab_angles_within(const LayoutResult& L, const Net& net, double max_
   }
 }
 
-void expect_labels_pair_up(const LayoutResult& L) {
+void expect_labels_pair_up(const LayoutResult& L, const MeshTopology& topo) {
   std::map<int, std::vector<const LayoutLabel*>> by_seam;
   for (const LayoutPage& p : L.pages)
     for (const LayoutLabel& l : p.labels)
@@ -138,9 +138,12 @@ void expect_labels_pair_up(const LayoutResult& L) {
     EXPECT_EQ(v[1]->text, s.label);
     EXPECT_EQ(std::set<int>({v[0]->face, v[1]->face}), std::set<int>({s.faces[0], s.faces[1]}));
     EXPECT_TRUE(names.insert(s.label).second) << "label used twice: " << s.label;
-    // The label centre lies inside its face.
+    // The label centre lies inside its face, in the third next to its own edge (between the
+    // edge and the centroid), so labels of one face do not collide.
     for (const LayoutLabel* l : v) {
-      const auto& t = L.face_points[l->face];
+      const auto& p = L.face_points[l->face];
+      const int k = topo.local_index(s.edge, l->face);
+      const std::array<Vec2, 3> t{p[k], p[(k + 1) % 3], (1.0 / 3.0) * (p[0] + p[1] + p[2])};
       const double o = cross(t[1] - t[0], t[2] - t[0]);
       for (int i = 0; i < 3; ++i) EXPECT_GT(cross(t[(i + 1) % 3] - t[i], l->pos - t[i]) * o, 0);
     }
@@ -190,10 +193,10 @@ void expect_well_formed(const LayoutResult& L, const Net& net) {
   expect_one_tab_per_seam_or_reported(L);
   expect_tabs_clear(L);
   expect_tab_angles_within(L, net, 45);
-  expect_labels_pair_up(L);
+  const MeshTopology topo = build_topology(net.mesh);
+  expect_labels_pair_up(L, topo);
   expect_everything_on_the_page(L);
   expect_scale_honoured(L, net);
-  const MeshTopology topo = build_topology(net.mesh);
   EXPECT_EQ(static_cast<int>(L.seams.size()), topo.num_edges() - (net.num_faces() - static_cast<int>(L.pieces.size())));
 }
 

@@ -375,8 +375,11 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         constexpr double kOrderRatio = 0.7;  // the order number is set smaller than the label
         const double gap_em = order_text.empty() ? 0.0 : 0.25;
         const double width_em = text_width_em(s.label) + gap_em + kOrderRatio * text_width_em(order_text);
-        const LabelPlacement pl = place_label_along_edge(pts[k], pts[(k + 1) % 3], pts[(k + 2) % 3],
-                                                         width_em, o.min_label_mm, o.max_label_mm);
+        // Each label keeps to the third of the face between its edge and the centroid, so the
+        // labels of a face with two or three cut edges never run into each other.
+        const Vec2 centroid = (1.0 / 3.0) * (pts[0] + pts[1] + pts[2]);
+        const LabelPlacement pl = place_label_along_edge(pts[k], pts[(k + 1) % 3], centroid, width_em,
+                                                         o.min_label_mm, o.max_label_mm);
         if (!pl.fits) ++res.labels_not_fitting;
         // Split the box: label on the left, order number on the right (in reading direction).
         const double left_edge = -0.5 * width_em * pl.size_mm;
