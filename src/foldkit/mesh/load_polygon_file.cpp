@@ -10,6 +10,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
+#include <array>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -290,28 +291,61 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
                                 " faces, more than the file can hold (truncated?)");
 }
 
-// PLY: element counts in the header against the file size.
+// PLY: OpenMesh's header parser trusts the header's shape (a "property" before any "element"
+// crashed it, found by fuzz_polygon), so the header is checked line by line here, and the
+// element counts against the file size.
+bool ply_scalar_type(std::string_view t) {
+  static const char* types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  for (const char* k : types)
+    if (t == k) return true;
+  return false;
+}
+
 void prescan_ply(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
-  if (bytes.compare(0, 3, "ply") != 0) throw InputError(where, "not a PLY file (no 'ply' header)");
+  if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
+    throw InputError(where, "not a PLY file (no 'ply' header line)");
   const auto end = bytes.find("end_header");
   if (end == std::string::npos) throw InputError(where, "PLY header has no end_header");
   std::istringstream in(bytes.substr(0, end));
   std::string line;
   long long total = 0;
+  int line_no = 0;
+  bool have_element = false, have_format = false;
   while (std::getline(in, line)) {
+    ++line_no;
     const auto tok = split_ws(line);
-    if (tok.size() >= 3 && tok[0] == "element") {
+    const auto bad = [&](const std::string& what) {
+      return InputError(where, "PLY header line " + std::to_string(line_no) + ": " + what);
+    };
+    if (tok.empty()) continue;
+    if (line_no == 1) continue;  // "ply"
+    if (tok[0] == "comment" || tok[0] == "obj_info") continue;
+    if (tok[0] == "format") {
+      if (tok.size() != 3 || (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+        throw bad("unknown format '" + std::string(trim(line)).substr(0, 60) + "'");
+      have_format = true;
+    } else if (tok[0] == "element") {
       long long n;
-      if (!parse_long(tok[2], n) || n < 0)
-        throw InputError(where, "PLY header: bad element count '" + std::string(tok[2].substr(0, 40)) + "'");
+      if (tok.size() != 3 || !parse_long(tok[2], n) || n < 0)
+        throw bad("bad element line '" + std::string(trim(line)).substr(0, 60) + "'");
       if ((tok[1] == "vertex" && n > opt.max_vertices) || (tok[1] == "face" && n > opt.max_faces))
-        throw InputError(where, "PLY header claims " + std::to_string(n) + " " +
-                                    std::string(tok[1]) + " elements, above the limit");
+        throw InputError(where, "PLY header claims " + std::to_string(n) + " " + std::string(tok[1]) +
+                                    " elements, above the limit");
       total += n;
       if (total > static_cast<long long>(bytes.size()))
         throw InputError(where, "PLY header claims more elements than the file can hold (truncated?)");
+      have_element = true;
+    } else if (tok[0] == "property") {
+      if (!have_element) throw bad("property before any element");
+      const bool list = tok.size() == 5 && tok[1] == "list" && ply_scalar_type(tok[2]) && ply_scalar_type(tok[3]);
+      const bool scalar = tok.size() == 3 && ply_scalar_type(tok[1]);
+      if (!list && !scalar) throw bad("bad property line '" + std::string(trim(line)).substr(0, 60) + "'");
+    } else {
+      throw bad("unknown keyword '" + std::string(tok[0]).substr(0, 40) + "'");
     }
   }
+  if (!have_format) throw InputError(where, "PLY header has no format line");
 }
 
 // STL: binary when the size matches 84 + 50 n exactly, ASCII when it starts with "solid".
@@ -330,29 +364,25 @@ bool stl_is_binary(const std::string& bytes, const std::string& where) {
                               std::to_string(bytes.size()) + " bytes");
 }
 
-// OpenMesh reports through omerr/omlog; the library never prints, so capture them.
-class CapturedOpenMeshLog {
+// OpenMesh reports through omerr/omlog/omout; the library never prints, so they are switched
+// off while a reader runs. (Redirecting them with connect/disconnect is not an option:
+// OpenMesh's disconnect leaks the target wrapper, which LeakSanitizer flags on every load.)
+class SilencedOpenMeshLog {
  public:
-  CapturedOpenMeshLog() {
-    for (auto* s : streams()) {
-      s->disconnect(std::cerr);
-      s->disconnect(std::cout);
-      s->connect(text_);
+  SilencedOpenMeshLog() {
+    for (int i = 0; i < 3; ++i) {
+      was_enabled_[i] = streams()[i]->is_enabled();
+      streams()[i]->disable();
     }
   }
-  ~CapturedOpenMeshLog() {
-    for (auto* s : streams()) s->disconnect(text_);
-  }
-  std::string first_line() const {
-    std::string t = text_.str();
-    const auto nl = t.find('\n');
-    return trim_copy(nl == std::string::npos ? t : t.substr(0, nl));
+  ~SilencedOpenMeshLog() {
+    for (int i = 0; i < 3; ++i)
+      if (was_enabled_[i]) streams()[i]->enable();
   }
 
  private:
-  static std::string trim_copy(const std::string& s) { return std::string(trim(s)); }
-  static std::vector<OpenMesh::mostream*> streams() { return {&omerr(), &omlog(), &omout()}; }
-  std::ostringstream text_;
+  static std::array<OpenMesh::mostream*, 3> streams() { return {&omerr(), &omlog(), &omout()}; }
+  bool was_enabled_[3] = {true, true, true};
 };
 
 std::mutex& openmesh_mutex() {
@@ -381,10 +411,9 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
   SoupImporter importer(static_cast<std::size_t>(options.max_vertices),
                         static_cast<std::size_t>(options.max_faces));
   bool ok = false;
-  std::string log;
   {
     std::lock_guard<std::mutex> lock(openmesh_mutex());
-    CapturedOpenMeshLog capture;
+    SilencedOpenMeshLog silence;
     std::istringstream in(bytes, std::ios::in | std::ios::binary);
     try {
       ok = OMIO::IOManager().read(in, format, importer, opt);
@@ -395,12 +424,10 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
     } catch (const std::exception& e) {
       throw InputError(where, std::string("reader failed: ") + e.what());
     }
-    log = capture.first_line();
   }
   if (!importer.first_error.empty()) throw InputError(where, importer.first_error);
   if (!ok)
-    throw InputError(where, "OpenMesh could not read this " + format + " file" +
-                                (log.empty() ? std::string() : " (" + log + ")"));
+    throw InputError(where, "OpenMesh could not read this " + format + " file (malformed or truncated)");
 
   TriangleMesh mesh;
   mesh.vertices = std::move(importer.points);
