@@ -27,7 +27,7 @@ foldkit_area_library(foldkit_layout ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/layout
 foldkit_area_library(foldkit_render ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/render
   foldkit_layout PkgConfig::CAIRO)
 foldkit_area_library(foldkit_kit ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/kit
-  foldkit_unfold foldkit_render foldkit_plotter tomlplusplus::tomlplusplus)
+  foldkit_unfold foldkit_learn foldkit_render foldkit_plotter tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(foldkit ${cli_sources})

@@ -10,5 +10,5 @@ target_include_directories(make_examples PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The kit tests regenerate the examples and compare them with the committed files.
 if(TARGET test_kit)
   target_compile_definitions(test_kit PRIVATE FOLDKIT_MAKE_EXAMPLES="$<TARGET_FILE:make_examples>")
-  add_dependencies(test_kit make_examples)
+  add_dependencies(test_kit make_examples foldkit)  # the kit command tests run the CLI
 endif()

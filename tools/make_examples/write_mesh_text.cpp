@@ -39,8 +39,10 @@ std::string obj_text(const TriangleMesh& mesh, const std::string& comment) {
 }
 
 std::string off_text(const TriangleMesh& mesh, const std::string& comment) {
-  // OFF wants its keyword on the first line; comments follow it.
-  std::string out = "OFF\n" + commented(comment);
+  // No comment lines: OpenMesh's OFF reader (behind foldkit's loader) misreads a '#' line
+  // after the header as the counts. The provenance is in examples/README.md instead.
+  (void)comment;
+  std::string out = "OFF\n";
   out += std::to_string(mesh.num_vertices()) + " " + std::to_string(mesh.num_faces()) + " 0\n";
   for (const Vec3& p : mesh.vertices) out += point(p) + "\n";
   for (const Face& f : mesh.faces)

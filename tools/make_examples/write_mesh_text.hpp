@@ -9,7 +9,7 @@
 
 namespace foldkit::examples {
 
-// `comment` lines are written as '#' comments at the top of the file.
+// `comment` lines are written as '#' comments at the top of an OBJ file (not OFF, see .cpp).
 std::string obj_text(const TriangleMesh& mesh, const std::string& comment);
 std::string off_text(const TriangleMesh& mesh, const std::string& comment);
 

@@ -1,0 +1,36 @@
+// The kit stage: every model of a kit through make_kit_model, several at once, then
+// report.json in the output folder (format in docs/kits.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foldkit/kit/kit_spec.hpp"
+#include "foldkit/kit/make_kit_model.hpp"
+
+namespace foldkit {
+
+struct KitOptions {
+  std::string output_dir;        // created if missing
+  std::string paper_templates_dir;  // templates/paper, for the kit's paper name
+  std::uint64_t seed = 1;        // models without their own seed get mix_seed(seed, index)
+  int jobs = 1;                  // models made in parallel; each unfolds serially when > 1
+  int population = 400;          // genetic unfolder
+  int generations = -1;          // -1: the unfolder's default
+  const CancelToken* cancel = nullptr;
+  ProgressCallback progress;     // called from worker threads, serialised by make_kit
+};
+
+struct KitResult {
+  std::vector<KitModelResult> models;  // in kit order, whatever the job count
+  std::string report_path;
+  bool all_made = false;               // every model laid out (no errors)
+  double seconds = 0;
+};
+
+// Throws UsageError for an unknown paper or jobs < 1, OutputError when the folder or a file
+// cannot be written. A model that fails is reported in its result, not thrown.
+KitResult make_kit(const KitSpec& kit, const KitOptions& options);
+
+}  // namespace foldkit

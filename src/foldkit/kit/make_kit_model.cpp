@@ -1,0 +1,122 @@
+#include "foldkit/kit/make_kit_model.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "foldkit/error.hpp"
+#include "foldkit/fold/certify_path.hpp"
+#include "foldkit/io/atomic_file.hpp"
+#include "foldkit/layout/layout_net.hpp"
+#include "foldkit/layout/layout_to_json.hpp"
+#include "foldkit/learn/genetic_unfolder.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/net/net_file.hpp"
+#include "foldkit/render/render_layout.hpp"
+
+namespace foldkit {
+
+namespace {
+
+void step(const KitModelOptions& o, const KitModel& m, double fraction, const std::string& what) {
+  report(o.progress, "kit " + m.name, fraction, what);
+}
+
+}  // namespace
+
+KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
+                              const KitModelOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  KitModelResult r;
+  r.name = model.name;
+  r.seed = options.seed;
+  r.copies = kit.copies * model.copies;
+  const std::filesystem::path dir(options.output_dir);
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  try {
+    step(options, model, 0.0, "load");
+    LoadOptions load;
+    load.unit_mm = unit_to_mm(model.unit);
+    TriangleMesh mesh = prepare_closed_mesh(load_mesh(model.mesh_path, load), model.mesh_path);
+    mesh.name = model.name;
+    r.input_faces = mesh.num_faces();
+
+    step(options, model, 0.1, "simplify");
+    SimplifyOptions so;
+    so.target_faces = model.faces;
+    SimplifyResult simplified = simplify_mesh(mesh, so);
+    simplified.mesh.name = model.name;
+    r.faces = simplified.mesh.num_faces();
+    r.min_angle_deg = simplified.min_angle_deg;
+    const MeshTopology topo = build_topology(simplified.mesh, model.mesh_path);
+
+    step(options, model, 0.2, "unfold");
+    GeneticOptions go;
+    go.population = options.population;
+    go.generations = options.generations;
+    go.stop_when_valid = true;  // any overlap-free net; this unfolder does not target foldability
+    go.seed = options.seed;
+    go.threads = options.unfold_threads;
+    go.cancel = options.cancel;
+    GeneticResult unfolded = genetic_unfold(simplified.mesh, topo, go);
+    if (unfolded.cancelled) throw InputError(model.name, "cancelled");
+    Net net = std::move(unfolded.net);
+    r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
+    r.valid_net = unfolded.valid;
+    net.source = model.mesh_path;
+    net.generator = "kit: " + r.unfolder;
+    net.seed = options.seed;
+
+    if (r.valid_net) {
+      step(options, model, 0.6, "certify");
+      CertifyOptions co;
+      co.cancel = options.cancel;
+      r.linear = certify_path(net, FoldPath::Linear, co).verdict;
+      r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
+      net.verdicts["linear"] = r.linear;
+      net.verdicts["uniform"] = r.uniform;
+    }
+    const std::string net_path = (dir / (model.name + ".net.json")).string();
+    write_net_file(net_path, net);
+    r.files.push_back(net_path);
+    if (!r.valid_net) {
+      r.error = "no overlap-free net found (" + std::to_string(unfolded.overlaps) +
+                " overlapping face pairs in the best net after " +
+                std::to_string(unfolded.generations_run) + " generations); not laid out";
+      r.seconds = elapsed();
+      return r;
+    }
+
+    step(options, model, 0.8, "layout");
+    LayoutOptions lo;
+    lo.paper = options.paper;
+    lo.size = LayoutOptions::Size::Height;
+    lo.size_value = model.height_mm;
+    lo.up_axis = 1;
+    lo.net_name = model.name + ".net.json";
+    lo.cancel = options.cancel;
+    const LayoutResult layout = layout_net(net, lo);
+    r.pieces = static_cast<int>(layout.pieces.size());
+    r.pages = static_cast<int>(layout.pages.size());
+    r.scale = layout.scale;
+    const std::string layout_path = (dir / (model.name + ".layout.json")).string();
+    write_file_atomic(layout_path, layout_to_json(layout));
+    r.files.push_back(layout_path);
+    RenderOptions ro;
+    for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".pdf")).string()))
+      r.files.push_back(f);
+    step(options, model, 1.0, "done");
+  } catch (const InputError& e) {
+    r.error = e.what();
+  } catch (const UsageError& e) {  // e.g. a face larger than the page at this height
+    r.error = e.what();
+  }
+  r.seconds = elapsed();
+  return r;
+}
+
+}  // namespace foldkit

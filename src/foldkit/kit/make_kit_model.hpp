@@ -1,0 +1,57 @@
+// One model of a kit through the whole chain: load (scaled to mm) -> repair to a closed mesh ->
+// simplify to the model's face target -> unfold -> certify the linear and uniform folding
+// paths -> lay out at the model's height on the kit's paper -> render the PDF. Writes
+// <dir>/<name>.net.json, <name>.layout.json and <name>.pdf.
+//
+// Unfolding: the linear-foldability search (unfold_mesh, src/foldkit/unfold/) is not in the
+// tree yet, so this uses the founding paper's plain genetic unfolder (learn/genetic_unfolder),
+// which finds an overlap-free net but does not aim for linear foldability; the verdicts say
+// honestly whether the net it found folds linearly / uniformly.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foldkit/kit/kit_spec.hpp"
+#include "foldkit/layout/paper_size.hpp"
+#include "foldkit/net/net.hpp"
+#include "foldkit/progress.hpp"
+
+namespace foldkit {
+
+struct KitModelOptions {
+  std::string output_dir;           // must exist
+  PaperSize paper;                  // resolved from the kit's paper spec
+  std::uint64_t seed = 1;           // unfolding seed (the kit's model seed, or one derived for it)
+  int population = 400;             // genetic unfolder (the paper's values)
+  int generations = -1;             // -1: 200 under 50 faces, 300 otherwise
+  int unfold_threads = 0;           // 0: all cores, 1: serial (when models run in parallel)
+  const CancelToken* cancel = nullptr;
+  ProgressCallback progress;
+};
+
+struct KitModelResult {
+  std::string name;
+  std::string error;                // empty on success; else why the model could not be made
+  int input_faces = 0;              // after repair
+  int faces = 0;                    // after simplification
+  double min_angle_deg = 0;         // of the simplified mesh
+  std::string unfolder;             // which unfolder made the net
+  bool valid_net = false;           // the flat net has no overlapping faces
+  PathVerdict linear, uniform;      // certified verdicts (NotChecked when no valid net)
+  int pieces = 0;                   // printed pieces (after splitting to fit the paper)
+  int pages = 0;
+  double scale = 0;                 // printed mm per model mm
+  int copies = 1;                   // to print: kit copies x model copies
+  std::uint64_t seed = 0;
+  double seconds = 0;               // wall time of the whole chain for this model
+  std::vector<std::string> files;   // files written
+};
+
+// Never throws for a bad model (the error is in the result, so one broken mesh does not stop a
+// kit); throws OutputError when an output cannot be written.
+KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
+                              const KitModelOptions& options);
+
+}  // namespace foldkit

@@ -1,0 +1,124 @@
+// `foldkit kit`: the whole chain on the geometry kit, report.json, determinism across --jobs,
+// and how bad kits and broken models are reported.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "foldkit/io/atomic_file.hpp"
+#include "foldkit/net/net_file.hpp"
+
+namespace fs = std::filesystem;
+using namespace foldkit;
+
+namespace {
+
+const std::string kKits = std::string(FOLDKIT_SOURCE_DIR) + "/templates/kits";
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("foldkit-kit-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+// Runs the CLI; returns its exit code, stderr in `err`.
+int run(const std::string& args, std::string* err = nullptr) {
+  const fs::path err_file = fs::temp_directory_path() / ("foldkit-kit-" + std::to_string(::getpid()) + ".err");
+  const std::string cmd = std::string("\"") + FOLDKIT_BINARY + "\" " + args + " > /dev/null 2> \"" +
+                          err_file.string() + "\"";
+  const int status = std::system(cmd.c_str());
+  if (err) *err = read_file(err_file.string());
+  fs::remove(err_file);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json report_of(const fs::path& dir) {
+  return nlohmann::json::parse(read_file((dir / "report.json").string()));
+}
+
+}  // namespace
+
+TEST(KitCommand, GeometryKitEndToEnd) {
+  const fs::path out = scratch("geometry");
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\""), 0);
+  const nlohmann::json r = report_of(out);
+  EXPECT_EQ(r["title"], "Geometry solids");
+  EXPECT_TRUE(r["all_made"].get<bool>());
+  ASSERT_EQ(r["models"].size(), 7u);
+  for (const auto& m : r["models"]) {
+    const std::string name = m["name"];
+    for (const char* key : {"name", "faces", "linearly_foldable", "uniformly_foldable", "pieces", "seed", "seconds"})
+      EXPECT_TRUE(m.contains(key)) << name << " lacks " << key;
+    EXPECT_FALSE(m.contains("error")) << m.dump();
+    EXPECT_GE(m["pieces"].get<int>(), 1) << name;
+    EXPECT_TRUE(fs::exists(out / (name + ".pdf"))) << name;
+    // The report's verdict is the certified one recorded in the net file.
+    const Net net = read_net_file((out / (name + ".net.json")).string());
+    EXPECT_EQ(net.num_faces(), m["faces"].get<int>());
+    ASSERT_TRUE(net.verdicts.count("linear")) << name;
+    EXPECT_EQ(m["linearly_foldable"].get<bool>(), net.verdicts.at("linear").status == PathVerdict::Status::Free)
+        << name;
+    EXPECT_EQ(net.seed, m["seed"].get<std::uint64_t>());
+  }
+  // The founding paper: the star has no linearly foldable net at all.
+  EXPECT_EQ(r["models"][6]["name"], "star");
+  EXPECT_FALSE(r["models"][6]["linearly_foldable"].get<bool>());
+  EXPECT_EQ(r["models"][1]["faces"], 12);  // the cube is below its face target: unchanged
+  fs::remove_all(out);
+}
+
+TEST(KitCommand, JobsDoNotChangeTheNets) {
+  const fs::path a = scratch("jobs1"), b = scratch("jobs3");
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + a.string() + "\" --jobs 1 --seed 5"), 0);
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + b.string() + "\" --jobs 3 --seed 5"), 0);
+  for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron", "l-shape", "star"}) {
+    const Net na = read_net_file((a / (std::string(name) + ".net.json")).string());
+    const Net nb = read_net_file((b / (std::string(name) + ".net.json")).string());
+    EXPECT_EQ(na.parent, nb.parent) << name;
+    EXPECT_EQ(na.seed, nb.seed) << name;
+  }
+  // A different kit seed gives different model seeds.
+  const fs::path c = scratch("seed6");
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + c.string() + "\" --seed 6"), 0);
+  EXPECT_NE(report_of(a)["models"][0]["seed"], report_of(c)["models"][0]["seed"]);
+  fs::remove_all(a);
+  fs::remove_all(b);
+  fs::remove_all(c);
+}
+
+TEST(KitCommand, BrokenModelIsReportedAndTheRestMade) {
+  const fs::path dir = scratch("broken");
+  write_file_atomic((dir / "kit.toml").string(),
+                    "title = \"T\"\n"
+                    "[[models]]\nname = \"cube\"\nmesh = \"" + std::string(FOLDKIT_SOURCE_DIR) +
+                        "/examples/geometry/cube.off\"\n"
+                        "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n");
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + out.string() + "\""), 1);
+  const nlohmann::json r = report_of(out);
+  EXPECT_FALSE(r["all_made"].get<bool>());
+  EXPECT_FALSE(r["models"][0].contains("error"));
+  ASSERT_TRUE(r["models"][1].contains("error"));
+  EXPECT_NE(r["models"][1]["error"].get<std::string>().find("missing.obj"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "cube.pdf"));
+  fs::remove_all(dir);
+}
+
+TEST(KitCommand, BadKitFileExitsOneWithTheLine) {
+  const fs::path dir = scratch("bad");
+  write_file_atomic((dir / "kit.toml").string(), "title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\nfaces = \"many\"\n");
+  std::string err;
+  EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + (dir / "out").string() + "\"", &err), 1);
+  EXPECT_NE(err.find("kit.toml:5"), std::string::npos) << err;
+  EXPECT_NE(err.find("faces must be a whole number"), std::string::npos) << err;
+  write_file_atomic((dir / "kit2.toml").string(), "title = \"T\"\nmaterial = \"unobtainium\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\n");
+  EXPECT_EQ(run("kit \"" + (dir / "kit2.toml").string() + "\" -o \"" + (dir / "out").string() + "\"", &err), 1);
+  EXPECT_NE(err.find("unobtainium"), std::string::npos) << err;
+  EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o x --jobs 0"), 2);
+  fs::remove_all(dir);
+}
