@@ -262,8 +262,20 @@ TEST(LayoutNet, CubeFitsOnePageWithTabsAndMountainFolds) {
   EXPECT_EQ(valley, 0);  // a cube is convex: every crease folds the printed side out
   EXPECT_EQ(mountain + flat, net.num_faces() - 1);
   EXPECT_GT(flat, 0);  // the diagonals of the cube's square sides are flat creases
-  // The cut outline visits every boundary side once, plus two corners per tab.
-  EXPECT_EQ(L.pages[0].paths[0].points.size(), 2 * L.seams.size() + 2 * L.tabs.size());
+  // The cut outline visits every boundary side once, plus two corners per tab, and runs
+  // counter-clockwise on paper (negative shoelace area in y-down coordinates).
+  const auto& outline = L.pages[0].paths[0].points;
+  EXPECT_EQ(outline.size(), 2 * L.seams.size() + 2 * L.tabs.size());
+  double area = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i) area += cross(outline[i], outline[(i + 1) % outline.size()]);
+  area /= 2;
+  double faces_area = 0, tabs_area = 0;
+  for (const auto& t : L.face_points) faces_area += std::abs(cross(t[1] - t[0], t[2] - t[0])) / 2;
+  for (const GlueTab& t : L.tabs)
+    for (int i = 0; i < 4; ++i) tabs_area += cross(t.corners[i], t.corners[(i + 1) % 4]) / 2;
+  EXPECT_LT(area, 0);
+  // A valid net: the outline encloses exactly the faces and the tabs.
+  EXPECT_NEAR(-area, faces_area + std::abs(tabs_area), 1e-6 * faces_area);
 }
 
 TEST(LayoutNet, HideFlatCreases) {
