@@ -7,6 +7,7 @@ function(foldkit_area_tests area)
   endif()
   add_executable(test_${area} ${sources})
   target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+  target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(test_${area} PRIVATE FOLDKIT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FOLDKIT_BINARY="$<TARGET_FILE:foldkit>")
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,96 @@
+// foldkit unfold MODEL [--faces N] [--path linear|uniform] [--seed S] [--time-limit SEC] [--jobs J]
+//                      [--max-pieces K] -o NET.json
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/net/net_file.hpp"
+#include "foldkit/unfold/unfold.hpp"
+#include "model_input.hpp"
+
+namespace foldkit::cli {
+namespace {
+
+struct UnfoldArgs {
+  std::string model, out, path = "linear", unit = "mm";
+  int faces = 0, jobs = 2, max_pieces = 1;
+  std::uint64_t seed = 1;
+  double time_limit = 60, polish = UnfoldOptions{}.polish_seconds;
+};
+
+CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
+  auto a = std::make_shared<UnfoldArgs>();
+  auto* cmd = app.add_subcommand("unfold", "Search for a net whose folding path is certified collision-free");
+  cmd->add_option("MODEL", a->model, "Model file (OBJ, OFF, PLY, STL, glTF, GLB)")->required();
+  cmd->add_option("-o,--output", a->out, "Net file to write")->required();
+  cmd->add_option("--faces", a->faces, "Simplify to this many faces first when the model has more (0: never)");
+  cmd->add_option("--path", a->path, "Folding path to certify: linear or uniform")
+      ->check(CLI::IsMember({"linear", "uniform"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed of the search (worker j uses seed+j)")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "Seconds; the best net so far is written when it runs out")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--max-pieces", a->max_pieces, "When no single net folds, split into at most this many pieces")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cmd->add_option("--polish", a->polish, "Seconds spent making a found net more compact")->capture_default_str();
+  cmd->add_option("--unit", a->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
+  cmd->callback([a, &ctx]() {
+    TriangleMesh mesh = load_closed_model(a->model, a->unit);
+    const int input_faces = mesh.num_faces();
+    if (a->faces > 0 && mesh.num_faces() > a->faces) {
+      SimplifyOptions so;
+      so.target_faces = a->faces;
+      SimplifyResult sr = simplify_mesh(mesh, so, stderr_progress(ctx));
+      const std::string name = mesh.name;
+      mesh = std::move(sr.mesh);
+      mesh.name = name;
+    }
+    UnfoldOptions o;
+    o.path = fold_path_from_string(a->path);
+    o.seed = a->seed;
+    o.time_limit_seconds = a->time_limit;
+    o.jobs = a->jobs;
+    o.max_pieces = a->max_pieces;
+    o.polish_seconds = a->polish;
+    UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
+    if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");
+    r.net.source = a->model;
+    r.net.generator = "unfold";
+    nlohmann::json extras = {{"unfold",
+                              {{"status", to_string(r.status)},
+                               {"path", a->path},
+                               {"seconds", r.seconds},
+                               {"time_limit", a->time_limit},
+                               {"jobs", a->jobs},
+                               {"evaluations", r.evaluations},
+                               {"restarts", r.restarts},
+                               {"winning_seed", r.winning_seed},
+                               {"input_faces", input_faces},
+                               {"pieces", r.pieces}}}};
+    r.net.extras_json = extras.dump();
+    write_net_file(a->out, r.net);
+    const auto& q = r.net.quality;
+    if (r.status == UnfoldStatus::Found) {
+      std::printf("%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
+                  "hull-area ratio %.3f, cut length %.0f mm\n",
+                  a->out.c_str(), a->path.c_str(), mesh.num_faces(), r.pieces, r.seconds,
+                  static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed),
+                  q.at("hull_area_ratio"), q.at("cut_length_mm"));
+    } else {
+      std::printf("%s: no single %s-foldable net found in %.1f s (%lld nets). Best net written: %d colliding "
+                  "pair(s), first faces %d and %d at t = %.3f.%s\n",
+                  a->out.c_str(), a->path.c_str(), r.seconds, static_cast<long long>(r.evaluations),
+                  r.best_colliding_pairs, r.verdict.face_a, r.verdict.face_b, r.verdict.time,
+                  a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold.");
+      ctx.exit_code = r.status == UnfoldStatus::Cancelled ? kInterrupted : kCollides;
+    }
+  });
+});
+
+}  // namespace
+}  // namespace foldkit::cli

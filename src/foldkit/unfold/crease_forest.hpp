@@ -1,0 +1,38 @@
+// A spanning forest of the dual graph held as a set of crease edges, with the local move of
+// the search: cut one crease on the tree path between two colliding faces and reconnect the
+// two halves with a cut edge (an edge swap), then re-orient from the fixed roots.
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "foldkit/mesh/mesh_topology.hpp"
+
+namespace foldkit {
+
+class CreaseForest {
+ public:
+  // `parent` is an oriented forest (-1 at roots); the roots stay fixed through every move.
+  CreaseForest(const MeshTopology& topo, const std::vector<int>& parent);
+
+  const std::vector<int>& parent() const { return parent_; }
+  const std::vector<int>& parent_edge() const { return parent_edge_; }
+  bool is_crease(int edge) const { return crease_[edge] != 0; }
+
+  // Crease edges on the tree path between faces a and b (empty when in different pieces).
+  std::vector<int> path_edges(int a, int b) const;
+
+  // Removes crease `edge` and adds a random cut edge that reconnects the two halves.
+  // Returns false (and changes nothing) when no such edge exists.
+  bool swap_random(int edge, std::mt19937_64& rng);
+
+ private:
+  void orient();
+
+  const MeshTopology* topo_;
+  std::vector<int> roots_;
+  std::vector<char> crease_;
+  std::vector<int> parent_, parent_edge_, depth_;
+};
+
+}  // namespace foldkit

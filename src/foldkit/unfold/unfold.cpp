@@ -1,0 +1,306 @@
+#include "foldkit/unfold/unfold.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/net/build_net.hpp"
+#include "foldkit/net/flat_overlap.hpp"
+#include "foldkit/net/spanning_tree.hpp"
+#include "foldkit/unfold/crease_forest.hpp"
+#include "foldkit/unfold/net_quality.hpp"
+
+namespace foldkit {
+
+const char* to_string(UnfoldStatus s) {
+  switch (s) {
+    case UnfoldStatus::Found: return "found";
+    case UnfoldStatus::NotFound: return "not_found";
+    case UnfoldStatus::Cancelled: return "cancelled";
+  }
+  return "not_found";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Lower is better. Flat overlaps dominate; then colliding pairs along the path.
+struct Evaluation {
+  double score = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<int, int>> conflicts;  // pairs to re-route around
+  bool certified_free = false;
+  PathVerdict verdict;
+  int colliding_pairs = 0;
+};
+
+class Search {
+ public:
+  Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress, const CancelToken* cancel)
+      : mesh_(mesh), topo_(build_topology(mesh)), o_(o), progress_(progress), cancel_(cancel) {
+    start_ = Clock::now();
+    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit_seconds));
+  }
+
+  UnfoldResult run() {
+    const int jobs = std::max(1, o_.jobs);
+    std::vector<std::thread> threads;
+    for (int j = 1; j < jobs; ++j) threads.emplace_back([this, j] { worker(o_.seed + j); });
+    worker(o_.seed);
+    for (auto& t : threads) t.join();
+
+    UnfoldResult res;
+    res.evaluations = evaluations_.load();
+    res.restarts = restarts_.load();
+    if (found_) {
+      polish();
+      res.status = UnfoldStatus::Found;
+    } else {
+      res.status = cancelled() && !(Clock::now() >= deadline_) ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
+    }
+    if (best_parent_.empty()) {  // nothing evaluated (cancelled at once): a plain BFS net
+      best_parent_ = spanning_tree(mesh_, topo_, {});
+      best_seed_ = o_.seed;
+    }
+    res.net = build_net(mesh_, topo_, best_parent_);
+    res.winning_seed = best_seed_;
+    if (!found_ && o_.max_pieces > 1) split_into_pieces(res.net);
+    // The verdict written into the net is always a fresh certified check of the final net.
+    CertifyOptions co = o_.certify;
+    co.cancel = nullptr;
+    co.stop_at_first_collision = false;
+    co.max_colliding_pairs = 1000;
+    const CertifyResult cr = certify_path(res.net, o_.path, co);
+    res.verdict = cr.verdict;
+    res.best_colliding_pairs = cr.verdict.colliding_pairs;
+    if (res.status == UnfoldStatus::Found && cr.verdict.status != PathVerdict::Status::Free)
+      res.status = UnfoldStatus::NotFound;  // cannot happen unless options differ; never claim
+    if (res.status != UnfoldStatus::Found && cr.verdict.status == PathVerdict::Status::Free)
+      res.status = UnfoldStatus::Found;  // pieces made it free
+    res.pieces = static_cast<int>(res.net.roots().size());
+    res.seconds = elapsed();
+    return res;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  bool cancelled() const { return (cancel_ && cancel_->cancelled()) || Clock::now() >= deadline_; }
+  bool stop() const { return found_.load() || cancelled(); }
+
+  Evaluation evaluate(const std::vector<int>& parent) {
+    ++evaluations_;
+    Evaluation ev;
+    const Net net = build_net(mesh_, topo_, parent);
+    FlatOverlapOptions fo;
+    fo.max_pairs = 200;
+    const auto overlaps = flat_overlaps(net, fo);
+    if (!overlaps.empty()) {
+      ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
+      ev.conflicts = overlaps;
+      ev.colliding_pairs = static_cast<int>(overlaps.size());
+      return ev;
+    }
+    CertifyOptions co = o_.certify;
+    co.cancel = cancel_;
+    const ArticulatedNet an = articulated_net_for(net, co);
+    co.stop_at_first_collision = false;
+    co.max_colliding_pairs = 64;
+    const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co);
+    if (!sampled.collisions.empty()) {
+      for (const Collision& c : sampled.collisions) ev.conflicts.emplace_back(c.face_a, c.face_b);
+      ev.colliding_pairs = static_cast<int>(sampled.collisions.size());
+      ev.score = static_cast<double>(ev.colliding_pairs);
+      return ev;
+    }
+    co.stop_at_first_collision = true;
+    const CertifyResult cert = certify_path(net, an, o_.path, co);
+    ev.verdict = cert.verdict;
+    if (cert.verdict.status == PathVerdict::Status::Free) {
+      ev.certified_free = true;
+      ev.score = 0;
+      return ev;
+    }
+    // Sampling missed it: a thin collision between samples (or an uncertifiable contact).
+    if (cert.verdict.face_a >= 0) ev.conflicts.emplace_back(cert.verdict.face_a, cert.verdict.face_b);
+    ev.colliding_pairs = 1;
+    ev.score = 0.5;
+    return ev;
+  }
+
+  std::vector<int> start_tree(std::mt19937_64& rng) {
+    std::vector<int> best;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < std::max(1, o_.start_candidates) && !stop(); ++i) {
+      SpanningTreeOptions so;
+      so.seed = rng();
+      so.kind = (i % 4 == 3) ? TreeKind::Random : TreeKind::SteepestEdge;
+      std::vector<int> parent = spanning_tree(mesh_, topo_, so);
+      const Evaluation ev = evaluate(parent);
+      consider(parent, ev, so.seed);
+      if (ev.score < best_score) best_score = ev.score, best = parent;
+      if (ev.certified_free) break;
+    }
+    return best;
+  }
+
+  // Keeps the best net over all workers; the first certified one ends the search.
+  void consider(const std::vector<int>& parent, const Evaluation& ev, std::uint64_t seed) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (found_) return;
+    if (ev.score < best_score_) {
+      best_score_ = ev.score;
+      best_parent_ = parent;
+      best_seed_ = seed;
+      best_pairs_ = ev.colliding_pairs;
+    }
+    if (ev.certified_free) found_ = true;
+    const auto now = Clock::now();
+    if (progress_ && (found_ || now - last_report_ > std::chrono::milliseconds(500))) {
+      last_report_ = now;
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "nets %lld, restarts %lld, best %s %d, %.1f s",
+                    static_cast<long long>(evaluations_.load()), static_cast<long long>(restarts_.load()),
+                    best_score_ >= 500 ? "flat overlaps" : "colliding pairs", best_pairs_, elapsed());
+      const double frac = o_.time_limit_seconds > 0 ? std::min(1.0, elapsed() / o_.time_limit_seconds) : -1;
+      progress_(ProgressEvent{"unfold", found_ ? 1.0 : frac, msg});
+    }
+  }
+
+  void worker(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    while (!stop()) {
+      ++restarts_;
+      std::vector<int> start = start_tree(rng);
+      if (start.empty() || stop()) return;
+      CreaseForest forest(topo_, start);
+      Evaluation cur = evaluate(forest.parent());
+      int stall = 0;
+      double best_here = cur.score;
+      while (!stop() && !cur.certified_free && stall < o_.stall_moves) {
+        if (cur.conflicts.empty()) break;
+        std::uniform_int_distribution<size_t> pick_pair(0, cur.conflicts.size() - 1);
+        const auto [a, b] = cur.conflicts[pick_pair(rng)];
+        const std::vector<int> path = forest.path_edges(a, b);
+        if (path.empty()) {
+          ++stall;
+          continue;
+        }
+        std::uniform_int_distribution<size_t> pick_edge(0, path.size() - 1);
+        CreaseForest next = forest;
+        if (!next.swap_random(path[pick_edge(rng)], rng)) {
+          ++stall;
+          continue;
+        }
+        Evaluation ev = evaluate(next.parent());
+        consider(next.parent(), ev, seed);
+        if (ev.score <= cur.score) {
+          forest = std::move(next);
+          cur = std::move(ev);
+        }
+        if (cur.score < best_here) {
+          best_here = cur.score;
+          stall = 0;
+        } else {
+          ++stall;
+        }
+      }
+    }
+  }
+
+  // Swaps that keep the net certified free and raise its hull-area ratio.
+  void polish() {
+    if (o_.polish_seconds <= 0) return;
+    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(o_.polish_seconds)),
+                                deadline_);
+    std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
+    CreaseForest forest(topo_, best_parent_);
+    double best_ratio = net_quality(build_net(mesh_, topo_, best_parent_), topo_).hull_area_ratio;
+    std::vector<int> creases;
+    while (Clock::now() < until && !(cancel_ && cancel_->cancelled())) {
+      creases.clear();
+      for (int e = 0; e < topo_.num_edges(); ++e)
+        if (forest.is_crease(e)) creases.push_back(e);
+      if (creases.empty()) return;
+      std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
+      CreaseForest next = forest;
+      if (!next.swap_random(creases[pick(rng)], rng)) continue;
+      const Net net = build_net(mesh_, topo_, next.parent());
+      const double ratio = net_quality(net, topo_).hull_area_ratio;
+      if (ratio <= best_ratio) continue;
+      if (!flat_overlaps(net).empty()) continue;
+      CertifyOptions co = o_.certify;
+      if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
+      forest = std::move(next);
+      best_ratio = ratio;
+      best_parent_ = forest.parent();
+      ++evaluations_;
+    }
+  }
+
+  // No single net: cut creases on the paths between colliding faces until the pieces fold
+  // (faces in different pieces never collide: each piece is folded on its own).
+  void split_into_pieces(Net& net) {
+    std::vector<int> parent = net.parent;
+    CertifyOptions co = o_.certify;
+    co.stop_at_first_collision = false;
+    co.max_colliding_pairs = 256;
+    int pieces = static_cast<int>(net.roots().size());
+    while (pieces < o_.max_pieces) {
+      const Net current = build_net(mesh_, topo_, parent);
+      const CertifyResult cr = certify_path(current, o_.path, co);
+      if (cr.verdict.status == PathVerdict::Status::Free || cr.collisions.empty()) break;
+      // The crease whose cut separates the most colliding pairs.
+      CreaseForest forest(topo_, parent);
+      std::vector<int> votes(mesh_.num_faces(), 0);
+      for (const Collision& c : cr.collisions) {
+        std::vector<int> path = forest.path_edges(c.face_a, c.face_b);
+        for (int e : path) {
+          const MeshEdge& me = topo_.edges[e];
+          const int child = parent[me.f0] == me.f1 ? me.f0 : me.f1;
+          ++votes[child];
+        }
+      }
+      const int cut = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+      if (votes[cut] == 0) break;
+      parent[cut] = -1;
+      ++pieces;
+    }
+    net = build_net(mesh_, topo_, parent);
+  }
+
+  const TriangleMesh& mesh_;
+  MeshTopology topo_;
+  const UnfoldOptions& o_;
+  ProgressCallback progress_;
+  const CancelToken* cancel_;
+  Clock::time_point start_, deadline_, last_report_{};
+  std::atomic<bool> found_{false};
+  std::atomic<std::int64_t> evaluations_{0}, restarts_{0};
+  std::mutex mutex_;
+  double best_score_ = std::numeric_limits<double>::infinity();
+  std::vector<int> best_parent_;
+  std::uint64_t best_seed_ = 0;
+  int best_pairs_ = 0;
+};
+
+}  // namespace
+
+UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress,
+                         const CancelToken* cancel) {
+  Search search(mesh, options, progress, cancel);
+  UnfoldResult res = search.run();
+  const MeshTopology topo = build_topology(mesh);
+  res.net.quality = net_quality(res.net, topo).as_map();
+  res.net.seed = options.seed;
+  res.net.verdicts[to_string(options.path)] = res.verdict;
+  return res;
+}
+
+}  // namespace foldkit

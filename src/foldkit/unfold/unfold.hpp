@@ -1,0 +1,53 @@
+// foldkit's own search for nets whose folding path the certified checker proves free.
+//
+// Each worker starts from the best of a few steepest-edge / random-weight trees, then applies
+// edge swaps that re-route the tree around the face pairs that collide (flat overlaps first,
+// then collisions on the path, counted by a cheap sampled pass), accepting moves that do not
+// make the count worse, restarting when stuck. A net with no sampled collision is certified;
+// only a certified-free net ends the search. Workers run on separate threads with seeds
+// seed, seed+1, ...; the first certified net wins and is polished for compactness.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "foldkit/fold/certify_path.hpp"
+#include "foldkit/mesh/triangle_mesh.hpp"
+#include "foldkit/net/net.hpp"
+#include "foldkit/progress.hpp"
+
+namespace foldkit {
+
+struct UnfoldOptions {
+  FoldPath path = FoldPath::Linear;
+  std::uint64_t seed = 1;
+  double time_limit_seconds = 60;  // the best net so far is returned when it runs out
+  int jobs = 2;                    // worker threads
+  int start_candidates = 8;        // trees tried for each (re)start
+  int screening_samples = 24;      // samples of the cheap collision count used as fitness
+  int stall_moves = 300;           // restart after this many moves without improvement
+  double polish_seconds = 1.0;     // after success: swaps that keep the net free and raise its hull-area ratio
+  int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
+  CertifyOptions certify;          // the certified check's tolerances
+};
+
+enum class UnfoldStatus { Found, NotFound, Cancelled };
+const char* to_string(UnfoldStatus s);
+
+struct UnfoldResult {
+  UnfoldStatus status = UnfoldStatus::NotFound;
+  Net net;                       // the certified net, or the best one found (fewest collisions)
+  PathVerdict verdict;           // certified verdict of `net` on options.path
+  double seconds = 0;
+  std::int64_t evaluations = 0;  // nets evaluated, all workers
+  std::int64_t restarts = 0;
+  std::uint64_t winning_seed = 0;  // worker seed that produced `net` (reproduce with --jobs 1)
+  int best_colliding_pairs = 0;    // of `net` (0 when found)
+  int pieces = 1;
+};
+
+// `mesh` must be a closed 2-manifold (several components become several pieces).
+UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options,
+                         const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+
+}  // namespace foldkit
