@@ -1,0 +1,356 @@
+#include "foldkit/simulate/simulate_net.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "foldkit/error.hpp"
+
+namespace foldkit {
+
+const char* to_string(SimulationResult::Status s) {
+  return s == SimulationResult::Status::Completed ? "completed" : "cancelled";
+}
+
+namespace {
+
+btVector3 bt(Vec3 v) { return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z)); }
+Vec3 fk(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+btMatrix3x3 bt_matrix(const double* R) {
+  return btMatrix3x3(btScalar(R[0]), btScalar(R[1]), btScalar(R[2]), btScalar(R[3]), btScalar(R[4]), btScalar(R[5]),
+                     btScalar(R[6]), btScalar(R[7]), btScalar(R[8]));
+}
+
+double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
+  const Vec3 ab = b - a;
+  const double L2 = squared_norm(ab);
+  const double s = L2 > 0 ? std::clamp(dot(p - a, ab) / L2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + s * ab));
+}
+
+// Everything Bullet needs to outlive the world, removed from it in reverse order.
+struct World {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  std::vector<std::unique_ptr<btConvexHullShape>> shapes;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;
+  ~World() {
+    for (auto& h : hinges) world.removeConstraint(h.get());
+    for (auto& b : bodies) world.removeRigidBody(b.get());
+  }
+};
+
+}  // namespace
+
+SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (o.steps < 1) throw UsageError("simulate: steps must be at least 1");
+  if (!(o.thickness_mm > 0)) throw UsageError("simulate: thickness must be positive");
+  if (!(o.density_g_per_cm3 > 0)) throw UsageError("simulate: density must be positive");
+  if (!(o.time_step_s > 0)) throw UsageError("simulate: time step must be positive");
+  if (!(o.fold_fraction > 0 && o.fold_fraction <= 1)) throw UsageError("simulate: fold fraction must be in (0, 1]");
+  if (o.substeps < 1) throw UsageError("simulate: substeps must be at least 1");
+  if (o.keyframe_every < 1) throw UsageError("simulate: keyframe interval must be at least 1");
+  const int nf = net.num_faces();
+  if (nf == 0) throw InputError("", "net has no faces");
+
+  const ArticulatedNet an = make_articulated_net(net, 0.0);
+  std::vector<Rigid> flat;
+  an.pose(FoldPath::Linear, 0.0, flat);
+
+  // Units: Bullet's tolerances suit objects of size ~1-10, so one simulation length unit is a
+  // tenth of the bounding-box diagonal, centred on the box; one mass unit is the mean face mass.
+  const auto& V = net.mesh.vertices;
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (const Vec3& v : V) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+  }
+  const Vec3 c0 = 0.5 * (lo + hi);
+  const double diag = std::max(norm(hi - lo), 1e-9);
+  const double u = diag / 10.0;
+  const double h = 0.5 * o.thickness_mm / u;  // half thickness, simulation units
+  // The hull is inflated by Bullet's margin: keep it a small fraction of the thickness and add
+  // it back when reporting gaps.
+  const double margin = 0.05 * h;
+
+  SimulationResult res;
+  res.time_step_s = o.time_step_s;
+  res.contact_depth_mm = o.contact_depth_mm > 0 ? o.contact_depth_mm : 0.5 * o.thickness_mm;
+  res.ignore_radius_mm = o.ignore_radius_mm > 0 ? o.ignore_radius_mm : std::max(5 * o.thickness_mm, 0.01 * diag);
+
+  std::vector<Vec3> centroid(nf), normal(nf);
+  std::vector<double> mass_g(nf);
+  for (int f = 0; f < nf; ++f) {
+    const Face& t = net.mesh.faces[f];
+    centroid[f] = (1.0 / 3.0) * (V[t[0]] + V[t[1]] + V[t[2]]);
+    const Vec3 n = cross(V[t[1]] - V[t[0]], V[t[2]] - V[t[0]]);
+    normal[f] = normalized(n);
+    mass_g[f] = o.density_g_per_cm3 * 1e-3 * 0.5 * norm(n) * o.thickness_mm;  // g/mm^3 * mm^3
+    res.total_mass_g += mass_g[f];
+  }
+  const double mass_unit = std::max(res.total_mass_g / nf, 1e-30);
+
+  auto W = std::make_unique<World>();
+  btDiscreteDynamicsWorld& world = W->world;
+  world.setGravity(o.gravity ? btVector3(0, 0, btScalar(-9810.0 / u)) : btVector3(0, 0, 0));
+  btContactSolverInfo& si = world.getSolverInfo();
+  si.m_numIterations = o.solver_iterations;
+  si.m_erp = btScalar(o.joint_erp);
+  if (o.randomize_solver_order) {
+    si.m_solverMode |= SOLVER_RANDMIZE_ORDER;
+    W->solver.setRandSeed(static_cast<unsigned long>(o.seed));
+  }
+
+  // Bodies: principal axes of inertia as body frame (Bullet assumes a diagonal inertia tensor).
+  std::vector<btMatrix3x3> principal(nf);  // body frame -> mesh frame
+  std::vector<double> face_mass(nf);
+  std::vector<btVector3> face_inertia(nf);
+  for (int f = 0; f < nf; ++f) {
+    const Face& t = net.mesh.faces[f];
+    const double m = mass_g[f] / mass_unit;
+    face_mass[f] = m;
+    double C[3][3] = {};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = (1.0 / u) * (V[t[k]] - centroid[f]);
+      const double dv[3] = {d.x, d.y, d.z};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) C[i][j] += m / 12.0 * dv[i] * dv[j];
+    }
+    const double nv[3] = {normal[f].x, normal[f].y, normal[f].z};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) C[i][j] += m * (4 * h * h) / 12.0 * nv[i] * nv[j];
+    const double tr = C[0][0] + C[1][1] + C[2][2];
+    btMatrix3x3 I;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) I[i][j] = btScalar((i == j ? tr : 0.0) - C[i][j]);
+    btMatrix3x3 rot;
+    rot.setIdentity();
+    I.diagonalize(rot, btScalar(1e-9), 64);  // I_old = rot * I_diag * rot^T
+    principal[f] = rot;
+    face_inertia[f] = btVector3(I[0][0], I[1][1], I[2][2]);
+
+    auto shape = std::make_unique<btConvexHullShape>();
+    const btMatrix3x3 toBody = rot.transpose();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = (1.0 / u) * (V[t[k]] - centroid[f]);
+      for (double side : {-1.0, 1.0}) shape->addPoint(toBody * bt(d + side * h * normal[f]), false);
+    }
+    shape->recalcLocalAabb();
+    shape->setMargin(btScalar(margin));
+
+    const bool is_root = net.parent[f] < 0;
+    btRigidBody::btRigidBodyConstructionInfo info(is_root ? 0 : btScalar(m), nullptr, shape.get(),
+                                                  is_root ? btVector3(0, 0, 0) : face_inertia[f]);
+    info.m_linearDamping = 0;
+    info.m_angularDamping = 0;
+    info.m_friction = 0;
+    btTransform start;
+    start.setBasis(bt_matrix(flat[f].R) * rot);
+    start.setOrigin(bt((1.0 / u) * (flat[f].apply(centroid[f]) - c0)));
+    info.m_startWorldTransform = start;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setUserIndex(f);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    // Detection only: the faces pass through each other and we record the first contact, which
+    // is what the certified checker decides (a responding contact would jam the motors).
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    world.addRigidBody(body.get());
+    W->shapes.push_back(std::move(shape));
+    W->bodies.push_back(std::move(body));
+  }
+
+  // Face pose (mesh -> world, mm) from its body.
+  auto face_pose = [&](int f) {
+    const btTransform& T = W->bodies[f]->getWorldTransform();
+    const btMatrix3x3 R = T.getBasis() * principal[f].transpose();
+    Rigid r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r.R[3 * i + j] = R[i][j];
+    const Vec3 Rc = r.apply(centroid[f]);  // r.T is still zero here
+    r.T = u * fk(T.getOrigin()) + c0 - Rc;
+    return r;
+  };
+
+  // Subtree inertia about each hinge (flat state) sizes its motor.
+  std::vector<std::vector<int>> children(nf);
+  for (int f = 0; f < nf; ++f)
+    if (net.parent[f] >= 0) children[net.parent[f]].push_back(f);
+  const double T_fold = o.fold_fraction * o.steps * o.time_step_s;
+  const double omega_max = an.max_abs_theta / T_fold;
+
+  struct Hinge {
+    int face;
+    btHingeConstraint* c;
+    double target_bt;  // target in Bullet's angle convention
+    double sign;       // fold convention = sign * Bullet convention
+    double omega;      // motor speed (rad/s)
+  };
+  std::vector<Hinge> hinges;
+  for (int f = 0; f < nf; ++f) {
+    const int p = net.parent[f];
+    if (p < 0) continue;
+    btRigidBody& A = *W->bodies[p];
+    btRigidBody& B = *W->bodies[f];
+    const Vec3 ax = normalized(Vec3{flat[f].R[0] * an.axis_dir[f].x + flat[f].R[1] * an.axis_dir[f].y + flat[f].R[2] * an.axis_dir[f].z,
+                                    flat[f].R[3] * an.axis_dir[f].x + flat[f].R[4] * an.axis_dir[f].y + flat[f].R[5] * an.axis_dir[f].z,
+                                    flat[f].R[6] * an.axis_dir[f].x + flat[f].R[7] * an.axis_dir[f].y + flat[f].R[8] * an.axis_dir[f].z});
+    const Vec3 ap = (1.0 / u) * (flat[f].apply(an.axis_point[f]) - c0);
+    btVector3 z = bt(ax), x, y;
+    btPlaneSpace1(z, x, y);
+    btTransform H;
+    H.setBasis(btMatrix3x3(x.x(), y.x(), z.x(), x.y(), y.y(), z.y(), x.z(), y.z(), z.z()));
+    H.setOrigin(bt(ap));
+    const btTransform fa = A.getWorldTransform().inverse() * H;
+    const btTransform fb = B.getWorldTransform().inverse() * H;
+    auto hc = std::make_unique<btHingeConstraint>(A, B, fa, fb, false);
+    // Target: the child placed as it sits on its parent in the folded model (same mesh->world map).
+    btTransform Bt;
+    Bt.setBasis(bt_matrix(flat[p].R) * principal[f]);
+    Bt.setOrigin(bt((1.0 / u) * (flat[p].apply(centroid[f]) - c0)));
+    const double target_bt = hc->getHingeAngle(A.getWorldTransform(), Bt);
+    const double theta = net.fold_angle[f];
+    if (std::abs(std::abs(target_bt) - std::abs(theta)) > 1e-3)
+      throw InputError("", "face " + std::to_string(f) + ": fold angle does not match the mesh (hinge " +
+                               std::to_string(target_bt) + " vs " + std::to_string(theta) + " rad)");
+    const double sign = (std::abs(theta) > 1e-9 && target_bt * theta < 0) ? -1.0 : 1.0;
+    hc->setLimit(btScalar(std::min(0.0, target_bt)), btScalar(std::max(0.0, target_bt)), 0.9f, 0.3f, 1.0f);
+    // Motor strength: enough impulse per step to bring the whole subtree to full speed at once.
+    double I_sub = 0;
+    std::vector<int> stack{f};
+    while (!stack.empty()) {
+      const int g = stack.back();
+      stack.pop_back();
+      const Vec3 cg = (1.0 / u) * (flat[g].apply(centroid[g]) - c0);
+      const Vec3 r = (cg - ap) - dot(cg - ap, ax) * ax;
+      I_sub += face_mass[g] * squared_norm(r) + face_inertia[g].length();
+      for (int c : children[g]) stack.push_back(c);
+    }
+    const double omega = o.control == FoldPath::Uniform ? omega_max : std::abs(theta) / T_fold;
+    hc->enableAngularMotor(true, 0, btScalar(10.0 * I_sub * std::max(omega_max, 1e-6)));
+    world.addConstraint(hc.get(), true);  // no collision between hinge neighbours
+    hinges.push_back({f, hc.get(), target_bt, sign, omega});
+    res.hinge_face.push_back(f);
+    res.target_deg.push_back(theta * 180.0 / M_PI);
+    W->hinges.push_back(std::move(hc));
+  }
+
+  // Contact filtering data: mesh vertices shared by each pair of faces, and hinge neighbours.
+  auto shared_vertices = [&](int a, int b) {
+    std::vector<int> s;
+    for (int i : net.mesh.faces[a])
+      for (int j : net.mesh.faces[b])
+        if (i == j) s.push_back(i);
+    return s;
+  };
+  std::map<std::pair<int, int>, std::size_t> seen_pairs;
+
+  // The shared hinge clock tau(t): tau = t, or eased as T (x - sin(2 pi x) / (2 pi)), x = t / T.
+  auto clock = [&](double t) {
+    if (!o.smooth_start_stop) return t;
+    const double x = std::min(t / T_fold, 1.0);
+    return T_fold * (x - std::sin(2 * M_PI * x) / (2 * M_PI));
+  };
+  auto record_angles = [&]() {
+    std::vector<double> row(hinges.size());
+    for (std::size_t i = 0; i < hinges.size(); ++i)
+      row[i] = hinges[i].sign * hinges[i].c->getHingeAngle() * 180.0 / M_PI;
+    res.angle_deg.push_back(std::move(row));
+  };
+  std::vector<Rigid> ideal;
+  auto record_keyframe = [&](int step) {
+    std::vector<Rigid> pose(nf);
+    for (int f = 0; f < nf; ++f) pose[f] = face_pose(f);
+    an.pose(o.control, std::min(1.0, clock(step * o.time_step_s) / T_fold), ideal);
+    for (int f = 0; f < nf; ++f)
+      for (int k : net.mesh.faces[f])
+        res.max_path_deviation_mm = std::max(res.max_path_deviation_mm, norm(pose[f].apply(V[k]) - ideal[f].apply(V[k])));
+    res.keyframe_step.push_back(step);
+    res.keyframe_pose.push_back(std::move(pose));
+  };
+  auto detect_contacts = [&](int step) {
+    world.performDiscreteCollisionDetection();
+    btDispatcher* d = world.getDispatcher();
+    for (int m = 0; m < d->getNumManifolds(); ++m) {
+      const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+      int a = pm->getBody0()->getUserIndex(), b = pm->getBody1()->getUserIndex();
+      for (int k = 0; k < pm->getNumContacts(); ++k) {
+        const btManifoldPoint& pt = pm->getContactPoint(k);
+        const double depth = -(pt.getDistance() + 2 * margin) * u;
+        if (depth <= res.contact_depth_mm) continue;
+        Vec3 pa = u * fk(pt.getPositionWorldOnA()) + c0, pb = u * fk(pt.getPositionWorldOnB()) + c0;
+        // Ignore touching at what the faces share in the model (a net vertex they fold around,
+        // or the vertices / edge where a cut closes), on both faces.
+        const std::vector<int> sv = shared_vertices(a, b);
+        if (!sv.empty()) {
+          const Rigid Ra = face_pose(a), Rb = face_pose(b);
+          auto near = [&](const Rigid& R, Vec3 p) {
+            if (sv.size() == 1) return norm(p - R.apply(V[sv[0]])) < res.ignore_radius_mm;
+            return point_segment_distance(p, R.apply(V[sv[0]]), R.apply(V[sv[1]])) < res.ignore_radius_mm;
+          };
+          if (near(Ra, pa) && near(Rb, pb)) continue;
+        }
+        int fa = a, fb = b;
+        if (fa > fb) std::swap(fa, fb);
+        if (seen_pairs.count({fa, fb})) continue;
+        SimContact c{fa, fb, step, depth, 0.5 * (pa + pb)};
+        seen_pairs[{fa, fb}] = res.contacts.size();
+        res.contacts.push_back(c);
+        if (!res.first_contact) res.first_contact = c;
+      }
+    }
+  };
+
+  record_angles();
+  record_keyframe(0);
+  detect_contacts(0);
+  const int report_every = std::max(1, o.steps / 50);
+  for (int step = 1; step <= o.steps; ++step) {
+    if (o.cancel && o.cancel->cancelled()) {
+      res.status = SimulationResult::Status::Cancelled;
+      break;
+    }
+    const double h_sub = o.time_step_s / o.substeps;
+    for (int s = 1; s <= o.substeps; ++s) {
+      const double t_next = clock((step - 1) * o.time_step_s + s * h_sub);
+      for (const Hinge& hg : hinges) {
+        const double goal = std::abs(hg.target_bt);
+        const double ref = std::copysign(std::min(hg.omega * t_next, goal), hg.target_bt);
+        hg.c->setMotorTarget(btScalar(ref), btScalar(h_sub));
+      }
+      world.stepSimulation(btScalar(h_sub), 1, btScalar(h_sub));
+    }
+    res.steps = step;
+    record_angles();
+    if (step % o.keyframe_every == 0 || step == o.steps) record_keyframe(step);
+    detect_contacts(step);
+    if (step % report_every == 0)
+      report(o.progress, "simulate", double(step) / o.steps,
+             "step " + std::to_string(step) + (res.first_contact ? ", contact" : ""));
+  }
+  if (res.keyframe_step.back() != res.steps) record_keyframe(res.steps);
+
+  const std::vector<double>& last = res.angle_deg.back();
+  for (std::size_t i = 0; i < hinges.size(); ++i)
+    res.max_angle_error_deg = std::max(res.max_angle_error_deg, std::abs(last[i] - res.target_deg[i]));
+  res.reached_folded = res.status == SimulationResult::Status::Completed &&
+                       res.max_angle_error_deg <= o.angle_tolerance_deg;
+  for (int f = 0; f < nf; ++f) {
+    const Rigid r = face_pose(f);
+    for (int k : net.mesh.faces[f]) res.max_vertex_error_mm = std::max(res.max_vertex_error_mm, norm(r.apply(V[k]) - V[k]));
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return res;
+}
+
+}  // namespace foldkit
