@@ -102,7 +102,7 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
   int g = 0;
   for (; g < generations; ++g) {
     if (o.stop_when_valid && is_valid(pop[best])) break;
-    if (o.cancel && o.cancel->cancelled()) {
+    if ((o.cancel && o.cancel->cancelled()) || (o.deadline && std::chrono::steady_clock::now() >= *o.deadline)) {
       res.cancelled = true;
       break;
     }

@@ -15,8 +15,10 @@
 // its own RNG stream seeded by hash(seed, g, i), and evaluation is a pure function.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "foldkit/mesh/mesh_topology.hpp"
@@ -38,6 +40,7 @@ struct GeneticOptions {
   std::uint64_t seed = 1;
   int threads = 0;  // evaluation threads; 0 = all cores, 1 = serial (no TBB)
   const CancelToken* cancel = nullptr;
+  std::optional<std::chrono::steady_clock::time_point> deadline;  // stop (cancelled) after this
 };
 
 // Score of a valid (non-overlapping) net; the enhanced unfolder passes β + f̂(features).

@@ -1,0 +1,105 @@
+// foldkit appt MODEL [--nets 40] [--plans 10] [--seed S] [--params PARAMS.json]
+// Average path planning time of arbitrary valid nets vs optimised nets (the paper's Table 2).
+// Without --params the targets are learned first with a bounded `learn` run.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.hpp"
+#include "foldkit/io/atomic_file.hpp"
+#include "foldkit/learn/learn_unfolder.hpp"
+#include "foldkit/learn/measure_appt.hpp"
+#include "model_input.hpp"
+
+namespace foldkit::cli {
+namespace {
+
+struct ApptArgs {
+  std::string model, params, unit = "mm", path = "linear";
+  int nets = 40, plans = 10, population = 400, generations = -1;
+  int learn_unfolders = 8, learn_iterations = 10;
+  double learn_time = 120, plan_time = 10, resolution = PlanOptions{}.resolution_rad;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+nlohmann::json row_json(const ApptRow& r) {
+  return {{"kind", r.kind}, {"nets", r.nets}, {"unfold_failures", r.unfold_failures}, {"plans", r.plans},
+          {"timeouts", r.timeouts}, {"straight_line", r.straight_line}, {"appt_s", r.appt_s},
+          {"mean_foldability", r.mean_foldability}, {"unfold_seconds", r.unfold_seconds}};
+}
+
+CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
+  auto a = std::make_shared<ApptArgs>();
+  auto* cmd = app.add_subcommand("appt", "Average path planning time: arbitrary vs optimised nets (the paper's Table 2)");
+  cmd->add_option("MODEL", a->model, "Model file")->required();
+  cmd->add_option("--nets", a->nets, "Nets per kind")->capture_default_str();
+  cmd->add_option("--plans", a->plans, "Plans per net")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Seed")->capture_default_str();
+  cmd->add_option("--params", a->params, "Learned fitness parameters for the optimised nets (learn --params-out)");
+  cmd->add_option("--path", a->path, "Path the learning optimises when --params is not given")
+      ->check(CLI::IsMember({"linear", "uniform"}))->capture_default_str();
+  cmd->add_option("--learn-unfolders", a->learn_unfolders, "Without --params: unfolders per learning iteration")->capture_default_str();
+  cmd->add_option("--learn-iterations", a->learn_iterations, "Without --params: learning iterations")->capture_default_str();
+  cmd->add_option("--learn-time-limit", a->learn_time, "Without --params: learning time limit (s)")->capture_default_str();
+  cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
+  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")->capture_default_str();
+  cmd->add_option("--plan-time-limit", a->plan_time, "Time limit per plan (s); timeouts count at the limit")->capture_default_str();
+  cmd->add_option("--resolution", a->resolution, "Motion-validation step (rad)")->capture_default_str();
+  cmd->add_option("--unit", a->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print the result as JSON");
+  cmd->callback([a, &ctx]() {
+    TriangleMesh mesh = load_closed_model(a->model, a->unit);
+    ApptOptions o;
+    o.nets = a->nets;
+    o.plans = a->plans;
+    o.seed = a->seed;
+    o.genetic.population = a->population;
+    o.genetic.generations = a->generations;
+    o.plan.time_limit_s = a->plan_time;
+    o.plan.resolution_rad = a->resolution;
+    o.cancel = ctx.cancel;
+    std::string params_source = a->params;
+    if (!a->params.empty()) {
+      o.optimised = params_from_json(read_file(a->params), a->params);
+    } else {
+      LearnOptions lo;
+      lo.path = fold_path_from_string(a->path);
+      lo.unfolders = a->learn_unfolders;
+      lo.iterations = a->learn_iterations;
+      lo.time_limit_s = a->learn_time;
+      lo.genetic = o.genetic;
+      lo.seed = a->seed;
+      lo.cancel = ctx.cancel;
+      const LearnResult lr = learn_unfolder(mesh, lo, stderr_progress(ctx));
+      o.optimised = lr.full.best_params;
+      params_source = std::string("learned here (") + to_string(lr.full.status) + ", " +
+                      std::to_string(lr.full.history.size()) + " iterations, " + std::to_string(lr.seconds) + " s)";
+    }
+    const ApptResult r = measure_appt(mesh, o, stderr_progress(ctx));
+    nlohmann::json target = nlohmann::json::array();
+    for (double t : o.optimised.target) target.push_back(t);
+    nlohmann::json j = {{"model", a->model}, {"faces", mesh.num_faces()}, {"dof", r.dof}, {"seed", a->seed},
+                        {"nets", a->nets}, {"plans", a->plans}, {"plan_time_limit_s", a->plan_time},
+                        {"params", params_source}, {"target", target}, {"arbitrary", row_json(r.arbitrary)},
+                        {"optimised", row_json(r.optimised)}, {"speedup", r.speedup}};
+    if (a->json) {
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect, limit %.1f s per plan\n",
+                  mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->plan_time);
+      std::printf("| model | DoF | arbitrary APPT (s) | optimised APPT (s) | speed-up |\n|---|---|---|---|---|\n");
+      std::printf("| %s-%d | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), mesh.num_faces(), r.dof,
+                  r.arbitrary.appt_s, r.optimised.appt_s, r.speedup);
+      for (const ApptRow* row : {&r.arbitrary, &r.optimised})
+        std::printf("  %-9s: %d nets (%d unfolder failures), %d plans, %d straight-line, %d timeouts, mean f* %.3f\n",
+                    row->kind.c_str(), row->nets, row->unfold_failures, row->plans, row->straight_line, row->timeouts,
+                    row->mean_foldability);
+      std::printf("  optimised targets from %s\n", params_source.c_str());
+    }
+    if (r.cancelled) ctx.exit_code = kInterrupted;
+  });
+});
+
+}  // namespace
+}  // namespace foldkit::cli

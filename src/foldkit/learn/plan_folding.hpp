@@ -1,0 +1,49 @@
+// Continuous foldability with a motion planner (OMPL 1.5): the net as a tree-shaped robot with
+// one revolute joint per crease, configuration space = hinge angles, start = flat (all 0),
+// goal = folded (every hinge at its target). Returns the keyframes and the paper's foldability
+// metric f*(N) = T_check / T_plan (Hao, Kim & Lien 2018, section 3).
+//
+// The straight line (the linear path) is tried first with the motion validator; when it is
+// valid the plan is that line and T_plan = T_check, so f* = 1. Otherwise RRTConnect plans.
+// Motion validation is OMPL's discrete validator: configurations sampled along each segment at
+// `resolution_rad` (L2 in angle space) — a sampled check, not a certificate.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foldkit/net/net.hpp"
+#include "foldkit/progress.hpp"
+
+namespace foldkit {
+
+struct PlanOptions {
+  double time_limit_s = 10;       // planner time per plan
+  double resolution_rad = 0.01;   // motion-validation step (L2 norm over hinge angles)
+  double shrink_relative = 1e-4;  // face shrink (configuration_checker.hpp)
+  double bound_margin_rad = 0.01; // hinges move within [-π + m, π - m]
+  bool try_straight_line = true;
+  bool simplify = true;           // shortcut the found path (after timing; not in T_plan)
+  double simplify_time_s = 1.0;
+  std::uint64_t seed = 1;         // OMPL's global RNG seed, set before every plan
+  const CancelToken* cancel = nullptr;
+};
+
+struct PlanResult {
+  enum class Status { StraightLine, Planned, Timeout, InvalidNet };
+  Status status = Status::Timeout;
+  std::vector<int> hinge_faces;               // face turned by each hinge (keyframe order)
+  std::vector<std::vector<double>> keyframes;  // hinge-angle vectors from flat to folded (rad)
+  double plan_seconds = 0;    // T_plan: straight-line attempt + planner
+  double check_seconds = 0;   // T_check: validating the returned path once
+  double foldability = 0;     // f* = T_check / T_plan (0 when no path)
+  std::int64_t validity_checks = 0;
+  std::string note;
+  bool solved() const { return status == Status::StraightLine || status == Status::Planned; }
+};
+const char* to_string(PlanResult::Status s);
+
+PlanResult plan_folding(const Net& net, const PlanOptions& options = {});
+
+}  // namespace foldkit
