@@ -1,6 +1,7 @@
 // Rendering real layouts: PDF with the DejaVu font embedded, SVG in millimetres, PNG at a dpi.
 #include "foldkit/render/render_layout.hpp"
 
+#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -127,6 +128,32 @@ TEST(RenderLayout, RejectsUnknownExtensionsAndUnwritablePaths) {
   const LayoutResult L = octahedron_layout();
   EXPECT_THROW(render_layout(L, {}, "/tmp/sheet.docx"), UsageError);
   EXPECT_THROW(render_layout(L, {}, "/nonexistent-dir/sheet.pdf"), std::exception);
+}
+
+TEST(RenderLayout, ColorFillsFacesWithTheirColour) {
+  TempDir dir;
+  Net net = test::bfs_net("classic/octahedron.off");
+  net.mesh.face_colors.assign(net.num_faces(), Color{1, 0, 0, 1});
+  const LayoutResult L = layout_net(net);
+  const std::string png = (dir.path / "c.png").string();
+  RenderOptions o;
+  o.dpi = 50;
+  for (bool color : {false, true}) {
+    o.color_faces = color;
+    render_layout(L, o, png);
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    cairo_surface_flush(s);
+    // Sample the centroid of face 0, away from lines and labels near the edges.
+    const auto& t = L.face_points[0];
+    const double px = (t[0].x + t[1].x + t[2].x) / 3 * 50 / 25.4, py = (t[0].y + t[1].y + t[2].y) / 3 * 50 / 25.4;
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const auto* pixel = reinterpret_cast<const uint32_t*>(data + static_cast<int>(py) * stride) + static_cast<int>(px);
+    const uint32_t rgb = *pixel & 0xFFFFFF;
+    EXPECT_EQ(rgb, color ? 0xFF0000u : 0xFFFFFFu) << std::hex << rgb;
+    cairo_surface_destroy(s);
+  }
 }
 
 TEST(PageFilePath, NumbersLaterPages) {
