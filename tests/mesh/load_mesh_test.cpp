@@ -290,7 +290,7 @@ TEST(LoadGltf, UrisOutsideTheModelFolderAreRefused) {
   std::filesystem::create_directories(dir / "model");
   const std::string bin(100, '\0');
   test::write_text(dir / "secret.bin", bin);
-  for (const std::string uri : {std::string("../secret.bin"), (dir / "secret.bin").string(),
+  for (const std::string& uri : {std::string("../secret.bin"), (dir / "secret.bin").string(),
                                 std::string("sub/../../secret.bin")}) {
     test::write_text(dir / "model" / "m.gltf",
                      "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":100,\"uri\":\"" + uri + "\"}]}");

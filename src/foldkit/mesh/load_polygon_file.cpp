@@ -253,42 +253,83 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
   }
 }
 
-// OFF: header "OFF" (maybe with C/N/4/ST prefixes) then "nv nf ne". A corrupt count would make
-// the reader loop that many times, so counts are bounded by what the file can hold.
+// OFF: header "OFF" (maybe with ST/C/N prefixes), then "nv nf ne", then nv vertex lines and
+// nf face lines "n i1 .. in [colour]". OpenMesh's reader loops over whatever counts it reads
+// (a face size of "-2" made it spin for 2^32 rounds, found by fuzz_polygon), so the whole body
+// is checked here line by line: counts, face sizes, indices and coordinates.
 void prescan_off(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
-  std::istringstream in(bytes.substr(0, std::min<size_t>(bytes.size(), 4096)));
-  std::string magic;
-  in >> magic;
+  std::vector<std::pair<int, std::vector<std::string_view>>> lines;  // (line number, tokens)
+  {
+    size_t pos = 0;
+    int no = 0;
+    while (pos < bytes.size()) {
+      size_t end = bytes.find('\n', pos);
+      if (end == std::string::npos) end = bytes.size();
+      std::string_view line(bytes.data() + pos, end - pos);
+      pos = end + 1;
+      ++no;
+      const auto hash = line.find('#');
+      if (hash != std::string_view::npos) line = line.substr(0, hash);
+      auto tok = split_ws(line);
+      if (!tok.empty()) lines.emplace_back(no, std::move(tok));
+    }
+  }
+  if (lines.empty()) throw InputError(where, "not an OFF file (empty)");
+  std::vector<std::string_view> head = lines[0].second;
+  const std::string magic(head[0]);
   if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
     throw InputError(where, "not an OFF file (no OFF header)");
-  bool binary = false;
-  std::string tok;
-  std::vector<long long> counts;
-  while (counts.size() < 3 && in >> tok) {
-    if (tok == "BINARY") {
-      binary = true;
-      continue;
-    }
-    if (tok[0] == '#') {
-      std::string rest;
-      std::getline(in, rest);
-      continue;
-    }
-    long long v;
-    if (!parse_long(tok, v) || v < 0) throw InputError(where, "OFF header: bad count '" + tok.substr(0, 40) + "'");
-    counts.push_back(v);
-  }
-  if (counts.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
-  if (magic.find("4") != std::string::npos || magic.find("n") != std::string::npos)
+  if (magic.find('4') != std::string::npos || magic.find('n') != std::string::npos)
     throw InputError(where, "OFF variant '" + magic + "' (4D or n-dimensional) is not supported");
-  const long long per_vertex = binary ? 12 : 6, per_face = binary ? 16 : 8;
-  if (counts[0] > opt.max_vertices || counts[1] > opt.max_faces)
-    throw InputError(where, "OFF header claims " + std::to_string(counts[0]) + " vertices and " +
-                                std::to_string(counts[1]) + " faces, above the limits");
-  if (counts[0] * per_vertex + counts[1] * per_face > static_cast<long long>(bytes.size()) + 64)
-    throw InputError(where, "OFF header claims " + std::to_string(counts[0]) + " vertices and " +
-                                std::to_string(counts[1]) +
-                                " faces, more than the file can hold (truncated?)");
+  head.erase(head.begin());
+  size_t next = 1;
+  if (!head.empty() && head[0] == "BINARY")
+    throw InputError(where, "binary OFF is not supported (use ASCII OFF, PLY or STL)");
+  if (head.empty()) {
+    if (lines.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
+    head = lines[1].second;
+    next = 2;
+  }
+  long long nv, nf;
+  if (head.size() < 2 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || nv < 0 || nf < 0)
+    throw InputError(where, "OFF header: bad vertex/face counts");
+  if (nv > opt.max_vertices || nf > opt.max_faces)
+    throw InputError(where, "OFF header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                                " faces, above the limits");
+  if (static_cast<long long>(lines.size() - next) < nv + nf)
+    throw InputError(where, "OFF header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                                " faces but the file has only " + std::to_string(lines.size() - next) +
+                                " data lines (truncated?)");
+  for (long long i = 0; i < nv; ++i) {
+    const auto& [no, tok] = lines[next + i];
+    if (tok.size() < 3) throw InputError(where, "line " + std::to_string(no) + ": vertex needs 3 coordinates");
+    for (size_t k = 0; k < tok.size(); ++k) {
+      double d;
+      if (!parse_double(tok[k], d))
+        throw InputError(where, "line " + std::to_string(no) + ": malformed number '" +
+                                    std::string(tok[k].substr(0, 40)) + "'");
+    }
+  }
+  for (long long i = 0; i < nf; ++i) {
+    const auto& [no, tok] = lines[next + nv + i];
+    long long n;
+    if (!parse_long(tok[0], n) || n < 1 || n > 65536)
+      throw InputError(where, "line " + std::to_string(no) + ": bad face size '" + std::string(tok[0].substr(0, 40)) + "'");
+    if (static_cast<long long>(tok.size()) < n + 1)
+      throw InputError(where, "line " + std::to_string(no) + ": face lists fewer than " + std::to_string(n) + " vertices");
+    for (long long k = 1; k <= n; ++k) {
+      long long idx;
+      if (!parse_long(tok[k], idx) || idx < 0 || idx >= nv)
+        throw InputError(where, "line " + std::to_string(no) + ": vertex index '" + std::string(tok[k].substr(0, 40)) +
+                                    "' out of range (" + std::to_string(nv) + " vertices)");
+    }
+    for (size_t k = n + 1; k < tok.size(); ++k) {
+      double d;
+      if (!parse_double(tok[k], d))
+        throw InputError(where, "line " + std::to_string(no) + ": malformed colour value '" +
+                                    std::string(tok[k].substr(0, 40)) + "'");
+    }
+  }
 }
 
 // PLY: OpenMesh's header parser trusts the header's shape (a "property" before any "element"
