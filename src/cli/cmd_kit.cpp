@@ -18,6 +18,9 @@ struct KitArgs {
   std::string kit, out;
   int jobs = 1;
   std::uint64_t seed = 1;
+  std::string unfolder = "search";
+  double time_limit = 60;
+  int max_pieces = 1;
   int population = 400;
   int generations = -1;
 };
@@ -39,6 +42,9 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
   o.paper_templates_dir = root + "/paper";
   o.seed = a.seed;
   o.jobs = a.jobs;
+  o.unfolder = a.unfolder == "genetic" ? KitUnfolder::Genetic : KitUnfolder::Search;
+  o.time_limit_seconds = a.time_limit;
+  o.max_pieces = a.max_pieces;
   o.population = a.population;
   o.generations = a.generations;
   o.cancel = ctx.cancel;
@@ -65,6 +71,13 @@ CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--jobs", a->jobs, "Models made in parallel")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--seed", a->seed, "Kit seed; a model without its own seed gets one derived from it")
       ->capture_default_str();
+  cmd->add_option("--unfolder", a->unfolder,
+                  "search: foldkit's linear-foldability search; genetic: the paper's plain genetic unfolder")
+      ->check(CLI::IsMember({"search", "genetic"}))->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "Search seconds per model when no linearly foldable net is found")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--max-pieces", a->max_pieces, "Search: split a net that does not fold linearly into at most N pieces")
+      ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--population", a->population, "Genetic unfolder population")
       ->check(CLI::Range(2, 100000))->capture_default_str();
   cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: its default)")

@@ -45,7 +45,8 @@ nlohmann::json report_of(const fs::path& dir) {
 
 TEST(KitCommand, GeometryKitEndToEnd) {
   const fs::path out = scratch("geometry");
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\""), 0);
+  // The star has no linearly foldable net, so its search always runs to the time limit.
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\" --time-limit 3"), 0);
   const nlohmann::json r = report_of(out);
   EXPECT_EQ(r["title"], "Geometry solids");
   EXPECT_TRUE(r["all_made"].get<bool>());
@@ -69,14 +70,35 @@ TEST(KitCommand, GeometryKitEndToEnd) {
   EXPECT_EQ(r["models"][6]["name"], "star");
   EXPECT_FALSE(r["models"][6]["linearly_foldable"].get<bool>());
   EXPECT_EQ(r["models"][1]["faces"], 12);  // the cube is below its face target: unchanged
+  // The founding paper's L-28 folds linearly (and uniformly); the search must find such a net.
+  EXPECT_EQ(r["models"][5]["name"], "l-shape");
+  EXPECT_TRUE(r["models"][5]["linearly_foldable"].get<bool>());
+  for (const auto& m : r["models"])
+    EXPECT_EQ(m["unfolder"].get<std::string>().rfind("search", 0), 0u) << m["name"];
+  fs::remove_all(out);
+}
+
+// The founding paper's classroom kit: every organ should get a certified linearly foldable net
+// (the paper's own nets took hours of learning; foldkit's search takes seconds).
+TEST(KitCommand, HumanOrgansKitFoldsLinearly) {
+  const fs::path out = scratch("organs");
+  ASSERT_EQ(run("kit \"" + kKits + "/human-organs.toml\" -o \"" + out.string() + "\" --jobs 2"), 0);
+  const nlohmann::json r = report_of(out);
+  ASSERT_EQ(r["models"].size(), 6u);
+  for (const auto& m : r["models"]) {
+    EXPECT_FALSE(m.contains("error")) << m.dump();
+    EXPECT_TRUE(m["linearly_foldable"].get<bool>()) << m["name"];
+    EXPECT_GE(m["faces"].get<int>(), 150) << m["name"];
+  }
   fs::remove_all(out);
 }
 
 TEST(KitCommand, JobsDoNotChangeTheNets) {
   const fs::path a = scratch("jobs1"), b = scratch("jobs3");
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + a.string() + "\" --jobs 1 --seed 5"), 0);
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + b.string() + "\" --jobs 3 --seed 5"), 0);
-  for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron", "l-shape", "star"}) {
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + a.string() + "\" --jobs 1 --seed 5 --time-limit 2"), 0);
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + b.string() + "\" --jobs 3 --seed 5 --time-limit 2"), 0);
+  // Not the star: with no linearly foldable net its result is the best found when time runs out.
+  for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron", "l-shape"}) {
     const Net na = read_net_file((a / (std::string(name) + ".net.json")).string());
     const Net nb = read_net_file((b / (std::string(name) + ".net.json")).string());
     EXPECT_EQ(na.parent, nb.parent) << name;
@@ -84,7 +106,7 @@ TEST(KitCommand, JobsDoNotChangeTheNets) {
   }
   // A different kit seed gives different model seeds.
   const fs::path c = scratch("seed6");
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + c.string() + "\" --seed 6"), 0);
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + c.string() + "\" --seed 6 --time-limit 1"), 0);
   EXPECT_NE(report_of(a)["models"][0]["seed"], report_of(c)["models"][0]["seed"]);
   fs::remove_all(a);
   fs::remove_all(b);
@@ -107,6 +129,19 @@ TEST(KitCommand, BrokenModelIsReportedAndTheRestMade) {
   EXPECT_NE(r["models"][1]["error"].get<std::string>().find("missing.obj"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "cube.pdf"));
   fs::remove_all(dir);
+}
+
+TEST(KitCommand, GeneticBaselineUnfolder) {
+  const fs::path out = scratch("genetic");
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\" --unfolder genetic"), 0);
+  const nlohmann::json r = report_of(out);
+  EXPECT_TRUE(r["all_made"].get<bool>());
+  for (const auto& m : r["models"]) {
+    EXPECT_EQ(m["unfolder"].get<std::string>().rfind("genetic", 0), 0u) << m["name"];
+    EXPECT_TRUE(m["valid_net"].get<bool>()) << m["name"];
+  }
+  EXPECT_FALSE(r["models"][6]["linearly_foldable"].get<bool>());  // still no star
+  fs::remove_all(out);
 }
 
 TEST(KitCommand, BadKitFileExitsOneWithTheLine) {

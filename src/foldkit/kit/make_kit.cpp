@@ -45,6 +45,9 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
       // Seeds depend only on the kit seed and the model's position, so --jobs never changes
       // the output.
       mo.seed = model.seed ? *model.seed : mix_seed(options.seed, i);
+      mo.unfolder = options.unfolder;
+      mo.time_limit_seconds = options.time_limit_seconds;
+      mo.max_pieces = options.max_pieces;
       mo.population = options.population;
       mo.generations = options.generations;
       mo.unfold_threads = jobs > 1 ? 1 : 0;

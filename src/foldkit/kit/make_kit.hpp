@@ -16,6 +16,9 @@ struct KitOptions {
   std::string paper_templates_dir;  // templates/paper, for the kit's paper name
   std::uint64_t seed = 1;        // models without their own seed get mix_seed(seed, index)
   int jobs = 1;                  // models made in parallel; each unfolds serially when > 1
+  KitUnfolder unfolder = KitUnfolder::Search;
+  double time_limit_seconds = 60;  // search: per model, when no linearly foldable net is found
+  int max_pieces = 1;            // search: split a net with no linear fold into at most this many
   int population = 400;          // genetic unfolder
   int generations = -1;          // -1: the unfolder's default
   const CancelToken* cancel = nullptr;

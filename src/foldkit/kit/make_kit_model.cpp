@@ -13,8 +13,10 @@
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
 #include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/net/flat_overlap.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/render/render_layout.hpp"
+#include "foldkit/unfold/unfold.hpp"
 
 namespace foldkit {
 
@@ -55,18 +57,44 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     const MeshTopology topo = build_topology(simplified.mesh, model.mesh_path);
 
     step(options, model, 0.2, "unfold");
-    GeneticOptions go;
-    go.population = options.population;
-    go.generations = options.generations;
-    go.stop_when_valid = true;  // any overlap-free net; this unfolder does not target foldability
-    go.seed = options.seed;
-    go.threads = options.unfold_threads;
-    go.cancel = options.cancel;
-    GeneticResult unfolded = genetic_unfold(simplified.mesh, topo, go);
-    if (unfolded.cancelled) throw InputError(model.name, "cancelled");
-    Net net = std::move(unfolded.net);
-    r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
-    r.valid_net = unfolded.valid;
+    Net net;
+    std::string unfold_failure;
+    if (options.unfolder == KitUnfolder::Search) {
+      UnfoldOptions uo;
+      uo.path = FoldPath::Linear;
+      uo.seed = options.seed;
+      uo.time_limit_seconds = options.time_limit_seconds;
+      uo.jobs = 1;
+      uo.polish_seconds = 0;
+      uo.max_pieces = options.max_pieces;
+      const UnfoldResult u = unfold_mesh(simplified.mesh, uo, {}, options.cancel);
+      if (u.status == UnfoldStatus::Cancelled) throw InputError(model.name, "cancelled");
+      net = u.net;
+      r.unfolder = "search (unfold/unfold_mesh, linear path)";
+      r.linear = u.verdict;
+      const auto overlaps = flat_overlaps(net);
+      r.valid_net = overlaps.empty();
+      if (!r.valid_net)
+        unfold_failure = "no overlap-free net found in " + std::to_string(options.time_limit_seconds) +
+                         " s (" + std::to_string(overlaps.size()) + " overlapping face pairs)";
+    } else {
+      GeneticOptions go;
+      go.population = options.population;
+      go.generations = options.generations;
+      go.stop_when_valid = true;  // any overlap-free net; this unfolder does not target foldability
+      go.seed = options.seed;
+      go.threads = options.unfold_threads;
+      go.cancel = options.cancel;
+      GeneticResult g = genetic_unfold(simplified.mesh, topo, go);
+      if (g.cancelled) throw InputError(model.name, "cancelled");
+      net = std::move(g.net);
+      r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
+      r.valid_net = g.valid;
+      if (!r.valid_net)
+        unfold_failure = "no overlap-free net found (" + std::to_string(g.overlaps) +
+                         " overlapping face pairs in the best net after " +
+                         std::to_string(g.generations_run) + " generations)";
+    }
     net.source = model.mesh_path;
     net.generator = "kit: " + r.unfolder;
     net.seed = options.seed;
@@ -75,7 +103,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       step(options, model, 0.6, "certify");
       CertifyOptions co;
       co.cancel = options.cancel;
-      r.linear = certify_path(net, FoldPath::Linear, co).verdict;
+      if (options.unfolder == KitUnfolder::Genetic) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
       r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
       net.verdicts["linear"] = r.linear;
       net.verdicts["uniform"] = r.uniform;
@@ -84,9 +112,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     write_net_file(net_path, net);
     r.files.push_back(net_path);
     if (!r.valid_net) {
-      r.error = "no overlap-free net found (" + std::to_string(unfolded.overlaps) +
-                " overlapping face pairs in the best net after " +
-                std::to_string(unfolded.generations_run) + " generations); not laid out";
+      r.error = unfold_failure + "; not laid out";
       r.seconds = elapsed();
       return r;
     }

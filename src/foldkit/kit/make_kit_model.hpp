@@ -3,10 +3,10 @@
 // paths -> lay out at the model's height on the kit's paper -> render the PDF. Writes
 // <dir>/<name>.net.json, <name>.layout.json and <name>.pdf.
 //
-// Unfolding: the linear-foldability search (unfold_mesh, src/foldkit/unfold/) is not in the
-// tree yet, so this uses the founding paper's plain genetic unfolder (learn/genetic_unfolder),
-// which finds an overlap-free net but does not aim for linear foldability; the verdicts say
-// honestly whether the net it found folds linearly / uniformly.
+// Unfolding: foldkit's search for a certified linearly foldable net (unfold_mesh,
+// src/foldkit/unfold/) by default; or the founding paper's plain genetic unfolder
+// (learn/genetic_unfolder), which only looks for an overlap-free net, as a baseline. Either
+// way the verdicts are the certified checker's.
 #pragma once
 
 #include <cstdint>
@@ -20,13 +20,21 @@
 
 namespace foldkit {
 
+enum class KitUnfolder { Search, Genetic };
+
 struct KitModelOptions {
   std::string output_dir;           // must exist
   PaperSize paper;                  // resolved from the kit's paper spec
   std::uint64_t seed = 1;           // unfolding seed (the kit's model seed, or one derived for it)
+  KitUnfolder unfolder = KitUnfolder::Search;
+  // Search (unfold_mesh): one worker and no time-boxed polishing, so that the net depends only
+  // on the seed (several workers race, and polishing stops on the clock). The time limit only
+  // matters for models where no linearly foldable net is found.
+  double time_limit_seconds = 60;
+  int max_pieces = 1;               // > 1: split a net with no linear fold into at most this many
   int population = 400;             // genetic unfolder (the paper's values)
   int generations = -1;             // -1: 200 under 50 faces, 300 otherwise
-  int unfold_threads = 0;           // 0: all cores, 1: serial (when models run in parallel)
+  int unfold_threads = 0;           // genetic: 0 all cores, 1 serial (when models run in parallel)
   const CancelToken* cancel = nullptr;
   ProgressCallback progress;
 };
