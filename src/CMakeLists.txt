@@ -18,7 +18,7 @@ foldkit_area_library(foldkit_learn ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/learn
 # Hinge simulation with Bullet (optional: only when Debian's libbullet-dev is present).
 if(BULLET_FOUND)
   foldkit_area_library(foldkit_simulate ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/simulate
-    foldkit_fold PkgConfig::BULLET)
+    foldkit_fold PkgConfig::BULLET PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 else()
   add_library(foldkit_simulate INTERFACE)
 endif()
