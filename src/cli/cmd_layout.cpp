@@ -76,7 +76,17 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     lo.net_name = std::filesystem::path(a->net).filename().string();
     lo.cancel = ctx.cancel;
     lo.progress = stderr_progress(ctx);
-    const LayoutResult layout = layout_net(net, lo);
+    LayoutResult layout;
+    try {
+      layout = layout_net(net, lo);
+    } catch (const UsageError&) {
+      // layout_net reports Ctrl-C as an error (there is no partial layout worth writing).
+      if (ctx.cancel && ctx.cancel->requested()) {
+        ctx.exit_code = kInterrupted;
+        return;
+      }
+      throw;
+    }
 
     RenderOptions ro;
     ro.dpi = a->dpi;
