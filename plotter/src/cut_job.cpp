@@ -120,7 +120,7 @@ CutJob cut_job_from_layout(const LayoutDocument& layout, int page_number, const 
         job.paths.push_back(std::move(p));
         break;
       case PathOp::Score:
-        if (!options.score) break;
+        if (!options.score || (lp.flat && !options.flat_creases)) break;
         p.tool = score;
         if (material.score_method == ScoreMethod::Perforate) {
           for (auto& d : dashes(lp.points, lp.closed, material.dash_mm, material.gap_mm)) {

@@ -71,6 +71,11 @@ LayoutPath parse_path(const json& jp, const LayoutPage& page, const std::string&
     path.closed = closed->get<bool>();
   }
 
+  if (auto flat = jp.find("flat"); flat != jp.end()) {
+    if (!flat->is_boolean()) throw InputError(where, ctx + ": \"flat\" must be true or false");
+    path.flat = flat->get<bool>();
+  }
+
   auto pts = jp.find("points");
   if (pts == jp.end() || !pts->is_array()) throw InputError(where, ctx + ": missing \"points\" array");
   path.points.reserve(pts->size());

@@ -25,7 +25,9 @@ std::string MockTransport::read(std::chrono::milliseconds) {
 }
 
 TransportStatus MockTransport::status() const {
-  return TransportStatus{!vanished_, true, false, "mock Silhouette (" + options_.device.fg_reply + ")"};
+  std::string model = options_.device.fg_reply;
+  while (!model.empty() && model.back() == ' ') model.pop_back();
+  return TransportStatus{!vanished_, true, false, "mock plotter \"" + model + "\""};
 }
 
 }  // namespace foldkit::plotter

@@ -31,7 +31,7 @@ struct CutArgs {
   std::string layout, page = "all", material = "card-160gsm", device = "auto", transport = "usb";
   std::string output, templates;
   bool dry_run = false, list_devices = false, list_materials = false, draw = false, no_score = false;
-  bool no_optimise = false, feed = false, yes = false;
+  bool no_optimise = false, feed = false, yes = false, skip_flat = false;
   double overcut_mm = 0.5, blade_offset_mm = -1, hpgl_units_per_mm = 40;
   int baud = 9600;
 };
@@ -163,6 +163,7 @@ void run_cut(const CutArgs& a, CommandContext& ctx) {
   CutJobOptions co;
   co.draw = a.draw;
   co.score = !a.no_score;
+  co.flat_creases = !a.skip_flat;
   PlanOptions po;
   po.optimise_order = !a.no_optimise;
   po.overcut_mm = a.overcut_mm;
@@ -260,6 +261,7 @@ CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_flag("--list-materials", a->list_materials, "List material presets");
   cmd->add_flag("--draw", a->draw, "Also draw the layout's draw paths with the pen (material's pen holder)");
   cmd->add_flag("--no-score", a->no_score, "Leave out the creases");
+  cmd->add_flag("--skip-flat-creases", a->skip_flat, "Leave out creases the layout marks flat");
   cmd->add_flag("--no-optimise", a->no_optimise, "Keep the layout's path order");
   cmd->add_option("--overcut", a->overcut_mm, "Overcut on closed cuts, mm")->capture_default_str();
   cmd->add_option("--blade-offset", a->blade_offset_mm, "HPGL drag-knife offset, mm (default: the material's)");

@@ -26,6 +26,8 @@ TEST(LayoutDocument, ReadsTheHandWrittenExample) {
   EXPECT_EQ(doc.pages[0].paths[3].kind, ScoreKind::Mountain);
   EXPECT_EQ(doc.pages[0].paths[4].kind, ScoreKind::Valley);
   EXPECT_EQ(doc.pages[0].paths[5].op, PathOp::Draw);
+  EXPECT_FALSE(doc.pages[0].paths[4].flat);
+  EXPECT_TRUE(doc.pages[0].paths[6].flat);
 }
 
 std::string page_with(const std::string& path_json, const std::string& page_extra = "") {

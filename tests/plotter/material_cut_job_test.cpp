@@ -86,6 +86,11 @@ TEST(CutJob, AssignsToolsFromTheMaterial) {
   EXPECT_EQ(drawn.paths[5].tool.kind, ToolKind::Pen);
   EXPECT_EQ(drawn.paths[5].source_path, 5);
   EXPECT_THROW(cut_job_from_layout(layout, 2, m), UsageError);
+  CutJobOptions no_flat;
+  no_flat.flat_creases = false;
+  const CutJob sharp = cut_job_from_layout(layout, 0, m, no_flat);
+  ASSERT_EQ(sharp.paths.size(), 5u);  // crease 6 is marked flat
+  for (const CutPath& p : sharp.paths) EXPECT_NE(p.source_path, 6);
 }
 
 TEST(CutJob, LowForceScoresWithTheBlade) {

@@ -48,6 +48,7 @@ struct CutJob {
 
 struct CutJobOptions {
   bool score = true;   // include score (crease) paths
+  bool flat_creases = true;  // include creases the layout marks "flat" (barely folded)
   bool draw = false;   // include draw paths (needs a pen in material.pen_holder)
 };
 

@@ -21,6 +21,7 @@ struct LayoutPath {
   PathOp op = PathOp::Cut;
   ScoreKind kind = ScoreKind::None;  // Mountain or Valley for score paths, None otherwise
   bool closed = false;               // the last point joins the first (first not repeated)
+  bool flat = false;                 // score only: a crease flatter than the layout's threshold
   std::vector<Vec2> points;          // mm on the page
 };
 
