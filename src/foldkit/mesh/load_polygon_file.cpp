@@ -285,14 +285,17 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   size_t next = 1;
   if (!head.empty() && head[0] == "BINARY")
     throw InputError(where, "binary OFF is not supported (use ASCII OFF, PLY or STL)");
-  if (head.empty()) {
-    if (lines.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
-    head = lines[1].second;
-    next = 2;
-  }
-  long long nv, nf;
-  if (head.size() < 2 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || nv < 0 || nf < 0)
-    throw InputError(where, "OFF header: bad vertex/face counts");
+  // OpenMesh expects the counts on their own line ("OFF 0 0" on one line made it loop, found
+  // by fuzz_polygon), all three of them.
+  if (!head.empty()) throw InputError(where, "OFF header: the counts must be on the line after 'OFF'");
+  if (lines.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
+  head = lines[1].second;
+  next = 2;
+  long long nv, nf, ne;
+  if (head.size() != 3 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || !parse_long(head[2], ne) ||
+      nv < 0 || nf < 0 || ne < 0)
+    throw InputError(where, "OFF header: bad counts line (expected 'vertices faces edges')");
+  if (nv < 3 || nf < 1) throw InputError(where, "OFF file has no faces");
   if (nv > opt.max_vertices || nf > opt.max_faces)
     throw InputError(where, "OFF header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                                 " faces, above the limits");
