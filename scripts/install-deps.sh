@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of foldkit from Debian 12 packages (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends \
+  cmake ninja-build g++ pkg-config git ca-certificates \
+  libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcgal-dev libgmp-dev libmpfr-dev \
+  libeigen3-dev libcli11-dev libtbb-dev libtomlplusplus-dev \
+  libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev \
+  libcairo2-dev fonts-dejavu-core poppler-utils \
+  libusb-1.0-0-dev umockdev libumockdev-dev \
+  libbullet-dev \
+  googletest libgtest-dev libgmock-dev libbenchmark-dev \
+  clang libclang-rt-14-dev
