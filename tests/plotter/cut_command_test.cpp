@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 
+#include "foldkit/plotter/decode_gpgl.hpp"
 #include "test_helpers.hpp"
 
 namespace foldkit::plotter {
@@ -103,6 +106,49 @@ TEST_F(CutCommand, ListsDevicesAndMaterials) {
   const CliRun m = run("--list-materials");
   EXPECT_EQ(m.code, 0);
   EXPECT_THAT(m.output, HasSubstr("copy-paper-80gsm"));
+}
+
+// The whole chain: model -> net -> layout -> cut job bytes -> decoded strokes == layout paths.
+TEST_F(CutCommand, LayoutThenCutDecodesBackToTheLayout) {
+  const std::string bin = FOLDKIT_BINARY;
+  const std::string net = (dir_ / "cube.net.json").string(), pdf = (dir_ / "cube.pdf").string();
+  const std::string model = std::string(FOLDKIT_SHARED_MODELS) + "/classic/cube.off";
+  ASSERT_EQ(std::system((bin + " net " + model + " -o " + net + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((bin + " layout " + net + " -o " + pdf + " --height 60 >/dev/null 2>&1").c_str()), 0);
+  const std::string layout_path = (dir_ / "cube.layout.json").string();
+  const LayoutDocument layout = read_layout_file(layout_path);
+  const std::string job = (dir_ / "cube.gpgl").string();
+  const CliRun r = run(layout_path + " --page 1 --overcut 0 -o " + job);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const DecodedGpgl d = decode_gpgl(read_file(job));
+  const LayoutPage& page = layout.pages[0];
+  ASSERT_EQ(d.strokes.size(), page.paths.size() - std::count_if(page.paths.begin(), page.paths.end(), [](const LayoutPath& p) {
+                                 return p.op == PathOp::Draw;
+                               }));
+  int cuts = 0;
+  for (const LayoutPath& lp : page.paths) {
+    if (lp.op == PathOp::Draw) continue;
+    cuts += lp.op == PathOp::Cut;
+    bool found = false;
+    for (const DecodedStroke& s : d.strokes) {
+      if (s.points.size() != lp.points.size() + (lp.closed ? 1 : 0)) continue;
+      bool all = true;
+      for (const Vec2& p : lp.points) {
+        bool hit = false;
+        for (const Vec2& q : s.points) hit = hit || norm(p - q) <= 0.0354;  // half a device unit (0.05 mm) on each axis
+        all = all && hit;
+      }
+      if (all && s.holder == (lp.op == PathOp::Cut ? 1 : 2)) found = true;
+    }
+    EXPECT_TRUE(found) << to_string(lp.op) << " path at " << lp.points[0].x << ", " << lp.points[0].y;
+  }
+  EXPECT_GE(cuts, 1);
+  // Creases before every cut.
+  bool cutting = false;
+  for (const DecodedStroke& s : d.strokes) {
+    if (s.holder == 1) cutting = true;
+    EXPECT_FALSE(cutting && s.holder == 2) << "crease after a cut";
+  }
 }
 
 }  // namespace
