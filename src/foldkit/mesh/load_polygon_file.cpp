@@ -10,6 +10,7 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstdint>
@@ -346,6 +347,12 @@ bool ply_scalar_type(std::string_view t) {
   return false;
 }
 
+bool plain_name(std::string_view t) {
+  return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
 void prescan_ply(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
   if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
     throw InputError(where, "not a PLY file (no 'ply' header line)");
@@ -366,12 +373,14 @@ void prescan_ply(const std::string& bytes, const std::string& where, const LoadO
     if (line_no == 1) continue;  // "ply"
     if (tok[0] == "comment" || tok[0] == "obj_info") continue;
     if (tok[0] == "format") {
-      if (tok.size() != 3 || (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
+      // OpenMesh parses the version as a number and spun on "glt1.0" (found by fuzz_polygon).
+      if (tok.size() != 3 || tok[2] != "1.0" ||
+          (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian"))
         throw bad("unknown format '" + std::string(trim(line)).substr(0, 60) + "'");
       have_format = true;
     } else if (tok[0] == "element") {
       long long n;
-      if (tok.size() != 3 || !parse_long(tok[2], n) || n < 0)
+      if (tok.size() != 3 || !plain_name(tok[1]) || !parse_long(tok[2], n) || n < 0)
         throw bad("bad element line '" + std::string(trim(line)).substr(0, 60) + "'");
       if ((tok[1] == "vertex" && n > opt.max_vertices) || (tok[1] == "face" && n > opt.max_faces))
         throw InputError(where, "PLY header claims " + std::to_string(n) + " " + std::string(tok[1]) +
@@ -382,8 +391,9 @@ void prescan_ply(const std::string& bytes, const std::string& where, const LoadO
       have_element = true;
     } else if (tok[0] == "property") {
       if (!have_element) throw bad("property before any element");
-      const bool list = tok.size() == 5 && tok[1] == "list" && ply_scalar_type(tok[2]) && ply_scalar_type(tok[3]);
-      const bool scalar = tok.size() == 3 && ply_scalar_type(tok[1]);
+      const bool list = tok.size() == 5 && tok[1] == "list" && ply_scalar_type(tok[2]) && ply_scalar_type(tok[3]) &&
+                        plain_name(tok[4]);
+      const bool scalar = tok.size() == 3 && ply_scalar_type(tok[1]) && plain_name(tok[2]);
       if (!list && !scalar) throw bad("bad property line '" + std::string(trim(line)).substr(0, 60) + "'");
     } else {
       throw bad("unknown keyword '" + std::string(tok[0]).substr(0, 40) + "'");
