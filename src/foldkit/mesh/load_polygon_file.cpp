@@ -356,8 +356,12 @@ bool plain_name(std::string_view t) {
 void prescan_ply(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
   if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
     throw InputError(where, "not a PLY file (no 'ply' header line)");
-  const auto end = bytes.find("end_header");
-  if (end == std::string::npos) throw InputError(where, "PLY header has no end_header");
+  // "end_header" must be a line of its own: OpenMesh spun on "end_header\0..." (fuzz_polygon).
+  const auto end = bytes.find("\nend_header");
+  if (end == std::string::npos) throw InputError(where, "PLY header has no end_header line");
+  const std::size_t after = end + 11;
+  if (!(bytes.compare(after, 1, "\n") == 0 || bytes.compare(after, 2, "\r\n") == 0))
+    throw InputError(where, "PLY header: end_header must end its line");
   std::istringstream in(bytes.substr(0, end));
   std::string line;
   long long total = 0;
