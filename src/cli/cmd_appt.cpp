@@ -89,7 +89,7 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
       std::printf("APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect, limit %.1f s per plan\n",
                   mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->plan_time);
       std::printf("| model | DoF | arbitrary APPT (s) | optimised APPT (s) | speed-up |\n|---|---|---|---|---|\n");
-      std::printf("| %s-%d | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), mesh.num_faces(), r.dof,
+      std::printf("| %s | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), r.dof,
                   r.arbitrary.appt_s, r.optimised.appt_s, r.speedup);
       for (const ApptRow* row : {&r.arbitrary, &r.optimised})
         std::printf("  %-9s: %d nets (%d unfolder failures), %d plans, %d straight-line, %d timeouts, mean f* %.3f\n",
