@@ -92,6 +92,15 @@ class Certifier {
     theta_sum_.resize(n_);
     lambda_sum_.resize(n_);
     world_.resize(n_);
+    omega_.resize(n_);
+    v0_.resize(n_);
+    piece_root_.resize(n_);
+    for (int f : an.order) piece_root_[f] = an.parent[f] < 0 ? f : piece_root_[an.parent[f]];
+    if (path == FoldPath::Uniform && an.max_abs_theta > 0) {
+      for (int f = 0; f < n_; ++f)
+        if (an.parent[f] >= 0) stop_times_.push_back(std::abs(an.theta[f]) / an.max_abs_theta);
+      std::sort(stop_times_.begin(), stop_times_.end());
+    }
     axis_point_.resize(n_);
     axis_dir_.resize(n_);
     centre_.resize(n_);
@@ -220,11 +229,20 @@ class Certifier {
   void prepare(double t0, double t1) {
     const double tm = 0.5 * (t0 + t1);
     an_.pose(path_, tm, world_);
+    // Joint rates are constant on the interval unless a uniform-path hinge stops inside it;
+    // only then does the first-order (velocity) bound below apply.
+    rates_constant_ = true;
+    if (path_ == FoldPath::Uniform) {
+      auto it = std::upper_bound(stop_times_.begin(), stop_times_.end(), t0);
+      rates_constant_ = it == stop_times_.end() || *it >= t1;
+    }
     for (int f : an_.order) {
       const int p = an_.parent[f];
       if (p < 0) {
         theta_sum_[f] = 0;
         lambda_sum_[f] = 0;
+        omega_[f] = Vec3{};
+        v0_[f] = Vec3{};
       } else {
         const double w = an_.rate(path_, f, t0, t1);
         theta_sum_[f] = theta_sum_[p] + w;
@@ -239,8 +257,23 @@ class Certifier {
         axis_point_[f] = m.apply(an_.axis_point[f]);
         axis_dir_[f] = Vec3{m.R[0] * d.x + m.R[1] * d.y + m.R[2] * d.z, m.R[3] * d.x + m.R[4] * d.y + m.R[5] * d.z,
                             m.R[6] * d.x + m.R[7] * d.y + m.R[8] * d.z};
+        // Twist (angular velocity, velocity at the origin) relative to the root: velocities of
+        // the hinge chain add up. The hinge angle is (s - 1) theta, so its rate is theta * ds/dt.
+        const double signed_rate = an_.theta[f] >= 0 ? an_.rate(path_, f, t0, t1) : -an_.rate(path_, f, t0, t1);
+        omega_[f] = omega_[p] + signed_rate * axis_dir_[f];
+        v0_[f] = v0_[p] - signed_rate * cross(axis_dir_[f], axis_point_[f]);
       }
     }
+  }
+
+  // Displacement bound of f's points relative to ancestor `anc` over [tm - h, tm + h] when the
+  // joint rates are constant: |v(tm)| h + (Theta V) h^2, with v the exact velocity of f's corners
+  // at the midpoint (twist difference) and 2 Theta V a bound on their acceleration.
+  double taylor_displacement(int f, int anc, const Triangle3& posed, double h) const {
+    const Vec3 w = omega_[f] - omega_[anc], c = v0_[f] - v0_[anc];
+    double v = 0;
+    for (const Vec3& q : posed) v = std::max(v, norm(cross(w, q) + c));
+    return v * h + (theta_sum_[f] - theta_sum_[anc]) * relative_speed(f, anc) * h * h;
   }
 
   // Speed bound of face f's points relative to ancestor `anc` on the current interval:
@@ -301,7 +334,10 @@ class Certifier {
       const double gap = arc_gap(u1, w1, u2, w2) - 1e-12;
       if (gap <= 0) return Outcome::Collides;
       const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
-      return gap > omega * h ? Outcome::Free : Outcome::Open;
+      if (gap > omega * h) return Outcome::Free;
+      if (!rates_constant_) return Outcome::Open;
+      // Relative rotation angle over the interval: |w_rel(tm)| h + Theta^2 h^2 / 2.
+      return gap > norm(omega_[p.a] - omega_[p.b]) * h + 0.5 * omega * omega * h * h ? Outcome::Free : Outcome::Open;
     }
     const double v = relative_speed(p.a, p.c) + relative_speed(p.b, p.c);
     // Bounding spheres first: most candidate pairs are settled without a triangle distance.
@@ -314,6 +350,10 @@ class Certifier {
     const double d = triangle_distance(wa, wb) - margin_;
     if (d <= tol_) return Outcome::Collides;
     if (d - tol_ > v * h) return Outcome::Free;
+    if (rates_constant_) {
+      const Triangle3 pa = transform(world_[p.a], an_.rest[p.a]), pb = transform(world_[p.b], an_.rest[p.b]);
+      if (d - tol_ > taylor_displacement(p.a, p.c, pa, h) + taylor_displacement(p.b, p.c, pb, h)) return Outcome::Free;
+    }
     // The chain bound is loose for faces far apart in the tree; bound each hinge's lever arm
     // by the face's actual distance from that hinge's axis instead.
     const double vt = lever_speed(p.a, p.c, h) + lever_speed(p.b, p.c, h);
@@ -351,7 +391,9 @@ class Certifier {
     boxes_.resize(n_);
     for (int f = 0; f < n_; ++f) {
       const Triangle3 t = transform(world_[f], an_.rest[f]);
-      const double r = speed_[f] * h + tol_ + margin_;
+      const int root = an_.order.empty() ? f : piece_root_[f];
+      const double move = rates_constant_ ? std::min(speed_[f] * h, taylor_displacement(f, root, t, h)) : speed_[f] * h;
+      const double r = move + tol_ + margin_;
       auto lo = [&](double a, double b, double c) { return static_cast<float>(std::min({a, b, c}) - r); };
       auto hi = [&](double a, double b, double c) { return static_cast<float>(std::max({a, b, c}) + r); };
       // Boxes are floats for a cache-friendly sweep: pad by far more than float rounding.
@@ -456,6 +498,10 @@ class Certifier {
   std::vector<double> theta_sum_, lambda_sum_, speed_;
   std::vector<Rigid> world_;
   std::vector<Vec3> axis_point_, axis_dir_;  // posed hinge axes of the current interval
+  std::vector<Vec3> omega_, v0_;             // twist of each face relative to its root, at the midpoint
+  std::vector<int> piece_root_;
+  std::vector<double> stop_times_;           // uniform path: when each hinge stops (sorted)
+  bool rates_constant_ = true;
   std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
