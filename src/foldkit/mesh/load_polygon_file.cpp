@@ -317,7 +317,9 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   for (long long i = 0; i < nf; ++i) {
     const auto& [no, tok] = lines[next + nv + i];
     long long n;
-    if (!parse_long(tok[0], n) || n < 1 || n > 65536)
+    // Faces of fewer than 3 corners made OpenMesh's reader spin (fuzz_polygon); they are no
+    // polygons anyway.
+    if (!parse_long(tok[0], n) || n < 3 || n > 65536)
       throw InputError(where, "line " + std::to_string(no) + ": bad face size '" + std::string(tok[0].substr(0, 40)) + "'");
     if (static_cast<long long>(tok.size()) < n + 1)
       throw InputError(where, "line " + std::to_string(no) + ": face lists fewer than " + std::to_string(n) + " vertices");
@@ -327,6 +329,8 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
         throw InputError(where, "line " + std::to_string(no) + ": vertex index '" + std::string(tok[k].substr(0, 40)) +
                                     "' out of range (" + std::to_string(nv) + " vertices)");
     }
+    if (tok.size() > static_cast<size_t>(n) + 5)
+      throw InputError(where, "line " + std::to_string(no) + ": too many values after the face's indices");
     for (size_t k = n + 1; k < tok.size(); ++k) {
       double d;
       if (!parse_double(tok[k], d))
