@@ -5,7 +5,7 @@ foldkit_area_library(foldkit_mesh ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/mesh
 foldkit_area_library(foldkit_net ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/net
   foldkit_mesh nlohmann_json::nlohmann_json CGAL::CGAL)
 foldkit_area_library(foldkit_fold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/fold
-  foldkit_net foldkit_ompl_deps TBB::tbb)
+  foldkit_net foldkit_ompl_deps TBB::tbb nlohmann_json::nlohmann_json)
 # OMPL has no CMake targets (see ../shared/docs/dependencies.md); its Boost deps are undeclared.
 foldkit_area_library(foldkit_ompl_deps ${CMAKE_CURRENT_SOURCE_DIR}/none
   ${OMPL_LIBRARIES} Boost::filesystem Boost::serialization Boost::system)

@@ -15,7 +15,7 @@ endfunction()
 
 foldkit_area_tests(mesh foldkit_mesh)
 foldkit_area_tests(net foldkit_net)
-foldkit_area_tests(fold foldkit_fold CGAL::CGAL)
+foldkit_area_tests(fold foldkit_fold foldkit_mesh CGAL::CGAL TinyGLTF::TinyGLTF)
 foldkit_area_tests(unfold foldkit_unfold)
 foldkit_area_tests(learn foldkit_learn)
 foldkit_area_tests(simulate foldkit_simulate)

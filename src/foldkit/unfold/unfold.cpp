@@ -133,7 +133,7 @@ class Search {
     return ev;
   }
 
-  std::vector<int> start_tree(std::mt19937_64& rng) {
+  std::vector<int> start_tree(std::mt19937_64& rng, std::uint64_t worker_seed) {
     std::vector<int> best;
     double best_score = std::numeric_limits<double>::infinity();
     for (int i = 0; i < std::max(1, o_.start_candidates) && !stop(); ++i) {
@@ -142,7 +142,7 @@ class Search {
       so.kind = (i % 4 == 3) ? TreeKind::Random : TreeKind::SteepestEdge;
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
       const Evaluation ev = evaluate(parent);
-      consider(parent, ev, so.seed);
+      consider(parent, ev, worker_seed);
       if (ev.score < best_score) best_score = ev.score, best = parent;
       if (ev.certified_free) break;
     }
@@ -176,7 +176,7 @@ class Search {
     std::mt19937_64 rng(seed);
     while (!stop()) {
       ++restarts_;
-      std::vector<int> start = start_tree(rng);
+      std::vector<int> start = start_tree(rng, seed);
       if (start.empty() || stop()) return;
       CreaseForest forest(topo_, start);
       Evaluation cur = evaluate(forest.parent());
