@@ -223,7 +223,8 @@ class Search {
     CreaseForest forest(topo_, best_parent_);
     double best_ratio = net_quality(build_net(mesh_, topo_, best_parent_), topo_).hull_area_ratio;
     std::vector<int> creases;
-    while (Clock::now() < until && !(cancel_ && cancel_->cancelled())) {
+    int since_improvement = 0;
+    while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) && since_improvement++ < o_.polish_attempts) {
       creases.clear();
       for (int e = 0; e < topo_.num_edges(); ++e)
         if (forest.is_crease(e)) creases.push_back(e);
@@ -238,6 +239,7 @@ class Search {
       CertifyOptions co = o_.certify;
       if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
       forest = std::move(next);
+      since_improvement = 0;
       best_ratio = ratio;
       best_parent_ = forest.parent();
       ++evaluations_;

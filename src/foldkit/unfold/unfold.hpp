@@ -27,6 +27,7 @@ struct UnfoldOptions {
   int screening_samples = 24;      // samples of the cheap collision count used as fitness
   int stall_moves = 300;           // restart after this many moves without improvement
   double polish_seconds = 1.0;     // after success: swaps that keep the net free and raise its hull-area ratio
+  int polish_attempts = 200;       // ... stopping after this many swaps in a row that do not
   int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
   CertifyOptions certify;          // the certified check's tolerances
 };
