@@ -278,7 +278,12 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   if (lines.empty()) throw InputError(where, "not an OFF file (empty)");
   std::vector<std::string_view> head = lines[0].second;
   const std::string magic(head[0]);
-  if (magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+  // The file must start with the keyword itself: OpenMesh looks for "OFF" anywhere in the first
+  // line and then misreads garbage before it (fuzz_polygon hang).
+  const bool known = magic == "OFF" || magic == "COFF" || magic == "NOFF" || magic == "CNOFF" ||
+                     magic == "STOFF" || magic == "STCOFF" || magic == "STNOFF" || magic == "STCNOFF" ||
+                     magic == "4OFF" || magic == "nOFF";
+  if (!known || bytes.compare(0, magic.size(), magic) != 0)
     throw InputError(where, "not an OFF file (no OFF header)");
   if (magic.find('4') != std::string::npos || magic.find('n') != std::string::npos)
     throw InputError(where, "OFF variant '" + magic + "' (4D or n-dimensional) is not supported");
@@ -304,6 +309,9 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
     throw InputError(where, "OFF header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
                                 " faces but the file has only " + std::to_string(lines.size() - next) +
                                 " data lines (truncated?)");
+  if (static_cast<long long>(lines.size() - next) > nv + nf)
+    throw InputError(where, "line " + std::to_string(lines[next + nv + nf].first) +
+                                ": data after the last face (counts in the header are wrong?)");
   for (long long i = 0; i < nv; ++i) {
     const auto& [no, tok] = lines[next + i];
     if (tok.size() < 3) throw InputError(where, "line " + std::to_string(no) + ": vertex needs 3 coordinates");
@@ -329,8 +337,12 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
         throw InputError(where, "line " + std::to_string(no) + ": vertex index '" + std::string(tok[k].substr(0, 40)) +
                                     "' out of range (" + std::to_string(nv) + " vertices)");
     }
-    if (tok.size() > static_cast<size_t>(n) + 5)
-      throw InputError(where, "line " + std::to_string(no) + ": too many values after the face's indices");
+    // After the indices only a colour (RGB or RGBA) may follow: OpenMesh reads faces as a token
+    // stream, so stray values would shift every later face (fuzz_polygon hang).
+    const size_t extra = tok.size() - static_cast<size_t>(n) - 1;
+    if (extra != 0 && extra != 3 && extra != 4)
+      throw InputError(where, "line " + std::to_string(no) + ": " + std::to_string(extra) +
+                                  " values after the face's indices (only an RGB or RGBA colour may follow)");
     for (size_t k = n + 1; k < tok.size(); ++k) {
       double d;
       if (!parse_double(tok[k], d))
