@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -29,7 +30,20 @@ CommandRegistrar::CommandRegistrar(int order, CommandSetup setup) {
 
 ProgressCallback stderr_progress(const CommandContext& ctx) {
   const bool tty = ctx.stderr_is_terminal;
-  return [tty](const ProgressEvent& e) {
+  // Throttled: a terminal line is redrawn at most 10 times a second, a log gets at most one
+  // line a second per stage (plus the first and the last).
+  struct State {
+    std::string stage;
+    std::chrono::steady_clock::time_point last{};
+  };
+  auto state = std::make_shared<State>();
+  return [tty, state](const ProgressEvent& e) {
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = e.fraction >= 1.0;
+    const auto gap = tty ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+    if (e.stage == state->stage && !last && now - state->last < gap) return;
+    state->stage = e.stage;
+    state->last = now;
     std::string line = e.stage;
     if (e.fraction >= 0) {
       const int width = 20;
@@ -41,7 +55,7 @@ ProgressCallback stderr_progress(const CommandContext& ctx) {
       std::fprintf(stderr, "\r\033[K%s", line.c_str());
     else
       std::fprintf(stderr, "%s\n", line.c_str());
-    if (tty && e.fraction >= 1.0) std::fprintf(stderr, "\n");
+    if (tty && last) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   };
 }

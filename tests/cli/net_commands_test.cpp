@@ -1,0 +1,123 @@
+// The net, check, unfold and export commands as a user runs them: exit codes, messages, files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "foldkit/net/net_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun run(const std::string& args) {
+  const std::string err_path = ::testing::TempDir() + "/stderr.txt";
+  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_path;
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+std::string model(const std::string& rel) { return std::string(FOLDKIT_SHARED_MODELS) + "/" + rel; }
+std::string example(const std::string& rel) { return std::string(FOLDKIT_SOURCE_DIR) + "/examples/" + rel; }
+std::string tmp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+TEST(NetCommand, WritesANetThatCheckReads) {
+  const std::string net = tmp("octa.net.json");
+  const CliRun r = run("net " + example("geometry/octahedron.off") + " --tree bfs -o " + net);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const foldkit::Net n = foldkit::read_net_file(net);
+  EXPECT_EQ(n.num_faces(), 8);
+  const CliRun c = run("check " + net + " --json");
+  EXPECT_EQ(c.code, 0) << c.out << c.err;  // every octahedron BFS net folds
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["verdicts"]["linear"]["status"], "free");
+  EXPECT_EQ(j["verdicts"]["uniform"]["status"], "free");
+}
+
+TEST(CheckCommand, ExitsThreeWhenThePathCollides) {
+  const std::string net = tmp("bunny-bfs.net.json");
+  if (!fs::exists(model("paper/bunny-128.off"))) GTEST_SKIP();
+  ASSERT_EQ(run("net " + model("paper/bunny-128.off") + " -o " + net).code, 0);
+  const CliRun c = run("check " + net + " --path linear");
+  EXPECT_EQ(c.code, 3);
+  EXPECT_NE(c.out.find("collides"), std::string::npos);
+  EXPECT_NE(c.out.find("flat layout overlaps"), std::string::npos);
+}
+
+TEST(CheckCommand, BadInputExitsOneNamingTheFile) {
+  const std::string bad = tmp("broken.net.json");
+  std::ofstream(bad) << "{\"vertices\": 3}";
+  const CliRun c = run("check " + bad);
+  EXPECT_EQ(c.code, 1);
+  EXPECT_NE(c.err.find(bad), std::string::npos) << c.err;
+  EXPECT_EQ(run("check " + tmp("missing.net.json")).code, 1);
+  EXPECT_EQ(run("check " + bad + " --path sideways").code, 2);
+}
+
+TEST(UnfoldCommand, FindsACertifiedNetAndRecordsSeedTimeAndVerdict) {
+  const std::string net = tmp("l.net.json");
+  const CliRun r = run("unfold " + example("geometry/l-shape.off") + " --seed 3 --time-limit 30 -o " + net);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("unfold"), std::string::npos);  // progress on stderr
+  const auto j = nlohmann::json::parse(std::ifstream(net));
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["verdicts"]["linear"]["status"], "free");
+  EXPECT_GT(j["extras"]["unfold"]["seconds"].get<double>(), 0);
+  EXPECT_TRUE(j["quality"].contains("hull_area_ratio"));
+  EXPECT_EQ(run("check " + net + " --path linear").code, 0);
+}
+
+TEST(UnfoldCommand, StarReportsNoSingleNetAndKeepsEarlierOutputOnBadInput) {
+  if (!fs::exists(model("classic/star.off"))) GTEST_SKIP();
+  const std::string net = tmp("star.net.json");
+  const CliRun r = run("unfold " + model("classic/star.off") + " --time-limit 1 -o " + net);
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.out.find("no single linear-foldable net"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(net));  // the best net is written with its first collision
+  const auto j = nlohmann::json::parse(std::ifstream(net));
+  EXPECT_EQ(j["verdicts"]["linear"]["status"], "collides");
+  EXPECT_TRUE(j["verdicts"]["linear"].contains("first_collision"));
+  // A failing run leaves the earlier output untouched.
+  const auto before = fs::last_write_time(net);
+  const std::string empty = tmp("empty.obj");
+  std::ofstream(empty).close();
+  EXPECT_EQ(run("unfold " + empty + " -o " + net).code, 1);
+  EXPECT_EQ(fs::last_write_time(net), before);
+}
+
+TEST(ExportCommand, WritesFoldAndGltf) {
+  const std::string net = tmp("cube.net.json");
+  ASSERT_EQ(run("net " + example("geometry/cube.off") + " -o " + net).code, 0);
+  ASSERT_EQ(run("export " + net + " -o " + tmp("cube.fold")).code, 0);
+  ASSERT_EQ(run("export " + net + " -o " + tmp("cube.gltf") + " --frames 5").code, 0);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(tmp("cube.fold")))["faces_vertices"].size(), 12u);
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(tmp("cube.gltf")))["animations"].size(), 1u);
+  EXPECT_EQ(run("export " + net + " -o " + tmp("cube.txt")).code, 2);
+}
+
+TEST(Help, EveryCommandHasHelp) {
+  for (const char* c : {"info", "simplify", "net", "check", "unfold", "export", "layout", "cut", "kit", "bench"}) {
+    const CliRun r = run(std::string(c) + " --help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+}
+
+}  // namespace
