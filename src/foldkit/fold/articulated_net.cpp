@@ -43,32 +43,28 @@ double ArticulatedNet::rate(FoldPath path, int face, double t0, double t1) const
 }
 
 void ArticulatedNet::pose(FoldPath path, double t, std::vector<Rigid>& out) const {
-  out.resize(num_faces);
-  for (int f : order) {
-    if (parent[f] < 0) {
-      out[f] = Rigid{};
-      continue;
-    }
-    // X = rotation about the hinge line by phi = (s - 1) theta; W_f = W_parent * X.
-    const double phi = (progress(path, f, t) - 1.0) * theta[f];
-    const double c = std::cos(phi), s = std::sin(phi), C = 1 - c;
-    const Vec3 e = axis_dir[f];
-    const double X[9] = {c + e.x * e.x * C,       e.x * e.y * C - e.z * s, e.x * e.z * C + e.y * s,
-                         e.y * e.x * C + e.z * s, c + e.y * e.y * C,       e.y * e.z * C - e.x * s,
-                         e.z * e.x * C - e.y * s, e.z * e.y * C + e.x * s, c + e.z * e.z * C};
-    const Vec3 a = axis_point[f];
-    const Vec3 Xa{X[0] * a.x + X[1] * a.y + X[2] * a.z, X[3] * a.x + X[4] * a.y + X[5] * a.z,
-                  X[6] * a.x + X[7] * a.y + X[8] * a.z};
-    const Vec3 tx = a - Xa;  // X(p) = X p + (a - X a)
-    const Rigid& P = out[parent[f]];
-    Rigid& W = out[f];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        W.R[3 * i + j] = P.R[3 * i] * X[j] + P.R[3 * i + 1] * X[3 + j] + P.R[3 * i + 2] * X[6 + j];
-    W.T = Vec3{P.R[0] * tx.x + P.R[1] * tx.y + P.R[2] * tx.z, P.R[3] * tx.x + P.R[4] * tx.y + P.R[5] * tx.z,
-               P.R[6] * tx.x + P.R[7] * tx.y + P.R[8] * tx.z} +
-          P.T;
-  }
+  pose_with([&](int f) { return (progress(path, f, t) - 1.0) * theta[f]; }, out);
+}
+
+void ArticulatedNet::compose_hinge(int f, double phi, std::vector<Rigid>& out) const {
+  // X = rotation about the hinge line by phi; W_f = W_parent * X.
+  const double c = std::cos(phi), s = std::sin(phi), C = 1 - c;
+  const Vec3 e = axis_dir[f];
+  const double X[9] = {c + e.x * e.x * C,       e.x * e.y * C - e.z * s, e.x * e.z * C + e.y * s,
+                       e.y * e.x * C + e.z * s, c + e.y * e.y * C,       e.y * e.z * C - e.x * s,
+                       e.z * e.x * C - e.y * s, e.z * e.y * C + e.x * s, c + e.z * e.z * C};
+  const Vec3 a = axis_point[f];
+  const Vec3 Xa{X[0] * a.x + X[1] * a.y + X[2] * a.z, X[3] * a.x + X[4] * a.y + X[5] * a.z,
+                X[6] * a.x + X[7] * a.y + X[8] * a.z};
+  const Vec3 tx = a - Xa;  // X(p) = X p + (a - X a)
+  const Rigid& P = out[parent[f]];
+  Rigid& W = out[f];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      W.R[3 * i + j] = P.R[3 * i] * X[j] + P.R[3 * i + 1] * X[3 + j] + P.R[3 * i + 2] * X[6 + j];
+  W.T = Vec3{P.R[0] * tx.x + P.R[1] * tx.y + P.R[2] * tx.z, P.R[3] * tx.x + P.R[4] * tx.y + P.R[5] * tx.z,
+             P.R[6] * tx.x + P.R[7] * tx.y + P.R[8] * tx.z} +
+        P.T;
 }
 
 ArticulatedNet make_articulated_net(const Net& net, double shrink_offset_mm) {

@@ -56,6 +56,18 @@ struct ArticulatedNet {
   double rate(FoldPath path, int face, double t0, double t1) const;
   // Pose at time t: one rigid motion per face (mesh coordinates -> world).
   void pose(FoldPath path, double t, std::vector<Rigid>& out) const;
+  // Pose for arbitrary hinge angles: `turn(f)` is the rotation (rad) applied at f's hinge,
+  // relative to its mesh position (so 0 everywhere is the folded mesh, -theta the flat net).
+  template <class TurnOfFace>
+  void pose_with(TurnOfFace turn, std::vector<Rigid>& out) const {
+    out.resize(num_faces);
+    for (int f : order) {
+      if (parent[f] < 0) out[f] = Rigid{};
+      else compose_hinge(f, turn(f), out);
+    }
+  }
+  // out[f] = out[parent] * rotation about f's hinge by phi.
+  void compose_hinge(int f, double phi, std::vector<Rigid>& out) const;
 };
 
 // `shrink_offset_mm` moves every face inwards for `shrunk` (see CertifyOptions).

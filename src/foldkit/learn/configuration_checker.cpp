@@ -28,32 +28,8 @@ std::vector<double> ConfigurationChecker::folded() const {
 }
 
 void ConfigurationChecker::pose(const double* q, std::vector<Rigid>& out) const {
-  out.resize(an_.num_faces);
-  for (int f : an_.order) {
-    if (an_.parent[f] < 0) {
-      out[f] = Rigid{};
-      continue;
-    }
-    // Faces live in mesh coordinates (hinge at its target angle); turn back by q - theta.
-    const double phi = q[hinge_of_face_[f]] - an_.theta[f];
-    const double c = std::cos(phi), s = std::sin(phi), C = 1 - c;
-    const Vec3 e = an_.axis_dir[f];
-    const double X[9] = {c + e.x * e.x * C,       e.x * e.y * C - e.z * s, e.x * e.z * C + e.y * s,
-                         e.y * e.x * C + e.z * s, c + e.y * e.y * C,       e.y * e.z * C - e.x * s,
-                         e.z * e.x * C - e.y * s, e.z * e.y * C + e.x * s, c + e.z * e.z * C};
-    const Vec3 a = an_.axis_point[f];
-    const Vec3 Xa{X[0] * a.x + X[1] * a.y + X[2] * a.z, X[3] * a.x + X[4] * a.y + X[5] * a.z,
-                  X[6] * a.x + X[7] * a.y + X[8] * a.z};
-    const Vec3 tx = a - Xa;
-    const Rigid& P = out[an_.parent[f]];
-    Rigid& W = out[f];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        W.R[3 * i + j] = P.R[3 * i] * X[j] + P.R[3 * i + 1] * X[3 + j] + P.R[3 * i + 2] * X[6 + j];
-    W.T = Vec3{P.R[0] * tx.x + P.R[1] * tx.y + P.R[2] * tx.z, P.R[3] * tx.x + P.R[4] * tx.y + P.R[5] * tx.z,
-               P.R[6] * tx.x + P.R[7] * tx.y + P.R[8] * tx.z} +
-          P.T;
-  }
+  // Faces live in mesh coordinates (hinge at its target angle); turn back by q - theta.
+  an_.pose_with([&](int f) { return q[hinge_of_face_[f]] - an_.theta[f]; }, out);
 }
 
 bool ConfigurationChecker::collides(const double* q) const {
