@@ -19,6 +19,7 @@ struct KitArgs {
   int jobs = 1;
   std::uint64_t seed = 1;
   std::string unfolder = "search";
+  std::string device = "cameo3";
   double time_limit = 60;
   int max_pieces = 1;
   int population = 400;
@@ -40,6 +41,8 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
   KitOptions o;
   o.output_dir = a.out;
   o.paper_templates_dir = root + "/paper";
+  o.templates_dir = root;
+  o.device = a.device;
   o.seed = a.seed;
   o.jobs = a.jobs;
   o.unfolder = a.unfolder == "genetic" ? KitUnfolder::Genetic : KitUnfolder::Search;
@@ -78,6 +81,8 @@ CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--max-pieces", a->max_pieces, "Search: split a net that does not fold linearly into at most N pieces")
       ->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_option("--device", a->device, "Silhouette model for the per-page GPGL jobs (see foldkit cut --list-devices)")
+      ->capture_default_str();
   cmd->add_option("--population", a->population, "Genetic unfolder population")
       ->check(CLI::Range(2, 100000))->capture_default_str();
   cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: its default)")

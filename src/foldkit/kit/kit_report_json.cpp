@@ -47,6 +47,8 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
       {"paper", kit.paper},
       {"material", kit.material},
       {"all_made", result.all_made},
+      {"kit_pdf", result.kit_pdf_path},
+      {"kit_pdf_pages", result.kit_pdf_pages},
       {"seconds", result.seconds},
       {"models", models},
   };

@@ -9,7 +9,11 @@
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/kit/kit_report_json.hpp"
+#include "foldkit/kit/write_kit_pdf.hpp"
+#include "foldkit/net/net_file.hpp"
 #include "foldkit/learn/genetic_unfolder.hpp"
+#include "foldkit/plotter/material.hpp"
+#include "foldkit/plotter/silhouette_model.hpp"
 
 namespace foldkit {
 
@@ -17,10 +21,19 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
   if (options.jobs < 1) throw UsageError("--jobs must be at least 1");
   const auto start = std::chrono::steady_clock::now();
   const PaperSize paper = paper_from_spec(kit.paper, options.paper_templates_dir);
+  const plotter::Material material = plotter::load_material(plotter::find_templates_dir(options.templates_dir),
+                                                            kit.material);
+  const plotter::SilhouetteModel* device = plotter::find_silhouette_model(options.device);
+  if (!device) throw UsageError("--device " + options.device + " is not a known Silhouette model");
   std::error_code ec;
   std::filesystem::create_directories(options.output_dir, ec);
   if (ec || !std::filesystem::is_directory(options.output_dir))
     throw OutputError(options.output_dir, "cannot create the output folder");
+
+  // Sheet images for kit.pdf (Cairo cannot merge PDFs), removed once the kit PDF is written.
+  const std::filesystem::path png_dir = std::filesystem::path(options.output_dir) / ".kit-sheets";
+  std::filesystem::create_directories(png_dir, ec);
+  if (ec) throw OutputError(png_dir.string(), "cannot create the folder");
 
   std::mutex progress_mutex;
   ProgressCallback progress;
@@ -51,6 +64,9 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
       mo.population = options.population;
       mo.generations = options.generations;
       mo.unfold_threads = jobs > 1 ? 1 : 0;
+      mo.sheet_png_dir = png_dir.string();
+      mo.material = material;
+      mo.device = device;
       mo.cancel = options.cancel;
       mo.progress = progress;
       try {
@@ -66,7 +82,27 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
   for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  if (failure) {
+    std::filesystem::remove_all(png_dir, ec);
+    std::rethrow_exception(failure);
+  }
+
+  std::vector<Net> nets(kit.models.size());
+  std::vector<KitPdfModel> pdf_models;
+  for (std::size_t i = 0; i < kit.models.size(); ++i) {
+    KitPdfModel pm;
+    pm.result = &result.models[i];
+    pm.sheet_pngs = result.models[i].sheet_pngs;
+    const std::string net_path = (std::filesystem::path(options.output_dir) / (kit.models[i].name + ".net.json")).string();
+    if (result.models[i].error.empty() && std::filesystem::exists(net_path)) {
+      nets[i] = read_net_file(net_path);
+      pm.net = &nets[i];
+    }
+    pdf_models.push_back(pm);
+  }
+  result.kit_pdf_path = (std::filesystem::path(options.output_dir) / "kit.pdf").string();
+  result.kit_pdf_pages = write_kit_pdf(kit, pdf_models, result.kit_pdf_path);
+  std::filesystem::remove_all(png_dir, ec);
 
   result.all_made = true;
   for (const auto& m : result.models) result.all_made = result.all_made && m.error.empty();

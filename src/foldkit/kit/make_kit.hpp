@@ -14,6 +14,8 @@ namespace foldkit {
 struct KitOptions {
   std::string output_dir;        // created if missing
   std::string paper_templates_dir;  // templates/paper, for the kit's paper name
+  std::string templates_dir;     // templates root, for the kit's material (materials/<name>.json)
+  std::string device = "cameo3"; // Silhouette model key for the GPGL jobs (plotter/silhouette_model)
   std::uint64_t seed = 1;        // models without their own seed get mix_seed(seed, index)
   int jobs = 1;                  // models made in parallel; each unfolds serially when > 1
   KitUnfolder unfolder = KitUnfolder::Search;
@@ -28,11 +30,14 @@ struct KitOptions {
 struct KitResult {
   std::vector<KitModelResult> models;  // in kit order, whatever the job count
   std::string report_path;
+  std::string kit_pdf_path;            // DIR/kit.pdf: cover, sheets, storyboards, teacher's page
+  int kit_pdf_pages = 0;
   bool all_made = false;               // every model laid out (no errors)
   double seconds = 0;
 };
 
-// Throws UsageError for an unknown paper or jobs < 1, OutputError when the folder or a file
+// Throws UsageError for an unknown paper or device or jobs < 1, InputError for an unknown
+// material, OutputError when the folder or a file
 // cannot be written. A model that fails is reported in its result, not thrown.
 KitResult make_kit(const KitSpec& kit, const KitOptions& options);
 

@@ -6,6 +6,7 @@
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/kit/write_plotter_jobs.hpp"
 #include "foldkit/layout/layout_net.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
 #include "foldkit/learn/genetic_unfolder.hpp"
@@ -130,10 +131,24 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     r.pages = static_cast<int>(layout.pages.size());
     r.scale = layout.scale;
     const std::string layout_path = (dir / (model.name + ".layout.json")).string();
-    write_file_atomic(layout_path, layout_to_json(layout));
+    const std::string layout_json = layout_to_json(layout);
+    write_file_atomic(layout_path, layout_json);
     r.files.push_back(layout_path);
+    step(options, model, 0.85, "render");
     RenderOptions ro;
-    for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".pdf")).string()))
+    for (const char* ext : {".pdf", ".svg"})
+      for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ext)).string()))
+        r.files.push_back(f);
+    if (!options.sheet_png_dir.empty()) {
+      RenderOptions png;
+      png.dpi = 150;
+      r.sheet_pngs = render_layout(layout, png, (std::filesystem::path(options.sheet_png_dir) / (model.name + ".png")).string());
+    }
+    step(options, model, 0.95, "plotter jobs");
+    PlotterJobOptions po;
+    po.material = options.material;
+    po.device = options.device;
+    for (const std::string& f : write_plotter_jobs(layout_json, (dir / model.name).string(), po))
       r.files.push_back(f);
     step(options, model, 1.0, "done");
   } catch (const InputError& e) {

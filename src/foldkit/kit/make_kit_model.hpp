@@ -1,7 +1,8 @@
 // One model of a kit through the whole chain: load (scaled to mm) -> repair to a closed mesh ->
 // simplify to the model's face target -> unfold -> certify the linear and uniform folding
 // paths -> lay out at the model's height on the kit's paper -> render the PDF. Writes
-// <dir>/<name>.net.json, <name>.layout.json and <name>.pdf.
+// <dir>/<name>.net.json, <name>.layout.json, <name>.pdf, one SVG per page (<name>.svg,
+// <name>-2.svg, ...) and per page the plotter jobs <name>-p<N>.gpgl and .hpgl.
 //
 // Unfolding: foldkit's search for a certified linearly foldable net (unfold_mesh,
 // src/foldkit/unfold/) by default; or the founding paper's plain genetic unfolder
@@ -16,6 +17,8 @@
 #include "foldkit/kit/kit_spec.hpp"
 #include "foldkit/layout/paper_size.hpp"
 #include "foldkit/net/net.hpp"
+#include "foldkit/plotter/material.hpp"
+#include "foldkit/plotter/silhouette_model.hpp"
 #include "foldkit/progress.hpp"
 
 namespace foldkit {
@@ -35,6 +38,9 @@ struct KitModelOptions {
   int population = 400;             // genetic unfolder (the paper's values)
   int generations = -1;             // -1: 200 under 50 faces, 300 otherwise
   int unfold_threads = 0;           // genetic: 0 all cores, 1 serial (when models run in parallel)
+  plotter::Material material;       // the kit's material, for the plotter jobs
+  const plotter::SilhouetteModel* device = nullptr;  // GPGL jobs for this machine; nullptr: cameo3
+  std::string sheet_png_dir;        // not empty: also a 150 dpi PNG per page there (for kit.pdf)
   const CancelToken* cancel = nullptr;
   ProgressCallback progress;
 };
@@ -55,6 +61,7 @@ struct KitModelResult {
   std::uint64_t seed = 0;
   double seconds = 0;               // wall time of the whole chain for this model
   std::vector<std::string> files;   // files written
+  std::vector<std::string> sheet_pngs;  // the PNG pages in sheet_png_dir (temporary, not in files)
 };
 
 // Never throws for a bad model (the error is in the result, so one broken mesh does not stop a
