@@ -53,15 +53,15 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
   o.cancel = ctx.cancel;
   o.progress = stderr_progress(ctx);
   const KitResult r = make_kit(kit, o);
+  // Per-model progress went to stderr; the results table goes to stdout.
+  std::printf("%-16s %6s %6s %7s %8s %8s %8s\n", "model", "faces", "seams", "pieces", "linear", "uniform", "seconds");
   for (const KitModelResult& m : r.models) {
-    if (!m.error.empty()) {
-      std::printf("%-14s FAILED: %s\n", m.name.c_str(), m.error.c_str());
-      continue;
-    }
-    std::printf("%-14s %3d faces  linear %-8s uniform %-8s  %d piece(s) on %d page(s)  seed %llu  %.1f s\n",
-                m.name.c_str(), m.faces, to_string(m.linear.status), to_string(m.uniform.status), m.pieces,
-                m.pages, static_cast<unsigned long long>(m.seed), m.seconds);
+    const auto yes = [](const PathVerdict& v) { return v.status == PathVerdict::Status::Free ? "yes" : "no"; };
+    std::printf("%-16s %6d %6d %7d %8s %8s %8.1f\n", m.name.c_str(), m.faces, m.seams, m.pieces, yes(m.linear),
+                yes(m.uniform), m.seconds);
+    if (!m.error.empty()) std::printf("  %s FAILED: %s\n", m.name.c_str(), m.error.c_str());
   }
+  std::printf("%s (%d pages)\n", r.kit_pdf_path.c_str(), r.kit_pdf_pages);
   std::printf("%s\n", r.report_path.c_str());
   if (!r.all_made) ctx.exit_code = kBadInput;
 }

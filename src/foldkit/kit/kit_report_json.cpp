@@ -25,6 +25,7 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
         {"input_faces", m.input_faces},
         {"linearly_foldable", m.linear.status == PathVerdict::Status::Free},
         {"uniformly_foldable", m.uniform.status == PathVerdict::Status::Free},
+        {"seams", m.seams},
         {"pieces", m.pieces},
         {"pages", m.pages},
         {"copies", m.copies},

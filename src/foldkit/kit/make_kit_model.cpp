@@ -6,6 +6,7 @@
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/kit/write_kit_pdf.hpp"
 #include "foldkit/kit/write_plotter_jobs.hpp"
 #include "foldkit/layout/layout_net.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
@@ -110,6 +111,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       net.verdicts["uniform"] = r.uniform;
     }
     const std::string net_path = (dir / (model.name + ".net.json")).string();
+    r.seams = count_seams(net);
     write_net_file(net_path, net);
     r.files.push_back(net_path);
     if (!r.valid_net) {

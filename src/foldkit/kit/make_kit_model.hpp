@@ -54,6 +54,7 @@ struct KitModelResult {
   std::string unfolder;             // which unfolder made the net
   bool valid_net = false;           // the flat net has no overlapping faces
   PathVerdict linear, uniform;      // certified verdicts (NotChecked when no valid net)
+  int seams = 0;                    // glued edges of the net (mesh edges that are not creases)
   int pieces = 0;                   // printed pieces (after splitting to fit the paper)
   int pages = 0;
   double scale = 0;                 // printed mm per model mm

@@ -132,18 +132,32 @@ void sheet_page(cairo_t* cr, const KitPdfModel& m, const std::string& png, int p
 }
 
 // Flat-shaded orthographic view of the posed faces in a box: painter's algorithm by depth.
-void draw_pose(cairo_t* cr, const std::vector<Triangle3>& tris, double x, double y, double w, double h) {
-  // A fixed oblique view direction, so every step is seen the same way.
-  const Vec3 d = normalized(Vec3{0.5, 0.6, 0.62});
-  const Vec3 up0{0, 1, 0};
-  const Vec3 right = normalized(cross(up0, d));
-  const Vec3 up = cross(d, right);
+struct View {
+  Vec3 d, right, up;
   double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+};
+
+View make_view() {
+  View v;
+  // A fixed oblique view direction, so every step is seen the same way.
+  v.d = normalized(Vec3{0.5, 0.6, 0.62});
+  v.right = normalized(cross(Vec3{0, 1, 0}, v.d));
+  v.up = cross(v.d, v.right);
+  return v;
+}
+
+void extend(View& v, const std::vector<Triangle3>& tris) {
   for (const auto& t : tris)
     for (const Vec3& p : t) {
-      minx = std::min(minx, dot(p, right)), maxx = std::max(maxx, dot(p, right));
-      miny = std::min(miny, dot(p, up)), maxy = std::max(maxy, dot(p, up));
+      v.minx = std::min(v.minx, dot(p, v.right)), v.maxx = std::max(v.maxx, dot(p, v.right));
+      v.miny = std::min(v.miny, dot(p, v.up)), v.maxy = std::max(v.maxy, dot(p, v.up));
     }
+}
+
+// One scale for all steps (the bounds of every pose), so the steps compare.
+void draw_pose(cairo_t* cr, const View& v, const std::vector<Triangle3>& tris, double x, double y, double w, double h) {
+  const Vec3 d = v.d, right = v.right, up = v.up;
+  const double minx = v.minx, maxx = v.maxx, miny = v.miny, maxy = v.maxy;
   if (tris.empty() || maxx <= minx) return;
   const double s = std::min(w / (maxx - minx), h / std::max(maxy - miny, 1e-9)) * 0.9;
   const double cx = x + w / 2, cy = y + h / 2, mx = (minx + maxx) / 2, my = (miny + maxy) / 2;
@@ -182,17 +196,23 @@ void storyboard_page(cairo_t* cr, const KitPdfModel& m, const KitPdfOptions& o) 
   const ArticulatedNet an = make_articulated_net(*m.net, 0);
   std::vector<Rigid> poses;
   const double gx = 15 * kMm, gy = 30 * kMm, cw = (kW - 30 * kMm) / 2, ch = (kH - 70 * kMm) / 3;
+  std::vector<std::vector<Triangle3>> steps(6);
+  View view = make_view();
+  for (int k = 0; k < 6; ++k) {
+    an.pose(FoldPath::Linear, 0.2 * k, poses);
+    steps[k].resize(an.num_faces);
+    for (int f = 0; f < an.num_faces; ++f) steps[k][f] = transform(poses[f], an.rest[f]);
+    extend(view, steps[k]);
+  }
   for (int k = 0; k < 6; ++k) {
     const double t = 0.2 * k;
-    an.pose(FoldPath::Linear, t, poses);
-    std::vector<Triangle3> tris(an.num_faces);
-    for (int f = 0; f < an.num_faces; ++f) tris[f] = transform(poses[f], an.rest[f]);
+    const std::vector<Triangle3>& tris = steps[k];
     const double x = gx + (k % 2) * cw, y = gy + (k / 2) * ch;
     cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
     cairo_set_line_width(cr, 0.5);
     cairo_rectangle(cr, x + 3, y + 3, cw - 6, ch - 6);
     cairo_stroke(cr);
-    draw_pose(cr, tris, x + 6, y + 6, cw - 12, ch - 26);
+    draw_pose(cr, view, tris, x + 6, y + 6, cw - 12, ch - 26);
     Writer cap{cr, o.font, y + ch - 22};
     cap.text(x + 10, 10, "step " + std::to_string(k + 1) + ": t = " + fmt("%.1f", t));
   }
@@ -203,7 +223,7 @@ void storyboard_page(cairo_t* cr, const KitPdfModel& m, const KitPdfOptions& o) 
   foot.paragraph(15 * kMm, 10,
                  "Crease every fold line first (mountain and valley as printed), then fold all creases "
                  "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-                 "Glue the seams in label order " + labels + (seams > 6 ? " ..." : "") + ".",
+                 "Glue the seams in label order " + labels + (seams > 6 ? ", ..." : "."),
                  kW - 30 * kMm);
 }
 
