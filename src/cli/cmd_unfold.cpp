@@ -71,11 +71,17 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                                {"restarts", r.restarts},
                                {"winning_seed", r.winning_seed},
                                {"input_faces", input_faces},
-                               {"pieces", r.pieces}}}};
+                               {"pieces", r.pieces},
+                               {"split_into_pieces", r.split_into_pieces}}}};
     r.net.extras_json = extras.dump();
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;
-    if (r.status == UnfoldStatus::Found) {
+    if (r.status == UnfoldStatus::Found && r.split_into_pieces) {
+      std::printf("%s: no single %s-foldable net found in %.1f s; the best net is split into %d pieces that each "
+                  "fold %sly (%lld nets, seed %llu)\n",
+                  a->out.c_str(), a->path.c_str(), r.seconds, r.pieces, a->path.c_str(),
+                  static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed));
+    } else if (r.status == UnfoldStatus::Found) {
       std::printf("%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
                   "hull-area ratio %.3f, cut length %.0f mm\n",
                   a->out.c_str(), a->path.c_str(), mesh.num_faces(), r.pieces, r.seconds,

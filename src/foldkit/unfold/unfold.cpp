@@ -45,7 +45,9 @@ class Search {
   Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress, const CancelToken* cancel)
       : mesh_(mesh), topo_(build_topology(mesh)), o_(o), progress_(progress), cancel_(cancel) {
     start_ = Clock::now();
-    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit_seconds));
+    // With pieces allowed, keep half of the budget for splitting the best net.
+    const double single = o.max_pieces > 1 ? 0.5 * o.time_limit_seconds : o.time_limit_seconds;
+    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(single));
   }
 
   UnfoldResult run() {
@@ -70,7 +72,7 @@ class Search {
     }
     res.net = build_net(mesh_, topo_, best_parent_);
     res.winning_seed = best_seed_;
-    if (!found_ && o_.max_pieces > 1) split_into_pieces(res.net);
+    if (!found_ && o_.max_pieces > 1) split_best_into_pieces(res.net);
     // The verdict written into the net is always a fresh certified check of the final net.
     CertifyOptions co = o_.certify;
     co.cancel = nullptr;
@@ -81,8 +83,10 @@ class Search {
     res.best_colliding_pairs = cr.verdict.colliding_pairs;
     if (res.status == UnfoldStatus::Found && cr.verdict.status != PathVerdict::Status::Free)
       res.status = UnfoldStatus::NotFound;  // cannot happen unless options differ; never claim
-    if (res.status != UnfoldStatus::Found && cr.verdict.status == PathVerdict::Status::Free)
+    if (res.status != UnfoldStatus::Found && cr.verdict.status == PathVerdict::Status::Free) {
       res.status = UnfoldStatus::Found;  // pieces made it free
+      res.split_into_pieces = true;
+    }
     res.pieces = static_cast<int>(res.net.roots().size());
     res.seconds = elapsed();
     return res;
@@ -153,6 +157,7 @@ class Search {
   void consider(const std::vector<int>& parent, const Evaluation& ev, std::uint64_t seed) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (found_) return;
+    if (o_.max_pieces > 1) remember(parent, ev.score);
     if (ev.score < best_score_) {
       best_score_ = ev.score;
       best_parent_ = parent;
@@ -246,6 +251,36 @@ class Search {
     }
   }
 
+  // A few of the best distinct nets, as starting points for splitting into pieces.
+  void remember(const std::vector<int>& parent, double score) {
+    constexpr size_t kPool = 8;
+    for (const auto& [sc, p] : pool_)
+      if (p == parent) return;
+    if (pool_.size() == kPool && score >= pool_.back().first) return;
+    pool_.emplace_back(score, parent);
+    std::stable_sort(pool_.begin(), pool_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (pool_.size() > kPool) pool_.pop_back();
+  }
+
+  // Splits each remembered net and keeps the one that needs the fewest pieces.
+  void split_best_into_pieces(Net& net) {
+    std::vector<std::vector<int>> starts{net.parent};
+    for (const auto& [sc, p] : pool_)
+      if (p != net.parent) starts.push_back(p);
+    int best = std::numeric_limits<int>::max();
+    Net chosen = net;
+    for (const auto& p : starts) {
+      if (cancel_ && cancel_->requested()) break;
+      Net candidate = build_net(mesh_, topo_, p);
+      split_into_pieces(candidate);
+      CertifyOptions co = o_.certify;
+      const bool free = certify_path(candidate, o_.path, co).verdict.status == PathVerdict::Status::Free;
+      const int pieces = static_cast<int>(candidate.roots().size()) + (free ? 0 : 1000);
+      if (pieces < best) best = pieces, chosen = std::move(candidate);
+    }
+    net = std::move(chosen);
+  }
+
   // No single net: cut creases on the paths between colliding faces until the pieces fold
   // (faces in different pieces never collide: each piece is folded on its own).
   void split_into_pieces(Net& net) {
@@ -269,8 +304,23 @@ class Search {
           ++votes[child];
         }
       }
-      const int cut = static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
-      if (votes[cut] == 0) break;
+      // Try the most-voted cuts and keep the one that leaves the fewest colliding pairs.
+      std::vector<int> candidates;
+      for (int f = 0; f < mesh_.num_faces(); ++f)
+        if (votes[f] > 0) candidates.push_back(f);
+      if (candidates.empty()) break;
+      std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) { return votes[a] > votes[b]; });
+      if (candidates.size() > 24) candidates.resize(24);
+      int cut = candidates.front(), best_pairs = std::numeric_limits<int>::max();
+      for (int f : candidates) {
+        if (cancel_ && cancel_->requested()) break;
+        std::vector<int> trial = parent;
+        trial[f] = -1;
+        const CertifyResult tr = certify_path(build_net(mesh_, topo_, trial), o_.path, co);
+        const int pairs = tr.verdict.status == PathVerdict::Status::Free ? 0 : std::max(1, tr.verdict.colliding_pairs);
+        if (pairs < best_pairs) best_pairs = pairs, cut = f;
+        if (pairs == 0) break;
+      }
       parent[cut] = -1;
       ++pieces;
     }
@@ -288,6 +338,7 @@ class Search {
   std::mutex mutex_;
   double best_score_ = std::numeric_limits<double>::infinity();
   std::vector<int> best_parent_;
+  std::vector<std::pair<double, std::vector<int>>> pool_;
   std::uint64_t best_seed_ = 0;
   int best_pairs_ = 0;
 };

@@ -45,6 +45,7 @@ struct UnfoldResult {
   std::uint64_t winning_seed = 0;  // worker seed that produced `net` (reproduce with --jobs 1)
   int best_colliding_pairs = 0;    // of `net` (0 when found)
   int pieces = 1;
+  bool split_into_pieces = false;  // no single net was found; `net` is the best one cut into pieces
 };
 
 // `mesh` must be a closed 2-manifold (several components become several pieces).
