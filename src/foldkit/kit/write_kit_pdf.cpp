@@ -217,13 +217,11 @@ void storyboard_page(cairo_t* cr, const KitPdfModel& m, const KitPdfOptions& o) 
     cap.text(x + 10, 10, "step " + std::to_string(k + 1) + ": t = " + fmt("%.1f", t));
   }
   Writer foot{cr, o.font, gy + 3 * ch + 4};
-  std::string labels;
-  const int seams = count_seams(*m.net);
-  for (int i = 0; i < std::min(seams, 6); ++i) labels += std::string(i ? ", " : "") + static_cast<char>('A' + i);
   foot.paragraph(15 * kMm, 10,
                  "Crease every fold line first (mountain and valley as printed), then fold all creases "
                  "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-                 "Glue the seams in label order " + labels + (seams > 6 ? ", ..." : "."),
+                 "Glue the seams in label order: the blue glue numbers on the sheets, 1, 2, 3, ... (" +
+                     std::to_string(count_seams(*m.net)) + " seams).",
                  kW - 30 * kMm);
 }
 
