@@ -92,6 +92,7 @@ class Certifier {
     theta_sum_.resize(n_);
     lambda_sum_.resize(n_);
     world_.resize(n_);
+    needed_.assign(n_, 0);
     omega_.resize(n_);
     v0_.resize(n_);
     piece_root_.resize(n_);
@@ -226,9 +227,17 @@ class Certifier {
   }
 
   // Pose, per-face speed prefix sums on [t0, t1] at the midpoint.
-  void prepare(double t0, double t1) {
+  // `pairs` (optional): only these pairs will be tested, so only their faces and ancestors
+  // need a pose (deep in the bisection few pairs are left open).
+  void prepare(double t0, double t1, const std::vector<Pair>* pairs = nullptr) {
     const double tm = 0.5 * (t0 + t1);
-    an_.pose(path_, tm, world_);
+    const bool subset = pairs && pairs->size() * 4 < static_cast<size_t>(n_);
+    if (subset) {
+      ++epoch_;
+      for (const Pair& p : *pairs)
+        for (int f : {p.a, p.b})
+          for (int g = f; g >= 0 && needed_[g] != epoch_; g = an_.parent[g]) needed_[g] = epoch_;
+    }
     // Joint rates are constant on the interval unless a uniform-path hinge stops inside it;
     // only then does the first-order (velocity) bound below apply.
     rates_constant_ = true;
@@ -237,7 +246,10 @@ class Certifier {
       rates_constant_ = it == stop_times_.end() || *it >= t1;
     }
     for (int f : an_.order) {
+      if (subset && needed_[f] != epoch_) continue;
       const int p = an_.parent[f];
+      if (p < 0) world_[f] = Rigid{};
+      else an_.compose_hinge(f, (an_.progress(path_, f, tm) - 1.0) * an_.theta[f], world_);
       if (p < 0) {
         theta_sum_[f] = 0;
         lambda_sum_[f] = 0;
@@ -438,7 +450,7 @@ class Certifier {
       return;
     }
     const double h = 0.5 * (t1 - t0), tm = 0.5 * (t0 + t1);
-    prepare(t0, t1);
+    prepare(t0, t1, pairs);
     std::vector<Pair> candidates;
     const std::vector<Pair>* work = pairs;
     if (!pairs) {
@@ -502,6 +514,8 @@ class Certifier {
   std::vector<int> piece_root_;
   std::vector<double> stop_times_;           // uniform path: when each hinge stops (sorted)
   bool rates_constant_ = true;
+  std::vector<std::uint32_t> needed_;  // faces posed in the current interval (== epoch_)
+  std::uint32_t epoch_ = 0;
   std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
