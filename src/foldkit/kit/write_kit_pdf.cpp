@@ -244,8 +244,8 @@ void teacher_page(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel
   for (const auto& m : models) {
     const double one = minutes_per_copy(m, o);
     total += one * m.result->copies;
-    w.text(25 * kMm, 10, m.result->name + ": " + fmt("%.0f", one) + " min each, " +
-                             std::to_string(m.result->copies) + " copies: " + fmt("%.0f", one * m.result->copies) +
+    w.text(25 * kMm, 10, m.result->name + ": " + fmt("%.0f", one) + " min each, x " +
+                             std::to_string(m.result->copies) + " = " + fmt("%.0f", one * m.result->copies) +
                              " min");
   }
   w.y += 4;
