@@ -92,7 +92,9 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                   "pair(s), first faces %d and %d at t = %.3f.%s\n",
                   a->out.c_str(), a->path.c_str(), r.seconds, static_cast<long long>(r.evaluations),
                   r.best_colliding_pairs, r.verdict.face_a, r.verdict.face_b, r.verdict.time,
-                  a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold.");
+                  a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold,");
+      if (a->max_pieces <= 1)
+        std::printf("or `foldkit plan %s` for a planned (step-by-step) folding sequence of this net.\n", a->out.c_str());
       ctx.exit_code = r.status == UnfoldStatus::Cancelled ? kInterrupted : kCollides;
     }
   });
