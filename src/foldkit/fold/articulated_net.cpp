@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "foldkit/error.hpp"
 
@@ -139,23 +138,10 @@ ArticulatedNet make_articulated_net(const Net& net, double shrink_offset_mm) {
   for (int j = 1; j < levels; ++j)
     for (int f = 0; f < nf; ++f) an.up[j][f] = an.up[j - 1][an.up[j - 1][f]];
 
-  // Net vertices: union the corners joined by each crease at both of its endpoints.
-  std::vector<int> uf(3 * nf);
-  std::iota(uf.begin(), uf.end(), 0);
-  auto find = [&](int x) {
-    while (uf[x] != x) x = uf[x] = uf[uf[x]];
-    return x;
-  };
-  for (int f = 0; f < nf; ++f) {
-    const int p = an.parent[f];
-    if (p < 0) continue;
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        if (net.mesh.faces[f][k] == net.mesh.faces[p][j]) uf[find(3 * f + k)] = find(3 * p + j);
-  }
+  const std::vector<int> label = net_vertex_labels(net);
   an.net_vertex.assign(nf, {0, 0, 0});
   for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) an.net_vertex[f][k] = find(3 * f + k);
+    for (int k = 0; k < 3; ++k) an.net_vertex[f][k] = label[3 * f + k];
   return an;
 }
 

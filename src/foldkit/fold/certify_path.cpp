@@ -137,7 +137,7 @@ class Certifier {
       for (const auto& [a, b] : res.flat_overlaps) colliding_.push_back(key(a, b));
       std::sort(colliding_.begin(), colliding_.end());
     }
-    interval(0.0, 1.0, nullptr, 0);
+    interval(0.0, 1.0, nullptr);
     res.pair_tests = pair_tests_;
     for (const Collision& c : collisions_) res.collisions.push_back(c);
     if (!res.collisions.empty()) {
@@ -184,7 +184,7 @@ class Certifier {
       ++intervals_;
       for (const Pair& p : candidates) {
         if (already_colliding(p.a, p.b)) continue;
-        if (test(p, 0.0, t) == Outcome::Collides) {
+        if (test(p, 0.0) == Outcome::Collides) {
           record(p, t);
           res.collisions.push_back(collisions_.back());
           if (o_.stop_at_first_collision) break;
@@ -336,7 +336,7 @@ class Certifier {
 
   enum class Outcome { Free, Open, Collides };
 
-  Outcome test(const Pair& p, double h, double tm) {
+  Outcome test(const Pair& p, double h) {
     ++pair_tests_;
     if (p.kind == PairKind::Wedge) {
       if (h == 0) return wedges_cross(p) ? Outcome::Collides : Outcome::Free;
@@ -439,7 +439,7 @@ class Certifier {
   }
 
   // Certifies [t0,t1] for `pairs` (nullptr = all pairs, found by the broad phase).
-  void interval(double t0, double t1, const std::vector<Pair>* pairs, int depth) {
+  void interval(double t0, double t1, const std::vector<Pair>* pairs) {
     if (done()) return;
     if (o_.cancel && (intervals_ & 63) == 0 && o_.cancel->cancelled()) {
       set_unknown("cancelled", -1, -1, t0);
@@ -456,8 +456,8 @@ class Certifier {
     if (!pairs) {
       const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
       if (!broad_phase(h, candidates, limit) && h > 1.0 / 4096) {
-        interval(t0, tm, nullptr, depth + 1);
-        if (!done() && !(o_.stop_at_first_collision && !collisions_.empty())) interval(tm, t1, nullptr, depth + 1);
+        interval(t0, tm, nullptr);
+        if (!done() && !(o_.stop_at_first_collision && !collisions_.empty())) interval(tm, t1, nullptr);
         return;
       }
       work = &candidates;
@@ -466,7 +466,7 @@ class Certifier {
     bool hit = false;
     for (const Pair& p : *work) {
       if (already_colliding(p.a, p.b)) continue;
-      switch (test(p, h, tm)) {
+      switch (test(p, h)) {
         case Outcome::Free: break;
         case Outcome::Open: open.push_back(p); break;
         case Outcome::Collides:
@@ -486,12 +486,12 @@ class Certifier {
     const std::vector<Pair>* next = &open;
     // Left half first so that collisions are found in time order; after a hit in stop-first
     // mode only the left half can hold an earlier one.
-    interval(t0, tm, next, depth + 1);
+    interval(t0, tm, next);
     if (o_.stop_at_first_collision && (hit || !collisions_.empty())) {
       stop_now_ = true;
       return;
     }
-    interval(tm, t1, next, depth + 1);
+    interval(tm, t1, next);
   }
 
   void set_unknown(const char* why, int a, int b, double t) {

@@ -21,27 +21,6 @@ double edge_length(const TriangleMesh& mesh, const MeshEdge& e) {
 
 Vec2 flat_centroid(const FlatTriangle& t) { return (1.0 / 3.0) * (t[0] + t[1] + t[2]); }
 
-// Net-vertex label of every face corner: corners of faces joined by a crease through the same
-// mesh vertex are one point of the flat net (union-find over 3 * face + corner).
-std::vector<int> net_vertex_labels(const Net& net) {
-  const int nf = net.num_faces();
-  std::vector<int> uf(3 * nf);
-  std::iota(uf.begin(), uf.end(), 0);
-  auto find = [&](int x) {
-    while (uf[x] != x) x = uf[x] = uf[uf[x]];
-    return x;
-  };
-  for (int f = 0; f < nf; ++f) {
-    const int p = net.parent[f];
-    if (p < 0) continue;
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        if (net.mesh.faces[f][k] == net.mesh.faces[p][j]) uf[find(3 * f + k)] = find(3 * p + j);
-  }
-  for (int i = 0; i < 3 * nf; ++i) uf[i] = find(i);
-  return uf;
-}
-
 int corner_of(const Net& net, int f, int v) {
   for (int k = 0; k < 3; ++k)
     if (net.mesh.faces[f][k] == v) return k;

@@ -1,5 +1,6 @@
 #include "foldkit/net/net.hpp"
 
+#include <numeric>
 #include <stdexcept>
 
 namespace foldkit {
@@ -46,6 +47,26 @@ std::vector<int> Net::piece_of_face() const {
     for (int h : path) piece[h] = piece[g];
   }
   return piece;
+}
+
+std::vector<int> net_vertex_labels(const Net& net) {
+  const int nf = net.num_faces();
+  std::vector<int> uf(3 * nf);
+  std::iota(uf.begin(), uf.end(), 0);
+  auto find = [&](int x) {
+    while (uf[x] != x) x = uf[x] = uf[uf[x]];
+    return x;
+  };
+  // Union the corners joined by each crease at both of its endpoints.
+  for (int f = 0; f < nf; ++f) {
+    const int p = net.parent[f];
+    if (p < 0) continue;
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        if (net.mesh.faces[f][k] == net.mesh.faces[p][j]) uf[find(3 * f + k)] = find(3 * p + j);
+  }
+  for (int i = 0; i < 3 * nf; ++i) uf[i] = find(i);
+  return uf;
 }
 
 }  // namespace foldkit

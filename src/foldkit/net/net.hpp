@@ -56,4 +56,8 @@ struct Net {
   std::vector<int> piece_of_face() const;
 };
 
+// Net vertex of every face corner, indexed 3 * face + corner: corners of faces joined by a
+// crease through the same mesh vertex are one point of the flat net and share a label.
+std::vector<int> net_vertex_labels(const Net& net);
+
 }  // namespace foldkit
