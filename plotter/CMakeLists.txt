@@ -4,7 +4,7 @@ file(GLOB plotter_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cp
 add_library(foldkit_plotter STATIC ${plotter_sources})
 target_include_directories(foldkit_plotter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(foldkit_plotter PUBLIC foldkit_options foldkit_io
-  PRIVATE PkgConfig::LIBUSB nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::LIBUSB PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 # Where `make install` puts the templates; find_templates_dir() looks there last.
 target_compile_definitions(foldkit_plotter PRIVATE
   FOLDKIT_INSTALL_TEMPLATES="${CMAKE_INSTALL_FULL_DATADIR}/foldkit/templates")

@@ -107,12 +107,15 @@ EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, cons
       w.cmd("TB23,", size);
   }
 
+  out.setup_end = out.bytes.size();
   const ToolSetting* current = nullptr;
+  std::size_t tool_begin = out.bytes.size(), tool_end = out.bytes.size();
   for (std::size_t i = 0; i < job.paths.size(); ++i) {
     const PlannedPath& p = job.paths[i];
     if (p.points.size() < 2) continue;
     const ToolSetting& t = p.tool;
     if (!current || !(*current == t)) {
+      tool_begin = out.bytes.size();
       const bool blade = t.kind == ToolKind::Blade;
       if (modern) {
         const std::string h = std::to_string(t.holder);
@@ -132,8 +135,10 @@ EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, cons
         w.cmd(blade ? "FC18" : "FC0");
       }
       current = &t;
+      tool_end = out.bytes.size();
     }
     PathSpan span;
+    span.tool_commands = out.bytes.substr(tool_begin, tool_end - tool_begin);
     span.begin = out.bytes.size();
     span.planned_index = static_cast<int>(i);
     span.source_path = p.source_path;
@@ -161,6 +166,7 @@ EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, cons
     out.spans.push_back(span);
   }
 
+  out.end_begin = out.bytes.size();
   if (o.end == JobEnd::FeedPast) {
     w.cmd("M", bottom, ",0");
     w.cmd("SO0");

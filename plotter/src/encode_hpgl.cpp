@@ -52,6 +52,7 @@ EncodedJob encode_hpgl(const PlannedJob& job, const HpglOptions& o) {
                                  std::max(0L, std::lround(dy * o.units_per_mm))};
   };
   b += "IN;";
+  out.setup_end = b.size();
   const ToolSetting* current = nullptr;
   for (std::size_t i = 0; i < job.paths.size(); ++i) {
     const PlannedPath& p = job.paths[i];
@@ -66,7 +67,9 @@ EncodedJob encode_hpgl(const PlannedJob& job, const HpglOptions& o) {
     if (!current || current->hpgl_velocity_cm_s != t.hpgl_velocity_cm_s) b += "VS" + num(t.hpgl_velocity_cm_s) + ";";
     if (!current || current->hpgl_force_g != t.hpgl_force_g) b += "FS" + num(t.hpgl_force_g) + ";";
     current = &t;
-    PathSpan span{b.size(), 0, static_cast<int>(i), p.source_path, p.op};
+    PathSpan span{b.size(), 0, static_cast<int>(i), p.source_path, p.op,
+                  "SP" + std::to_string(t.holder) + ";VS" + num(t.hpgl_velocity_cm_s) + ";FS" +
+                      num(t.hpgl_force_g) + ";"};
     for (int pass = 0; pass < p.passes; ++pass) {
       b += "PU" + std::to_string(pts[0].first) + "," + std::to_string(pts[0].second) + ";PD";
       for (std::size_t k = 1; k < pts.size(); ++k) {
@@ -78,6 +81,7 @@ EncodedJob encode_hpgl(const PlannedJob& job, const HpglOptions& o) {
     span.end = b.size();
     out.spans.push_back(span);
   }
+  out.end_begin = b.size();
   b += "PU0,0;IN;";
   return out;
 }

@@ -15,6 +15,9 @@ void FakeSilhouette::receive(std::string_view bytes) {
         if (busy_left_ > 0) {
           --busy_left_;
           replies_ += "1\x03";
+        } else if (script_at_ < options_.status_script.size()) {
+          replies_ += options_.status_script[script_at_++];
+          replies_ += '\x03';
         } else {
           replies_ += options_.idle_status;
           replies_ += '\x03';
@@ -38,7 +41,33 @@ void FakeSilhouette::receive(std::string_view bytes) {
   }
 }
 
+namespace {
+
+// The commands of the GPGL dialects we send, longest prefixes first.
+bool known_command(const std::string& c) {
+  for (const char* prefix : {"FG", "TG", "FN", "TB", "TF", "FX", "FE", "FF", "FC", "SO", "L", "\\", "Z",
+                             "J", "!", "M", "D", "H"})
+    if (c.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+bool parses(const std::string& command) {
+  try {
+    decode_gpgl(command + '\x03');
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 void FakeSilhouette::on_command(const std::string& command) {
+  if (!known_command(command) || !parses(command)) {
+    job_.resize(job_.size() - command.size() - 1);
+    rejected_.push_back(command);
+    return;
+  }
   if (command == "FG") {
     // FG is a query, not part of the job: a real job file never contains it.
     job_.resize(job_.size() - 3);

@@ -71,7 +71,7 @@ void FileTransport::write(std::string_view bytes) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) continue;
-      throw DeviceError(path_ + ": write failed after " + std::to_string(done) + " bytes: " + std::strerror(errno));
+      throw WriteError(path_ + ": write failed after " + std::to_string(done) + " bytes: " + std::strerror(errno), done);
     }
     done += static_cast<std::size_t>(n);
   }

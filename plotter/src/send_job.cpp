@@ -10,13 +10,28 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
+std::string seconds(milliseconds t) { return std::to_string((t.count() + 500) / 1000) + " s"; }
+
+std::string describe(const PathSpan& s) {
+  return "path " + std::to_string(s.source_path) + " (" + to_string(s.op) + ", #" +
+         std::to_string(s.planned_index + 1) + " in cut order)";
+}
+
 class Session {
  public:
-  Session(Transport& t, const EncodedJob& job, const SendOptions& o, SendResult& r)
-      : t_(t), job_(job), o_(o), r_(r) {}
+  Session(Transport& t, const EncodedJob& job, const SendOptions& o, SendResult& r,
+          const ProgressCallback& progress, const CancelToken* cancel, bool plain_file)
+      : t_(t), job_(job), o_(o), r_(r), progress_(progress), cancel_(cancel), plain_file_(plain_file) {}
+
+  std::size_t delivered() const { return delivered_; }
+  void set_delivered(std::size_t d) {
+    delivered_ = d;
+    if (o_.on_delivered) o_.on_delivered(d);
+  }
 
   // `begin`..`end`: the job bytes being sent when it failed (end == begin: between chunks).
-  [[noreturn]] void fail(const std::string& what, std::size_t begin, std::size_t end) const {
+  [[noreturn]] void fail(const std::string& what, std::size_t begin, std::size_t end,
+                         bool cancelled = false) const {
     std::optional<PathSpan> span;
     const std::size_t last = std::max(end, begin + 1);
     for (const PathSpan& s : job_.spans)
@@ -25,10 +40,6 @@ class Session {
         break;
       }
     std::string where = "page " + std::to_string(job_.page_number + 1);
-    auto describe = [](const PathSpan& s) {
-      return "path " + std::to_string(s.source_path) + " (" + to_string(s.op) + ", #" +
-             std::to_string(s.planned_index + 1) + " in cut order)";
-    };
     if (span) {
       where += ", " + describe(*span);
     } else {
@@ -46,21 +57,44 @@ class Session {
     }
     throw SendError(where + ": " + what + " (" + std::to_string(r_.bytes_sent) + " of " +
                         std::to_string(job_.bytes.size()) + " job bytes sent)",
-                    r_.bytes_sent, span);
+                    r_.bytes_sent, span, delivered_, cancelled);
   }
   [[noreturn]] void fail(const std::string& what, std::size_t at) const { fail(what, at, at); }
+
+  // Stops for a cancel request: the chunks sent so far end on whole commands, so the end-of-job
+  // commands (tool up, home) can follow directly.
+  void check_cancel(std::size_t at) {
+    if (!cancel_ || !cancel_->cancelled()) return;
+    if (plain_file_) fail("interrupted; nothing written", at, at, true);
+    std::string what = "interrupted: tool lifted and parked";
+    try {
+      t_.write(job_.park_commands());
+    } catch (const DeviceError& e) {
+      what = std::string("interrupted; lifting the tool failed: ") + e.what();
+    }
+    fail(what, at, at, true);
+  }
 
   // `at`: offset of `bytes` in the job (escapes and queries: the next job byte).
   void write(std::string_view bytes, std::size_t at, bool job_bytes = false) {
     try {
       t_.write(bytes);
+    } catch (const WriteError& e) {
+      if (!job_bytes) fail(e.what(), at);
+      // The commands that got through whole are the plotter's: a resume starts after them.
+      const std::size_t got = at + std::min(e.accepted(), bytes.size());
+      const char terminator = job_.protocol == Protocol::Gpgl ? '\x03' : ';';
+      const std::size_t last = got > at ? job_.bytes.rfind(terminator, got - 1) : std::string::npos;
+      if (last != std::string::npos && last >= at) delivered_ = last + 1;
+      fail_write(e, at, bytes.size());
     } catch (const DeviceError& e) {
-      if (job_bytes)
-        fail(std::string(e.what()) + " while sending job bytes " + std::to_string(at) + ".." +
-                 std::to_string(at + bytes.size()),
-             at, at + bytes.size());
-      fail(e.what(), at);
+      if (!job_bytes) fail(e.what(), at);
+      fail_write(e, at, bytes.size());
     }
+  }
+  [[noreturn]] void fail_write(const DeviceError& e, std::size_t at, std::size_t n) const {
+    fail(std::string(e.what()) + " while sending job bytes " + std::to_string(at) + ".." + std::to_string(at + n),
+         at, at + n);
   }
 
   // Reads until an ETX arrives or the timeout passes; the reply without its ETX.
@@ -81,24 +115,51 @@ class Session {
     }
   }
 
+  // Polls status until "0". Moving, paused and no-media each have their own bounded wait,
+  // counted from when the machine entered that state.
   void wait_ready(bool before_job, std::size_t at) {
-    const auto deadline = Clock::now() + o_.ready_timeout;
+    char state = 0;
+    Clock::time_point since{};
     while (true) {
+      check_cancel(at);
       write("\x1b\x05", at);
       ++r_.status_polls;
       const auto s = reply(o_.status_timeout, at);
-      if (!s || s->empty()) fail("the plotter did not answer a status query", at);
-      switch ((*s)[0]) {
+      if (!s) fail("the plotter did not answer a status query within " + seconds(o_.status_timeout), at);
+      if (s->empty()) fail("the plotter answered a status query with nothing", at);
+      const char now_state = (*s)[0];
+      const auto now = Clock::now();
+      if (now_state != state) {
+        state = now_state;
+        since = now;
+        if (state == '3')
+          report(progress_, "plotter", -1, "paused on the plotter: press its pause button to go on (waiting up to " +
+                                               seconds(o_.pause_timeout) + ")");
+        if (state == '2' && o_.media_timeout.count() > 0)
+          report(progress_, "plotter", -1, "no media loaded: load the sheet on its mat and press Load (waiting up to " +
+                                               seconds(o_.media_timeout) + ")");
+      }
+      const auto waited = std::chrono::duration_cast<milliseconds>(now - since);
+      switch (state) {
         case '0': return;
         case '4':  // after power-up or a cancel: fine before the job, a cancel during it
           if (before_job) return;
           fail("the job was cancelled on the plotter", at);
-        case '2': fail("no media loaded", at);
+        case '2':
+          if (o_.media_timeout.count() == 0)
+            fail("no media loaded: load the sheet on its mat, press Load on the plotter and run again "
+                 "(or wait for it with --wait-media SECONDS)",
+                 at);
+          if (waited >= o_.media_timeout) fail("no media loaded after waiting " + seconds(o_.media_timeout), at);
+          break;
+        case '3':
+          if (waited >= o_.pause_timeout) fail("the plotter stayed paused for " + seconds(o_.pause_timeout), at);
+          break;
         case '1':
-        case '3': break;  // moving or paused: wait
+          if (waited >= o_.ready_timeout) fail("the plotter stayed busy for " + seconds(o_.ready_timeout), at);
+          break;
         default: fail("unexpected status \"" + *s + "\"", at);
       }
-      if (Clock::now() >= deadline) fail("the plotter stayed busy too long", at);
       std::this_thread::sleep_for(o_.poll_interval);
     }
   }
@@ -108,6 +169,10 @@ class Session {
   const EncodedJob& job_;
   const SendOptions& o_;
   SendResult& r_;
+  const ProgressCallback& progress_;
+  const CancelToken* cancel_;
+  bool plain_file_;
+  std::size_t delivered_ = 0;
 };
 
 bool is_marks_search(std::string_view command) {
@@ -142,14 +207,26 @@ std::vector<Chunk> chunks_of(const std::string& bytes, char terminator, std::siz
   return out;
 }
 
+// "path 3 of 12 (cut)" for the last byte sent, or where the job stands.
+std::string position(const EncodedJob& job, std::size_t sent) {
+  if (job.spans.empty()) return {};
+  if (sent <= job.spans.front().begin) return "set-up";
+  if (sent >= job.end_begin) return "all " + std::to_string(job.spans.size()) + " paths, end of job";
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < job.spans.size(); ++i)
+    if (job.spans[i].begin < sent) index = i;
+  return "path " + std::to_string(index + 1) + " of " + std::to_string(job.spans.size()) + " (" +
+         to_string(job.spans[index].op) + ")";
+}
+
 }  // namespace
 
 SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptions& options,
                     const ProgressCallback& progress, const CancelToken* cancel) {
   SendResult result;
-  Session s(transport, job, options, result);
-  const bool gpgl = job.protocol == Protocol::Gpgl;
   const TransportStatus status = transport.status();
+  Session s(transport, job, options, result, progress, cancel, status.plain_file);
+  const bool gpgl = job.protocol == Protocol::Gpgl;
   const bool readable = status.can_read;
   const std::string stage = "send page " + std::to_string(job.page_number + 1);
 
@@ -159,25 +236,27 @@ SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptio
     if (options.query_model) {
       s.write("FG\x03", 0);
       const auto fg = s.reply(options.fg_timeout, 0);
-      if (!fg) s.fail("the plotter did not answer FG (model query)", 0);
+      if (!fg) s.fail("the plotter did not answer FG (model query) within " + seconds(options.fg_timeout), 0);
       std::string m = *fg;
       while (!m.empty() && (m.back() == ' ' || m.back() == '\0')) m.pop_back();
       result.device_model = m;
     }
   }
   for (const Chunk& c : chunks_of(job.bytes, gpgl ? '\x03' : ';', options.chunk_bytes)) {
-    if (cancel && cancel->cancelled()) s.fail("cancelled", c.begin);
+    s.check_cancel(c.begin);
     if (gpgl && readable && result.chunks > 0) s.wait_ready(false, c.begin);
     s.write(std::string_view(job.bytes).substr(c.begin, c.end - c.begin), c.begin, true);
     result.bytes_sent = c.end;
     ++result.chunks;
+    if (!status.plain_file) s.set_delivered(c.end);
     if (c.marks_search && readable) {
       const auto r = s.reply(options.marks_timeout, c.end);
       if (!r || r->find_first_not_of(' ') == std::string::npos || (*r)[r->find_first_not_of(' ')] != '0')
         s.fail("registration marks not found" + (r ? " (answer \"" + *r + "\")" : std::string(" (no answer)")), c.end);
     }
     report(progress, stage, static_cast<double>(result.bytes_sent) / static_cast<double>(job.bytes.size()),
-           std::to_string(result.bytes_sent) + " of " + std::to_string(job.bytes.size()) + " bytes");
+           position(job, result.bytes_sent) + ", " + std::to_string(result.bytes_sent) + " of " +
+               std::to_string(job.bytes.size()) + " bytes");
   }
   try {
     transport.finish();

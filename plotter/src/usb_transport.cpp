@@ -2,6 +2,7 @@
 
 #include <libusb.h>
 
+#include <cstdio>
 #include <cstring>
 
 namespace foldkit::plotter {
@@ -50,7 +51,26 @@ void for_each_plotter(libusb_context* ctx, F&& f) {
   libusb_free_device_list(list, 1);
 }
 
+int count_usb_devices(libusb_context* ctx) {
+  libusb_device** list = nullptr;
+  const ssize_t n = libusb_get_device_list(ctx, &list);
+  if (n < 0) return 0;
+  libusb_free_device_list(list, 1);
+  return static_cast<int>(n);
+}
+
 }  // namespace
+
+std::string bus_address(const UsbDeviceInfo& d) {
+  char where[16];
+  std::snprintf(where, sizeof where, "%03d:%03d", d.bus, d.address);
+  return where;
+}
+
+int usb_device_count() {
+  Context c;
+  return count_usb_devices(c.ctx);
+}
 
 std::vector<UsbDeviceInfo> list_usb_plotters() {
   Context c;
@@ -81,15 +101,30 @@ UsbTransport::UsbTransport(UsbOptions options) : impl_(std::make_unique<Impl>())
   Impl& s = *impl_;
   s.options = options;
   libusb_device* found = nullptr;
+  std::vector<UsbDeviceInfo> others;  // plotters seen that are not the one asked for
   for_each_plotter(s.context.ctx, [&](libusb_device* dev, const UsbDeviceInfo& info) {
-    if (options.model != "auto" && info.model->key != options.model) return false;
+    if (options.model != "auto" && info.model->key != options.model) {
+      others.push_back(info);
+      return false;
+    }
     found = libusb_ref_device(dev);
     s.info = info;
     return true;
   });
-  if (!found)
-    throw DeviceError(options.model == "auto" ? "no Silhouette plotter found on USB"
-                                              : "no " + options.model + " found on USB");
+  if (!found) {
+    std::string what = options.model == "auto" ? "no Silhouette plotter found on USB"
+                                               : "no " + options.model + " found on USB";
+    if (others.empty()) {
+      what += " (" + std::to_string(count_usb_devices(s.context.ctx)) +
+              " USB devices seen, none of them a known plotter; is it switched on and plugged in? "
+              "`foldkit plotters` lists what is connected)";
+    } else {
+      what += "; found:";
+      for (const UsbDeviceInfo& o : others)
+        what += " " + o.model->name + " at " + bus_address(o) + " (--device usb:" + o.model->key + ")";
+    }
+    throw DeviceError(what);
+  }
   const int rc = libusb_open(found, &s.handle);
   libusb_unref_device(found);
   if (rc != 0) throw DeviceError(usb_error(("cannot open " + s.info.model->name).c_str(), rc));
@@ -115,7 +150,7 @@ UsbTransport::~UsbTransport() = default;
 
 void UsbTransport::write(std::string_view bytes) {
   Impl& s = *impl_;
-  if (s.disconnected) throw DeviceError("plotter disconnected");
+  if (s.disconnected) throw WriteError("plotter disconnected", 0);
   std::size_t done = 0;
   int timeouts = 0;
   bool cleared_halt = false;
@@ -132,8 +167,9 @@ void UsbTransport::write(std::string_view bytes) {
       // The plotter is busy (moving): keep waiting unless it accepts nothing several times.
       if (transferred > 0) timeouts = 0;
       else if (++timeouts > s.options.write_retries)
-        throw DeviceError("USB write timed out " + std::to_string(timeouts) + " times after " +
-                          std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes");
+        throw WriteError("USB write timed out " + std::to_string(timeouts) + " times after " +
+                             std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes",
+                         done);
       continue;
     }
     if (rc == LIBUSB_ERROR_PIPE && !cleared_halt) {
@@ -142,9 +178,10 @@ void UsbTransport::write(std::string_view bytes) {
       continue;
     }
     if (rc == LIBUSB_ERROR_NO_DEVICE) s.disconnected = true;
-    throw DeviceError(usb_error(("USB write failed after " + std::to_string(done) + " of " +
-                                 std::to_string(bytes.size()) + " bytes").c_str(),
-                                rc));
+    throw WriteError(usb_error(("USB write failed after " + std::to_string(done) + " of " +
+                                std::to_string(bytes.size()) + " bytes").c_str(),
+                               rc),
+                     done);
   }
 }
 
@@ -166,9 +203,7 @@ std::string UsbTransport::read(std::chrono::milliseconds timeout) {
 
 TransportStatus UsbTransport::status() const {
   const Impl& s = *impl_;
-  char where[16];
-  std::snprintf(where, sizeof where, "%03d:%03d", s.info.bus, s.info.address);
-  return TransportStatus{!s.disconnected, true, false, std::string("USB ") + where + " " + s.info.model->name};
+  return TransportStatus{!s.disconnected, true, false, "USB " + bus_address(s.info) + " " + s.info.model->name};
 }
 
 const SilhouetteModel& UsbTransport::model() const { return *impl_->info.model; }

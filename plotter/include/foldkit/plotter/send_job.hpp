@@ -2,10 +2,13 @@
 // at most 1 KiB each ending on an ETX, polling status (ESC 0x05 -> "0"+ETX) before each chunk;
 // a registration-mark search waits for its answer. HPGL: plain chunked writes.
 // On failure throws SendError saying how far it got and which layout path was interrupted.
+// Cancelling (Ctrl-C) stops between chunks and sends the job's end-of-job commands, which lift
+// the tool and park it.
 #pragma once
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -23,7 +26,14 @@ struct SendOptions {
   std::chrono::milliseconds fg_timeout{10000};
   std::chrono::milliseconds marks_timeout{40000};
   std::chrono::milliseconds ready_timeout{120000};  // waiting for "0" while the machine moves
+  // Status "2" (no media): 0 gives up at once, otherwise wait this long for a sheet.
+  std::chrono::milliseconds media_timeout{0};
+  // Status "3" (paused on the machine): wait this long for the user to resume it.
+  std::chrono::milliseconds pause_timeout{300000};
   std::chrono::milliseconds poll_interval{200};
+  // Called after every chunk with the end of the last command the device received whole,
+  // so a caller can keep a resume point (SendError::delivered() after a failure).
+  std::function<void(std::size_t delivered)> on_delivered;
 };
 
 struct SendResult {
@@ -33,18 +43,29 @@ struct SendResult {
   std::string device_model;  // `FG` answer, trimmed; empty if not asked
 };
 
+// `delivered`: job bytes up to the end of the last command the device received whole; the job
+// can go on from there (resume_job.hpp). `cancelled`: stopped by the cancel token, after the
+// end-of-job commands lifted the tool and parked it (unless `park_failed`).
 class SendError : public DeviceError {
  public:
-  SendError(const std::string& what, std::size_t bytes_sent, std::optional<PathSpan> path)
-      : DeviceError(what), bytes_sent_(bytes_sent), path_(path) {}
+  SendError(const std::string& what, std::size_t bytes_sent, std::optional<PathSpan> path,
+            std::size_t delivered = 0, bool cancelled = false)
+      : DeviceError(what), bytes_sent_(bytes_sent), path_(std::move(path)), delivered_(delivered),
+        cancelled_(cancelled) {}
   std::size_t bytes_sent() const { return bytes_sent_; }
   const std::optional<PathSpan>& path() const { return path_; }
+  std::size_t delivered() const { return delivered_; }
+  bool cancelled() const { return cancelled_; }
 
  private:
   std::size_t bytes_sent_;
   std::optional<PathSpan> path_;
+  std::size_t delivered_;
+  bool cancelled_;
 };
 
+// Progress: one event per chunk (stage "send page N", the path reached), and stage
+// "plotter" events while it waits for a paused machine or for media.
 SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptions& options = {},
                     const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -15,6 +16,17 @@ class DeviceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A write that failed part-way: the first `accepted` bytes of it reached the device. The
+// sender uses this to know which commands the plotter got whole (for --resume).
+class WriteError : public DeviceError {
+ public:
+  WriteError(const std::string& what, std::size_t accepted) : DeviceError(what), accepted_(accepted) {}
+  std::size_t accepted() const { return accepted_; }
+
+ private:
+  std::size_t accepted_;
+};
+
 struct TransportStatus {
   bool connected = true;
   bool can_read = false;     // replies (status, FG) can be read back
@@ -25,7 +37,7 @@ struct TransportStatus {
 class Transport {
  public:
   virtual ~Transport() = default;
-  // Sends all bytes or throws DeviceError.
+  // Sends all bytes or throws DeviceError (WriteError when part of them got through).
   virtual void write(std::string_view bytes) = 0;
   // Whatever arrives within `timeout` (may be part of a reply); empty on timeout.
   virtual std::string read(std::chrono::milliseconds timeout) = 0;

@@ -19,9 +19,16 @@ struct UsbDeviceInfo {
   const SilhouetteModel* model = nullptr;
 };
 
+// "001:004": bus and address as lsusb prints them.
+std::string bus_address(const UsbDeviceInfo& d);
+
 // Connected plotters whose USB identity is in the model table. Empty (not an error) when
 // there is no USB bus at all. Throws DeviceError if libusb cannot start.
 std::vector<UsbDeviceInfo> list_usb_plotters();
+
+// Every USB device libusb sees (plotter or not), for "found none" messages. Throws DeviceError
+// if libusb cannot start.
+int usb_device_count();
 
 struct UsbOptions {
   std::string model = "auto";        // a model key, or "auto": the first known plotter
@@ -32,7 +39,8 @@ struct UsbOptions {
 class UsbTransport : public Transport {
  public:
   // Opens and claims the first matching plotter. Throws DeviceError ("no Silhouette plotter
-  // found", permissions hint on LIBUSB_ERROR_ACCESS, ...).
+  // found" listing the plotters that were found instead, permissions hint on
+  // LIBUSB_ERROR_ACCESS, ...).
   explicit UsbTransport(UsbOptions options = {});
   ~UsbTransport() override;
   UsbTransport(const UsbTransport&) = delete;
