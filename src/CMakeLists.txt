@@ -25,7 +25,7 @@ endif()
 foldkit_area_library(foldkit_layout ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/layout
   foldkit_net CGAL::CGAL nlohmann_json::nlohmann_json)
 foldkit_area_library(foldkit_render ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/render
-  foldkit_layout PkgConfig::CAIRO)
+  foldkit_layout foldkit_fold PkgConfig::CAIRO)
 foldkit_area_library(foldkit_kit ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/kit
   foldkit_unfold foldkit_learn foldkit_render foldkit_plotter tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 

@@ -21,7 +21,8 @@ struct LayoutArgs {
   std::string net, out, layout_path, paper = "A4", labels = "letters", up = "y";
   double height = 0, width = 0, scale = 0, margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
          rotation_step = 5;
-  bool hide_flat = false, color = false;
+  bool hide_flat = false, color = false, no_color = false, marks = false, instructions = false,
+       no_fallback_tabs = false;
 };
 
 std::string templates_dir() {
@@ -53,7 +54,14 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"letters", "numbers"}))->capture_default_str();
   cmd->add_option("--rotation-step", a->rotation_step, "Rotations (deg) tried for the best fit")->capture_default_str();
   cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
-  cmd->add_flag("--color", a->color, "Fill faces with the model's face colours");
+  auto* col = cmd->add_flag("--color", a->color, "Fill faces with the model's colours (the default when it has them)");
+  cmd->add_flag("--no-color", a->no_color, "Line art only: no face colours")->excludes(col);
+  cmd->add_flag("--registration-marks", a->marks,
+                "Print Silhouette-style print-and-cut marks (recorded in the layout file); the net stays inside them");
+  cmd->add_flag("--instructions", a->instructions,
+                "Add the folding storyboard with the glue order and a legend: a last PDF page, or OUT-instructions.png/.svg");
+  cmd->add_flag("--no-fallback-tabs", a->no_fallback_tabs,
+                "Only full-length trapezoid tabs (no shorter or triangular tabs where those do not fit)");
   cmd->callback([a, &ctx]() {
     const Net net = read_net_file(a->net);
     LayoutOptions lo;
@@ -73,6 +81,8 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     lo.hide_flat_creases = a->hide_flat;
     lo.labels = a->labels == "numbers" ? LabelStyle::Numbers : LabelStyle::Letters;
     lo.rotation_step_deg = a->rotation_step;
+    lo.registration_marks = a->marks;
+    lo.fallback_tabs = !a->no_fallback_tabs;
     lo.net_name = std::filesystem::path(a->net).filename().string();
     lo.cancel = ctx.cancel;
     lo.progress = stderr_progress(ctx);
@@ -90,7 +100,8 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
 
     RenderOptions ro;
     ro.dpi = a->dpi;
-    ro.color_faces = a->color;
+    ro.color_faces = !a->no_color;
+    if (a->instructions) ro.instructions = &net;
     std::string layout_path = a->layout_path;
     if (layout_path.empty()) {
       std::filesystem::path p(a->out);
@@ -104,7 +115,8 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     if (layout.pieces_split > 0)
       std::cout << " (net split into " << layout.pieces.size() << " pieces to fit the paper)";
     std::cout << ", scale " << layout.scale << " mm/mm, " << layout.seams.size() << " seams, "
-              << layout.tabs.size() << " tabs, " << layout.untabbed_seams << " untabbed\n";
+              << layout.tabs.size() << " tabs (" << layout.tabs_moved << " moved to the other side, "
+              << layout.tabs_reduced << " reduced), " << layout.untabbed_seams << " untabbed\n";
     for (const auto& wmsg : layout.warnings) std::cout << "warning: " << wmsg << "\n";
     for (const auto& f : files) std::cout << f << "\n";
     std::cout << layout_path << "\n";

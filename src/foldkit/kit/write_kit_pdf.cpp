@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "foldkit/error.hpp"
-#include "foldkit/fold/articulated_net.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/render/draw_storyboard.hpp"
 
 namespace foldkit {
 
@@ -131,98 +131,15 @@ void sheet_page(cairo_t* cr, const KitPdfModel& m, const std::string& png, int p
          true);
 }
 
-// Flat-shaded orthographic view of the posed faces in a box: painter's algorithm by depth.
-struct View {
-  Vec3 d, right, up;
-  double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
-};
-
-View make_view() {
-  View v;
-  // A fixed oblique view direction, so every step is seen the same way.
-  v.d = normalized(Vec3{0.5, 0.6, 0.62});
-  v.right = normalized(cross(Vec3{0, 1, 0}, v.d));
-  v.up = cross(v.d, v.right);
-  return v;
-}
-
-void extend(View& v, const std::vector<Triangle3>& tris) {
-  for (const auto& t : tris)
-    for (const Vec3& p : t) {
-      v.minx = std::min(v.minx, dot(p, v.right)), v.maxx = std::max(v.maxx, dot(p, v.right));
-      v.miny = std::min(v.miny, dot(p, v.up)), v.maxy = std::max(v.maxy, dot(p, v.up));
-    }
-}
-
-// One scale for all steps (the bounds of every pose), so the steps compare.
-void draw_pose(cairo_t* cr, const View& v, const std::vector<Triangle3>& tris, double x, double y, double w, double h) {
-  const Vec3 d = v.d, right = v.right, up = v.up;
-  const double minx = v.minx, maxx = v.maxx, miny = v.miny, maxy = v.maxy;
-  if (tris.empty() || maxx <= minx) return;
-  const double s = std::min(w / (maxx - minx), h / std::max(maxy - miny, 1e-9)) * 0.9;
-  const double cx = x + w / 2, cy = y + h / 2, mx = (minx + maxx) / 2, my = (miny + maxy) / 2;
-  std::vector<std::pair<double, int>> order;
-  for (int i = 0; i < static_cast<int>(tris.size()); ++i)
-    order.push_back({dot(tris[i][0] + tris[i][1] + tris[i][2], d) / 3, i});
-  std::sort(order.begin(), order.end());
-  const Vec3 light = normalized(Vec3{0.3, 0.8, 0.5});
-  // The viewer looks along -d, so larger p.d is nearer: draw ascending.
-  cairo_set_line_width(cr, 0.3);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const auto& [depth, i] : order) {
-    const auto& t = tris[i];
-    Vec3 n = cross(t[1] - t[0], t[2] - t[0]);
-    if (norm(n) == 0) continue;
-    n = normalized(n);
-    const bool front = dot(n, d) > 0;  // the printed outside faces the viewer
-    const double shade = 0.35 + 0.65 * std::abs(dot(n, light));
-    for (int k = 0; k < 3; ++k) {
-      const double px = cx + (dot(t[k], right) - mx) * s, py = cy - (dot(t[k], up) - my) * s;
-      if (k == 0) cairo_move_to(cr, px, py);
-      else cairo_line_to(cr, px, py);
-    }
-    cairo_close_path(cr);
-    if (front) cairo_set_source_rgb(cr, 0.95 * shade, 0.85 * shade, 0.6 * shade);
-    else cairo_set_source_rgb(cr, 0.75 * shade, 0.75 * shade, 0.8 * shade);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    cairo_stroke(cr);
-  }
-}
-
 void storyboard_page(cairo_t* cr, const KitPdfModel& m, const KitPdfOptions& o) {
-  Writer w{cr, o.font, 12 * kMm};
-  w.text(15 * kMm, 16, m.result->name + ": how it folds", true);
-  const ArticulatedNet an = make_articulated_net(*m.net, 0);
-  std::vector<Rigid> poses;
-  const double gx = 15 * kMm, gy = 30 * kMm, cw = (kW - 30 * kMm) / 2, ch = (kH - 70 * kMm) / 3;
-  std::vector<std::vector<Triangle3>> steps(6);
-  View view = make_view();
-  for (int k = 0; k < 6; ++k) {
-    an.pose(FoldPath::Linear, 0.2 * k, poses);
-    steps[k].resize(an.num_faces);
-    for (int f = 0; f < an.num_faces; ++f) steps[k][f] = transform(poses[f], an.rest[f]);
-    extend(view, steps[k]);
-  }
-  for (int k = 0; k < 6; ++k) {
-    const double t = 0.2 * k;
-    const std::vector<Triangle3>& tris = steps[k];
-    const double x = gx + (k % 2) * cw, y = gy + (k / 2) * ch;
-    cairo_set_source_rgb(cr, 0.8, 0.8, 0.8);
-    cairo_set_line_width(cr, 0.5);
-    cairo_rectangle(cr, x + 3, y + 3, cw - 6, ch - 6);
-    cairo_stroke(cr);
-    draw_pose(cr, view, tris, x + 6, y + 6, cw - 12, ch - 26);
-    Writer cap{cr, o.font, y + ch - 22};
-    cap.text(x + 10, 10, "step " + std::to_string(k + 1) + ": t = " + fmt("%.1f", t));
-  }
-  Writer foot{cr, o.font, gy + 3 * ch + 4};
-  foot.paragraph(15 * kMm, 10,
-                 "Crease every fold line first (mountain and valley as printed), then fold all creases "
-                 "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-                 "Glue the seams in label order: the blue glue numbers on the sheets, 1, 2, 3, ... (" +
-                     std::to_string(count_seams(*m.net)) + " seams).",
-                 kW - 30 * kMm);
+  StoryboardOptions so;
+  so.font = o.font;
+  draw_storyboard(cr, *m.net, m.result->name + ": how it folds",
+                  "Crease every fold line first (mountain and valley as printed), then fold all creases "
+                  "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
+                  "Glue the seams in label order: the blue glue numbers on the sheets, 1, 2, 3, ... (" +
+                      std::to_string(count_seams(*m.net)) + " seams).",
+                  so);
 }
 
 void teacher_page(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel>& models, const KitPdfOptions& o) {

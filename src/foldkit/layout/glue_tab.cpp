@@ -32,6 +32,35 @@ std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, do
 }
 
 namespace {
+Vec2 outward_normal(Vec2 a, Vec2 b, Vec2 inside) {
+  const Vec2 d = b - a;
+  const Vec2 u = (1.0 / norm(d)) * d;
+  Vec2 n{-u.y, u.x};
+  if (dot(n, inside - a) > 0) n = -1.0 * n;
+  return n;
+}
+}  // namespace
+
+std::array<Vec2, 4> partial_tab(Vec2 a, Vec2 b, Vec2 inside, double s0, double s1, double height,
+                                double side_angle) {
+  const Vec2 d = b - a;
+  const Vec2 u = (1.0 / norm(d)) * d, n = outward_normal(a, b, inside);
+  const Vec2 p = a + s0 * d, q = a + s1 * d;
+  const double run = height / std::tan(side_angle);
+  return {p, p + run * u + height * n, q - run * u + height * n, q};
+}
+
+bool inside_glue_region(Vec2 a, Vec2 b, Vec2 inside, Vec2 q, double alpha_a, double alpha_b) {
+  const Vec2 d = b - a;
+  const double len = norm(d);
+  const Vec2 u = (1.0 / len) * d, n = outward_normal(a, b, inside);
+  const double x = dot(q - a, u), y = dot(q - a, n);
+  const double slack = 1e-9 * len;
+  return y >= -slack && x >= -slack && x <= len + slack && y <= x * std::tan(alpha_a) + slack &&
+         y <= (len - x) * std::tan(alpha_b) + slack;
+}
+
+namespace {
 K::Point_2 P(Vec2 v) { return {v.x, v.y}; }
 
 double signed_area(const std::vector<Vec2>& p) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "foldkit/error.hpp"
 #include "foldkit/layout/best_rotation.hpp"
@@ -40,6 +42,11 @@ namespace {
 constexpr double kContactTolerance_mm = 1e-3;
 // The flattest tab sides tried, as a fraction of the allowed side angle.
 constexpr double kSteepestTabFraction = 0.35;
+// Fallback tabs: the top of a near-triangular tab keeps this fraction of the edge, and the
+// parts of an edge (fractions from its first to its second corner) tried for shorter tabs.
+constexpr double kTriangleTop = 0.03;
+constexpr std::pair<double, double> kPartialSpans[] = {{0.2, 1.0}, {0.0, 0.8}, {0.4, 1.0}, {0.0, 0.6},
+                                                       {0.2, 0.8}, {0.6, 1.0}, {0.0, 0.4}, {0.35, 0.65}};
 
 struct Box2 {
   double x0, y0, x1, y1;
@@ -85,9 +92,38 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   res.margin_mm = o.margin_mm;
   res.face_colors = mesh.face_colors;
 
+  // Where the title band and the net go: inside the margins, and inside the registration
+  // marks (clear of them) when there are marks.
+  res.content = {o.margin_mm, o.margin_mm, o.paper.width_mm - o.margin_mm, o.paper.height_mm - o.margin_mm};
+  std::optional<RegistrationMarks> marks;
+  if (o.registration_marks) {
+    RegistrationMarks m;
+    m.left_mm = o.marks_left_mm;
+    m.top_mm = o.marks_top_mm;
+    m.width_mm = o.paper.width_mm - o.marks_left_mm - o.marks_right_mm;
+    m.height_mm = o.paper.height_mm - o.marks_top_mm - o.marks_bottom_mm;
+    m.square_mm = o.marks_square_mm;
+    m.bracket_mm = o.marks_bracket_mm;
+    m.line_mm = o.marks_line_mm;
+    if (!(m.width_mm > 2 * m.bracket_mm && m.height_mm > 2 * m.bracket_mm && m.square_mm > 0 && m.line_mm > 0 &&
+          m.left_mm >= 0 && m.top_mm >= 0))
+      throw UsageError("the registration marks do not fit the paper");
+    const double l = m.left_mm, t = m.top_mm, r = l + m.width_mm, b = t + m.height_mm, q = m.square_mm,
+                 k = m.bracket_mm;
+    m.square = {Vec2{l, t}, Vec2{l + q, t}, Vec2{l + q, t + q}, Vec2{l, t + q}};
+    m.brackets = {{{Vec2{r - k, t}, Vec2{r, t}, Vec2{r, t + k}},
+                   {Vec2{l, b - k}, Vec2{l, b}, Vec2{l + k, b}},
+                   {Vec2{r - k, b}, Vec2{r, b}, Vec2{r, b - k}}}};
+    const double c = o.marks_clearance_mm;
+    res.content.x0 = std::max(res.content.x0, l + c);
+    res.content.y0 = std::max(res.content.y0, t + c);
+    res.content.x1 = std::min(res.content.x1, r - c);
+    res.content.y1 = std::min(res.content.y1, b - c);
+    marks = m;
+  }
   // Printable box for the net's faces: tabs may stick out of the outline by their width.
-  const double box_w = o.paper.width_mm - 2 * o.margin_mm - 2 * o.tab_width_mm;
-  const double box_h = o.paper.height_mm - 2 * o.margin_mm - o.title_band_mm - 2 * o.tab_width_mm;
+  const double box_w = res.content.x1 - res.content.x0 - 2 * o.tab_width_mm;
+  const double box_h = res.content.y1 - res.content.y0 - o.title_band_mm - 2 * o.tab_width_mm;
   if (box_w <= 0 || box_h <= 0)
     throw UsageError("the paper minus margins, title band and tab width leaves no room for the net");
 
@@ -174,8 +210,8 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         const Vec2 r = rot(q);
         minx = std::min(minx, r.x), maxy = std::max(maxy, r.y);
       }
-    const double x0 = o.margin_mm + o.tab_width_mm + (box_w - fit.width) / 2;
-    const double y0 = o.margin_mm + o.title_band_mm + o.tab_width_mm + (box_h - fit.height) / 2;
+    const double x0 = res.content.x0 + o.tab_width_mm + (box_w - fit.width) / 2;
+    const double y0 = res.content.y0 + o.title_band_mm + o.tab_width_mm + (box_h - fit.height) / 2;
     for (int f : pieces[p]) {
       for (int i = 0; i < 3; ++i) {
         const Vec2 r = rot(net.flat[f][i]);
@@ -252,6 +288,7 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   struct Side {
     int face, k, other;
     double angle_a, angle_b, max_h;
+    double region_a, region_b;  // angles of the glue region (tab_corner_fraction of the corners)
   };
   auto side_of = [&](int e, int face) {
     Side sd;
@@ -266,24 +303,86 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         if (mesh.faces[sd.other][i] == v) return corner_angle(net.flat[sd.other], i);
       return 0.0;
     };
-    sd.angle_a = std::min(max_angle, o.tab_corner_fraction * angle_at(va));
-    sd.angle_b = std::min(max_angle, o.tab_corner_fraction * angle_at(vb));
+    sd.region_a = o.tab_corner_fraction * angle_at(va);
+    sd.region_b = o.tab_corner_fraction * angle_at(vb);
+    sd.angle_a = std::min(max_angle, sd.region_a);
+    sd.angle_b = std::min(max_angle, sd.region_b);
     const auto& pts = res.face_points[face];
     const double len = norm(pts[(sd.k + 1) % 3] - pts[sd.k]);
     sd.max_h = sd.angle_a > 0 && sd.angle_b > 0 ? std::min(o.tab_width_mm, max_tab_height(len, sd.angle_a, sd.angle_b)) : 0;
     return sd;
   };
 
+  // Fallback tabs for seams where no full-length trapezoid is free (narrow wedges, notches of
+  // the net): shorter tabs on part of the edge, and near-triangular ones, largest area first.
+  // Their top corners stay in the same glue region of the face they are glued under.
+  struct Candidate {
+    std::array<Vec2, 4> corners;
+    double height;
+    int side;
+    double area;
+  };
+  auto fallback_candidates = [&](const Side (&sides)[2]) {
+    std::vector<Candidate> out;
+    for (int si = 0; si < 2; ++si) {
+      const Side& sd = sides[si];
+      if (sd.region_a <= 0 || sd.region_b <= 0) continue;
+      const auto& pts = res.face_points[sd.face];
+      const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
+      const double len = norm(b - a);
+      auto consider = [&](const std::array<Vec2, 4>& c, double h) {
+        if (!inside_glue_region(a, b, inside, c[1], sd.region_a, sd.region_b) ||
+            !inside_glue_region(a, b, inside, c[2], sd.region_a, sd.region_b))
+          return;
+        const double base = norm(c[3] - c[0]), top = norm(c[2] - c[1]);
+        out.push_back({c, h, si, 0.5 * h * (base + top)});
+      };
+      for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
+        const double h_full = frac > 0 ? o.tab_width_mm * frac : o.min_tab_mm;
+        // Near-triangular: the whole edge, the top shrunk to a sliver.
+        const double ht = std::min(h_full, max_tab_height(len, sd.angle_a, sd.angle_b, kTriangleTop));
+        if (ht >= o.min_tab_mm) consider(tab_trapezoid(a, b, inside, ht, sd.angle_a, sd.angle_b), ht);
+        for (const auto& [s0, s1] : kPartialSpans)
+          for (double side_angle : {max_angle, 0.6 * max_angle}) {
+            const double span = (s1 - s0) * len;
+            const double h = std::min(h_full, max_tab_height(span, side_angle, side_angle));
+            if (h < o.min_tab_mm) continue;
+            consider(partial_tab(a, b, inside, s0, s1, h, side_angle), h);
+          }
+      }
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.area > y.area; });
+    return out;
+  };
+
   for (Seam& s : res.seams) {
     if (o.tab_width_mm <= 0) break;
     Side sides[2] = {side_of(s.edge, s.faces[0]), side_of(s.edge, s.faces[1])};
     if (sides[1].max_h > sides[0].max_h * (1 + 1e-9)) std::swap(sides[0], sides[1]);
+    auto place = [&](const std::array<Vec2, 4>& tab, double h, int side, bool reduced) {
+      const Side& sd = sides[side];
+      GlueTab t;
+      t.seam = s.index;
+      t.face = sd.face;
+      t.edge = s.edge;
+      t.page = res.face_page[sd.face];
+      t.height_mm = h;
+      t.corners = tab;
+      s.tab = static_cast<int>(res.tabs.size());
+      s.tab_on_face = sd.face;
+      tabs_on_page[t.page].push_back(s.tab);
+      tab_box.push_back(box_of(tab));
+      res.tabs.push_back(t);
+      res.tabs_moved += side == 1;
+      res.tabs_reduced += reduced;
+    };
     bool placed = false;
     // Largest first: heights as fractions of the full tab, the last one the smallest tab worth
     // printing; flatter sides (smaller angles) keep clear of the neighbours at the corners.
     for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
       for (double angle_frac : {1.0, 0.6, kSteepestTabFraction}) {
-        for (const Side& sd : sides) {
+        for (int si = 0; si < 2; ++si) {
+          const Side& sd = sides[si];
           const auto& pts = res.face_points[sd.face];
           const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
           const double angle_a = sd.angle_a * angle_frac, angle_b = sd.angle_b * angle_frac;
@@ -292,20 +391,8 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
           const double h = std::min(wanted, max_tab_height(norm(b - a), angle_a, angle_b));
           if (h < o.min_tab_mm) continue;
           const auto tab = tab_trapezoid(a, b, inside, h, angle_a, angle_b);
-          const int page = res.face_page[sd.face];
-          if (!tab_is_free(tab, page)) continue;
-          GlueTab t;
-          t.seam = s.index;
-          t.face = sd.face;
-          t.edge = s.edge;
-          t.page = page;
-          t.height_mm = h;
-          t.corners = tab;
-          s.tab = static_cast<int>(res.tabs.size());
-          s.tab_on_face = sd.face;
-          tabs_on_page[page].push_back(s.tab);
-          tab_box.push_back(box_of(tab));
-          res.tabs.push_back(t);
+          if (!tab_is_free(tab, res.face_page[sd.face])) continue;
+          place(tab, h, si, frac < 1 || angle_frac < 1);
           placed = true;
           break;
         }
@@ -313,6 +400,13 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
       }
       if (placed) break;
     }
+    if (!placed && o.fallback_tabs)
+      for (const Candidate& c : fallback_candidates(sides))
+        if (tab_is_free(c.corners, res.face_page[sides[c.side].face])) {
+          place(c.corners, c.height, c.side, true);
+          placed = true;
+          break;
+        }
     if (!placed) {
       ++res.untabbed_seams;
       res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) +
@@ -331,6 +425,7 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     page.width_mm = o.paper.width_mm;
     page.height_mm = o.paper.height_mm;
     page.pieces = {p};
+    page.marks = marks;
     const PlacedPiece& piece = res.pieces[p];
 
     LayoutPath cut;
@@ -342,8 +437,14 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
       cut.points.push_back(pts[side.k]);
       const Seam& s = res.seams[seam_of_edge[topo.face_edges[side.face][side.k]]];
       if (s.tab >= 0 && res.tabs[s.tab].face == side.face) {
-        cut.points.push_back(res.tabs[s.tab].corners[1]);
-        cut.points.push_back(res.tabs[s.tab].corners[2]);
+        // A tab on part of the edge starts and ends inside it: those base corners are outline
+        // corners too (collinear with the edge).
+        const auto& c = res.tabs[s.tab].corners;
+        const double eps = 1e-9;
+        if (norm(c[0] - pts[side.k]) > eps) cut.points.push_back(c[0]);
+        cut.points.push_back(c[1]);
+        cut.points.push_back(c[2]);
+        if (norm(c[3] - pts[(side.k + 1) % 3]) > eps) cut.points.push_back(c[3]);
       }
     }
     page.paths.push_back(std::move(cut));

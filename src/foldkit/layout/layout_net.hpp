@@ -29,9 +29,18 @@ struct LayoutOptions {
   double tab_max_angle_deg = 45;    // side angle of a tab (from the edge) at most this
   double tab_corner_fraction = 0.8; // ... and at most this fraction of the matching face's corner
   double min_tab_mm = 1.0;          // smaller tabs are not worth printing: leave the seam untabbed
+  bool fallback_tabs = true;        // when no full-length tab is free: shorter and near-triangular tabs
 
   double flat_crease_deg = 2;       // creases flatter than this are drawn lightly ...
   bool hide_flat_creases = false;   // ... or left out
+
+  // Print-and-cut: Silhouette-style registration marks on every page (docs/plotters.md). The
+  // mark rectangle is the page minus these insets (A4: 180 x 230 mm from 15 mm / 20 mm); the
+  // net, title and legend keep `marks_clearance_mm` inside it.
+  bool registration_marks = false;
+  double marks_left_mm = 15, marks_top_mm = 20, marks_right_mm = 15, marks_bottom_mm = 47;
+  double marks_square_mm = 5, marks_bracket_mm = 20, marks_line_mm = 0.3;
+  double marks_clearance_mm = 7;
 
   LabelStyle labels = LabelStyle::Letters;
   double max_label_mm = 4.5;        // font size range of seam labels

@@ -73,6 +73,24 @@ struct PlacedPiece {
   double rotation_deg = 0;   // applied to the net's flat layout (counter-clockwise, y up)
 };
 
+// Silhouette-style print-and-cut registration marks: a filled square at the top-left corner of
+// the mark rectangle and L-shaped brackets at its other three corners, printed with the sheet
+// so the plotter's optical sensor can find the sheet (docs/plotters.md). Page mm.
+struct RegistrationMarks {
+  double left_mm = 15, top_mm = 20;         // outer corner of the square (top-left mark)
+  double width_mm = 180, height_mm = 230;   // outer corner to outer corner
+  double square_mm = 5, bracket_mm = 20, line_mm = 0.3;
+  std::array<Vec2, 4> square;               // filled square, corners clockwise on paper
+  // Polylines of line_mm width: top-right, bottom-left, bottom-right; each point[1] is the
+  // bracket's outer corner.
+  std::array<std::array<Vec2, 3>, 3> brackets;
+};
+
+// An axis-aligned rectangle on the page (mm).
+struct PageRect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 struct LayoutPage {
   int index = 0;
   double width_mm = 0, height_mm = 0;
@@ -80,6 +98,7 @@ struct LayoutPage {
   std::vector<LayoutPath> paths;
   std::vector<LayoutLabel> labels;
   std::string title;         // model, piece, scale, page n/N, seed
+  std::optional<RegistrationMarks> marks;  // with LayoutOptions::registration_marks
 };
 
 struct LayoutResult {
@@ -94,6 +113,7 @@ struct LayoutResult {
   double scale = 1;          // printed mm per model mm
   PaperSize paper;
   double margin_mm = 10;
+  PageRect content;          // where the title band and the net go (inside margins and marks)
   int pieces_in_net = 0;     // pieces of the input net
   int pieces_split = 0;      // extra pieces made by splitting
   std::vector<PlacedPiece> pieces;
@@ -106,6 +126,8 @@ struct LayoutResult {
   std::vector<int> face_piece;
   std::vector<Color> face_colors;  // copied from the mesh (may be empty)
   int untabbed_seams = 0;
+  int tabs_moved = 0;        // tabs on the other side of their seam than the one tried first
+  int tabs_reduced = 0;      // tabs smaller than the full tab (lower, flatter, shorter or a triangle)
   int labels_not_fitting = 0;
   std::vector<std::string> warnings;
 };

@@ -44,6 +44,8 @@ std::string layout_to_json(const LayoutResult& L) {
   j["pieces_in_net"] = L.pieces_in_net;
   j["pieces_split"] = L.pieces_split;
   j["untabbed_seams"] = L.untabbed_seams;
+  j["tabs_moved"] = L.tabs_moved;
+  j["tabs_reduced"] = L.tabs_reduced;
   json pieces = json::array();
   for (const PlacedPiece& p : L.pieces)
     pieces.push_back({{"index", p.index}, {"root", p.root}, {"page", p.page},
@@ -72,7 +74,23 @@ std::string layout_to_json(const LayoutResult& L) {
                         {"seam", l.seam},
                         {"face", l.face}});
     page["labels"] = std::move(labels);
-    page["registration_marks"] = false;
+    page["registration_marks"] = pg.marks.has_value();
+    if (pg.marks) {
+      const RegistrationMarks& m = *pg.marks;
+      json brackets = json::array();
+      for (const auto& br : m.brackets) {
+        json pts = json::array();
+        for (const Vec2& q : br) pts.push_back(point(q));
+        brackets.push_back(std::move(pts));
+      }
+      json square = json::array();
+      for (const Vec2& q : m.square) square.push_back(point(q));
+      page["registration"] = {{"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},
+                              {"width_mm", r6(m.width_mm)},   {"height_mm", r6(m.height_mm)},
+                              {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
+                              {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},
+                              {"brackets", std::move(brackets)}};
+    }
     pages.push_back(std::move(page));
   }
   j["pages"] = std::move(pages);

@@ -6,10 +6,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/render/cairo_canvas.hpp"
+#include "foldkit/render/draw_layout_page.hpp"
+#include "foldkit/render/draw_storyboard.hpp"
+#include "foldkit/render/svg_canvas.hpp"
 
 namespace foldkit {
 
@@ -17,136 +22,49 @@ namespace {
 
 constexpr double kPtPerMm = 72.0 / 25.4;
 
-// Line styles (mm). Valley dashed and mountain dash-dot follow the origami convention
-// (Yoshizawa-Randlett); the colours only help, the dashes alone tell the kinds apart.
-constexpr double kCutWidth = 0.25, kScoreWidth = 0.2, kFlatWidth = 0.1;
-const double kValleyDash[] = {2.0, 1.2};
-const double kMountainDash[] = {2.4, 0.8, 0.3, 0.8};
-
-struct Rgb {
-  double r, g, b;
-};
-constexpr Rgb kCut{0, 0, 0}, kValley{0.1, 0.3, 0.85}, kMountain{0.85, 0.15, 0.1}, kFlat{0.75, 0.75, 0.75},
-    kTabFill{0.9, 0.9, 0.9}, kText{0, 0, 0}, kOrderText{0.1, 0.3, 0.85};
-
-void set_rgb(cairo_t* cr, Rgb c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-double linear_to_srgb(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
-}
-
-void polyline(cairo_t* cr, const std::vector<Vec2>& pts, bool closed) {
-  if (pts.empty()) return;
-  cairo_move_to(cr, pts[0].x, pts[0].y);
-  for (std::size_t i = 1; i < pts.size(); ++i) cairo_line_to(cr, pts[i].x, pts[i].y);
-  if (closed) cairo_close_path(cr);
-}
-
-void stroke_styled(cairo_t* cr, Rgb color, double width, const double* dash, int ndash) {
-  set_rgb(cr, color);
-  cairo_set_line_width(cr, width);
-  cairo_set_dash(cr, dash, ndash, 0);
-  cairo_stroke(cr);
-  cairo_set_dash(cr, nullptr, 0, 0);
-}
-
-// Centred text (cap-height centre on `pos`), rotated; optional underline.
-void draw_text(cairo_t* cr, const std::string& text, Vec2 pos, double angle_deg, double size,
-               bool underline, Rgb color) {
-  cairo_save(cr);
-  cairo_translate(cr, pos.x, pos.y);
-  cairo_rotate(cr, angle_deg * M_PI / 180.0);
-  cairo_set_font_size(cr, size);
-  cairo_text_extents_t ext;
-  cairo_text_extents(cr, text.c_str(), &ext);
-  const double cap = 0.73 * size;
-  set_rgb(cr, color);
-  cairo_move_to(cr, -ext.x_advance / 2, cap / 2);
-  cairo_show_text(cr, text.c_str());
-  if (underline) {
-    cairo_set_line_width(cr, std::max(0.06, 0.07 * size));
-    cairo_move_to(cr, -ext.x_advance / 2, cap / 2 + 0.15 * size);
-    cairo_line_to(cr, ext.x_advance / 2, cap / 2 + 0.15 * size);
-    cairo_stroke(cr);
-  }
-  cairo_restore(cr);
-}
-
-void draw_legend_item(cairo_t* cr, double x, double y, const char* name, Rgb c, double width,
-                      const double* dash, int ndash) {
-  cairo_move_to(cr, x, y);
-  cairo_line_to(cr, x + 10, y);
-  stroke_styled(cr, c, width, dash, ndash);
-  cairo_set_font_size(cr, 2.6);
-  set_rgb(cr, kText);
-  cairo_move_to(cr, x + 11.5, y + 0.9);
-  cairo_show_text(cr, name);
-}
-
 void draw_page(cairo_t* cr, const LayoutResult& L, const LayoutPage& page, const RenderOptions& o,
                bool paint_background) {
   if (paint_background) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
   }
-  cairo_select_font_face(cr, o.font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  CairoCanvas canvas(cr, o.font);
+  draw_layout_page(canvas, L, page, {o.color_faces, o.legend});
+}
 
-  // Faces (colours), then glue tabs shaded so the glue area is obvious.
-  const bool colors = o.color_faces && L.face_colors.size() == L.face_points.size();
-  for (std::size_t f = 0; f < L.face_points.size(); ++f) {
-    if (L.face_page[f] != page.index) continue;
-    if (!colors) break;
-    const Color& c = L.face_colors[f];
-    const auto& t = L.face_points[f];
-    polyline(cr, {t.begin(), t.end()}, true);
-    cairo_set_source_rgb(cr, linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b));
-    cairo_fill(cr);
+// The instructions page (A4 portrait, in PDF points): storyboard, glue order, legend.
+void draw_instructions(cairo_t* cr, const LayoutResult& L, const RenderOptions& o) {
+  StoryboardOptions so;
+  so.font = o.font;
+  so.steps = std::clamp(o.storyboard_steps, 2, 12);
+  so.reserved_bottom_pt = 55 * kPtPerMm;
+  const std::string name = L.model.empty() ? std::string("model") : L.model;
+  double y = draw_storyboard(
+      cr, *o.instructions, name + ": how it folds",
+      "Cut out the " + std::to_string(L.pieces.size()) + " piece(s) and crease every fold line first (mountain "
+          "and valley as printed), then fold all creases together a little at a time, as in the steps above "
+          "(t = 0 flat, t = 1 closed). Glue the seams in the order below; both edges of a seam carry its label.",
+      so);
+  std::string order;
+  for (const Seam& s : L.seams) {
+    if (!order.empty()) order += ",  ";
+    order += std::to_string(s.order);
+    if (s.label != std::to_string(s.order)) order += " " + s.label;
+    if (s.tab < 0) order += " (no tab)";
   }
-  for (const GlueTab& t : L.tabs) {
-    if (t.page != page.index) continue;
-    polyline(cr, {t.corners.begin(), t.corners.end()}, true);
-    set_rgb(cr, kTabFill);
-    cairo_fill(cr);
-  }
+  y = draw_paragraph(cr, o.font, 15 * kPtPerMm, y + 8, 11, "Glue order", 180 * kPtPerMm, true);
+  y = draw_paragraph(cr, o.font, 15 * kPtPerMm, y + 2, 8, order, 180 * kPtPerMm);
+  cairo_save(cr);
+  cairo_scale(cr, kPtPerMm, kPtPerMm);
+  CairoCanvas canvas(cr, o.font);
+  draw_legend(canvas, 15, y / kPtPerMm + 6);
+  cairo_restore(cr);
+}
 
-  for (const LayoutPath& p : page.paths) {
-    if (p.op != PathOp::Score) continue;
-    polyline(cr, p.points, p.closed);
-    if (p.flat)
-      stroke_styled(cr, kFlat, kFlatWidth, nullptr, 0);
-    else if (p.kind == CreaseKind::Valley)
-      stroke_styled(cr, kValley, kScoreWidth, kValleyDash, 2);
-    else
-      stroke_styled(cr, kMountain, kScoreWidth, kMountainDash, 4);
-  }
-  for (const LayoutPath& p : page.paths) {
-    if (p.op == PathOp::Score) continue;
-    polyline(cr, p.points, p.closed);
-    stroke_styled(cr, kCut, p.op == PathOp::Cut ? kCutWidth : kScoreWidth, nullptr, 0);
-  }
-  for (const LayoutLabel& l : page.labels)
-    draw_text(cr, l.text, l.pos, l.angle_deg, l.size_mm, l.underline,
-              l.role == LayoutLabel::Role::Order ? kOrderText : kText);
-
-  // Title and legend in the band above the net.
-  const double x = L.margin_mm, y = L.margin_mm;
-  cairo_set_font_size(cr, 3.5);
-  set_rgb(cr, kText);
-  cairo_move_to(cr, x, y + 3);
-  cairo_show_text(cr, page.title.c_str());
-  if (o.legend) {
-    const double ly = y + 8;
-    draw_legend_item(cr, x, ly, "cut", kCut, kCutWidth, nullptr, 0);
-    draw_legend_item(cr, x + 28, ly, "mountain fold", kMountain, kScoreWidth, kMountainDash, 4);
-    draw_legend_item(cr, x + 70, ly, "valley fold", kValley, kScoreWidth, kValleyDash, 2);
-    cairo_set_font_size(cr, 2.6);
-    set_rgb(cr, kText);
-    cairo_move_to(cr, x + 108, ly + 0.9);
-    cairo_show_text(cr, "grey: glue tab   blue number: glue order   underlined: read upright");
-  }
+// Where --instructions goes for one-file-per-page formats: OUT-instructions.png / .svg.
+std::string instructions_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-instructions" + p.extension().string())).string();
 }
 
 void check(cairo_surface_t* s, const std::string& path) {
@@ -194,6 +112,11 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
         cairo_restore(cr);
         cairo_show_page(cr);
       }
+      if (o.instructions) {
+        cairo_pdf_surface_set_size(s, kA4WidthPt, kA4HeightPt);
+        draw_instructions(cr, L, o);
+        cairo_show_page(cr);
+      }
       const cairo_status_t st = cairo_status(cr);
       cairo_destroy(cr);
       cairo_surface_finish(s);
@@ -207,28 +130,52 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
   }
   for (const LayoutPage& page : L.pages) {
     const std::string out = page_file_path(path, page.index);
+    if (format == RenderOptions::Format::Svg) {
+      // Written by hand rather than by Cairo's SVG surface: named cut/score/print groups and
+      // no transforms, as Cricut Design Space and Silhouette Studio import them.
+      SvgCanvas canvas(page.width_mm, page.height_mm, o.font, page.title);
+      draw_layout_page(canvas, L, page, {o.color_faces, o.legend});
+      write_file_atomic(out, canvas.document());
+      written.push_back(out);
+      continue;
+    }
     produce_file_atomic(out, [&](const std::string& tmp) {
-      cairo_surface_t* s = nullptr;
-      double unit = 1;  // device units per mm
-      if (format == RenderOptions::Format::Svg) {
-        // With the document unit set to mm, cairo writes width="210mm" and a viewBox in the same
-        // numbers, so one user unit is one millimetre in Cricut/Silhouette importers.
-        s = cairo_svg_surface_create(tmp.c_str(), page.width_mm, page.height_mm);
-        cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_MM);
-      } else {
-        if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("--dpi must be in (0, 2400]");
-        unit = o.dpi / 25.4;
-        s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(page.width_mm * unit)),
-                                       static_cast<int>(std::ceil(page.height_mm * unit)));
-      }
+      if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("--dpi must be in (0, 2400]");
+      const double unit = o.dpi / 25.4;  // device units per mm
+      cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(page.width_mm * unit)),
+                                                      static_cast<int>(std::ceil(page.height_mm * unit)));
       check(s, out);
       cairo_t* cr = cairo_create(s);
       cairo_scale(cr, unit, unit);
       draw_page(cr, L, page, o, true);
       cairo_status_t st = cairo_status(cr);
       cairo_destroy(cr);
-      if (st == CAIRO_STATUS_SUCCESS && format == RenderOptions::Format::Png)
-        st = cairo_surface_write_to_png(s, tmp.c_str());
+      if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
+      cairo_surface_finish(s);
+      if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+      cairo_surface_destroy(s);
+      if (st != CAIRO_STATUS_SUCCESS) throw OutputError(out, std::string("cairo: ") + cairo_status_to_string(st));
+    });
+    written.push_back(out);
+  }
+  if (o.instructions) {
+    const std::string out = instructions_path(path);
+    produce_file_atomic(out, [&](const std::string& tmp) {
+      const bool svg = format == RenderOptions::Format::Svg;
+      const double unit = svg ? 1.0 : o.dpi / 72.0;  // device units per PDF point
+      cairo_surface_t* s =
+          svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
+              : cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(kA4WidthPt * unit)),
+                                           static_cast<int>(std::ceil(kA4HeightPt * unit)));
+      check(s, out);
+      cairo_t* cr = cairo_create(s);
+      cairo_set_source_rgb(cr, 1, 1, 1);
+      cairo_paint(cr);
+      cairo_scale(cr, unit, unit);
+      draw_instructions(cr, L, o);
+      cairo_status_t st = cairo_status(cr);
+      cairo_destroy(cr);
+      if (st == CAIRO_STATUS_SUCCESS && !svg) st = cairo_surface_write_to_png(s, tmp.c_str());
       cairo_surface_finish(s);
       if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
       cairo_surface_destroy(s);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "foldkit/layout/layout_result.hpp"
+#include "foldkit/net/net.hpp"
 
 namespace foldkit {
 
@@ -17,6 +18,10 @@ struct RenderOptions {
   bool color_faces = false;      // fill faces with the mesh's face colours when it has them
   bool legend = true;            // line-style legend under the title
   std::string font = "DejaVu Sans";
+  // When set: the folding storyboard of this net (the net the layout came from) with the glue
+  // order and the legend, as a last PDF page or as OUT-instructions.png / .svg.
+  const Net* instructions = nullptr;
+  int storyboard_steps = 6;      // 5-8 moments of the folding path
 };
 
 // The file of page `index` (0-based): `path` itself for the first page, then "OUT-2.svg", ...

@@ -1,0 +1,97 @@
+#include "foldkit/render/draw_layout_page.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace foldkit {
+
+namespace {
+
+// Line styles (mm). Valley dashed and mountain dash-dot follow the origami convention
+// (Yoshizawa-Randlett); the colours only help, the dashes alone tell the kinds apart.
+constexpr double kCutWidth = 0.25, kScoreWidth = 0.2, kFlatWidth = 0.1;
+const std::vector<double> kValleyDash{2.0, 1.2};
+const std::vector<double> kMountainDash{2.4, 0.8, 0.3, 0.8};
+
+constexpr Rgb kCut{0, 0, 0}, kValley{0.1, 0.3, 0.85}, kMountain{0.85, 0.15, 0.1}, kFlat{0.75, 0.75, 0.75},
+    kTabFill{0.9, 0.9, 0.9}, kText{0, 0, 0}, kOrderText{0.1, 0.3, 0.85};
+
+StrokeStyle score_style(const LayoutPath& p) {
+  if (p.flat) return {kFlat, kFlatWidth, {}};
+  if (p.kind == CreaseKind::Valley) return {kValley, kScoreWidth, kValleyDash};
+  return {kMountain, kScoreWidth, kMountainDash};
+}
+
+void legend_item(Canvas& c, double x, double y, const std::string& name, const StrokeStyle& style) {
+  c.stroke_polyline(CanvasLayer::Print, {{x, y}, {x + 10, y}}, false, style, {{"legend", name}});
+  c.text(CanvasLayer::Print, name, {x + 11.5, y + 0.9}, 0, 2.6, kText, false, false);
+}
+
+}  // namespace
+
+double linear_to_srgb(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+
+void draw_legend(Canvas& c, double x, double y) {
+  legend_item(c, x, y, "cut", {kCut, kCutWidth, {}});
+  legend_item(c, x + 22, y, "mountain fold", {kMountain, kScoreWidth, kMountainDash});
+  legend_item(c, x + 60, y, "valley fold", {kValley, kScoreWidth, kValleyDash});
+  c.text(CanvasLayer::Print, "grey: glue tab   blue: glue order   underlined: read upright", {x + 95, y + 0.9}, 0, 2.6,
+         kText, false, false, {{"role", "legend"}});
+}
+
+void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, const PageStyle& style) {
+  // Faces (colours), then glue tabs shaded so the glue area is obvious.
+  const bool colors = style.color_faces && L.face_colors.size() == L.face_points.size();
+  for (std::size_t f = 0; colors && f < L.face_points.size(); ++f) {
+    if (L.face_page[f] != page.index) continue;
+    const Color& k = L.face_colors[f];
+    const auto& t = L.face_points[f];
+    c.fill_polygon(CanvasLayer::Print, {t.begin(), t.end()}, {linear_to_srgb(k.r), linear_to_srgb(k.g), linear_to_srgb(k.b)},
+                   {{"face", std::to_string(f)}});
+  }
+  for (const GlueTab& t : L.tabs) {
+    if (t.page != page.index) continue;
+    c.fill_polygon(CanvasLayer::Print, {t.corners.begin(), t.corners.end()}, kTabFill,
+                   {{"tab-seam", std::to_string(t.seam)}, {"face", std::to_string(t.face)}});
+  }
+
+  for (const LayoutPath& p : page.paths) {
+    if (p.op != PathOp::Score) continue;
+    CanvasTags tags{{"kind", p.kind == CreaseKind::Mountain ? "mountain" : "valley"},
+                    {"edge", std::to_string(p.edge)},
+                    {"piece", std::to_string(p.piece)}};
+    if (p.flat) tags.push_back({"flat", "true"});
+    c.stroke_polyline(CanvasLayer::Score, p.points, p.closed, score_style(p), tags);
+  }
+  for (const LayoutPath& p : page.paths) {
+    if (p.op == PathOp::Score) continue;
+    const bool cut = p.op == PathOp::Cut;
+    c.stroke_polyline(cut ? CanvasLayer::Cut : CanvasLayer::Print, p.points, p.closed,
+                      {kCut, cut ? kCutWidth : kScoreWidth, {}}, {{"piece", std::to_string(p.piece)}});
+  }
+  for (const LayoutLabel& l : page.labels) {
+    const bool order = l.role == LayoutLabel::Role::Order;
+    c.text(CanvasLayer::Print, l.text, l.pos, l.angle_deg, l.size_mm, order ? kOrderText : kText, true, l.underline,
+           {{"role", order ? "order" : "seam"}, {"seam", std::to_string(l.seam)}, {"face", std::to_string(l.face)}});
+  }
+
+  if (page.marks) {
+    // Printed, never cut: the plotter's sensor looks for them.
+    const RegistrationMarks& m = *page.marks;
+    c.fill_polygon(CanvasLayer::Print, {m.square.begin(), m.square.end()}, kCut, {{"registration", "square"}});
+    for (const auto& br : m.brackets)
+      c.stroke_polyline(CanvasLayer::Print, {br.begin(), br.end()}, false, {kCut, m.line_mm, {}},
+                        {{"registration", "bracket"}});
+  }
+
+  // Title and legend in the band above the net.
+  const double x = L.content.x0, y = L.content.y0;
+  c.text(CanvasLayer::Print, page.title, {x, y + 3}, 0, 3.5, kText, false, false, {{"role", "title"}});
+  if (style.legend) draw_legend(c, x, y + 8);
+}
+
+}  // namespace foldkit

@@ -1,0 +1,25 @@
+// One layout page drawn on a canvas: face colours, glue tabs, labels, title, legend and
+// registration marks on the print layer; creases on the score layer; outlines on the cut layer.
+#pragma once
+
+#include "foldkit/layout/layout_result.hpp"
+#include "foldkit/render/canvas.hpp"
+
+namespace foldkit {
+
+struct PageStyle {
+  bool color_faces = false;  // fill faces with the mesh's face colours when it has them
+  bool legend = true;        // line-style legend under the title
+};
+
+void draw_layout_page(Canvas& canvas, const LayoutResult& layout, const LayoutPage& page,
+                      const PageStyle& style);
+
+// The line-style legend (cut, mountain, valley, tab, glue order), one line 185 mm long from
+// (x, y) in page mm.
+void draw_legend(Canvas& canvas, double x, double y);
+
+// Linear RGB (glTF) to sRGB (printing), 0..1.
+double linear_to_srgb(double c);
+
+}  // namespace foldkit
