@@ -92,9 +92,10 @@ class Session {
       fail_write(e, at, bytes.size());
     }
   }
+  // Names the path the plotter had got to: the one its next command belongs to.
   [[noreturn]] void fail_write(const DeviceError& e, std::size_t at, std::size_t n) const {
     fail(std::string(e.what()) + " while sending job bytes " + std::to_string(at) + ".." + std::to_string(at + n),
-         at, at + n);
+         std::max(at, delivered_), at + n);
   }
 
   // Reads until an ETX arrives or the timeout passes; the reply without its ETX.
