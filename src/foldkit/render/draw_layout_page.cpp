@@ -35,12 +35,14 @@ double linear_to_srgb(double c) {
   return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
 }
 
-void draw_legend(Canvas& c, double x, double y) {
+void draw_legend(Canvas& c, double x, double y, double width) {
   legend_item(c, x, y, "cut", {kCut, kCutWidth, {}});
   legend_item(c, x + 22, y, "mountain fold", {kMountain, kScoreWidth, kMountainDash});
   legend_item(c, x + 60, y, "valley fold", {kValley, kScoreWidth, kValleyDash});
-  c.text(CanvasLayer::Print, "grey: glue tab   blue: glue order   underlined: read upright", {x + 95, y + 0.9}, 0, 2.6,
-         kText, false, false, {{"role", "legend"}});
+  // The note goes on a second line when the room is narrower than the whole legend (marks).
+  const bool one_line = width >= kLegendWidth_mm;
+  c.text(CanvasLayer::Print, "grey: glue tab   blue: glue order   underlined: read upright",
+         one_line ? Vec2{x + 95, y + 0.9} : Vec2{x, y + 4.2}, 0, 2.6, kText, false, false, {{"role", "legend"}});
 }
 
 void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, const PageStyle& style) {
@@ -91,7 +93,7 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
   // Title and legend in the band above the net.
   const double x = L.content.x0, y = L.content.y0;
   c.text(CanvasLayer::Print, page.title, {x, y + 3}, 0, 3.5, kText, false, false, {{"role", "title"}});
-  if (style.legend) draw_legend(c, x, y + 8);
+  if (style.legend) draw_legend(c, x, y + 7.5, L.content.x1 - L.content.x0);
 }
 
 }  // namespace foldkit

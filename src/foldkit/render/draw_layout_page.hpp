@@ -15,9 +15,10 @@ struct PageStyle {
 void draw_layout_page(Canvas& canvas, const LayoutResult& layout, const LayoutPage& page,
                       const PageStyle& style);
 
-// The line-style legend (cut, mountain, valley, tab, glue order), one line 185 mm long from
-// (x, y) in page mm.
-void draw_legend(Canvas& canvas, double x, double y);
+// The line-style legend (cut, mountain, valley, tab, glue order) from (x, y) in page mm: one
+// line kLegendWidth_mm long, or two lines when `width_mm` is less.
+constexpr double kLegendWidth_mm = 178;
+void draw_legend(Canvas& canvas, double x, double y, double width_mm = kLegendWidth_mm);
 
 // Linear RGB (glTF) to sRGB (printing), 0..1.
 double linear_to_srgb(double c);
