@@ -28,6 +28,12 @@ std::vector<long> numbers(std::string_view args, const std::string& command) {
   return out;
 }
 
+// The first number of a command that needs at least one ("J" alone is malformed).
+long first(const std::vector<long>& v, const std::string& command) {
+  if (v.empty()) throw InputError("gpgl", "command \"" + command + "\" needs a number");
+  return v.front();
+}
+
 struct HolderState {
   int force = 0, speed = 0;
   bool blade = false;
@@ -80,7 +86,7 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
         out.strokes.back().points.push_back(pos);
       }
     } else if (has("TG")) {
-      out.mat = static_cast<int>(numbers(std::string_view(cmd).substr(2), cmd).at(0));
+      out.mat = static_cast<int>(first(numbers(std::string_view(cmd).substr(2), cmd), cmd));
     } else if (has("Z")) {
       const auto v = numbers(std::string_view(cmd).substr(1), cmd);
       if (v.size() != 2) throw InputError("gpgl", "command \"" + cmd + "\": Z takes bottom,right");
@@ -89,16 +95,16 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
     } else if (has("TB123") || has("TB23,")) {
       out.registration_search = true;
     } else if (has("J")) {
-      holder = static_cast<int>(numbers(std::string_view(cmd).substr(1), cmd).at(0));
+      holder = static_cast<int>(first(numbers(std::string_view(cmd).substr(1), cmd), cmd));
     } else if (has("!")) {
       const auto v = numbers(std::string_view(cmd).substr(1), cmd);
-      holders[v.size() > 1 ? static_cast<int>(v[1]) : holder].speed = static_cast<int>(v.at(0));
+      holders[v.size() > 1 ? static_cast<int>(v[1]) : holder].speed = static_cast<int>(first(v, cmd));
     } else if (has("FX")) {
       const auto v = numbers(std::string_view(cmd).substr(2), cmd);
-      holders[v.size() > 1 ? static_cast<int>(v[1]) : holder].force = static_cast<int>(v.at(0));
+      holders[v.size() > 1 ? static_cast<int>(v[1]) : holder].force = static_cast<int>(first(v, cmd));
     } else if (has("FC")) {
       const auto v = numbers(std::string_view(cmd).substr(2), cmd);
-      holders[v.size() > 2 ? static_cast<int>(v[2]) : holder].blade = v.at(0) > 0;
+      holders[v.size() > 2 ? static_cast<int>(v[2]) : holder].blade = first(v, cmd) > 0;
     } else if (cmd == "L0" || cmd == "H" || cmd == "SO0") {
       out.ended = true;
     }

@@ -38,8 +38,9 @@ class KitReader {
   void only_keys(const toml::table& table, std::initializer_list<const char*> allowed,
                  const std::string& context) const {
     for (auto&& [key, node] : table) {
+      const std::string_view name = key.str();  // clang 14 cannot capture a structured binding
       const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                     [&](const char* a) { return key.str() == a; });
+                                     [&](const char* a) { return name == a; });
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
