@@ -5,6 +5,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/io/json_nesting.hpp"
 
 namespace foldkit::plotter {
 
@@ -101,6 +102,7 @@ LayoutPath parse_path(const json& jp, const LayoutPage& page, const std::string&
 }  // namespace
 
 LayoutDocument parse_layout(std::string_view json_text, const std::string& where) {
+  check_json_nesting(json_text, where);
   json doc;
   try {
     doc = json::parse(json_text);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "foldkit/error.hpp"
@@ -17,7 +18,10 @@ TEST(FuzzRegressions, EveryKeptInputLoadsOrIsRefused) {
   const std::filesystem::path dir = std::filesystem::path(FOLDKIT_TEST_DATA) / "fuzz-regressions";
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (!e.is_regular_file() || e.path().extension() == ".md") continue;
+    // Other parsers' regression inputs (.net.json, .layout.json, .toml, .gpgl) are replayed by
+    // tests/reliability.
+    static const std::set<std::string> mesh_formats = {".obj", ".off", ".ply", ".stl", ".gltf", ".glb"};
+    if (!e.is_regular_file() || !mesh_formats.count(e.path().extension().string())) continue;
     std::ifstream in(e.path(), std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();

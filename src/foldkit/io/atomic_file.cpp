@@ -30,8 +30,17 @@ void produce_file_atomic(const std::string& path,
                          const std::function<void(const std::string&)>& produce) {
   const fs::path target(path);
   if (fs::is_directory(target)) throw OutputError(path, "is a directory");
+  // A device or pipe (/dev/null, /dev/full, a FIFO) is written in place: renaming a file over
+  // it would replace the device itself, and a rename cannot make such a write atomic anyway.
+  std::error_code st_ec;
+  const fs::file_status st = fs::status(target, st_ec);
+  if (!st_ec && fs::exists(st) && !fs::is_regular_file(st)) {
+    produce(path);
+    return;
+  }
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  if (!fs::is_directory(dir)) throw OutputError(path, "folder " + dir.string() + " does not exist");
+  if (!fs::is_directory(dir))
+    throw OutputError(path, fs::exists(dir) ? dir.string() + " is not a folder" : "folder " + dir.string() + " does not exist");
   const std::string temp = temp_name_for(path);
   try {
     produce(temp);
@@ -53,7 +62,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     FILE* f = std::fopen(temp.c_str(), "wb");
     if (!f) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
     const size_t written = std::fwrite(content.data(), 1, content.size(), f);
-    const bool flushed = std::fflush(f) == 0 && fsync(fileno(f)) == 0;
+    // EINVAL: a device such as /dev/null that cannot be synced, which is not a failure.
+    const bool flushed = std::fflush(f) == 0 && (fsync(fileno(f)) == 0 || errno == EINVAL);
     const int saved_errno = errno;
     const bool closed = std::fclose(f) == 0;
     if (written != content.size() || !flushed || !closed)

@@ -5,6 +5,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/io/json_nesting.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/net/build_net.hpp"
 
@@ -104,6 +105,7 @@ std::string net_to_json(const Net& net) {
 
 Net net_from_json(const std::string& text, const std::string& where) {
   const Reader r{where};
+  check_json_nesting(text, where);
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) r.fail("not valid JSON");
   if (!j.is_object()) r.fail("expected a JSON object at the top level");
@@ -235,7 +237,7 @@ Net net_from_json(const std::string& text, const std::string& where) {
   return net;
 }
 
-Net read_net_file(const std::string& path) { return net_from_json(read_file(path, std::size_t(1) << 30), path); }
+Net read_net_file(const std::string& path) { return net_from_json(read_file(path, kMaxNetFileBytes), path); }
 
 void write_net_file(const std::string& path, const Net& net) { write_file_atomic(path, net_to_json(net)); }
 
