@@ -1,5 +1,6 @@
 #include "foldkit/plotter/send_job.hpp"
 
+#include <cstdio>
 #include <optional>
 #include <thread>
 
@@ -10,7 +11,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-std::string seconds(milliseconds t) { return std::to_string((t.count() + 500) / 1000) + " s"; }
+std::string seconds(milliseconds t) {
+  if (t.count() >= 10000) return std::to_string((t.count() + 500) / 1000) + " s";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", static_cast<double>(t.count()) / 1000);
+  return buf;
+}
 
 std::string describe(const PathSpan& s) {
   return "path " + std::to_string(s.source_path) + " (" + to_string(s.op) + ", #" +

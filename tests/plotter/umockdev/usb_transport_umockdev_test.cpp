@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <chrono>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "foldkit/plotter/decode_gpgl.hpp"
 #include "foldkit/plotter/encode_gpgl.hpp"
 #include "foldkit/plotter/fake_silhouette.hpp"
+#include "foldkit/plotter/resume_job.hpp"
 #include "foldkit/plotter/send_job.hpp"
 #include "foldkit/plotter/usb_transport.hpp"
 
@@ -52,11 +54,16 @@ struct FakeUsbPlotter {
   std::string unread;                        // replies not yet handed to an IN URB
   std::optional<std::size_t> vanish_after;   // accept this many OUT bytes, then -ENODEV
   std::size_t out_bytes = 0;
-  int submits = 0;
+  bool mute = false;                         // swallow every reply (a plotter that hangs)
+  int submits = 0, discards = 0;
   bool vanished = false;
 
   // Moves waiting IN URBs to `completed` as far as the device has replies.
   void serve_in_urbs() {
+    if (mute) {
+      device.take_replies();
+      return;
+    }
     unread += device.take_replies();
     while (!waiting_in.empty() && !unread.empty()) {
       const InUrb in = waiting_in.front();
@@ -124,13 +131,10 @@ gboolean handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer 
         fake.device.receive(std::string_view(reinterpret_cast<const char*>(buffer->data), n));
         fake.out_bytes += n;
         umockdev_ioctl_data_unref(buffer);
-        if (fake.vanished) {  // the cable is pulled while this URB is on the wire
-          umockdev_ioctl_data_unref(urb_data);
-          umockdev_ioctl_client_complete(client, -1, ENODEV);
-          return TRUE;
-        }
-        urb->actual_length = urb->buffer_length;
-        urb->status = 0;
+        // The cable is pulled while this URB is on the wire: what got through is reported,
+        // with the status the kernel gives for a vanished device.
+        urb->actual_length = static_cast<int>(n);
+        urb->status = fake.vanished ? -ENODEV : 0;
         fake.completed.push_back(urb_data);
       } else if (urb->endpoint == 0x82) {
         fake.waiting_in.push_back({urb_data, buffer});
@@ -165,6 +169,7 @@ gboolean handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer 
       const gulong addr = *reinterpret_cast<gulong*>(arg->data);
       for (auto it = fake.waiting_in.begin(); it != fake.waiting_in.end(); ++it) {
         if (it->urb->client_addr != addr) continue;
+        ++fake.discards;
         reinterpret_cast<usbdevfs_urb*>(it->urb->data)->status = -ENOENT;
         umockdev_ioctl_data_unref(it->buffer);
         fake.completed.push_back(it->urb);
@@ -288,6 +293,7 @@ void test_unplugged_plotter_names_the_path() {
   UsbTransport usb;
   SendOptions o = quick();
   o.chunk_bytes = 128;
+  std::size_t delivered = 0;
   try {
     send_job(usb, job, o);
     CHECK(!"send_job succeeded on an unplugged plotter");
@@ -297,6 +303,89 @@ void test_unplugged_plotter_names_the_path() {
     CHECK(std::string(e.what()).find("page 1, path") != std::string::npos);
     CHECK(std::string(e.what()).find("LIBUSB_ERROR_NO_DEVICE") != std::string::npos);
     CHECK(e.bytes_sent() < job.bytes.size());
+    delivered = e.delivered();
+  }
+  // Plugged in again (a new device on the bus): the resumed job goes through the real libusb
+  // code too, and between the two runs every stroke is cut exactly once.
+  std::string first_job;
+  {
+    std::lock_guard<std::mutex> lock(fake.mutex);
+    first_job = fake.device.job_bytes();
+  }
+  CHECK(first_job.substr(0, delivered) == job.bytes.substr(0, delivered));
+  Testbed t2;
+  t2.bed = umockdev_testbed_new();
+  FakeUsbPlotter fake2;
+  if (!add_cameo3(t2, fake2)) {
+    ++failures;
+    return;
+  }
+  const ResumedJob resumed = resume_job(job, delivered);
+  UsbTransport usb2;
+  send_job(usb2, resumed.job, o);
+  std::lock_guard<std::mutex> lock(fake2.mutex);
+  const DecodedGpgl first = fake.device.decoded(), second = fake2.device.decoded(), whole = decode_gpgl(job.bytes);
+  std::size_t points = 0, whole_points = 0;
+  for (const auto& s : first.strokes) points += s.points.size() - 1;
+  for (const auto& s : second.strokes) points += s.points.size() - 1;
+  for (const auto& s : whole.strokes) whole_points += s.points.size() - 1;
+  std::printf("umockdev: resumed at byte %zu of %zu (%zu bytes sent after replug); %zu + %zu strokes, %zu segments "
+              "(whole job: %zu)\n",
+              delivered, job.bytes.size(), resumed.job.bytes.size(), first.strokes.size(), second.strokes.size(),
+              points, whole_points);
+  CHECK(delivered > job.setup_end);
+  CHECK(points == whole_points);
+  CHECK(second.ended);
+}
+
+// A plotter that takes the bytes but never answers: the status read times out (libusb
+// discards the IN URB), and the sender gives up after its status timeout, before any job byte.
+void test_silent_plotter_times_out() {
+  Testbed t;
+  t.bed = umockdev_testbed_new();
+  FakeUsbPlotter fake;
+  fake.mute = true;
+  if (!add_cameo3(t, fake)) {
+    ++failures;
+    return;
+  }
+  UsbTransport usb;
+  SendOptions o = quick();
+  o.status_timeout = std::chrono::milliseconds(300);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    send_job(usb, sample_job(), o);
+    CHECK(!"send_job succeeded on a plotter that never answers");
+  } catch (const SendError& e) {
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("umockdev: silent plotter -> %s (after %.2f s)\n", e.what(), waited);
+    CHECK(std::string(e.what()).find("did not answer a status query") != std::string::npos);
+    CHECK(e.delivered() == 0);
+    CHECK(waited >= 0.25 && waited < 5);
+  }
+  std::lock_guard<std::mutex> lock(fake.mutex);
+  CHECK(fake.discards >= 1);                 // the timeout went through libusb's URB discard
+  CHECK(fake.device.job_bytes().empty());    // nothing of the job was sent
+}
+
+// Asking for a model that is not there names what is.
+void test_missing_model_lists_what_was_found() {
+  Testbed t;
+  t.bed = umockdev_testbed_new();
+  FakeUsbPlotter fake;
+  if (!add_cameo3(t, fake)) {
+    ++failures;
+    return;
+  }
+  UsbOptions o;
+  o.model = "cameo4";
+  try {
+    UsbTransport usb(o);
+    CHECK(!"opened a cameo4 that is not there");
+  } catch (const DeviceError& e) {
+    std::printf("umockdev: missing model -> %s\n", e.what());
+    CHECK(std::string(e.what()).find("no cameo4 found on USB; found: Silhouette Cameo 3 at 001:002") !=
+          std::string::npos);
   }
 }
 
@@ -314,6 +403,8 @@ int main() {
   try {
     test_job_reaches_the_fake_cameo3();
     test_unplugged_plotter_names_the_path();
+    test_silent_plotter_times_out();
+    test_missing_model_lists_what_was_found();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "exception: %s\n", e.what());
     return 1;
