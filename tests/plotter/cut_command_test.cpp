@@ -22,9 +22,9 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-CliRun run(const std::string& args) {
+CliRun run(const std::string& args, const std::string& command = "cut") {
   CliRun r;
-  const std::string cmd = std::string(FOLDKIT_BINARY) + " cut " + args + " 2>&1 </dev/null";
+  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + command + " " + args + " 2>&1 </dev/null";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
@@ -103,9 +103,121 @@ TEST_F(CutCommand, ListsDevicesAndMaterials) {
   const CliRun d = run("--list-devices");
   EXPECT_EQ(d.code, 0);
   EXPECT_THAT(d.output, HasSubstr("cameo3        0b4d:112f"));
+  EXPECT_EQ(run("--models", "plotters").output, d.output);
   const CliRun m = run("--list-materials");
   EXPECT_EQ(m.code, 0);
   EXPECT_THAT(m.output, HasSubstr("copy-paper-80gsm"));
+}
+
+TEST_F(CutCommand, PlottersSaysClearlyWhenThereIsNone) {
+  // The test machine has no plotter (umockdev tests cover one being there).
+  const CliRun r = run("", "plotters");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("No cutting plotter found on USB"));
+}
+
+TEST_F(CutCommand, DeviceAndProtocolChoices) {
+  const std::string plt = (dir_ / "job.plt").string(), gpgl = (dir_ / "job.gpgl").string();
+  // file:PATH is a job file; the protocol follows its extension...
+  ASSERT_EQ(run(two_pieces() + " --page 1 --device file:" + plt).code, 0);
+  EXPECT_TRUE(read_file(plt).starts_with("IN;SP2;VS10;FS50;PU"));  // creases first, holder 2
+  ASSERT_EQ(run(two_pieces() + " --page 1 --device file:" + gpgl).code, 0);
+  EXPECT_EQ(read_file(gpgl), read_file(test::data("plotter/two-pieces-p1.cameo3.card-160gsm.gpgl")));
+  // ... unless --protocol says otherwise; GPGL when the name says nothing.
+  const std::string other = (dir_ / "job.out").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 --protocol hpgl --device file:" + other).code, 0);
+  EXPECT_TRUE(read_file(other).starts_with("IN;"));
+  ASSERT_EQ(run(two_pieces() + " --page 1 --device file:" + other).code, 0);
+  EXPECT_TRUE(read_file(other).starts_with("TG1\x03"));
+  // Combinations that cannot work are usage errors.
+  EXPECT_EQ(run(two_pieces() + " --protocol hpgl --device usb").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --protocol hpgl --device mock").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --protocol pcl --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --device usb:nosuch").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --device tty:" + (dir_ / "ttyNONE").string()).code, 2);
+  EXPECT_EQ(run(two_pieces() + " --device mock:frobnicate").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --preview x.svg --dry-run").code, 2);
+  // No plotter on the test machine: a clear message, exit 1.
+  const CliRun usb = run(two_pieces() + " --device usb");
+  EXPECT_EQ(usb.code, 1);
+  EXPECT_THAT(usb.output, HasSubstr("no Silhouette plotter found on USB"));
+}
+
+TEST_F(CutCommand, MockPreviewPerPage) {
+  const std::string svg = (dir_ / "cut.svg").string();
+  const CliRun r = run(two_pieces() + " --device mock --preview " + svg);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("mock plotter cut 6 strokes, end of job seen"));
+  EXPECT_THAT(read_file((dir_ / "cut-p1.svg").string()), HasSubstr("width=\"210mm\""));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "cut-p2.svg"));
+  const std::string png = (dir_ / "p1.png").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 --device mock --preview " + png).code, 0);
+  EXPECT_TRUE(read_file(png).starts_with("\x89PNG"));
+}
+
+// Unplugged mid-job, then --resume: the two runs together cut every stroke of the job once.
+TEST_F(CutCommand, ResumeAfterUnplugSendsNothingTwice) {
+  const std::string progress = (dir_ / "progress.json").string();
+  const std::string first = (dir_ / "first.gpgl").string(), second = (dir_ / "second.gpgl").string();
+  const std::string whole = (dir_ / "whole.gpgl").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 -o " + whole).code, 0);
+  const CliRun a = run(two_pieces() + " --page 1 --device mock:vanish-after=300,record=" + first +
+                       " --resume-file " + progress);
+  EXPECT_EQ(a.code, 1) << a.output;
+  EXPECT_THAT(a.output, HasSubstr("reached page 1, inside path"));
+  EXPECT_THAT(a.output, HasSubstr("run the same command with --resume"));
+  EXPECT_THAT(read_file(progress), HasSubstr("\"delivered_bytes\": 263"));
+  // Without --resume an existing progress file is not overwritten.
+  EXPECT_EQ(run(two_pieces() + " --page 1 --device mock --resume-file " + progress).code, 2);
+  // Other options make other bytes: refused.
+  EXPECT_EQ(run(two_pieces() + " --page 1 --overcut 1 --device mock --resume --resume-file " + progress).code, 2);
+  const CliRun b = run(two_pieces() + " --page 1 --device mock:record=" + second + " --resume --resume-file " + progress);
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_THAT(b.output, HasSubstr("resuming page 1, inside path"));
+  EXPECT_FALSE(std::filesystem::exists(progress));
+  // The first plotter got a piece of a command before the cable went: not executed.
+  std::string got_first = read_file(first);
+  got_first.resize(got_first.rfind('\x03') + 1);
+  const DecodedGpgl x = decode_gpgl(got_first), y = decode_gpgl(read_file(second));
+  const DecodedGpgl w = decode_gpgl(read_file(whole));
+  std::size_t segments = 0, whole_segments = 0;
+  for (const auto* d : {&x, &y})
+    for (const auto& s : d->strokes) segments += s.points.size() - 1;
+  for (const auto& s : w.strokes) whole_segments += s.points.size() - 1;
+  EXPECT_EQ(segments, whole_segments);
+  EXPECT_EQ(x.strokes.size() + y.strokes.size(), w.strokes.size());
+  EXPECT_TRUE(y.ended);
+}
+
+TEST_F(CutCommand, NoMediaAndPausedPlotter) {
+  const CliRun none = run(two_pieces() + " --page 1 --device mock:no-media");
+  EXPECT_EQ(none.code, 1);
+  EXPECT_THAT(none.output, HasSubstr("no media loaded: load the sheet"));
+  const CliRun waited = run(two_pieces() + " --page 1 --device mock:status=22 --wait-media 5");
+  EXPECT_EQ(waited.code, 0) << waited.output;
+  EXPECT_THAT(waited.output, HasSubstr("no media loaded: load the sheet on its mat and press Load"));
+  const CliRun paused = run(two_pieces() + " --page 1 --device mock:status=33");
+  EXPECT_EQ(paused.code, 0) << paused.output;
+  EXPECT_THAT(paused.output, HasSubstr("paused on the plotter"));
+}
+
+// Ctrl-C while cutting: exit 130, the plotter gets the end-of-job commands (tool up, home).
+TEST_F(CutCommand, InterruptLiftsTheToolAndParks) {
+  const std::string record = (dir_ / "got.gpgl").string(), progress = (dir_ / "p.json").string();
+  const std::string cmd = "sh -c '" + std::string(FOLDKIT_BINARY) + " cut " + test::data("layout/hexagon-grid.layout.json") +
+                          " --device mock:delay-ms=150,record=" + record + " --resume-file " + progress +
+                          " >/dev/null 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo $?'";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_TRUE(p);
+  char buf[64] = {0};
+  const std::size_t n = fread(buf, 1, sizeof buf - 1, p);
+  pclose(p);
+  EXPECT_EQ(std::string(buf, n), "130\n");
+  const DecodedGpgl d = decode_gpgl(read_file(record));
+  ASSERT_GE(d.commands.size(), 6u);
+  EXPECT_TRUE(d.ended);
+  EXPECT_EQ(d.commands[d.commands.size() - 4], "M0,0");
+  EXPECT_THAT(read_file(progress), HasSubstr("\"reached\": \"page 1"));
 }
 
 // The whole chain: model -> net -> layout -> cut job bytes -> decoded strokes == layout paths.
