@@ -118,8 +118,25 @@ void expect_tab_angles_within(const LayoutResult& L, const Net& net, double max_
       ADD_FAILURE() << "vertex not in the other face";
       return 0.0;
     };
-    EXPECT_LT(ang_a, corner_of_other(tf[k]));
-    EXPECT_LT(ang_b, corner_of_other(tf[(k + 1) % 3]));
+    const Vec2 a = L.face_points[t.face][k], b = L.face_points[t.face][(k + 1) % 3];
+    const bool full_length = norm(c[0] - a) < 1e-9 && norm(c[3] - b) < 1e-9;
+    if (full_length) {
+      EXPECT_LT(ang_a, corner_of_other(tf[k]));
+      EXPECT_LT(ang_b, corner_of_other(tf[(k + 1) % 3]));
+    } else {
+      // A shorter tab on part of the edge: its base lies on the edge and its outer corners
+      // inside the other face as it will be glued (the triangle over the edge with that face's
+      // corner angles).
+      const Vec2 u = (1.0 / norm(b - a)) * (b - a);
+      for (int i : {0, 3}) EXPECT_LT(std::abs(cross(u, c[i] - a)), 1e-9);
+      const Vec2 inside = L.face_points[t.face][(k + 2) % 3];
+      for (int i : {1, 2}) {
+        const double x = dot(c[i] - a, u), y = std::abs(cross(u, c[i] - a));
+        EXPECT_LT(cross(u, c[i] - a) * cross(u, inside - a), 0);
+        EXPECT_LT(std::atan2(y, x), corner_of_other(tf[k]));
+        EXPECT_LT(std::atan2(y, norm(b - a) - x), corner_of_other(tf[(k + 1) % 3]));
+      }
+    }
     EXPECT_GT(norm(c[2] - c[1]), 0);
   }
 }
@@ -306,6 +323,26 @@ TEST(LayoutNet, Bunny128BfsNet) {
   int valley = 0;
   for (const LayoutPath& p : L.pages[0].paths) valley += p.op == PathOp::Score && !p.flat && p.kind == CreaseKind::Valley;
   EXPECT_GT(valley, 0);  // the bunny is not convex
+}
+
+// Shorter and near-triangular tabs take seams that no full-length tab fits: never more
+// untabbed seams than without them, fewer over a handful of random trees, and every tab still
+// well formed (inside the face it is glued under, off every face and tab).
+TEST(LayoutNet, FallbackTabsLeaveFewerSeamsUntabbed) {
+  int with = 0, without = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const Net net = test::bfs_net("paper/bunny-128.off", TreeKind::Random, seed);
+    LayoutOptions o;
+    const LayoutResult L = layout_net(net, o);
+    o.fallback_tabs = false;
+    const LayoutResult plain = layout_net(net, o);
+    expect_well_formed(L, net);
+    EXPECT_LE(L.untabbed_seams, plain.untabbed_seams) << "seed " << seed;
+    EXPECT_GE(L.tabs_reduced, plain.tabs_reduced) << "seed " << seed;
+    with += L.untabbed_seams;
+    without += plain.untabbed_seams;
+  }
+  EXPECT_LT(with, without);
 }
 
 // A valid (non-overlapping) net with many small faces: the BFS net of the 320-face sphere.

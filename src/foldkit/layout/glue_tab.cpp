@@ -55,9 +55,9 @@ bool inside_glue_region(Vec2 a, Vec2 b, Vec2 inside, Vec2 q, double alpha_a, dou
   const double len = norm(d);
   const Vec2 u = (1.0 / len) * d, n = outward_normal(a, b, inside);
   const double x = dot(q - a, u), y = dot(q - a, n);
-  const double slack = 1e-9 * len;
-  return y >= -slack && x >= -slack && x <= len + slack && y <= x * std::tan(alpha_a) + slack &&
-         y <= (len - x) * std::tan(alpha_b) + slack;
+  // Inside both wedges (at a and at b, opening away from the face) is inside the triangle,
+  // obtuse corners included, since alpha_a + alpha_b < pi.
+  return y >= 0 && std::atan2(y, x) <= alpha_a && std::atan2(y, len - x) <= alpha_b;
 }
 
 namespace {
