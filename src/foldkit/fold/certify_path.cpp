@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "foldkit/net/flat_overlap.hpp"
@@ -10,6 +11,8 @@
 namespace foldkit {
 
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 enum class PairKind : std::uint8_t { General, TouchAtEnd, Wedge };
 
@@ -137,7 +140,7 @@ class Certifier {
       for (const auto& [a, b] : res.flat_overlaps) colliding_.push_back(key(a, b));
       std::sort(colliding_.begin(), colliding_.end());
     }
-    interval(0.0, 1.0, nullptr);
+    sweep_path();
     res.pair_tests = pair_tests_;
     for (const Collision& c : collisions_) res.collisions.push_back(c);
     if (!res.collisions.empty()) {
@@ -175,16 +178,18 @@ class Certifier {
       colliding_.push_back(key(a, b));
     }
     std::sort(colliding_.begin(), colliding_.end());
-    std::vector<Pair> candidates;
+    std::vector<int> candidates;
     for (int k = 1; k < samples && (res.collisions.empty() || !o_.stop_at_first_collision); ++k) {
       const double t = static_cast<double>(k) / samples;
       prepare(t, t);
       candidates.clear();
-      broad_phase(0.0, candidates, static_cast<size_t>(-1));
+      broad_phase(0.0, kInfinity, candidates, static_cast<size_t>(-1));
       ++intervals_;
-      for (const Pair& p : candidates) {
+      for (int i : candidates) {
+        const Pair& p = pairs_[i].p;
         if (already_colliding(p.a, p.b)) continue;
-        if (test(p, 0.0) == Outcome::Collides) {
+        double safe = 0;
+        if (test(p, 0.0, safe) == Outcome::Collides) {
           record(p, t);
           res.collisions.push_back(collisions_.back());
           if (o_.stop_at_first_collision) break;
@@ -229,21 +234,24 @@ class Certifier {
   // Pose, per-face speed prefix sums on [t0, t1] at the midpoint.
   // `pairs` (optional): only these pairs will be tested, so only their faces and ancestors
   // need a pose (deep in the bisection few pairs are left open).
-  void prepare(double t0, double t1, const std::vector<Pair>* pairs = nullptr) {
+  void prepare(double t0, double t1, const std::vector<int>* pairs = nullptr) {
     const double tm = 0.5 * (t0 + t1);
     const bool subset = pairs && pairs->size() * 4 < static_cast<size_t>(n_);
     if (subset) {
       ++epoch_;
-      for (const Pair& p : *pairs)
-        for (int f : {p.a, p.b})
+      for (int i : *pairs)
+        for (int f : {pairs_[i].p.a, pairs_[i].p.b})
           for (int g = f; g >= 0 && needed_[g] != epoch_; g = an_.parent[g]) needed_[g] = epoch_;
     }
     // Joint rates are constant on the interval unless a uniform-path hinge stops inside it;
     // only then does the first-order (velocity) bound below apply.
     rates_constant_ = true;
+    taylor_reach_ = kInfinity;
     if (path_ == FoldPath::Uniform) {
       auto it = std::upper_bound(stop_times_.begin(), stop_times_.end(), t0);
       rates_constant_ = it == stop_times_.end() || *it >= t1;
+      // Constant-rate (Taylor) bounds hold up to the next hinge stop.
+      if (it != stop_times_.end()) taylor_reach_ = *it - tm;
     }
     for (int f : an_.order) {
       if (subset && needed_[f] != epoch_) continue;
@@ -278,33 +286,49 @@ class Certifier {
     }
   }
 
-  // Displacement bound of f's points relative to ancestor `anc` over [tm - h, tm + h] when the
-  // joint rates are constant: |v(tm)| h + (Theta V) h^2, with v the exact velocity of f's corners
-  // at the midpoint (twist difference) and 2 Theta V a bound on their acceleration.
-  double taylor_displacement(int f, int anc, const Triangle3& posed, double h) const {
+  // Displacement bound of f's points relative to ancestor `anc` within r of the midpoint when
+  // the joint rates are constant: |v(tm)| r + (Theta V) r^2, with v the exact velocity of f's
+  // corners at the midpoint (twist difference) and 2 Theta V a bound on their acceleration.
+  // Adds |v(tm)| to `lin` and Theta V to `quad`.
+  void taylor_terms(int f, int anc, const Triangle3& posed, double& lin, double& quad) const {
     const Vec3 w = omega_[f] - omega_[anc], c = v0_[f] - v0_[anc];
     double v = 0;
     for (const Vec3& q : posed) v = std::max(v, norm(cross(w, q) + c));
-    return v * h + (theta_sum_[f] - theta_sum_[anc]) * relative_speed(f, anc) * h * h;
+    lin += v;
+    quad += (theta_sum_[f] - theta_sum_[anc]) * relative_speed(f, anc);
+  }
+  double taylor_displacement(int f, int anc, const Triangle3& posed, double h) const {
+    double lin = 0, quad = 0;
+    taylor_terms(f, anc, posed, lin, quad);
+    return lin * h + quad * h * h;
   }
 
-  // Speed bound of face f's points relative to ancestor `anc` on the current interval:
+  // Speed bound of face f's points relative to ancestor `anc` within r of the midpoint:
   // sum over hinges j in (anc, f] of rate_j * (distance of f's corners from axis j at the
-  // midpoint + how far they can move relative to that axis in h). Falls back to the chain bound.
-  double lever_speed(int f, int anc, double h) const {
-    const double chain = relative_speed(f, anc);
-    if (an_.depth[f] - an_.depth[anc] > 48) return chain;
+  // midpoint + how far they can move relative to that axis in r) = b + a r. Adds b and a.
+  // Returns false when the chain is too long to be worth it (use the chain bound).
+  bool lever_speed(int f, int anc, double& b, double& a) const {
+    if (an_.depth[f] - an_.depth[anc] > 48) return false;
     const Triangle3 t = transform(world_[f], an_.rest[f]);
-    double v = 0;
     for (int j = f; j != anc; j = an_.parent[j]) {
       const double w = theta_sum_[j] - theta_sum_[an_.parent[j]];
       if (w <= 0) continue;
-      const Vec3 a = axis_point_[j], e = axis_dir_[j];
+      const Vec3 p = axis_point_[j], e = axis_dir_[j];
       double r = 0;
-      for (const Vec3& q : t) r = std::max(r, norm(cross(q - a, e)));
-      v += w * (r + relative_speed(f, j) * h);
+      for (const Vec3& q : t) r = std::max(r, norm(cross(q - p, e)));
+      b += w * r;
+      a += w * relative_speed(f, j);
     }
-    return std::min(v, chain);
+    return true;
+  }
+
+  // Largest r with a r^2 + b r <= c (a, b >= 0, c > 0): how far from the midpoint a distance
+  // c is proven to last under a quadratic displacement bound.
+  static double reach(double a, double b, double c) {
+    if (c <= 0) return 0;
+    const double disc = b * b + 4 * a * c;
+    const double den = b + std::sqrt(disc);
+    return den > 0 ? (1 - 1e-12) * 2 * c / den : kInfinity;
   }
 
   double relative_speed(int f, int anc) const {
@@ -336,8 +360,12 @@ class Certifier {
 
   enum class Outcome { Free, Open, Collides };
 
-  Outcome test(const Pair& p, double h) {
+  // Tests a pair on [tm - h, tm + h]. When Free, `safe` is how far from the midpoint the pair
+  // is proven apart (>= h; every speed bound here holds from the interval's start to t = 1,
+  // since hinge rates never grow along either path), so later intervals can skip the pair.
+  Outcome test(const Pair& p, double h, double& safe) {
     ++pair_tests_;
+    safe = 0;
     if (p.kind == PairKind::Wedge) {
       if (h == 0) return wedges_cross(p) ? Outcome::Collides : Outcome::Free;
       Vec3 u1, w1, u2, w2;
@@ -346,30 +374,42 @@ class Certifier {
       const double gap = arc_gap(u1, w1, u2, w2) - 1e-12;
       if (gap <= 0) return Outcome::Collides;
       const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
-      if (gap > omega * h) return Outcome::Free;
-      if (!rates_constant_) return Outcome::Open;
-      // Relative rotation angle over the interval: |w_rel(tm)| h + Theta^2 h^2 / 2.
-      return gap > norm(omega_[p.a] - omega_[p.b]) * h + 0.5 * omega * omega * h * h ? Outcome::Free : Outcome::Open;
+      safe = reach(0, omega, gap);
+      if (rates_constant_) {
+        // Relative rotation angle within r of the midpoint: |w_rel(tm)| r + Theta^2 r^2 / 2.
+        safe = std::max(safe, std::min(taylor_reach_, reach(0.5 * omega * omega, norm(omega_[p.a] - omega_[p.b]), gap)));
+      }
+      return safe > h ? Outcome::Free : Outcome::Open;
     }
     const double v = relative_speed(p.a, p.c) + relative_speed(p.b, p.c);
     // Bounding spheres first: most candidate pairs are settled without a triangle distance.
     const double centres = norm(world_[p.a].apply(centre_[p.a]) - world_[p.b].apply(centre_[p.b]));
-    if (centres - radius_[p.a] - radius_[p.b] - margin_ - tol_ > v * h) return Outcome::Free;
+    const double sphere_gap = centres - radius_[p.a] - radius_[p.b] - margin_ - tol_;
+    if (sphere_gap > v * h) {
+      safe = reach(0, v, sphere_gap);
+      return Outcome::Free;
+    }
     const auto& ta = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.a] : an_.rest[p.a];
     const auto& tb = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.b] : an_.rest[p.b];
     const Triangle3 wa = transform(world_[p.a], ta), wb = transform(world_[p.b], tb);
     if (h == 0) return triangles_intersect(wa, wb) ? Outcome::Collides : Outcome::Free;
     const double d = triangle_distance(wa, wb) - margin_;
     if (d <= tol_) return Outcome::Collides;
-    if (d - tol_ > v * h) return Outcome::Free;
+    const double c = d - tol_;
+    safe = reach(0, v, c);
     if (rates_constant_) {
       const Triangle3 pa = transform(world_[p.a], an_.rest[p.a]), pb = transform(world_[p.b], an_.rest[p.b]);
-      if (d - tol_ > taylor_displacement(p.a, p.c, pa, h) + taylor_displacement(p.b, p.c, pb, h)) return Outcome::Free;
+      double va = 0, aa = 0, vb = 0, ab = 0;
+      taylor_terms(p.a, p.c, pa, va, aa);
+      taylor_terms(p.b, p.c, pb, vb, ab);
+      safe = std::max(safe, std::min(taylor_reach_, reach(aa + ab, va + vb, c)));
     }
+    if (safe > h) return Outcome::Free;
     // The chain bound is loose for faces far apart in the tree; bound each hinge's lever arm
     // by the face's actual distance from that hinge's axis instead.
-    const double vt = lever_speed(p.a, p.c, h) + lever_speed(p.b, p.c, h);
-    return d - tol_ > vt * h ? Outcome::Free : Outcome::Open;
+    double lb = 0, la = 0;
+    if (lever_speed(p.a, p.c, lb, la) && lever_speed(p.b, p.c, lb, la)) safe = std::max(safe, reach(la, lb, c));
+    return safe > h ? Outcome::Free : Outcome::Open;
   }
 
   // Sampling only needs a yes/no: do the shortened corner arcs cross? (no trigonometry)
@@ -397,10 +437,49 @@ class Certifier {
     colliding_.insert(std::upper_bound(colliding_.begin(), colliding_.end(), key(p.a, p.b)), key(p.a, p.b));
   }
 
-  // Broad phase over all faces on [t0,t1]: boxes inflated by each face's speed bound.
-  // Returns false when there are too many candidates (the caller splits the interval).
-  bool broad_phase(double h, std::vector<Pair>& out, size_t limit) {
+  // The pair table entry of faces a and b, classified once per check (-1: never tested).
+  // Open addressing with linear probing: the broad phase looks pairs up millions of times.
+  int pair_index(int a, int b) {
+    if (a > b) std::swap(a, b);
+    const std::uint64_t k = key(a, b) + 1;  // 0 marks an empty slot
+    if (slot_key_.empty() || 2 * (pairs_.size() + 1) > slot_key_.size()) grow_pair_slots();
+    const size_t mask = slot_key_.size() - 1;
+    size_t i = static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+    while (slot_key_[i] != 0) {
+      if (slot_key_[i] == k) return pairs_[slot_index_[i]].skip ? -1 : slot_index_[i];
+      i = (i + 1) & mask;
+    }
+    slot_key_[i] = k;
+    slot_index_[i] = static_cast<int>(pairs_.size());
+    PairEntry e;
+    e.skip = !classify(a, b, e.p);
+    pairs_.push_back(e);
+    return e.skip ? -1 : slot_index_[i];
+  }
+
+  void grow_pair_slots() {
+    size_t size = std::max<size_t>(1024, 2 * slot_key_.size());
+    while (size < 4 * (pairs_.size() + 1)) size *= 2;
+    std::vector<std::uint64_t> keys(size, 0);
+    std::vector<int> index(size, -1);
+    const size_t mask = size - 1;
+    for (size_t j = 0; j < slot_key_.size(); ++j) {
+      if (slot_key_[j] == 0) continue;
+      size_t i = static_cast<size_t>((slot_key_[j] * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+      while (keys[i] != 0) i = (i + 1) & mask;
+      keys[i] = slot_key_[j];
+      index[i] = slot_index_[j];
+    }
+    slot_key_.swap(keys);
+    slot_index_.swap(index);
+  }
+
+  // Broad phase over all faces on [t0,t1] (h = half its length): boxes inflated by each face's
+  // speed bound. Pairs already proven apart up to `t1` are left out. Returns false when there
+  // are too many candidates (the caller takes a shorter interval).
+  bool broad_phase(double h, double t1, std::vector<int>& out, size_t limit) {
     boxes_.resize(n_);
+    double lo_c[3] = {kInfinity, kInfinity, kInfinity}, hi_c[3] = {-kInfinity, -kInfinity, -kInfinity};
     for (int f = 0; f < n_; ++f) {
       const Triangle3 t = transform(world_[f], an_.rest[f]);
       const int root = an_.order.empty() ? f : piece_root_[f];
@@ -410,36 +489,124 @@ class Certifier {
       auto hi = [&](double a, double b, double c) { return static_cast<float>(std::max({a, b, c}) + r); };
       // Boxes are floats for a cache-friendly sweep: pad by far more than float rounding.
       const float pad = static_cast<float>(1e-6 * an_.size);
-      boxes_[f] = {lo(t[0].x, t[1].x, t[2].x) - pad, hi(t[0].x, t[1].x, t[2].x) + pad,
-                   lo(t[0].y, t[1].y, t[2].y) - pad, hi(t[0].y, t[1].y, t[2].y) + pad,
-                   lo(t[0].z, t[1].z, t[2].z) - pad, hi(t[0].z, t[1].z, t[2].z) + pad};
+      BoxF& B = boxes_[f];
+      B.lo[0] = lo(t[0].x, t[1].x, t[2].x) - pad, B.hi[0] = hi(t[0].x, t[1].x, t[2].x) + pad;
+      B.lo[1] = lo(t[0].y, t[1].y, t[2].y) - pad, B.hi[1] = hi(t[0].y, t[1].y, t[2].y) + pad;
+      B.lo[2] = lo(t[0].z, t[1].z, t[2].z) - pad, B.hi[2] = hi(t[0].z, t[1].z, t[2].z) + pad;
+      for (int k = 0; k < 3; ++k) {
+        const double c = 0.5 * (B.lo[k] + B.hi[k]);
+        lo_c[k] = std::min(lo_c[k], c);
+        hi_c[k] = std::max(hi_c[k], c);
+      }
     }
+    // Sweep along the axis the boxes spread most on: folding flattens and stretches the net
+    // along different axes over time.
+    int ax = 0;
+    for (int k = 1; k < 3; ++k)
+      if (hi_c[k] - lo_c[k] > hi_c[ax] - lo_c[ax]) ax = k;
+    const int ay = (ax + 1) % 3, az = (ax + 2) % 3;
+    // Copied in sweep order with the sweep axis first: the inner loop reads memory in order.
     sweep_.resize(n_);
-    std::iota(sweep_.begin(), sweep_.end(), 0);
-    std::sort(sweep_.begin(), sweep_.end(), [&](int a, int b) { return boxes_[a].x0 < boxes_[b].x0; });
-    Pair p;
+    for (int f = 0; f < n_; ++f) {
+      const BoxF& B = boxes_[f];
+      sweep_[f] = {B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f};
+    }
+    std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
     size_t general = 0;
     for (int i = 0; i < n_; ++i) {
-      const int a = sweep_[i];
-      const auto& A = boxes_[a];
+      const SweepBox& A = sweep_[i];
+      const int a = A.face;
       for (int j = i + 1; j < n_; ++j) {
-        const int b = sweep_[j];
-        const auto& B = boxes_[b];
+        const SweepBox& B = sweep_[j];
         if (B.x0 > A.x1) break;
         if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) continue;
-        if (!classify(a, b, p)) continue;
-        if (already_colliding(a, b)) continue;
-        out.push_back(p);
+        const int b = B.face;
+        // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
+        if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
+        const int idx = pair_index(a, b);
+        if (idx < 0) continue;
+        const PairEntry& e = pairs_[idx];
+        if (e.safe_until >= t1 || already_colliding(a, b)) continue;
+        out.push_back(idx);
         // Faces around shared mesh vertices are candidates at every scale: only the other
         // pairs tell whether a smaller interval would prune better.
-        if (p.kind == PairKind::General && ++general > limit) return false;
+        if (e.p.kind == PairKind::General && ++general > limit) return false;
       }
     }
     return true;
   }
 
-  // Certifies [t0,t1] for `pairs` (nullptr = all pairs, found by the broad phase).
-  void interval(double t0, double t1, const std::vector<Pair>* pairs) {
+  // The whole path, left to right, in intervals whose length adapts to how many candidate
+  // pairs the broad phase finds: halve it when there are too many, double it again when few.
+  void sweep_path() {
+    const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
+    const double min_step = 1.0 / 4096;
+    double t = 0, step = 0.5;
+    std::vector<int> candidates;
+    while (t < 1 && !done()) {
+      if (o_.cancel && o_.cancel->cancelled()) {
+        set_unknown("cancelled", -1, -1, t);
+        return;
+      }
+      if (++intervals_ > o_.max_intervals) {
+        set_unknown("interval limit reached", -1, -1, t);
+        return;
+      }
+      const double t1 = std::min(1.0, t + step);
+      prepare(t, t1);
+      candidates.clear();
+      // At the shortest step every candidate is taken, however many (the list must be complete).
+      if (!broad_phase(0.5 * (t1 - t), t1, candidates, step > min_step ? limit : static_cast<size_t>(-1))) {
+        step *= 0.5;
+        continue;
+      }
+      certify(t, t1, candidates);
+      if (o_.stop_at_first_collision && !collisions_.empty()) {
+        stop_now_ = true;
+        return;
+      }
+      if (candidates.size() * 4 < limit) step = std::min(0.5, 2 * step);
+      t = t1;
+    }
+  }
+
+  // Certifies `work` on [t0,t1], the interval already prepared; open pairs go down by bisection.
+  void certify(double t0, double t1, const std::vector<int>& work) {
+    const double h = 0.5 * (t1 - t0), tm = 0.5 * (t0 + t1);
+    std::vector<int> open;
+    bool hit = false;
+    for (int i : work) {
+      PairEntry& e = pairs_[i];
+      if (e.safe_until >= t1 || already_colliding(e.p.a, e.p.b)) continue;
+      double safe = 0;
+      switch (test(e.p, h, safe)) {
+        case Outcome::Free: e.safe_until = std::max(e.safe_until, tm + safe); break;
+        case Outcome::Open: open.push_back(i); break;
+        case Outcome::Collides:
+          record(e.p, tm);
+          hit = true;
+          break;
+      }
+      if (static_cast<int>(collisions_.size()) >= o_.max_colliding_pairs) return;
+    }
+    if (open.empty()) return;
+    if (h < o_.min_interval) {
+      const Pair& p = pairs_[open.front()].p;
+      set_unknown("pair could not be certified at the resolution limit", p.a, p.b, tm);
+      return;
+    }
+    // Left half first so that collisions are found in time order; after a hit in stop-first
+    // mode only the left half can hold an earlier one.
+    interval(t0, tm, open);
+    if (o_.stop_at_first_collision && (hit || !collisions_.empty())) {
+      stop_now_ = true;
+      return;
+    }
+    interval(tm, t1, open);
+  }
+
+  // Certifies the still-open `pairs` on [t0,t1] (only their faces and ancestors are posed).
+  void interval(double t0, double t1, const std::vector<int>& pairs) {
     if (done()) return;
     if (o_.cancel && (intervals_ & 63) == 0 && o_.cancel->cancelled()) {
       set_unknown("cancelled", -1, -1, t0);
@@ -449,49 +616,8 @@ class Certifier {
       set_unknown("interval limit reached", -1, -1, t0);
       return;
     }
-    const double h = 0.5 * (t1 - t0), tm = 0.5 * (t0 + t1);
-    prepare(t0, t1, pairs);
-    std::vector<Pair> candidates;
-    const std::vector<Pair>* work = pairs;
-    if (!pairs) {
-      const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
-      if (!broad_phase(h, candidates, limit) && h > 1.0 / 4096) {
-        interval(t0, tm, nullptr);
-        if (!done() && !(o_.stop_at_first_collision && !collisions_.empty())) interval(tm, t1, nullptr);
-        return;
-      }
-      work = &candidates;
-    }
-    std::vector<Pair> open;
-    bool hit = false;
-    for (const Pair& p : *work) {
-      if (already_colliding(p.a, p.b)) continue;
-      switch (test(p, h)) {
-        case Outcome::Free: break;
-        case Outcome::Open: open.push_back(p); break;
-        case Outcome::Collides:
-          record(p, tm);
-          hit = true;
-          break;
-      }
-      if (static_cast<int>(collisions_.size()) >= o_.max_colliding_pairs) return;
-    }
-    if (open.empty()) return;
-    if (h < o_.min_interval) {
-      set_unknown("pair could not be certified at the resolution limit", open.front().a, open.front().b, tm);
-      return;
-    }
-    // Only the open pairs go down: a fresh broad phase would bring back pairs already
-    // certified on this whole interval (neighbours' boxes always overlap).
-    const std::vector<Pair>* next = &open;
-    // Left half first so that collisions are found in time order; after a hit in stop-first
-    // mode only the left half can hold an earlier one.
-    interval(t0, tm, next);
-    if (o_.stop_at_first_collision && (hit || !collisions_.empty())) {
-      stop_now_ = true;
-      return;
-    }
-    interval(tm, t1, next);
+    prepare(t0, t1, &pairs);
+    certify(t0, t1, pairs);
   }
 
   void set_unknown(const char* why, int a, int b, double t) {
@@ -519,9 +645,19 @@ class Certifier {
   std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
-  struct BoxF { float x0, x1, y0, y1, z0, z1; };
+  struct BoxF { float lo[3], hi[3]; };
+  struct PairEntry {
+    Pair p;
+    double safe_until = -1;  // proven apart from the interval where it was tested up to here
+    bool skip = false;       // never collide (other piece, hinge neighbours)
+  };
+  std::vector<PairEntry> pairs_;
+  std::vector<std::uint64_t> slot_key_;  // pair key + 1, 0 when empty
+  std::vector<int> slot_index_;          // index into pairs_
+  double taylor_reach_ = 0;  // how far past the midpoint the joint rates stay constant
   std::vector<BoxF> boxes_;
-  std::vector<int> sweep_;
+  struct SweepBox { float x0, x1, y0, y1, z0, z1; int face; };
+  std::vector<SweepBox> sweep_;
   std::vector<Collision> collisions_;
   std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
   std::int64_t intervals_ = 0, pair_tests_ = 0;
