@@ -17,7 +17,7 @@ namespace foldkit::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string net, out, control = "uniform";
+  std::string net, out, control = "uniform", solver = "exact";
   SimulateOptions o;
 };
 
@@ -44,7 +44,12 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--seed", a->o.seed, "Seed of the solver's constraint order")->capture_default_str();
   cmd->add_option("--tolerance", a->o.angle_tolerance_deg, "Angle tolerance for 'reached' (degrees)")->capture_default_str();
   cmd->add_option("--substeps", a->o.substeps, "Bullet steps per simulation step")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--iterations", a->o.solver_iterations, "Solver iterations per Bullet step")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--solver", a->solver, "exact (Dantzig LCP over all joint rows) or iterative (sequential impulse)")
+      ->check(CLI::IsMember({"exact", "iterative"}))
+      ->capture_default_str();
+  cmd->add_option("--limit-slack", a->o.limit_slack_deg, "Joint limits this many degrees outside [0, target]")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--iterations", a->o.solver_iterations, "Iterative solver: iterations per Bullet step")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--motor-strength", a->o.motor_strength, "Largest motor impulse per Bullet step, x (subtree inertia about the hinge) x (fastest speed)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--contact-depth", a->o.contact_depth_mm, "Overlap (mm) that counts as contact (default: thickness/2)");
   cmd->add_option("--ignore-radius", a->o.ignore_radius_mm, "Radius (mm) round shared vertices/edges where contact is ignored (default: max(5 thickness, 1% diagonal))");
   cmd->add_flag("--gravity", a->o.gravity, "Turn on gravity (-z)");
@@ -53,6 +58,7 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
     const Net net = read_net_file(a->net);
     SimulateOptions o = a->o;
     o.control = fold_path_from_string(a->control);
+    o.solver = sim_solver_from_string(a->solver);
     o.cancel = ctx.cancel;
     o.progress = stderr_progress(ctx);
     const SimulationResult r = simulate_net(net, o);

@@ -1,5 +1,13 @@
 #include "foldkit/simulate/simulate_net.hpp"
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyMLCPConstraintSolver.h>
+#include <BulletDynamics/MLCPSolvers/btDantzigSolver.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -15,6 +23,14 @@ namespace foldkit {
 
 const char* to_string(SimulationResult::Status s) {
   return s == SimulationResult::Status::Completed ? "completed" : "cancelled";
+}
+
+const char* to_string(SimSolver s) { return s == SimSolver::Exact ? "exact" : "iterative"; }
+
+SimSolver sim_solver_from_string(const std::string& s) {
+  if (s == "exact") return SimSolver::Exact;
+  if (s == "iterative") return SimSolver::Iterative;
+  throw UsageError("simulate: unknown solver '" + s + "' (exact or iterative)");
 }
 
 namespace {
@@ -34,19 +50,41 @@ double point_segment_distance(Vec3 p, Vec3 a, Vec3 b) {
   return norm(p - (a + s * ab));
 }
 
+// Contacts never respond (see below), so collision detection runs only when asked for, once per
+// simulation step, not in every Bullet step.
+struct DetectOnDemandWorld : btMultiBodyDynamicsWorld {
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+  bool detect = false;
+  void performDiscreteCollisionDetection() override {
+    if (detect) btMultiBodyDynamicsWorld::performDiscreteCollisionDetection();
+  }
+};
+
 // Everything Bullet needs to outlive the world, removed from it in reverse order.
 struct World {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  // Exact: the motor, limit and (none here) contact rows of a step as one LCP, solved by
+  // Dantzig's pivoting method. Iterative: sequential impulse, which on a long tree of light
+  // leaves under heavy subtrees converges too slowly for the motors to track (docs/simulate.md).
+  btDantzigSolver dantzig;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<DetectOnDemandWorld> world_ptr;
+  DetectOnDemandWorld& world;
+  explicit World(bool exact)
+      : solver(exact ? std::make_unique<btMultiBodyMLCPConstraintSolver>(&dantzig)
+                     : std::make_unique<btMultiBodyConstraintSolver>()),
+        world_ptr(std::make_unique<DetectOnDemandWorld>(&dispatcher, &broadphase, solver.get(), &config)),
+        world(*world_ptr) {}
   std::vector<std::unique_ptr<btConvexHullShape>> shapes;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btHingeConstraint>> hinges;
+  std::vector<std::unique_ptr<btMultiBody>> bodies;           // one per piece
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per face
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   ~World() {
-    for (auto& h : hinges) world.removeConstraint(h.get());
-    for (auto& b : bodies) world.removeRigidBody(b.get());
+    for (auto& c : constraints) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    for (auto& b : bodies) world.removeMultiBody(b.get());
   }
 };
 
@@ -60,6 +98,9 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   if (!(o.time_step_s > 0)) throw UsageError("simulate: time step must be positive");
   if (!(o.fold_fraction > 0 && o.fold_fraction <= 1)) throw UsageError("simulate: fold fraction must be in (0, 1]");
   if (o.substeps < 1) throw UsageError("simulate: substeps must be at least 1");
+  if (o.solver_iterations < 1) throw UsageError("simulate: solver iterations must be at least 1");
+  if (!(o.limit_slack_deg >= 0)) throw UsageError("simulate: limit slack must not be negative");
+  if (!(o.motor_strength > 0)) throw UsageError("simulate: motor strength must be positive");
   if (o.keyframe_every < 1) throw UsageError("simulate: keyframe interval must be at least 1");
   const int nf = net.num_faces();
   if (nf == 0) throw InputError("", "net has no faces");
@@ -101,19 +142,19 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   }
   const double mass_unit = std::max(res.total_mass_g / nf, 1e-30);
 
-  auto W = std::make_unique<World>();
-  btDiscreteDynamicsWorld& world = W->world;
+  auto W = std::make_unique<World>(o.solver == SimSolver::Exact);
+  DetectOnDemandWorld& world = W->world;
   world.setGravity(o.gravity ? btVector3(0, 0, btScalar(-9810.0 / u)) : btVector3(0, 0, 0));
   btContactSolverInfo& si = world.getSolverInfo();
   si.m_numIterations = o.solver_iterations;
-  si.m_erp = btScalar(o.joint_erp);
   if (o.randomize_solver_order) {
     si.m_solverMode |= SOLVER_RANDMIZE_ORDER;
-    W->solver.setRandSeed(static_cast<unsigned long>(o.seed));
+    W->solver->setRandSeed(static_cast<unsigned long>(o.seed));
   }
 
-  // Bodies: principal axes of inertia as body frame (Bullet assumes a diagonal inertia tensor).
-  std::vector<btMatrix3x3> principal(nf);  // body frame -> mesh frame
+  // Face frames: principal axes of inertia about the centroid (Featherstone links assume a
+  // diagonal inertia tensor in the link frame).
+  std::vector<btMatrix3x3> principal(nf);  // link frame -> mesh frame
   std::vector<double> face_mass(nf);
   std::vector<btVector3> face_inertia(nf);
   for (int f = 0; f < nf; ++f) {
@@ -148,31 +189,139 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
     }
     shape->recalcLocalAabb();
     shape->setMargin(btScalar(margin));
-
-    const bool is_root = net.parent[f] < 0;
-    btRigidBody::btRigidBodyConstructionInfo info(is_root ? 0 : btScalar(m), nullptr, shape.get(),
-                                                  is_root ? btVector3(0, 0, 0) : face_inertia[f]);
-    info.m_linearDamping = 0;
-    info.m_angularDamping = 0;
-    info.m_friction = 0;
-    btTransform start;
-    start.setBasis(bt_matrix(flat[f].R) * rot);
-    start.setOrigin(bt((1.0 / u) * (flat[f].apply(centroid[f]) - c0)));
-    info.m_startWorldTransform = start;
-    auto body = std::make_unique<btRigidBody>(info);
-    body->setUserIndex(f);
-    body->setActivationState(DISABLE_DEACTIVATION);
-    // Detection only: the faces pass through each other and we record the first contact, which
-    // is what the certified checker decides (a responding contact would jam the motors).
-    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
-    world.addRigidBody(body.get());
     W->shapes.push_back(std::move(shape));
-    W->bodies.push_back(std::move(body));
+  }
+  // Link frame of face f in the flat layout (simulation units, world).
+  auto flat_frame = [&](int f) {
+    btTransform T;
+    T.setBasis(bt_matrix(flat[f].R) * principal[f]);
+    T.setOrigin(bt((1.0 / u) * (flat[f].apply(centroid[f]) - c0)));
+    return T;
+  };
+
+  // One multibody per piece: its root face is the fixed base, every other face a link on a
+  // revolute joint to its parent. Links are numbered parents first (an.order), as Featherstone's
+  // recursions require.
+  std::vector<int> body_of(nf, -1), link_of(nf, -1);
+  std::vector<int> piece_root;
+  std::vector<int> links_in_body;
+  for (int f : an.order) {
+    if (net.parent[f] < 0) {
+      body_of[f] = static_cast<int>(piece_root.size());
+      piece_root.push_back(f);
+      links_in_body.push_back(0);
+    } else {
+      body_of[f] = body_of[net.parent[f]];
+      link_of[f] = links_in_body[body_of[f]]++;
+    }
+  }
+  std::vector<std::vector<int>> children(nf);
+  for (int f = 0; f < nf; ++f)
+    if (net.parent[f] >= 0) children[net.parent[f]].push_back(f);
+  for (std::size_t b = 0; b < piece_root.size(); ++b) {
+    const int r = piece_root[b];
+    auto mb = std::make_unique<btMultiBody>(links_in_body[b], btScalar(face_mass[r]), face_inertia[r], true, false);
+    mb->setBaseWorldTransform(flat_frame(r));
+    W->bodies.push_back(std::move(mb));
   }
 
-  // Face pose (mesh -> world, mm) from its body.
+  struct Hinge {
+    int face;
+    btMultiBody* body;
+    int link;
+    double target;  // joint coordinate at the folded state (= the net's fold angle)
+    double omega;   // reference speed (rad/s)
+    double max_impulse;
+    btMultiBodyJointMotor* motor = nullptr;
+  };
+  std::vector<Hinge> hinges;
+  const double T_fold = o.fold_fraction * o.steps * o.time_step_s;
+  const double omega_max = an.max_abs_theta / T_fold;
+  for (int f : an.order) {
+    const int p = net.parent[f];
+    if (p < 0) continue;
+    btMultiBody* mb = W->bodies[body_of[f]].get();
+    const btTransform Tp = flat_frame(p), Tf = flat_frame(f);
+    // The hinge line in the flat layout; the joint coordinate q turns f about it right-handedly,
+    // as ArticulatedNet::compose_hinge does, so q = 0 is flat and q = theta folded.
+    const Vec3 ad = an.axis_dir[f];
+    const Vec3 ax = normalized(Vec3{flat[f].R[0] * ad.x + flat[f].R[1] * ad.y + flat[f].R[2] * ad.z,
+                                    flat[f].R[3] * ad.x + flat[f].R[4] * ad.y + flat[f].R[5] * ad.z,
+                                    flat[f].R[6] * ad.x + flat[f].R[7] * ad.y + flat[f].R[8] * ad.z});
+    const btVector3 ap = bt((1.0 / u) * (flat[f].apply(an.axis_point[f]) - c0));
+    const btMatrix3x3 rel = Tf.getBasis().transpose() * Tp.getBasis();  // parent frame -> this frame
+    btQuaternion q_rel;
+    rel.getRotation(q_rel);
+    mb->setupRevolute(link_of[f], btScalar(face_mass[f]), face_inertia[f], net.parent[p] < 0 ? -1 : link_of[p], q_rel,
+                      Tf.getBasis().transpose() * bt(ax), Tp.getBasis().transpose() * (ap - Tp.getOrigin()),
+                      Tf.getBasis().transpose() * (Tf.getOrigin() - ap), true);
+    const double theta = net.fold_angle[f];
+    // Motor strength: enough impulse per step to bring the whole subtree to full speed at once.
+    double I_sub = 0;
+    std::vector<int> stack{f};
+    while (!stack.empty()) {
+      const int g = stack.back();
+      stack.pop_back();
+      const Vec3 cg = (1.0 / u) * (flat[g].apply(centroid[g]) - c0);
+      const Vec3 d = cg - fk(ap);
+      const Vec3 rr = d - dot(d, ax) * ax;
+      I_sub += face_mass[g] * squared_norm(rr) + face_inertia[g].length();
+      for (int c : children[g]) stack.push_back(c);
+    }
+    const double omega = o.control == FoldPath::Uniform ? omega_max : std::abs(theta) / T_fold;
+    const double max_impulse = o.motor_strength * I_sub * std::max(omega_max, 1e-6);
+    hinges.push_back({f, mb, link_of[f], theta, omega, max_impulse});
+    res.hinge_face.push_back(f);
+    res.target_deg.push_back(theta * 180.0 / M_PI);
+  }
+  for (auto& mb : W->bodies) {
+    mb->finalizeMultiDof();
+    mb->setHasSelfCollision(true);  // faces of one piece collide, except hinge neighbours
+    mb->setLinearDamping(0);
+    mb->setAngularDamping(0);
+    mb->setCanSleep(false);
+  }
+
+  // Colliders: one per face, the prism in the link frame. Roots are static (a piece's fixed
+  // base): root-root pairs are never tested.
+  W->colliders.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    btMultiBody* mb = W->bodies[body_of[f]].get();
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, link_of[f]);
+    col->setCollisionShape(W->shapes[f].get());
+    col->setWorldTransform(flat_frame(f));
+    col->setUserIndex(f);
+    // Detection only: the faces pass through each other and we record the first contact, which
+    // is what the certified checker decides (a responding contact would jam the motors).
+    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_NO_CONTACT_RESPONSE);
+    const bool is_root = link_of[f] < 0;
+    world.addCollisionObject(col.get(), is_root ? int(btBroadphaseProxy::StaticFilter) : int(btBroadphaseProxy::DefaultFilter),
+                             is_root ? int(btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter)
+                                     : int(btBroadphaseProxy::AllFilter));
+    if (is_root) mb->setBaseCollider(col.get());
+    else mb->getLink(link_of[f]).m_collider = col.get();
+    W->colliders[f] = std::move(col);
+  }
+  for (auto& mb : W->bodies) world.addMultiBody(mb.get());
+  // Motors drive every joint along its reference; limits at [min(0, theta), max(0, theta)] stop
+  // it at the flat and folded states.
+  // The limits sit limit_slack_deg outside the reference's range: a limit row coinciding with
+  // the motor row of the same joint would make the exact solver's LCP matrix singular.
+  const double slack = o.limit_slack_deg * M_PI / 180.0;
+  for (Hinge& hg : hinges) {
+    auto motor = std::make_unique<btMultiBodyJointMotor>(hg.body, hg.link, btScalar(0), btScalar(hg.max_impulse));
+    hg.motor = motor.get();
+    world.addMultiBodyConstraint(motor.get());
+    W->constraints.push_back(std::move(motor));
+    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(hg.body, hg.link, btScalar(std::min(0.0, hg.target) - slack),
+                                                                   btScalar(std::max(0.0, hg.target) + slack));
+    world.addMultiBodyConstraint(limit.get());
+    W->constraints.push_back(std::move(limit));
+  }
+
+  // Face pose (mesh coordinates -> world, mm) from its collider.
   auto face_pose = [&](int f) {
-    const btTransform& T = W->bodies[f]->getWorldTransform();
+    const btTransform& T = W->colliders[f]->getWorldTransform();
     const btMatrix3x3 R = T.getBasis() * principal[f].transpose();
     Rigid r;
     for (int i = 0; i < 3; ++i)
@@ -182,68 +331,31 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
     return r;
   };
 
-  // Subtree inertia about each hinge (flat state) sizes its motor.
-  std::vector<std::vector<int>> children(nf);
-  for (int f = 0; f < nf; ++f)
-    if (net.parent[f] >= 0) children[net.parent[f]].push_back(f);
-  const double T_fold = o.fold_fraction * o.steps * o.time_step_s;
-  const double omega_max = an.max_abs_theta / T_fold;
-
-  struct Hinge {
-    int face;
-    btHingeConstraint* c;
-    double target_bt;  // target in Bullet's angle convention
-    double sign;       // fold convention = sign * Bullet convention
-    double omega;      // motor speed (rad/s)
-  };
-  std::vector<Hinge> hinges;
-  for (int f = 0; f < nf; ++f) {
-    const int p = net.parent[f];
-    if (p < 0) continue;
-    btRigidBody& A = *W->bodies[p];
-    btRigidBody& B = *W->bodies[f];
-    const Vec3 ax = normalized(Vec3{flat[f].R[0] * an.axis_dir[f].x + flat[f].R[1] * an.axis_dir[f].y + flat[f].R[2] * an.axis_dir[f].z,
-                                    flat[f].R[3] * an.axis_dir[f].x + flat[f].R[4] * an.axis_dir[f].y + flat[f].R[5] * an.axis_dir[f].z,
-                                    flat[f].R[6] * an.axis_dir[f].x + flat[f].R[7] * an.axis_dir[f].y + flat[f].R[8] * an.axis_dir[f].z});
-    const Vec3 ap = (1.0 / u) * (flat[f].apply(an.axis_point[f]) - c0);
-    btVector3 z = bt(ax), x, y;
-    btPlaneSpace1(z, x, y);
-    btTransform H;
-    H.setBasis(btMatrix3x3(x.x(), y.x(), z.x(), x.y(), y.y(), z.y(), x.z(), y.z(), z.z()));
-    H.setOrigin(bt(ap));
-    const btTransform fa = A.getWorldTransform().inverse() * H;
-    const btTransform fb = B.getWorldTransform().inverse() * H;
-    auto hc = std::make_unique<btHingeConstraint>(A, B, fa, fb, false);
-    // Target: the child placed as it sits on its parent in the folded model (same mesh->world map).
-    btTransform Bt;
-    Bt.setBasis(bt_matrix(flat[p].R) * principal[f]);
-    Bt.setOrigin(bt((1.0 / u) * (flat[p].apply(centroid[f]) - c0)));
-    const double target_bt = hc->getHingeAngle(A.getWorldTransform(), Bt);
-    const double theta = net.fold_angle[f];
-    if (std::abs(std::abs(target_bt) - std::abs(theta)) > 1e-3)
-      throw InputError("", "face " + std::to_string(f) + ": fold angle does not match the mesh (hinge " +
-                               std::to_string(target_bt) + " vs " + std::to_string(theta) + " rad)");
-    const double sign = (std::abs(theta) > 1e-9 && target_bt * theta < 0) ? -1.0 : 1.0;
-    hc->setLimit(btScalar(std::min(0.0, target_bt)), btScalar(std::max(0.0, target_bt)), 0.9f, 0.3f, 1.0f);
-    // Motor strength: enough impulse per step to bring the whole subtree to full speed at once.
-    double I_sub = 0;
-    std::vector<int> stack{f};
-    while (!stack.empty()) {
-      const int g = stack.back();
-      stack.pop_back();
-      const Vec3 cg = (1.0 / u) * (flat[g].apply(centroid[g]) - c0);
-      const Vec3 r = (cg - ap) - dot(cg - ap, ax) * ax;
-      I_sub += face_mass[g] * squared_norm(r) + face_inertia[g].length();
-      for (int c : children[g]) stack.push_back(c);
+  // Joint coordinates -> link and collider transforms (what stepSimulation does at its end).
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  auto place_colliders = [&]() {
+    for (auto& mb : W->bodies) {
+      mb->forwardKinematics(scratch_q, scratch_v);
+      mb->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
     }
-    const double omega = o.control == FoldPath::Uniform ? omega_max : std::abs(theta) / T_fold;
-    hc->enableAngularMotor(true, 0, btScalar(10.0 * I_sub * std::max(omega_max, 1e-6)));
-    world.addConstraint(hc.get(), true);  // no collision between hinge neighbours
-    hinges.push_back({f, hc.get(), target_bt, sign, omega});
-    res.hinge_face.push_back(f);
-    res.target_deg.push_back(theta * 180.0 / M_PI);
-    W->hinges.push_back(std::move(hc));
+  };
+
+  // The folded configuration (every joint at its fold angle) must put every face back on the
+  // mesh: this checks the joint frames against the net's angles.
+  for (const Hinge& hg : hinges) hg.body->setJointPos(hg.link, btScalar(hg.target));
+  place_colliders();
+  double fold_check_mm = 0;
+  for (int f = 0; f < nf; ++f) {
+    const Rigid r = face_pose(f);
+    for (int k : net.mesh.faces[f]) fold_check_mm = std::max(fold_check_mm, norm(r.apply(V[k]) - V[k]));
   }
+  if (fold_check_mm > 1e-3 * diag)
+    throw InputError("", "fold angles do not match the mesh (folded net is " + std::to_string(fold_check_mm) +
+                             " mm off the model)");
+  for (const Hinge& hg : hinges) hg.body->setJointPos(hg.link, 0);
+  place_colliders();
+
 
   // Contact filtering data: mesh vertices shared by each pair of faces, and hinge neighbours.
   auto shared_vertices = [&](int a, int b) {
@@ -264,7 +376,7 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   auto record_angles = [&]() {
     std::vector<double> row(hinges.size());
     for (std::size_t i = 0; i < hinges.size(); ++i)
-      row[i] = hinges[i].sign * hinges[i].c->getHingeAngle() * 180.0 / M_PI;
+      row[i] = hinges[i].body->getJointPos(hinges[i].link) * 180.0 / M_PI;
     res.angle_deg.push_back(std::move(row));
   };
   std::vector<Rigid> ideal;
@@ -279,7 +391,9 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
     res.keyframe_pose.push_back(std::move(pose));
   };
   auto detect_contacts = [&](int step) {
+    world.detect = true;
     world.performDiscreteCollisionDetection();
+    world.detect = false;
     btDispatcher* d = world.getDispatcher();
     for (int m = 0; m < d->getNumManifolds(); ++m) {
       const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
@@ -324,11 +438,12 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
     for (int s = 1; s <= o.substeps; ++s) {
       const double t_next = clock((step - 1) * o.time_step_s + s * h_sub);
       for (const Hinge& hg : hinges) {
-        const double goal = std::abs(hg.target_bt);
-        const double ref = std::copysign(std::min(hg.omega * t_next, goal), hg.target_bt);
-        hg.c->setMotorTarget(btScalar(ref), btScalar(h_sub));
+        // Joint velocity this step = (ref - q) / h_sub: the motor reaches the reference at its end.
+        const double ref = std::copysign(std::min(hg.omega * t_next, std::abs(hg.target)), hg.target);
+        hg.motor->setPositionTarget(btScalar(ref), 1);
+        hg.motor->setVelocityTarget(0, 1);
       }
-      world.stepSimulation(btScalar(h_sub), 1, btScalar(h_sub));
+      world.stepSimulation(btScalar(h_sub), 0);  // exactly one Bullet step of h_sub
     }
     res.steps = step;
     record_angles();

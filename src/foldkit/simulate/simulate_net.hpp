@@ -1,5 +1,6 @@
 // Rigid-body simulation of folding a net with Bullet: every face a thin prism, every crease a
-// motor-driven btHingeConstraint limited at its target angle, starting from the flat layout.
+// motor-driven revolute joint limited at its target angle, starting from the flat layout. Each
+// piece is one btMultiBody (Featherstone, reduced coordinates: the tree cannot come apart).
 // Bullet's own collision detection reports contacts between faces (see docs/simulate.md).
 // Unlike certify_path this is a physical experiment, not a proof: it samples the motion at the
 // simulation steps and models paper thickness.
@@ -7,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "foldkit/fold/articulated_net.hpp"
@@ -14,6 +16,14 @@
 #include "foldkit/progress.hpp"
 
 namespace foldkit {
+
+// How Bullet solves each step's motor and limit rows (see docs/simulate.md).
+enum class SimSolver {
+  Exact,      // btMultiBodyMLCPConstraintSolver with Dantzig's LCP method: the motors track exactly
+  Iterative,  // btMultiBodyConstraintSolver (sequential impulse): lags on large trees
+};
+const char* to_string(SimSolver s);
+SimSolver sim_solver_from_string(const std::string& s);  // "exact" | "iterative"
 
 struct SimulateOptions {
   // Uniform: every hinge turns at the same speed and stops at its limit. Linear: speeds
@@ -23,17 +33,23 @@ struct SimulateOptions {
   double density_g_per_cm3 = 0.8;   // 80 g/m^2 office paper is ~0.1 mm and ~0.8 g/cm^3
   int steps = 600;                  // simulation steps (fixed time step below)
   double time_step_s = 1.0 / 240.0;
-  int substeps = 4;                 // Bullet steps per simulation step (stiffer hinge chains)
-  double joint_erp = 0.8;           // Bullet error reduction for the hinges (drift back onto the axes)
+  int substeps = 4;                 // Bullet steps per simulation step (closer tracking)
+  // Largest motor impulse per Bullet step, in units of (inertia of the hinge's subtree about
+  // its axis) x (the fastest reference speed).
+  double motor_strength = 10;
   // The motors reach the targets after this fraction of the steps; the rest lets them settle.
   double fold_fraction = 0.75;
   // All hinges share one clock tau(t); with smooth_start_stop tau eases in and out (zero speed
   // at both ends), so the motion follows the same path with no jolt. Hinges that stop early
   // (uniform control) still stop at their limits at full speed.
   bool smooth_start_stop = true;
-  int solver_iterations = 150;      // sequential-impulse iterations per step (long chains)
+  SimSolver solver = SimSolver::Exact;
+  int solver_iterations = 150;      // sequential-impulse iterations per Bullet step (Iterative solver)
+  // The joint limits are [min(0, theta), max(0, theta)] widened by this much on both sides.
+  double limit_slack_deg = 0.1;
   bool gravity = false;             // -z gravity (9.81 m/s^2) when true
-  // Randomises the solver's constraint order (Bullet SOLVER_RANDMIZE_ORDER) from this seed.
+  // Randomises the iterative solver's constraint order (Bullet SOLVER_RANDMIZE_ORDER) from this
+  // seed; the exact solver does not use it.
   bool randomize_solver_order = true;
   std::uint64_t seed = 1;
   // A hinge "reached" its target when within this many degrees.
