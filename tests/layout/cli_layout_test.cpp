@@ -92,4 +92,36 @@ TEST_F(CliLayout, CustomPaperSize) {
   EXPECT_DOUBLE_EQ(j["paper"]["margin_mm"].get<double>(), 5);
 }
 
+TEST_F(CliLayout, RegistrationMarksAndInstructionsPage) {
+  const RunResult r = run("layout " + net + " --registration-marks --instructions -o " + (dir / "m.pdf").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(dir / "m.layout.json");
+  const auto j = nlohmann::json::parse(in);
+  const auto& page = j["pages"][0];
+  EXPECT_EQ(page["registration_marks"], true);
+  EXPECT_DOUBLE_EQ(page["registration"]["width_mm"].get<double>(), 180);
+  EXPECT_DOUBLE_EQ(page["registration"]["height_mm"].get<double>(), 230);
+  EXPECT_EQ(page["registration"]["brackets"].size(), 3u);
+  // The net keeps inside the marks.
+  for (const auto& p : page["paths"])
+    for (const auto& q : p["points"]) {
+      EXPECT_GT(q[0].get<double>(), 15 + 5);
+      EXPECT_LT(q[1].get<double>(), 250);
+    }
+  // Sheets plus the instructions page.
+  if (std::system("command -v pdfinfo >/dev/null 2>&1") != 0) GTEST_SKIP() << "pdfinfo missing";
+  FILE* pipe = popen(("pdfinfo '" + (dir / "m.pdf").string() + "'").c_str(), "r");
+  std::string info;
+  std::array<char, 256> buf;
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) info += buf.data();
+  if (pipe) pclose(pipe);
+  const auto at = info.find("Pages:");
+  ASSERT_NE(at, std::string::npos) << info;
+  EXPECT_EQ(std::stoul(info.substr(at + 6)), j["pages"].size() + 1) << info;
+
+  // PNG sheets get the instructions as a file of their own.
+  ASSERT_EQ(run("layout " + net + " --instructions --dpi 40 -o " + (dir / "p.png").string()).code, 0);
+  EXPECT_TRUE(fs::exists(dir / "p-instructions.png"));
+}
+
 }  // namespace

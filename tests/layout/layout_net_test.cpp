@@ -470,3 +470,45 @@ TEST(LayoutToJson, FollowsTheLayoutFormat) {
 
 }  // namespace
 }  // namespace foldkit
+
+namespace foldkit {
+namespace {
+
+// A planned net (extras.plan from `foldkit plan`): creases are numbered in the order of the
+// keyframe segment in which each turns most; a plan that is only the straight line (or none)
+// numbers nothing.
+TEST(LayoutNet, PlannedNetNumbersCreasesInPlanOrder) {
+  Net net = test::bfs_net("classic/octahedron.off");
+  std::vector<int> hinges;
+  for (int f = 0; f < net.num_faces(); ++f)
+    if (net.parent[f] >= 0) hinges.push_back(f);
+  ASSERT_EQ(hinges.size(), 7u);
+  // Keyframes: hinge h turns during segment (h * 3) % 7 + 1 (a shuffled, known order).
+  const int n = static_cast<int>(hinges.size());
+  std::vector<std::vector<double>> frames(n + 1, std::vector<double>(n, 0.0));
+  std::vector<int> segment(n);
+  for (int h = 0; h < n; ++h) segment[h] = (h * 3) % n + 1;
+  for (int k = 1; k <= n; ++k)
+    for (int h = 0; h < n; ++h) frames[k][h] = segment[h] <= k ? net.fold_angle[hinges[h]] : 0.0;
+  nlohmann::json plan = {{"status", "planned"}, {"hinge_faces", hinges}, {"keyframes", frames}};
+  net.extras_json = nlohmann::json{{"plan", plan}}.dump();
+  const LayoutResult L = layout_net(net);
+  EXPECT_TRUE(L.planned);
+  std::map<int, int> step_of_face;
+  for (const LayoutLabel& l : L.pages[0].labels)
+    if (l.role == LayoutLabel::Role::FoldStep) step_of_face[l.face] = std::stoi(l.text);
+  ASSERT_EQ(step_of_face.size(), hinges.size());
+  for (int h = 0; h < n; ++h) EXPECT_EQ(step_of_face[hinges[h]], segment[h]) << "hinge " << h;
+  int numbered = 0;
+  for (const LayoutPath& p : L.pages[0].paths) numbered += p.op == PathOp::Score && p.fold_step > 0;
+  EXPECT_EQ(numbered, n);
+
+  plan["status"] = "straight-line";
+  net.extras_json = nlohmann::json{{"plan", plan}}.dump();
+  const LayoutResult straight = layout_net(net);
+  EXPECT_FALSE(straight.planned);
+  for (const LayoutLabel& l : straight.pages[0].labels) EXPECT_NE(l.role, LayoutLabel::Role::FoldStep);
+}
+
+}  // namespace
+}  // namespace foldkit

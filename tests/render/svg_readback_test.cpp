@@ -267,8 +267,10 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
       const auto& tri = L.face_points[f];
       EXPECT_FALSE(interiors_overlap(tabs[t], {tri.begin(), tri.end()})) << name << ": tab " << t << " overlaps face " << f;
     }
-    for (std::size_t u = t + 1; u < tabs.size(); ++u)
-      if (tab_page[u] == tab_page[t]) EXPECT_FALSE(interiors_overlap(tabs[t], tabs[u])) << name << ": tabs " << t << ", " << u;
+    for (std::size_t u = t + 1; u < tabs.size(); ++u) {
+      if (tab_page[u] != tab_page[t]) continue;
+      EXPECT_FALSE(interiors_overlap(tabs[t], tabs[u])) << name << ": tabs " << t << ", " << u;
+    }
   }
   fs::remove_all(dir);
   return r;

@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <utility>
+
+#include <nlohmann/json.hpp>
 
 #include "foldkit/error.hpp"
 #include "foldkit/layout/best_rotation.hpp"
@@ -36,6 +39,51 @@ double model_extent(const TriangleMesh& mesh, int axis) {
 }
 
 namespace {
+
+// For a net with a planned (step-by-step) folding (extras.plan from `foldkit plan`, status
+// "planned"): each hinge face's 1-based step, creases numbered by the keyframe segment in which
+// they turn the most (ties: plan order). Empty when there is no usable plan.
+std::vector<int> planned_fold_steps(const Net& net) {
+  const nlohmann::json extras = nlohmann::json::parse(net.extras_json.empty() ? "{}" : net.extras_json, nullptr, false);
+  if (!extras.is_object() || !extras.contains("plan")) return {};
+  const nlohmann::json& plan = extras["plan"];
+  if (!plan.is_object() || plan.value("status", "") != "planned") return {};
+  const auto faces_it = plan.find("hinge_faces"), frames_it = plan.find("keyframes");
+  if (faces_it == plan.end() || frames_it == plan.end() || !faces_it->is_array() || !frames_it->is_array()) return {};
+  std::vector<int> hinge_faces;
+  std::vector<std::vector<double>> frames;
+  for (const auto& f : *faces_it) {
+    if (!f.is_number_integer()) return {};
+    hinge_faces.push_back(f.get<int>());
+  }
+  for (const auto& k : *frames_it) {
+    if (!k.is_array() || k.size() != hinge_faces.size()) return {};
+    std::vector<double> v;
+    for (const auto& a : k) {
+      if (!a.is_number()) return {};
+      v.push_back(a.get<double>());
+    }
+    frames.push_back(std::move(v));
+  }
+  if (frames.size() < 2) return {};
+  std::vector<std::pair<int, int>> key;  // (segment of largest turn, plan index)
+  for (int h = 0; h < static_cast<int>(hinge_faces.size()); ++h) {
+    int best = 0;
+    double most = -1;
+    for (std::size_t k = 1; k < frames.size(); ++k) {
+      const double turn = std::abs(frames[k][h] - frames[k - 1][h]);
+      if (turn > most + 1e-12) most = turn, best = static_cast<int>(k);
+    }
+    key.push_back({best, h});
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> step(net.num_faces(), 0);
+  for (int i = 0; i < static_cast<int>(key.size()); ++i) {
+    const int f = hinge_faces[key[i].second];
+    if (f >= 0 && f < net.num_faces()) step[f] = i + 1;
+  }
+  return step;
+}
 
 // Tabs are checked against a copy shrunk by this much (mm at print size): faces that share a
 // corner in the net store it separately, and those copies differ by rounding (~1e-12 mm).
@@ -409,13 +457,32 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         }
     if (!placed) {
       ++res.untabbed_seams;
-      res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) +
-                             ") has no glue tab: none fits without overlapping");
+      // Most often the two sides of the seam meet at a corner of the net and close a narrow
+      // slit, whose other side is the very face the tab would be glued under.
+      std::string why = "none fits without overlapping";
+      if (res.face_page[s.faces[0]] == res.face_page[s.faces[1]]) {
+        const auto& p0 = res.face_points[sides[0].face];
+        const auto& p1 = res.face_points[sides[1].face];
+        const Vec2 a0 = p0[sides[0].k], b0 = p0[(sides[0].k + 1) % 3];
+        const Vec2 a1 = p1[sides[1].k], b1 = p1[(sides[1].k + 1) % 3];
+        // The sides run opposite ways along the mesh edge: a0 and b1 are one mesh vertex.
+        for (const auto& [apex, twin, u, v] : {std::tuple{a0, b1, b0, a1}, std::tuple{b0, a1, a0, b1}})
+          if (norm(apex - twin) < 1e-6) {
+            const double angle = std::atan2(std::abs(cross(u - apex, v - apex)), dot(u - apex, v - apex));
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "its sides close a %.1f degree slit of the net", angle * 180 / M_PI);
+            why = buf;
+          }
+      }
+      res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) + ") has no glue tab: " + why +
+                             " (close it with tape)");
     }
   }
   check_cancel(o);
 
-  // 6. Pages: outlines with tabs, creases by kind, labels.
+  // 6. Pages: outlines with tabs, creases by kind (numbered by step for a planned net), labels.
+  const std::vector<int> fold_steps = planned_fold_steps(net);
+  res.planned = !fold_steps.empty();
   report(o.progress, "layout", 0.7, "pages");
   std::vector<int> seam_of_edge(topo.num_edges(), -1);
   for (const Seam& s : res.seams) seam_of_edge[s.edge] = s.index;
@@ -463,6 +530,21 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
       score.piece = p;
       score.edge = e;
       score.points = {res.face_points[f][k], res.face_points[f][(k + 1) % 3]};
+      if (!fold_steps.empty() && fold_steps[f] > 0) {
+        score.fold_step = fold_steps[f];
+        // The step number sits on the child face's side of the crease, near its middle.
+        const auto& pts = res.face_points[f];
+        const Vec2 mid = 0.5 * (pts[k] + pts[(k + 1) % 3]);
+        const Vec2 centroid = (1.0 / 3.0) * (pts[0] + pts[1] + pts[2]);
+        const Vec2 to_c = centroid - mid;
+        LayoutLabel step;
+        step.role = LayoutLabel::Role::FoldStep;
+        step.text = std::to_string(fold_steps[f]);
+        step.size_mm = std::clamp(0.25 * norm(to_c), o.min_label_mm, 2.5);
+        step.pos = mid + std::min(0.35, 1.2 * step.size_mm / std::max(norm(to_c), 1e-9)) * to_c;
+        step.face = f;
+        page.labels.push_back(step);
+      }
       page.paths.push_back(std::move(score));
     }
 

@@ -26,11 +26,12 @@ struct LayoutPath {
   bool closed = false;      // last point joins the first
   int piece = -1;           // piece it belongs to
   int edge = -1;            // Score: the mesh edge of the crease
+  int fold_step = 0;        // Score, planned nets: 1-based order of the crease in the plan
   std::vector<Vec2> points;  // page mm
 };
 
 struct LayoutLabel {
-  enum class Role { Seam, Order };
+  enum class Role { Seam, Order, FoldStep };  // FoldStep: a crease's number in a planned fold
   Role role = Role::Seam;
   std::string text;
   Vec2 pos;                 // centre of the text box, page mm
@@ -125,6 +126,7 @@ struct LayoutResult {
   std::vector<int> face_page;
   std::vector<int> face_piece;
   std::vector<Color> face_colors;  // copied from the mesh (may be empty)
+  bool planned = false;      // creases numbered in the order of the net's planned steps
   int untabbed_seams = 0;
   int tabs_moved = 0;        // tabs on the other side of their seam than the one tried first
   int tabs_reduced = 0;      // tabs smaller than the full tab (lower, flatter, shorter or a triangle)

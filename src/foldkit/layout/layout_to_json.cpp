@@ -19,6 +19,7 @@ json path_json(const LayoutPath& p) {
     j["kind"] = p.kind == CreaseKind::Mountain ? "mountain" : "valley";
     if (p.flat) j["flat"] = true;
     j["edge"] = p.edge;
+    if (p.fold_step > 0) j["fold_step"] = p.fold_step;
   }
   j["closed"] = p.closed;
   j["piece"] = p.piece;
@@ -44,6 +45,7 @@ std::string layout_to_json(const LayoutResult& L) {
   j["pieces_in_net"] = L.pieces_in_net;
   j["pieces_split"] = L.pieces_split;
   j["untabbed_seams"] = L.untabbed_seams;
+  if (L.planned) j["fold_order"] = "planned";
   j["tabs_moved"] = L.tabs_moved;
   j["tabs_reduced"] = L.tabs_reduced;
   json pieces = json::array();
@@ -69,7 +71,9 @@ std::string layout_to_json(const LayoutResult& L) {
                         {"y", r6(l.pos.y)},
                         {"angle_deg", r6(l.angle_deg)},
                         {"size_mm", r6(l.size_mm)},
-                        {"role", l.role == LayoutLabel::Role::Seam ? "seam" : "order"},
+                        {"role", l.role == LayoutLabel::Role::Seam    ? "seam"
+                                 : l.role == LayoutLabel::Role::Order ? "order"
+                                                                      : "fold_step"},
                         {"underline", l.underline},
                         {"seam", l.seam},
                         {"face", l.face}});

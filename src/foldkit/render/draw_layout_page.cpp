@@ -15,7 +15,8 @@ const std::vector<double> kValleyDash{2.0, 1.2};
 const std::vector<double> kMountainDash{2.4, 0.8, 0.3, 0.8};
 
 constexpr Rgb kCut{0, 0, 0}, kValley{0.1, 0.3, 0.85}, kMountain{0.85, 0.15, 0.1}, kFlat{0.75, 0.75, 0.75},
-    kTabFill{0.9, 0.9, 0.9}, kText{0, 0, 0}, kOrderText{0.1, 0.3, 0.85};
+    kTabFill{0.9, 0.9, 0.9}, kText{0, 0, 0}, kOrderText{0.1, 0.3, 0.85},
+    kStepText{0.1, 0.55, 0.2};  // green: crease number of a planned fold
 
 StrokeStyle score_style(const LayoutPath& p) {
   if (p.flat) return {kFlat, kFlatWidth, {}};
@@ -76,6 +77,11 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
                       {kCut, cut ? kCutWidth : kScoreWidth, {}}, {{"piece", std::to_string(p.piece)}});
   }
   for (const LayoutLabel& l : page.labels) {
+    if (l.role == LayoutLabel::Role::FoldStep) {
+      c.text(CanvasLayer::Print, l.text, l.pos, 0, l.size_mm, kStepText, true, false,
+             {{"role", "fold_step"}, {"face", std::to_string(l.face)}});
+      continue;
+    }
     const bool order = l.role == LayoutLabel::Role::Order;
     c.text(CanvasLayer::Print, l.text, l.pos, l.angle_deg, l.size_mm, order ? kOrderText : kText, true, l.underline,
            {{"role", order ? "order" : "seam"}, {"seam", std::to_string(l.seam)}, {"face", std::to_string(l.face)}});

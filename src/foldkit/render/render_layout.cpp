@@ -45,6 +45,17 @@ void draw_instructions(cairo_t* cr, const LayoutResult& L, const RenderOptions& 
           "and valley as printed), then fold all creases together a little at a time, as in the steps above "
           "(t = 0 flat, t = 1 closed). Glue the seams in the order below; both edges of a seam carry its label.",
       so);
+  // Say so when the net's linear folding is known to collide: the storyboard then shows faces
+  // passing through each other, and folding goes step by step instead.
+  const auto linear = o.instructions->verdicts.find("linear");
+  if (linear != o.instructions->verdicts.end() && linear->second.status == PathVerdict::Status::Collides) {
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "Note: folding all creases together collides (faces %d and %d at t = %.2f): fold it step "
+                  "by step, closing the seams in order.",
+                  linear->second.face_a, linear->second.face_b, linear->second.time);
+    y = draw_paragraph(cr, o.font, 15 * kPtPerMm, y + 4, 10, note, 180 * kPtPerMm, true);
+  }
   std::string order;
   for (const Seam& s : L.seams) {
     if (!order.empty()) order += ",  ";
