@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -102,6 +103,23 @@ std::string page_file_path(const std::string& path, int index) {
       .string();
 }
 
+namespace {
+// Pixel size of a PNG page; refuses (UsageError) an image larger than options.max_png_pixels or
+// Cairo's 32767 a side rather than exhausting memory (A4 at 2400 dpi would take 2.2 GB).
+std::pair<int, int> png_pixels(double width_mm, double height_mm, const RenderOptions& o) {
+  const double w = std::ceil(width_mm * o.dpi / 25.4), h = std::ceil(height_mm * o.dpi / 25.4);
+  if (!(w <= 32767 && h <= 32767 && w * h <= o.max_png_pixels)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "a %.0f x %.0f mm page at %.0f dpi would be %.0f x %.0f pixels, more than the limit of %.0f "
+                  "pixels (32767 a side): lower --dpi",
+                  width_mm, height_mm, o.dpi, w, h, o.max_png_pixels);
+    throw UsageError(msg);
+  }
+  return {static_cast<int>(w), static_cast<int>(h)};
+}
+}  // namespace
+
 std::vector<std::string> render_layout(const LayoutResult& L, const RenderOptions& o,
                                        const std::string& path) {
   const auto format = format_of(o, path);
@@ -153,8 +171,8 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
     produce_file_atomic(out, [&](const std::string& tmp) {
       if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("--dpi must be in (0, 2400]");
       const double unit = o.dpi / 25.4;  // device units per mm
-      cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(page.width_mm * unit)),
-                                                      static_cast<int>(std::ceil(page.height_mm * unit)));
+      const auto [w, h] = png_pixels(page.width_mm, page.height_mm, o);
+      cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
       check(s, out);
       cairo_t* cr = cairo_create(s);
       cairo_scale(cr, unit, unit);
@@ -176,8 +194,8 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       const double unit = svg ? 1.0 : o.dpi / 72.0;  // device units per PDF point
       cairo_surface_t* s =
           svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
-              : cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(kA4WidthPt * unit)),
-                                           static_cast<int>(std::ceil(kA4HeightPt * unit)));
+              : cairo_image_surface_create(CAIRO_FORMAT_RGB24, png_pixels(210, 297, o).first,
+                                           png_pixels(210, 297, o).second);
       check(s, out);
       cairo_t* cr = cairo_create(s);
       cairo_set_source_rgb(cr, 1, 1, 1);

@@ -15,6 +15,9 @@ struct RenderOptions {
   enum class Format { Auto, Pdf, Svg, Png };
   Format format = Format::Auto;  // Auto: from the file extension (.pdf, .svg, .png)
   double dpi = 150;              // PNG only
+  // PNG only: a page image larger than this (pixels, 4 bytes each) is refused with a UsageError
+  // rather than exhausting memory; A4 at 1200 dpi is 139 Mpx. Cairo's own limit is 32767 a side.
+  double max_png_pixels = 150e6;
   bool color_faces = false;      // fill faces with the mesh's face colours when it has them
   bool legend = true;            // line-style legend under the title
   std::string font = "DejaVu Sans";
