@@ -60,6 +60,29 @@ struct DetectOnDemandWorld : btMultiBodyDynamicsWorld {
   }
 };
 
+// Bullet's Dantzig solver rejects a step whose impulses exceed 1000 (it then falls back to
+// sequential impulse). Heavy subtrees in our units need larger impulses; only non-finite ones
+// are wrong.
+struct UnboundedDantzigSolver : btDantzigSolver {
+  UnboundedDantzigSolver() { m_acceptableUpperLimitSolution = btScalar(BT_LARGE_FLOAT); }
+};
+
+// A joint limit that adds its two rows to a step only when the joint could reach a bound in it
+// (within twice its current travel per step plus a guard). Far from its bounds a limit exerts
+// no impulse anyway, and every row costs the exact solver quadratically.
+struct NearLimitConstraint : btMultiBodyJointLimitConstraint {
+  NearLimitConstraint(btMultiBody* body, int link, btScalar lower, btScalar upper, btScalar guard)
+      : btMultiBodyJointLimitConstraint(body, link, lower, upper), guard(guard) {}
+  btScalar guard;
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    const btScalar q = m_bodyA->getJointPos(m_linkA);
+    const btScalar reach = 2 * btFabs(m_bodyA->getJointVel(m_linkA)) * info.m_timeStep + guard;
+    if (q - getLowerBound() > reach && getUpperBound() - q > reach) return;
+    btMultiBodyJointLimitConstraint::createConstraintRows(rows, data, info);
+  }
+};
+
 // Everything Bullet needs to outlive the world, removed from it in reverse order.
 struct World {
   btDefaultCollisionConfiguration config;
@@ -68,7 +91,8 @@ struct World {
   // Exact: the motor, limit and (none here) contact rows of a step as one LCP, solved by
   // Dantzig's pivoting method. Iterative: sequential impulse, which on a long tree of light
   // leaves under heavy subtrees converges too slowly for the motors to track (docs/simulate.md).
-  btDantzigSolver dantzig;
+  UnboundedDantzigSolver dantzig;
+  btMultiBodyMLCPConstraintSolver* mlcp = nullptr;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<DetectOnDemandWorld> world_ptr;
   DetectOnDemandWorld& world;
@@ -76,7 +100,9 @@ struct World {
       : solver(exact ? std::make_unique<btMultiBodyMLCPConstraintSolver>(&dantzig)
                      : std::make_unique<btMultiBodyConstraintSolver>()),
         world_ptr(std::make_unique<DetectOnDemandWorld>(&dispatcher, &broadphase, solver.get(), &config)),
-        world(*world_ptr) {}
+        world(*world_ptr) {
+    if (exact) mlcp = static_cast<btMultiBodyMLCPConstraintSolver*>(solver.get());
+  }
   std::vector<std::unique_ptr<btConvexHullShape>> shapes;
   std::vector<std::unique_ptr<btMultiBody>> bodies;           // one per piece
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per face
@@ -98,7 +124,7 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   if (!(o.time_step_s > 0)) throw UsageError("simulate: time step must be positive");
   if (!(o.fold_fraction > 0 && o.fold_fraction <= 1)) throw UsageError("simulate: fold fraction must be in (0, 1]");
   if (o.substeps < 1) throw UsageError("simulate: substeps must be at least 1");
-  if (o.solver_iterations < 1) throw UsageError("simulate: solver iterations must be at least 1");
+  if (o.solver_iterations < 1 || o.fallback_iterations < 1) throw UsageError("simulate: solver iterations must be at least 1");
   if (!(o.limit_slack_deg >= 0)) throw UsageError("simulate: limit slack must not be negative");
   if (!(o.motor_strength > 0)) throw UsageError("simulate: motor strength must be positive");
   if (o.keyframe_every < 1) throw UsageError("simulate: keyframe interval must be at least 1");
@@ -146,7 +172,9 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   DetectOnDemandWorld& world = W->world;
   world.setGravity(o.gravity ? btVector3(0, 0, btScalar(-9810.0 / u)) : btVector3(0, 0, 0));
   btContactSolverInfo& si = world.getSolverInfo();
-  si.m_numIterations = o.solver_iterations;
+  // The exact solver runs sequential impulse only in steps where its LCP fails (mostly when
+  // every joint is at rest at its target, a degenerate LCP): few iterations do there.
+  si.m_numIterations = o.solver == SimSolver::Exact ? o.fallback_iterations : o.solver_iterations;
   if (o.randomize_solver_order) {
     si.m_solverMode |= SOLVER_RANDMIZE_ORDER;
     W->solver->setRandSeed(static_cast<unsigned long>(o.seed));
@@ -313,8 +341,8 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
     hg.motor = motor.get();
     world.addMultiBodyConstraint(motor.get());
     W->constraints.push_back(std::move(motor));
-    auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(hg.body, hg.link, btScalar(std::min(0.0, hg.target) - slack),
-                                                                   btScalar(std::max(0.0, hg.target) + slack));
+    auto limit = std::make_unique<NearLimitConstraint>(hg.body, hg.link, btScalar(std::min(0.0, hg.target) - slack),
+                                                       btScalar(std::max(0.0, hg.target) + slack), btScalar(0.5 * slack));
     world.addMultiBodyConstraint(limit.get());
     W->constraints.push_back(std::move(limit));
   }
@@ -455,6 +483,7 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   }
   if (res.keyframe_step.back() != res.steps) record_keyframe(res.steps);
 
+  if (W->mlcp) res.solver_fallbacks = W->mlcp->getNumFallbacks();
   const std::vector<double>& last = res.angle_deg.back();
   for (std::size_t i = 0; i < hinges.size(); ++i)
     res.max_angle_error_deg = std::max(res.max_angle_error_deg, std::abs(last[i] - res.target_deg[i]));

@@ -33,7 +33,7 @@ struct SimulateOptions {
   double density_g_per_cm3 = 0.8;   // 80 g/m^2 office paper is ~0.1 mm and ~0.8 g/cm^3
   int steps = 600;                  // simulation steps (fixed time step below)
   double time_step_s = 1.0 / 240.0;
-  int substeps = 4;                 // Bullet steps per simulation step (closer tracking)
+  int substeps = 2;                 // Bullet steps per simulation step (closer tracking)
   // Largest motor impulse per Bullet step, in units of (inertia of the hinge's subtree about
   // its axis) x (the fastest reference speed).
   double motor_strength = 10;
@@ -45,8 +45,10 @@ struct SimulateOptions {
   bool smooth_start_stop = true;
   SimSolver solver = SimSolver::Exact;
   int solver_iterations = 150;      // sequential-impulse iterations per Bullet step (Iterative solver)
-  // The joint limits are [min(0, theta), max(0, theta)] widened by this much on both sides.
-  double limit_slack_deg = 0.1;
+  int fallback_iterations = 20;     // the same in steps where the Exact solver's LCP fails
+  // The joint limits are [min(0, theta), max(0, theta)] widened by this much on both sides
+  // (a limit row that becomes active next to the joint's motor row makes the LCP singular).
+  double limit_slack_deg = 1.0;
   bool gravity = false;             // -z gravity (9.81 m/s^2) when true
   // Randomises the iterative solver's constraint order (Bullet SOLVER_RANDMIZE_ORDER) from this
   // seed; the exact solver does not use it.
@@ -98,6 +100,9 @@ struct SimulationResult {
   double ignore_radius_mm = 0;         // the radius actually used
   double contact_depth_mm = 0;         // the depth threshold actually used
   double total_mass_g = 0;
+  // Bullet steps in which the exact solver's LCP failed and Bullet fell back to sequential
+  // impulse for that step.
+  int solver_fallbacks = 0;
   double seconds = 0;                  // wall time
 };
 

@@ -44,6 +44,7 @@ std::string simulation_summary_json(const std::string& net_path, const Net& net,
                    {"ignore_radius_mm", r.ignore_radius_mm}};
   j["settings"] = settings;
   j["total_mass_g"] = r.total_mass_g;
+  j["solver_fallbacks"] = r.solver_fallbacks;
   // What the certified checker said about the same path, when the net file records it.
   const auto v = net.verdicts.find(to_string(o.control));
   if (v != net.verdicts.end() && v->second.status != PathVerdict::Status::NotChecked)
