@@ -1,5 +1,6 @@
 // Tests of the Bullet hinge simulation: the L-prism nets the certifier calls free / colliding,
-// determinism, and the three outputs (plot, glTF animation, summary) plus the CLI.
+// bunny-128 and the kidney organ (nets found by unfold, certified free), determinism, and the
+// three outputs (plot, glTF animation, summary) plus the CLI.
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -12,6 +13,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/net_file.hpp"
@@ -21,6 +23,7 @@
 #include "foldkit/simulate/simulate_net.hpp"
 #include "foldkit/simulate/simulation_gltf.hpp"
 #include "foldkit/simulate/simulation_summary.hpp"
+#include "foldkit/unfold/unfold.hpp"
 
 using namespace foldkit;
 namespace fs = std::filesystem;
@@ -39,6 +42,20 @@ Net l_prism_net(TreeKind kind, std::uint64_t seed) {
 // random tree with seed 4 collides half-way (faces 2 and 20 at t ~ 0.59), not in the flat state.
 Net free_net() { return l_prism_net(TreeKind::DepthFirst, 1); }
 Net colliding_net() { return l_prism_net(TreeKind::Random, 4); }
+
+// A net of the model that the certified checker proves free on `path`, found by unfold.
+Net certified_net(const std::string& model, double unit_mm, FoldPath path) {
+  LoadOptions lo;
+  lo.unit_mm = unit_mm;
+  UnfoldOptions uo;
+  uo.path = path;
+  uo.jobs = 1;
+  uo.polish_seconds = 0;
+  uo.time_limit_seconds = 60;
+  const UnfoldResult u = unfold_mesh(load_mesh(model, lo), uo);
+  EXPECT_EQ(u.status, UnfoldStatus::Found);
+  return u.net;
+}
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("foldkit_test_simulate_" + name);
@@ -86,6 +103,40 @@ TEST(Simulate, CertifiedFreeNetReachesFoldedStateWithoutContact) {
   // The faces end where the model has them, and followed the uniform path on the way.
   EXPECT_LT(r.max_vertex_error_mm, 0.05);
   EXPECT_LT(r.max_path_deviation_mm, 1.0);  // the L is 40 x 40 x 20 mm
+}
+
+// The 127-hinge chain the old maximal-coordinate hinge solver could not hold together.
+TEST(Simulate, Bunny128UniformNetReachesFoldedStateWithoutContact) {
+  const Net net = certified_net(std::string(FOLDKIT_SHARED_MODELS) + "/paper/bunny-128.off", 10, FoldPath::Uniform);
+  ASSERT_EQ(net.num_faces(), 128);
+  ASSERT_EQ(certify_path(net, FoldPath::Uniform).verdict.status, PathVerdict::Status::Free);
+  SimulateOptions o;
+  o.steps = 150;  // ~1.2 degrees per step at full speed; the defaults take 600
+  const SimulationResult r = simulate_net(net, o);
+  EXPECT_EQ(r.hinge_face.size(), 127u);
+  EXPECT_TRUE(r.reached_folded);
+  EXPECT_LE(r.max_angle_error_deg, o.angle_tolerance_deg);
+  EXPECT_FALSE(r.first_contact.has_value()) << "contact " << r.first_contact->face_a << "-" << r.first_contact->face_b
+                                            << " at step " << r.first_contact->step;
+  // Reduced coordinates and an exact solve: the faces follow the certified path closely
+  // (the bunny is 25 mm across).
+  EXPECT_LT(r.max_path_deviation_mm, 0.25);
+  EXPECT_LT(r.max_vertex_error_mm, 0.05);
+}
+
+TEST(Simulate, KidneyOrganNetReachesFoldedStateUnderLinearControl) {
+  const Net net = certified_net(std::string(FOLDKIT_SOURCE_DIR) + "/examples/organs/kidney.obj", 1, FoldPath::Linear);
+  ASSERT_GT(net.num_faces(), 150);
+  ASSERT_EQ(certify_path(net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
+  SimulateOptions o;
+  o.control = FoldPath::Linear;
+  o.steps = 100;
+  const SimulationResult r = simulate_net(net, o);
+  EXPECT_TRUE(r.reached_folded);
+  EXPECT_LE(r.max_angle_error_deg, o.angle_tolerance_deg);
+  EXPECT_FALSE(r.first_contact.has_value()) << "contact " << r.first_contact->face_a << "-" << r.first_contact->face_b
+                                            << " at step " << r.first_contact->step;
+  EXPECT_LT(r.max_path_deviation_mm, 0.5);  // the kidney is ~100 mm across
 }
 
 TEST(Simulate, CertifiedCollidingNetReportsContact) {
