@@ -212,6 +212,11 @@ TEST(Simulate, RejectsBadOptions) {
   o = {};
   o.thickness_mm = -1;
   EXPECT_THROW(simulate_net(net, o), UsageError);
+  o = {};
+  o.limit_slack_deg = -0.5;
+  EXPECT_THROW(simulate_net(net, o), UsageError);
+  EXPECT_THROW(sim_solver_from_string("gauss"), UsageError);
+  EXPECT_EQ(sim_solver_from_string(to_string(SimSolver::Iterative)), SimSolver::Iterative);
 }
 
 TEST(SimulateOutputs, PlotGltfAndSummary) {
