@@ -1,6 +1,6 @@
 // foldkit simulate NET.json [--control uniform|linear] [--thickness MM] [--density G_PER_CM3]
-//                  [--steps N] [--seed S] -o OUT
-// Folds the net as Bullet rigid bodies on motor-driven hinges and writes OUT.svg / OUT.png
+//                  [--steps N] [--solver exact|iterative] ... -o OUT
+// Folds the net as Bullet multibodies (one per piece) on motor-driven revolute joints and writes OUT.svg / OUT.png
 // (hinge angles over the steps), OUT.gltf (the motion) and OUT.json (summary). Exit 0 when the
 // net reached its folded state with no contact, 3 otherwise.
 #include <cstdio>
@@ -41,7 +41,6 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--thickness", a->o.thickness_mm, "Paper thickness (mm)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--density", a->o.density_g_per_cm3, "Paper density (g/cm^3)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--steps", a->o.steps, "Simulation steps")->check(CLI::Range(1, 10'000'000))->capture_default_str();
-  cmd->add_option("--seed", a->o.seed, "Seed of the solver's constraint order")->capture_default_str();
   cmd->add_option("--tolerance", a->o.angle_tolerance_deg, "Angle tolerance for 'reached' (degrees)")->capture_default_str();
   cmd->add_option("--substeps", a->o.substeps, "Bullet steps per simulation step")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--solver", a->solver, "exact (Dantzig LCP over all joint rows) or iterative (sequential impulse)")

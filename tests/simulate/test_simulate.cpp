@@ -169,7 +169,6 @@ TEST(Simulate, DeterministicForTheSameInputs) {
   const Net net = colliding_net();
   SimulateOptions o;
   o.steps = 150;
-  o.seed = 7;
   const SimulationResult a = simulate_net(net, o), b = simulate_net(net, o);
   EXPECT_EQ(a.angle_deg, b.angle_deg);
   ASSERT_EQ(a.contacts.size(), b.contacts.size());

@@ -175,10 +175,6 @@ SimulationResult simulate_net(const Net& net, const SimulateOptions& o) {
   // The exact solver runs sequential impulse only in steps where its LCP fails (mostly when
   // every joint is at rest at its target, a degenerate LCP): few iterations do there.
   si.m_numIterations = o.solver == SimSolver::Exact ? o.fallback_iterations : o.solver_iterations;
-  if (o.randomize_solver_order) {
-    si.m_solverMode |= SOLVER_RANDMIZE_ORDER;
-    W->solver->setRandSeed(static_cast<unsigned long>(o.seed));
-  }
 
   // Face frames: principal axes of inertia about the centroid (Featherstone links assume a
   // diagonal inertia tensor in the link frame).

@@ -6,7 +6,6 @@
 // simulation steps and models paper thickness.
 #pragma once
 
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,10 +49,6 @@ struct SimulateOptions {
   // (a limit row that becomes active next to the joint's motor row makes the LCP singular).
   double limit_slack_deg = 1.0;
   bool gravity = false;             // -z gravity (9.81 m/s^2) when true
-  // Randomises the iterative solver's constraint order (Bullet SOLVER_RANDMIZE_ORDER) from this
-  // seed; the exact solver does not use it.
-  bool randomize_solver_order = true;
-  std::uint64_t seed = 1;
   // A hinge "reached" its target when within this many degrees.
   double angle_tolerance_deg = 1.0;
   // Two faces are in contact when their prisms overlap deeper than this (mm); touching (gap 0)

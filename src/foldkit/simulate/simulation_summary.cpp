@@ -39,7 +39,6 @@ std::string simulation_summary_json(const std::string& net_path, const Net& net,
                    {"solver", to_string(o.solver)},
                    {"limit_slack_deg", o.limit_slack_deg},
                    {"gravity", o.gravity},
-                   {"seed", o.seed},
                    {"contact_depth_mm", r.contact_depth_mm},
                    {"ignore_radius_mm", r.ignore_radius_mm}};
   j["settings"] = settings;
