@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "command_registry.hpp"
 #include "foldkit/error.hpp"
@@ -54,10 +55,11 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
     }
   }
   if (ext == ".stl") opt += OpenMesh::IO::Options::Binary;
-  produce_file_atomic(path, [&](const std::string& temp) {
-    if (!OpenMesh::IO::write_mesh(m, temp, opt, 10))
-      throw OutputError(path, "OpenMesh could not write the mesh");
-  });
+  // Into memory first: OpenMesh's file writer reports success even when the disk is full, so
+  // the bytes go to disk through write_file_atomic, which checks every write.
+  std::ostringstream bytes(std::ios::out | std::ios::binary);
+  if (!OpenMesh::IO::write_mesh(m, bytes, ext, opt, 10)) throw OutputError(path, "OpenMesh could not write the mesh");
+  write_file_atomic(path, bytes.str());
 }
 
 void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {

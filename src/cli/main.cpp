@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
     std::cerr << "foldkit: internal error: " << e.what() << "\n";
     return kBadInput;
   }
-  if (g_cancel.requested() && ctx.exit_code == kOk) return kInterrupted;
-  return ctx.exit_code;
+  const int code = g_cancel.requested() && ctx.exit_code == kOk ? kInterrupted : ctx.exit_code;
+  // Say so: a command stopped by Ctrl-C may otherwise end without a word.
+  if (code == kInterrupted) std::cerr << "foldkit: interrupted (every file is written whole or not at all)\n";
+  return code;
 }

@@ -78,7 +78,10 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
   const int n = o.population;
   Evaluator ev{mesh, topo, find_hyperbolic_vertices(mesh, topo), o, valid_score};
   std::unique_ptr<tbb::task_arena> arena;
-  if (o.threads != 1) arena = std::make_unique<tbb::task_arena>(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
+  // A prvalue: passing the static member itself by reference (make_unique forwards) needs a
+  // definition TBB does not export, which breaks linking below -O2 (the sanitizer build).
+  const int threads = o.threads > 0 ? o.threads : int{tbb::task_arena::automatic};
+  if (o.threads != 1) arena = std::make_unique<tbb::task_arena>(threads);
 
   GeneticResult res;
   std::vector<Individual> pop(n), next(n);
