@@ -8,7 +8,7 @@ apt-get install -y -qq --no-install-recommends \
   libopenmesh-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libcgal-dev libgmp-dev libmpfr-dev \
   libeigen3-dev libcli11-dev libtbb-dev libtomlplusplus-dev \
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev \
-  libcairo2-dev fonts-dejavu-core poppler-utils \
+  libcairo2-dev libpng-dev libjpeg62-turbo-dev fonts-dejavu-core poppler-utils \
   libusb-1.0-0-dev umockdev libumockdev-dev \
   libbullet-dev \
   googletest libgtest-dev libgmock-dev libbenchmark-dev \
