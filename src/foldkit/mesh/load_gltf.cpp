@@ -14,10 +14,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
+#include <tuple>
 
 #include "foldkit/error.hpp"
 #include "foldkit/mesh/check_gltf_json.hpp"
+#include "foldkit/mesh/texture.hpp"
 
 namespace foldkit {
 
@@ -100,9 +103,19 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
   return false;
 }
 
-// Images are never needed for folding; skip decoding them (and the attack surface of stb_image).
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
+// Images are decoded by us (decode_image: libpng, libjpeg-turbo, size limits), never by the
+// stb_image inside tinygltf; this callback only keeps the bytes of images given by URI (data
+// URI or external file, already read through the file policy). Images in a bufferView are read
+// later through GltfReader::view_bytes, because tinygltf does not bound-check that view.
+struct ImageBytes {
+  std::map<int, std::string> by_image;
+};
+
+bool keep_image_bytes(tinygltf::Image* image, const int index, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void* user) {
+  if (image->bufferView >= 0 || !bytes || size <= 0) return true;
+  static_cast<ImageBytes*>(user)->by_image[index].assign(reinterpret_cast<const char*>(bytes),
+                                                         static_cast<std::size_t>(size));
   return true;
 }
 
@@ -374,8 +387,8 @@ Vec3 apply(const Mat4& m, double x, double y, double z) {
 
 class SceneBuilder {
  public:
-  SceneBuilder(const tinygltf::Model& m, const std::string& where, const LoadOptions& opt)
-      : m_(m), reader_(m, where, opt), opt_(opt), on_path_(m.nodes.size(), false) {}
+  SceneBuilder(const tinygltf::Model& m, const std::string& where, const LoadOptions& opt, const ImageBytes& images)
+      : m_(m), reader_(m, where, opt), opt_(opt), images_(images), on_path_(m.nodes.size(), false) {}
 
   void visit(int node, const Mat4& parent, int depth) {
     if (node < 0 || node >= static_cast<int>(m_.nodes.size()))
@@ -469,6 +482,15 @@ class SceneBuilder {
       if (f.size() == 4) base = Color{float(f[0]), float(f[1]), float(f[2]), float(f[3])};
       colored = true;
     }
+    // Base-colour texture: an unreadable one leaves the face in the material colour (a warning).
+    int texture = -1;
+    std::vector<double> uvs;
+    if (prim.material >= 0) uvs = texture_coordinates(prim, m_.materials[prim.material], name, nv, texture);
+    if (texture >= 0 && !has_texture_) {
+      mesh.face_texture.assign(mesh.faces.size(), -1);
+      mesh.face_uvs.assign(mesh.faces.size(), FaceUv{});
+      has_texture_ = true;
+    }
     std::vector<double> vcol;
     int vcomp = 0;
     const auto col_it = prim.attributes.find("COLOR_0");
@@ -486,25 +508,133 @@ class SceneBuilder {
     for (std::size_t i = 0; i < nv; ++i) mesh.vertices.push_back(apply(world, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
     const bool mirror = det3(world) < 0;  // a mirroring transform turns CCW into CW
     for (Face t : tris) {
-      Color c = base;
+      Color vc;  // the face's average COLOR_0 (white without)
       if (!vcol.empty()) {
         double s[4] = {0, 0, 0, 0};
         for (int v : t)
           for (int k = 0; k < 4; ++k) s[k] += k < vcomp ? vcol[v * vcomp + k] : 1.0;
-        c = Color{float(base.r * s[0] / 3), float(base.g * s[1] / 3), float(base.b * s[2] / 3),
-                  float(base.a * s[3] / 3)};
+        vc = Color{float(s[0] / 3), float(s[1] / 3), float(s[2] / 3), float(s[3] / 3)};
       }
+      Color c = multiply(base, vc);
       if (mirror) std::swap(t[1], t[2]);
+      FaceUv uv{};
+      if (texture >= 0) {
+        for (int k = 0; k < 3; ++k) uv[k] = Vec2{uvs[2 * t[k]], uvs[2 * t[k] + 1]};
+        // The texture already holds the material factor; vertex colours multiply in, as in glTF.
+        c = multiply(vc, average_texture_color(*mesh.textures[texture], uv));
+      }
       mesh.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
       if (has_color) mesh.face_colors.push_back(c);
+      if (has_texture_) {
+        mesh.face_texture.push_back(texture);
+        mesh.face_uvs.push_back(uv);
+      }
     }
+  }
+
+  void warn(const std::string& w) { mesh.warnings.push_back(w); }
+
+  // TEXCOORD_n (2 per vertex) of the material's base-colour texture and that texture's index in
+  // mesh.textures (`texture`, -1 and an empty result when there is none or it cannot be used).
+  std::vector<double> texture_coordinates(const tinygltf::Primitive& prim, const tinygltf::Material& mat,
+                                          const std::string& name, std::size_t nv, int& texture) {
+    texture = -1;
+    const auto& info = mat.pbrMetallicRoughness.baseColorTexture;
+    if (info.index < 0 || !opt_.load_textures) return {};
+    const std::string set = "TEXCOORD_" + std::to_string(std::max(0, info.texCoord));
+    const auto it = prim.attributes.find(set);
+    if (it == prim.attributes.end()) {
+      warn(name + ": the material has a base-colour texture but the primitive has no " + set +
+           "; drawn in the material colour");
+      return {};
+    }
+    std::vector<double> uv;
+    try {
+      int nc = 0;
+      uv = reader_.read(it->second, name + " " + set, {TINYGLTF_TYPE_VEC2}, nc);
+    } catch (const InputError& e) {
+      warn(std::string(e.what()) + "; drawn in the material colour");
+      return {};
+    }
+    if (uv.size() != 2 * nv) {
+      warn(name + ": " + set + " count differs from POSITION count; drawn in the material colour");
+      return {};
+    }
+    for (double v : uv)
+      if (!std::isfinite(v)) {
+        warn(name + ": " + set + " has a non-finite coordinate; drawn in the material colour");
+        return {};
+      }
+    const auto& f = mat.pbrMetallicRoughness.baseColorFactor;
+    const Color factor = f.size() == 4 ? Color{float(f[0]), float(f[1]), float(f[2]), float(f[3])} : Color{};
+    texture = texture_slot(info.index, factor);
+    if (texture < 0) return {};
+    return uv;
+  }
+
+  // Decodes a glTF texture once per (texture, factor); -1 (warned once) when it cannot be used.
+  int texture_slot(int gltf_texture, Color factor) {
+    const auto key = std::make_tuple(gltf_texture, factor.r, factor.g, factor.b, factor.a);
+    if (auto it = slots_.find(key); it != slots_.end()) return it->second;
+    int& slot = slots_[key];
+    slot = -1;
+    const std::string what = "texture " + std::to_string(gltf_texture);
+    if (gltf_texture >= static_cast<int>(m_.textures.size())) {
+      warn(what + " does not exist; drawn in the material colour");
+      return slot;
+    }
+    const auto& tex = m_.textures[gltf_texture];
+    if (tex.source < 0 || tex.source >= static_cast<int>(m_.images.size())) {
+      warn(what + " has no image foldkit can read (WebP/KTX2 extensions are not supported); drawn in the material colour");
+      return slot;
+    }
+    const auto& image = m_.images[tex.source];
+    const std::string iname = "image " + std::to_string(tex.source) + (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " ('" + image.uri + "')");
+    std::string bytes;
+    try {
+      if (image.bufferView >= 0) {
+        std::size_t len = 0;
+        const unsigned char* p = reader_.view_bytes(image.bufferView, len, iname);
+        bytes.assign(reinterpret_cast<const char*>(p), len);
+      } else if (auto b = images_.by_image.find(tex.source); b != images_.by_image.end()) {
+        bytes = b->second;
+      } else {
+        warn(iname + " could not be read (missing, or outside the model's folder); drawn in the material colour");
+        return slot;
+      }
+      DecodedImage decoded = decode_image(bytes, iname, opt_.texture_limits);
+      const double pixels = static_cast<double>(decoded.width) * decoded.height;
+      if (decoded_pixels_ + pixels > opt_.max_texture_pixels_total) {
+        warn(iname + ": the model's textures together exceed " +
+             std::to_string(static_cast<long long>(opt_.max_texture_pixels_total)) + " pixels; drawn in the material colour");
+        return slot;
+      }
+      decoded_pixels_ += pixels;
+      Texture::Wrap wrap = Texture::Wrap::Repeat;
+      if (tex.sampler >= 0 && tex.sampler < static_cast<int>(m_.samplers.size())) {
+        const int w = m_.samplers[tex.sampler].wrapS;
+        if (w == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) wrap = Texture::Wrap::ClampToEdge;
+        if (w == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) wrap = Texture::Wrap::MirroredRepeat;
+      }
+      mesh.textures.push_back(make_texture(std::move(decoded), factor, wrap, std::move(bytes)));
+      slot = static_cast<int>(mesh.textures.size()) - 1;
+    } catch (const InputError& e) {
+      warn(std::string(e.what()) + "; drawn in the material colour");
+    } catch (const std::bad_alloc&) {
+      warn(iname + ": out of memory decoding it; drawn in the material colour");
+    }
+    return slot;
   }
 
   const tinygltf::Model& m_;
   GltfReader reader_;
   const LoadOptions& opt_;
+  const ImageBytes& images_;
   std::vector<bool> on_path_;
   int instances_ = 0;
+  bool has_texture_ = false;
+  std::map<std::tuple<int, float, float, float, float>, int> slots_;
+  double decoded_pixels_ = 0;
 };
 
 std::string first_lines(const std::string& s, std::size_t max_lines = 2) {
@@ -549,7 +679,8 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
   cb.WriteWholeFile = &write_whole_file;
   cb.user_data = &policy;
   loader.SetFsCallbacks(cb);
-  loader.SetImageLoader(&skip_image, nullptr);
+  ImageBytes images;
+  loader.SetImageLoader(&keep_image_bytes, &images);
 
   tinygltf::Model model;
   std::string err, warn;
@@ -578,7 +709,7 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
       throw InputError(where, "the model is Draco-compressed (KHR_draco_mesh_compression), which foldkit cannot "
                               "decode; export it without Draco compression");
 
-  SceneBuilder builder(model, where, options);
+  SceneBuilder builder(model, where, options, images);
   std::vector<int> roots;
   int scene = model.defaultScene;
   if (scene >= static_cast<int>(model.scenes.size())) throw InputError(where, "default scene " + std::to_string(scene) + " does not exist");

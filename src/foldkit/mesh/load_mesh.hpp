@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 
+#include "foldkit/mesh/decode_image.hpp"
 #include "foldkit/mesh/triangle_mesh.hpp"
 
 namespace foldkit {
@@ -15,6 +16,11 @@ struct LoadOptions {
   int max_vertices = 15'000'000;                         // refuse absurd counts
   int max_node_depth = 64;           // glTF: deepest node nesting accepted
   int max_node_instances = 100'000;  // glTF: most node visits (a DAG can repeat subtrees)
+  // glTF base-colour textures: decoded unless false; an image over these limits, corrupt or
+  // missing leaves its faces in the material colour with a warning in TriangleMesh::warnings.
+  bool load_textures = true;
+  ImageLimits texture_limits;               // per image: 8192 a side, 64 Mpx
+  double max_texture_pixels_total = 128e6;  // all images of a model together (4 bytes each)
 };
 
 // Loads every triangle of the model (polygons triangulated, glTF node transforms applied),
