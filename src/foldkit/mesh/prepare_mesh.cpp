@@ -97,6 +97,28 @@ double signed_volume6(const TriangleMesh& m, const Face& f) {
   return dot(m.vertices[f[0]], cross(m.vertices[f[1]], m.vertices[f[2]]));
 }
 
+// Reverses a face's winding, its texture coordinates with it.
+void flip_face(TriangleMesh& m, int f) {
+  std::swap(m.faces[f][1], m.faces[f][2]);
+  if (m.face_uvs.size() == m.faces.size()) std::swap(m.face_uvs[f][1], m.face_uvs[f][2]);
+}
+
+// Starts `out` with what is per mesh (name, textures, warnings), ready for per-face copies.
+void copy_mesh_attributes(const TriangleMesh& from, TriangleMesh& out) {
+  out.name = from.name;
+  out.textures = from.textures;
+  out.warnings = from.warnings;
+}
+
+// Appends face f's per-face data (colour, texture, UVs) from `from` to `out`.
+void copy_face_attributes(const TriangleMesh& from, int f, TriangleMesh& out) {
+  if (from.face_colors.size() == from.faces.size()) out.face_colors.push_back(from.face_colors[f]);
+  if (from.has_texture()) {
+    out.face_texture.push_back(from.face_texture[f]);
+    out.face_uvs.push_back(from.face_uvs[f]);
+  }
+}
+
 std::string edge_name(int a, int b) { return std::to_string(a) + "-" + std::to_string(b); }
 
 // Makes neighbouring faces agree in winding wherever every edge has at most two faces; a
@@ -144,7 +166,7 @@ int orient_consistently(TriangleMesh& m) {
     const int minority = 2 * ones > static_cast<long long>(comp.size()) ? 0 : 1;
     for (int f : comp)
       if (flip[f] == minority) {
-        std::swap(m.faces[f][1], m.faces[f][2]);
+        flip_face(m, f);
         ++flipped;
       }
   }
@@ -322,11 +344,10 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
   // Faces: remap, drop repeated-vertex, zero-area and duplicate (same cyclic order) faces.
   const double min_area = options.min_area_relative * diag * diag;
   TriangleMesh out;
-  out.name = mesh.name;
+  copy_mesh_attributes(mesh, out);
   std::vector<int> new_index(nv, -1);
   std::set<std::array<int, 3>> seen;
   int dropped = 0;
-  const bool has_colors = mesh.face_colors.size() == mesh.faces.size();
   const bool has_source = mesh.source_face.size() == mesh.faces.size();
   for (int f = 0; f < mesh.num_faces(); ++f) {
     Face t{rep[mesh.faces[f][0]], rep[mesh.faces[f][1]], rep[mesh.faces[f][2]]};
@@ -354,7 +375,7 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
       v = new_index[v];
     }
     out.faces.push_back(t);
-    if (has_colors) out.face_colors.push_back(mesh.face_colors[f]);
+    copy_face_attributes(mesh, f, out);
     out.source_face.push_back(has_source ? mesh.source_face[f] : f);
   }
   const int reoriented = orient_consistently(out);
@@ -374,7 +395,7 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
       if (closed[c] && vol[c] < 0) ++flipped_components;
     if (flipped_components > 0)
       for (int f = 0; f < out.num_faces(); ++f)
-        if (closed[label[f]] && vol[label[f]] < 0) std::swap(out.faces[f][1], out.faces[f][2]);
+        if (closed[label[f]] && vol[label[f]] < 0) flip_face(out, f);
   }
   if (report) {
     *report = analyze_mesh(out);
@@ -414,7 +435,6 @@ std::vector<TriangleMesh> split_components(const TriangleMesh& mesh) {
   const std::vector<int> label = face_components(mesh, uses, ncomp);
   std::vector<TriangleMesh> parts(ncomp);
   std::vector<std::unordered_map<int, int>> remap(ncomp);
-  const bool has_colors = mesh.face_colors.size() == mesh.faces.size();
   const bool has_source = mesh.source_face.size() == mesh.faces.size();
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const int c = label[f];
@@ -426,11 +446,13 @@ std::vector<TriangleMesh> split_components(const TriangleMesh& mesh) {
       t[k] = it->second;
     }
     part.faces.push_back(t);
-    if (has_colors) part.face_colors.push_back(mesh.face_colors[f]);
+    copy_face_attributes(mesh, f, part);
     part.source_face.push_back(has_source ? mesh.source_face[f] : f);
   }
-  for (int c = 0; c < ncomp; ++c)
+  for (int c = 0; c < ncomp; ++c) {
+    copy_mesh_attributes(mesh, parts[c]);
     parts[c].name = ncomp == 1 ? mesh.name : mesh.name + "-" + std::to_string(c + 1);
+  }
   return parts;
 }
 

@@ -19,6 +19,9 @@ struct SimplifyResult {
   int input_faces = 0;
   double min_angle_deg = 0;        // smallest triangle angle of the result
   bool reached_target = false;     // false when no further collapse kept the mesh valid
+  // Textured input: faces of the result that kept a texture, and those that could not (they
+  // straddle a texture seam) and show their average texture colour instead (also a warning).
+  int textured_faces = 0, texture_dropped_faces = 0;
 };
 
 // `mesh` must be a closed 2-manifold (prepare_closed_mesh). Meshes at or below the target are
