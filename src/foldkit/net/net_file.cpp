@@ -1,12 +1,16 @@
 #include "foldkit/net/net_file.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/io/json_nesting.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/mesh/texture.hpp"
 #include "foldkit/net/build_net.hpp"
 
 namespace foldkit {
@@ -56,6 +60,117 @@ struct Reader {
   }
 };
 
+const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::string base64_encode(const std::string& in) {
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, in.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? static_cast<unsigned char>(in[i + k]) : 0);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? kBase64[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+// Strict: the alphabet above, padding only at the end; false otherwise.
+bool base64_decode(const std::string& in, std::string& out) {
+  if (in.size() % 4 != 0) return false;
+  out.clear();
+  out.reserve(in.size() / 4 * 3);
+  for (std::size_t i = 0; i < in.size(); i += 4) {
+    std::uint32_t v = 0;
+    int pad = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const char c = in[i + k];
+      int d;
+      if (c == '=' && i + 4 == in.size() && k >= 2) {
+        d = 0;
+        ++pad;
+      } else {
+        if (pad) return false;
+        const char* at = std::strchr(kBase64, c);
+        if (c == 0 || !at) return false;
+        d = static_cast<int>(at - kBase64);
+      }
+      v = (v << 6) | static_cast<std::uint32_t>(d);
+    }
+    for (int k = 0; k < 3 - pad; ++k) out += static_cast<char>((v >> (16 - 8 * k)) & 0xff);
+  }
+  return true;
+}
+
+const char* wrap_name(Texture::Wrap w) {
+  return w == Texture::Wrap::ClampToEdge ? "clamp" : w == Texture::Wrap::MirroredRepeat ? "mirror" : "repeat";
+}
+
+// The optional texture fields; a texture that does not decode is dropped with a warning (its
+// faces keep their face_colors), as when loading the model.
+void read_textures(const json& j, const Reader& r, TriangleMesh& mesh) {
+  const int nf = mesh.num_faces();
+  if (!j.contains("textures") && !j.contains("face_texture") && !j.contains("uv")) return;
+  const json& texs = r.array(r.field(j, "textures"), "\"textures\"");
+  const json& ft = r.array(r.field(j, "face_texture"), "\"face_texture\"");
+  const json& uv = r.array(r.field(j, "uv"), "\"uv\"");
+  if (static_cast<int>(ft.size()) != nf || static_cast<int>(uv.size()) != nf)
+    r.fail("\"face_texture\" and \"uv\" must have one entry per face");
+  if (texs.size() > 1000) r.fail("more than 1000 textures");
+  std::vector<int> remap(texs.size(), -1);
+  double pixels = 0;
+  const LoadOptions limits;
+  for (std::size_t i = 0; i < texs.size(); ++i) {
+    const std::string what = "textures[" + std::to_string(i) + "]";
+    const json& t = texs[i];
+    const json& data = r.field(t, "data");
+    if (!data.is_string()) r.fail(what + ".data must be a base64 string");
+    Color factor;
+    if (t.contains("factor")) {
+      const json& f = r.array(t["factor"], what + ".factor", 4);
+      factor = Color{float(r.number(f[0], what)), float(r.number(f[1], what)), float(r.number(f[2], what)),
+                     float(r.number(f[3], what))};
+    }
+    Texture::Wrap wrap = Texture::Wrap::Repeat;
+    if (t.contains("wrap") && t["wrap"] == "clamp") wrap = Texture::Wrap::ClampToEdge;
+    if (t.contains("wrap") && t["wrap"] == "mirror") wrap = Texture::Wrap::MirroredRepeat;
+    std::string bytes;
+    if (!base64_decode(data.get<std::string>(), bytes)) {
+      mesh.warnings.push_back(r.where + ": " + what + " is not valid base64; its faces are drawn in their average colour");
+      continue;
+    }
+    try {
+      DecodedImage img = decode_image(bytes, r.where + " " + what, limits.texture_limits);
+      if (pixels + double(img.width) * img.height > limits.max_texture_pixels_total) {
+        mesh.warnings.push_back(r.where + ": " + what + " exceeds the total texture pixel limit; its faces are drawn in their average colour");
+        continue;
+      }
+      pixels += double(img.width) * img.height;
+      remap[i] = static_cast<int>(mesh.textures.size());
+      mesh.textures.push_back(make_texture(std::move(img), factor, wrap, std::move(bytes)));
+    } catch (const InputError& e) {
+      mesh.warnings.push_back(std::string(e.what()) + "; its faces are drawn in their average colour");
+    }
+  }
+  mesh.face_texture.assign(nf, -1);
+  mesh.face_uvs.assign(nf, FaceUv{});
+  for (int f = 0; f < nf; ++f) {
+    const std::string what = "face_texture[" + std::to_string(f) + "]";
+    const long long t = r.integer(ft[f], what);
+    if (t < -1 || t >= static_cast<long long>(texs.size())) r.fail(what + " out of range");
+    if (t < 0) continue;
+    const json& c = r.array(uv[f], "uv[" + std::to_string(f) + "]", 3);
+    for (int k = 0; k < 3; ++k) {
+      const json& p = r.array(c[k], "uv[" + std::to_string(f) + "]", 2);
+      mesh.face_uvs[f][k] = Vec2{r.number(p[0], "uv"), r.number(p[1], "uv")};
+    }
+    mesh.face_texture[f] = remap[t];
+  }
+  if (mesh.textures.empty()) {
+    mesh.face_texture.clear();
+    mesh.face_uvs.clear();
+  }
+}
+
 }  // namespace
 
 std::string net_to_json(const Net& net) {
@@ -94,6 +209,26 @@ std::string net_to_json(const Net& net) {
     j["face_colors"] = std::move(colors);
   }
   if (!net.mesh.source_face.empty()) j["source_face"] = net.mesh.source_face;
+  if (net.mesh.has_texture()) {
+    // The image as the model had it (base64), the factor already baked into what is drawn.
+    json texs = json::array();
+    for (const auto& t : net.mesh.textures)
+      texs.push_back({{"mime", t->mime},
+                      {"width", t->width},
+                      {"height", t->height},
+                      {"wrap", wrap_name(t->wrap)},
+                      {"factor", {t->factor.r, t->factor.g, t->factor.b, t->factor.a}},
+                      {"data", base64_encode(t->encoded)}});
+    j["textures"] = std::move(texs);
+    j["face_texture"] = net.mesh.face_texture;
+    json uv = json::array();
+    for (int f = 0; f < net.num_faces(); ++f) {
+      const FaceUv& u = net.mesh.face_uvs[f];
+      uv.push_back(net.mesh.face_texture[f] < 0 ? json(nullptr)
+                                                : json{{u[0].x, u[0].y}, {u[1].x, u[1].y}, {u[2].x, u[2].y}});
+    }
+    j["uv"] = std::move(uv);
+  }
   json verdicts = json::object();
   for (const auto& [path, v] : net.verdicts) verdicts[path] = verdict_to_json(v);
   j["verdicts"] = std::move(verdicts);
@@ -156,6 +291,8 @@ Net net_from_json(const std::string& text, const std::string& where) {
     if (static_cast<int>(sf.size()) != nf) r.fail("\"source_face\" must have one entry per face");
     for (const json& s : sf) net.mesh.source_face.push_back(static_cast<int>(r.integer(s, "source_face entry")));
   }
+
+  read_textures(j, r, net.mesh);
 
   // Rebuild the net from the tree (validates the tree against the mesh), then take the file's
   // flat layout after checking it is an exact unfolding: congruent, counter-clockwise, creases shared.

@@ -37,6 +37,24 @@ void CairoCanvas::fill_polygon(CanvasLayer, const std::vector<Vec2>& pts, Rgb c,
   cairo_fill(cr_);
 }
 
+bool CairoCanvas::fill_textured_triangle(CanvasLayer, const std::array<Vec2, 3>& pts, const Texture& texture,
+                                         const FaceUv& uv, const CanvasTags&) {
+  const auto m = page_to_texels(pts, uv, texture.width, texture.height);
+  cairo_surface_t* surface = textures_->surface(texture);
+  if (!m || cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) return false;
+  cairo_pattern_t* pattern = cairo_pattern_create_for_surface(surface);
+  cairo_pattern_set_matrix(pattern, &*m);
+  cairo_pattern_set_extend(pattern, texture.wrap == Texture::Wrap::ClampToEdge     ? CAIRO_EXTEND_PAD
+                                    : texture.wrap == Texture::Wrap::MirroredRepeat ? CAIRO_EXTEND_REFLECT
+                                                                                    : CAIRO_EXTEND_REPEAT);
+  cairo_pattern_set_filter(pattern, CAIRO_FILTER_GOOD);
+  polyline(cr_, {pts.begin(), pts.end()}, true);
+  cairo_set_source(cr_, pattern);
+  cairo_fill(cr_);
+  cairo_pattern_destroy(pattern);
+  return true;
+}
+
 void CairoCanvas::stroke_polyline(CanvasLayer, const std::vector<Vec2>& pts, bool closed,
                                   const StrokeStyle& s, const CanvasTags&) {
   polyline(cr_, pts, closed);

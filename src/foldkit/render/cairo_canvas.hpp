@@ -7,14 +7,19 @@
 #include <string>
 
 #include "foldkit/render/canvas.hpp"
+#include "foldkit/render/texture_surface.hpp"
 
 namespace foldkit {
 
 class CairoCanvas : public Canvas {
  public:
-  CairoCanvas(cairo_t* cr, std::string font) : cr_(cr), font_(std::move(font)) {}
+  // `textures`: image surfaces shared across pages (one PDF image per texture); null: own cache.
+  CairoCanvas(cairo_t* cr, std::string font, TextureSurfaces* textures = nullptr)
+      : cr_(cr), font_(std::move(font)), textures_(textures ? textures : &own_textures_) {}
   void fill_polygon(CanvasLayer layer, const std::vector<Vec2>& pts, Rgb color,
                     const CanvasTags& tags = {}) override;
+  bool fill_textured_triangle(CanvasLayer layer, const std::array<Vec2, 3>& pts, const Texture& texture,
+                              const FaceUv& uv, const CanvasTags& tags = {}) override;
   void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed,
                        const StrokeStyle& style, const CanvasTags& tags = {}) override;
   void text(CanvasLayer layer, const std::string& text, Vec2 anchor, double angle_deg, double size_mm,
@@ -23,6 +28,8 @@ class CairoCanvas : public Canvas {
  private:
   cairo_t* cr_;
   std::string font_;
+  TextureSurfaces own_textures_;
+  TextureSurfaces* textures_;
 };
 
 // Appends the outline of `text` (as cairo_text_path would draw it, laid out as Canvas::text

@@ -4,11 +4,13 @@
 // page millimetres, so the same page drawing serves both.
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "foldkit/geometry/vec.hpp"
+#include "foldkit/mesh/triangle_mesh.hpp"
 
 namespace foldkit {
 
@@ -33,6 +35,11 @@ class Canvas {
   virtual ~Canvas() = default;
   virtual void fill_polygon(CanvasLayer layer, const std::vector<Vec2>& pts, Rgb color,
                             const CanvasTags& tags = {}) = 0;
+  // A triangle painted with `texture`, mapped affinely so that corner k shows texture
+  // coordinate uv[k] (the texture's wrap mode outside 0..1). Returns false, drawing nothing,
+  // when the mapping is degenerate.
+  virtual bool fill_textured_triangle(CanvasLayer layer, const std::array<Vec2, 3>& pts, const Texture& texture,
+                                      const FaceUv& uv, const CanvasTags& tags = {}) = 0;
   virtual void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed,
                                const StrokeStyle& style, const CanvasTags& tags = {}) = 0;
   // Text whose cap-height centre is at `center` (align_center) or whose baseline starts at

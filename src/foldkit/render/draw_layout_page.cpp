@@ -56,6 +56,16 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.fill_polygon(CanvasLayer::Print, {t.begin(), t.end()}, {linear_to_srgb(k.r), linear_to_srgb(k.g), linear_to_srgb(k.b)},
                    {{"face", std::to_string(f)}});
   }
+  // Textures over the flat colours: the colour beneath hides the hairline seams antialiasing
+  // leaves between neighbouring textured triangles, and shows where a reader ignores patterns.
+  const bool textured = colors && style.textures && !L.textures.empty() &&
+                        L.face_texture.size() == L.face_points.size() && L.face_uvs.size() == L.face_points.size();
+  for (std::size_t f = 0; textured && f < L.face_points.size(); ++f) {
+    const int t = L.face_texture[f];
+    if (L.face_page[f] != page.index || t < 0 || t >= static_cast<int>(L.textures.size())) continue;
+    c.fill_textured_triangle(CanvasLayer::Print, L.face_points[f], *L.textures[t], L.face_uvs[f],
+                             {{"face", std::to_string(f)}, {"texture", std::to_string(t)}});
+  }
   for (const GlueTab& t : L.tabs) {
     if (t.page != page.index) continue;
     c.fill_polygon(CanvasLayer::Print, {t.corners.begin(), t.corners.end()}, kTabFill,

@@ -9,6 +9,7 @@ namespace foldkit {
 
 struct PageStyle {
   bool color_faces = false;  // fill faces with the mesh's face colours when it has them
+  bool textures = true;      // with color_faces: map base-colour textures onto the faces that have them
   bool legend = true;        // line-style legend under the title
 };
 

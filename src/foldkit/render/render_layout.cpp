@@ -24,13 +24,13 @@ namespace {
 constexpr double kPtPerMm = 72.0 / 25.4;
 
 void draw_page(cairo_t* cr, const LayoutResult& L, const LayoutPage& page, const RenderOptions& o,
-               bool paint_background) {
+               bool paint_background, TextureSurfaces* textures) {
   if (paint_background) {
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
   }
-  CairoCanvas canvas(cr, o.font);
-  draw_layout_page(canvas, L, page, {o.color_faces, o.legend});
+  CairoCanvas canvas(cr, o.font, textures);
+  draw_layout_page(canvas, L, page, {o.color_faces, o.textures, o.legend});
 }
 
 // The instructions page (A4 portrait, in PDF points): storyboard, glue order, legend.
@@ -133,11 +133,12 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, (L.model + " net").c_str());
       cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "foldkit layout");
       cairo_t* cr = cairo_create(s);
+      TextureSurfaces textures;  // shared by all pages: each texture is one PDF image
       for (const LayoutPage& page : L.pages) {
         cairo_pdf_surface_set_size(s, page.width_mm * kPtPerMm, page.height_mm * kPtPerMm);
         cairo_save(cr);
         cairo_scale(cr, kPtPerMm, kPtPerMm);
-        draw_page(cr, L, page, o, false);
+        draw_page(cr, L, page, o, false, &textures);
         cairo_restore(cr);
         cairo_show_page(cr);
       }
@@ -163,7 +164,7 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       // Written by hand rather than by Cairo's SVG surface: named cut/score/print groups and
       // no transforms, as Cricut Design Space and Silhouette Studio import them.
       SvgCanvas canvas(page.width_mm, page.height_mm, o.font, page.title);
-      draw_layout_page(canvas, L, page, {o.color_faces, o.legend});
+      draw_layout_page(canvas, L, page, {o.color_faces, o.textures, o.legend});
       write_file_atomic(out, canvas.document());
       written.push_back(out);
       continue;
@@ -176,7 +177,7 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       check(s, out);
       cairo_t* cr = cairo_create(s);
       cairo_scale(cr, unit, unit);
-      draw_page(cr, L, page, o, true);
+      draw_page(cr, L, page, o, true, nullptr);
       cairo_status_t st = cairo_status(cr);
       cairo_destroy(cr);
       if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());

@@ -19,6 +19,7 @@ struct RenderOptions {
   // rather than exhausting memory; A4 at 1200 dpi is 139 Mpx. Cairo's own limit is 32767 a side.
   double max_png_pixels = 150e6;
   bool color_faces = false;      // fill faces with the mesh's face colours when it has them
+  bool textures = true;          // with color_faces: map base-colour textures onto the faces
   bool legend = true;            // line-style legend under the title
   std::string font = "DejaVu Sans";
   // When set: the folding storyboard of this net (the net the layout came from) with the glue

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "foldkit/render/cairo_canvas.hpp"
+#include "foldkit/render/texture_surface.hpp"
 
 namespace foldkit {
 
@@ -57,6 +58,26 @@ std::string polyline_data(const std::vector<Vec2>& pts, bool closed) {
   return d;
 }
 
+std::string base64(const std::string& in) {
+  static const char k[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((in.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < in.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, in.size() - i);
+    unsigned v = 0;
+    for (std::size_t j = 0; j < 3; ++j) v = (v << 8) | (j < n ? static_cast<unsigned char>(in[i + j]) : 0u);
+    for (std::size_t j = 0; j < 4; ++j) out += j <= n ? k[(v >> (18 - 6 * j)) & 63] : '=';
+  }
+  return out;
+}
+
+// Matrix entries need more digits than coordinates: they multiply texel counts in the hundreds.
+std::string precise(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 }  // namespace
 
 SvgCanvas::SvgCanvas(double width_mm, double height_mm, std::string font, std::string title)
@@ -78,6 +99,31 @@ void SvgCanvas::fill_polygon(CanvasLayer l, const std::vector<Vec2>& pts, Rgb c,
   if (pts.empty()) return;
   layer(l) += "  <path d=\"" + polyline_data(pts, true) + "\" fill=\"" + hex(c) + "\" stroke=\"none\"" +
               attrs(tags) + "/>\n";
+}
+
+bool SvgCanvas::fill_textured_triangle(CanvasLayer l, const std::array<Vec2, 3>& pts, const Texture& texture,
+                                       const FaceUv& uv, const CanvasTags& tags) {
+  auto m = page_to_texels(pts, uv, texture.width, texture.height);
+  if (!m || cairo_matrix_invert(&*m) != CAIRO_STATUS_SUCCESS) return false;
+  auto it = images_.find(&texture);
+  if (it == images_.end()) {
+    std::string mime;
+    const std::string file = texture_image_file(texture, mime);
+    const std::string id = "texture" + std::to_string(images_.size());
+    defs_ += "  <image id=\"" + id + "\" width=\"" + std::to_string(texture.width) + "\" height=\"" +
+             std::to_string(texture.height) + "\" preserveAspectRatio=\"none\" xlink:href=\"data:" + mime +
+             ";base64," + base64(file) + "\"/>\n";
+    it = images_.emplace(&texture, id).first;
+  }
+  // SVG patterns only tile (repeat); clamp and mirrored wraps are drawn as repeat here.
+  const std::string pid = "face-texture" + std::to_string(patterns_++);
+  defs_ += "  <pattern id=\"" + pid + "\" patternUnits=\"userSpaceOnUse\" width=\"" + std::to_string(texture.width) +
+           "\" height=\"" + std::to_string(texture.height) + "\" patternTransform=\"matrix(" + precise(m->xx) + " " +
+           precise(m->yx) + " " + precise(m->xy) + " " + precise(m->yy) + " " + precise(m->x0) + " " +
+           precise(m->y0) + ")\"><use xlink:href=\"#" + it->second + "\"/></pattern>\n";
+  layer(l) += "  <path d=\"" + polyline_data({pts.begin(), pts.end()}, true) + "\" fill=\"url(#" + pid +
+              ")\" stroke=\"none\"" + attrs(tags) + "/>\n";
+  return true;
 }
 
 void SvgCanvas::stroke_polyline(CanvasLayer l, const std::vector<Vec2>& pts, bool closed, const StrokeStyle& s,
@@ -133,10 +179,11 @@ std::string SvgCanvas::document() const {
   const std::string w = svg_number(width_), h = svg_number(height_);
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
       "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"" +
       w + "mm\" height=\"" + h + "mm\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" + escape(title_) +
       "</title>\n";
+  if (!defs_.empty()) out += "<defs>\n" + defs_ + "</defs>\n";
   // Bottom to top: artwork, then creases, then the cut outline, as the machine works.
   auto group = [&](const char* id, const std::string& body) {
     out += std::string("<g id=\"") + id + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + id + "\">\n" +
