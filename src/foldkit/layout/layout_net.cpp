@@ -139,6 +139,12 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   res.paper = o.paper;
   res.margin_mm = o.margin_mm;
   res.face_colors = mesh.face_colors;
+  if (mesh.has_texture()) {
+    res.textures = mesh.textures;
+    res.face_texture = mesh.face_texture;
+    res.face_uvs = mesh.face_uvs;
+  }
+  res.warnings = mesh.warnings;  // e.g. a texture in the net file that did not decode
 
   // Where the title band and the net go: inside the margins, and inside the registration
   // marks (clear of them) when there are marks.

@@ -126,6 +126,10 @@ struct LayoutResult {
   std::vector<int> face_page;
   std::vector<int> face_piece;
   std::vector<Color> face_colors;  // copied from the mesh (may be empty)
+  // Base-colour textures, copied from the mesh (empty, or face_texture and face_uvs per face).
+  std::vector<std::shared_ptr<const Texture>> textures;
+  std::vector<int> face_texture;
+  std::vector<FaceUv> face_uvs;
   bool planned = false;      // creases numbered in the order of the net's planned steps
   int untabbed_seams = 0;
   int tabs_moved = 0;        // tabs on the other side of their seam than the one tried first
