@@ -28,7 +28,8 @@ cmake --build "$BUILD" -j"$(nproc)" --target $(for t in $TARGETS; do printf 'fuz
 S=$BUILD/seeds
 rm -rf "$S"
 mkdir -p "$S"/{obj,polygon,gltf,net,layout,kit,gpgl} "$BUILD/corpus" "$BUILD/crashes"
-# Mesh seeds: small files whole; the polygon target's first byte picks off(0)/ply(1)/stl(2).
+# Mesh seeds: files under 64 KiB (bigger ones make a sanitized run take a second each, and
+# libFuzzer would spend its time replaying them instead of mutating); whole files; the polygon target's first byte picks off(0)/ply(1)/stl(2).
 add_mesh_seed() {  # file name-in-corpus
   case "$1" in
     *.obj) cp "$1" "$S/obj/$2.obj" ;;
@@ -43,7 +44,7 @@ while IFS= read -r -d '' f; do
   i=$((i + 1))
   add_mesh_seed "$f" "$i"
 done < <(find "$MODELS" "$ROOT/examples" -type f \( -name '*.obj' -o -name '*.off' -o -name '*.ply' \
-  -o -name '*.stl' -o -name '*.gltf' -o -name '*.glb' \) -size -1000k -print0 2>/dev/null)
+  -o -name '*.stl' -o -name '*.gltf' -o -name '*.glb' \) -size -64k -print0 2>/dev/null)
 # Nets and layouts: made by the program itself from a few small examples.
 if [ -x "$FOLDKIT" ]; then
   for m in "$ROOT"/examples/geometry/*.off; do
@@ -83,7 +84,7 @@ for t in $TARGETS; do
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$BUILD/tests/fuzz/fuzz_$t" "$BUILD/corpus/$t" "$S/$t" -max_total_time="$SECONDS_PER_TARGET" \
-    -max_len=200000 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+    -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$BUILD/crashes/$t-" >"$log" 2>&1
   rc=$?
   set -e

@@ -61,13 +61,16 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   produce_file_atomic(path, [&](const std::string& temp) {
     FILE* f = std::fopen(temp.c_str(), "wb");
     if (!f) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
+    // Keep the first error: a later call (fsync on a device) may overwrite errno.
+    errno = 0;
     const size_t written = std::fwrite(content.data(), 1, content.size(), f);
+    int error = written != content.size() ? (errno ? errno : EIO) : 0;
+    if (std::fflush(f) != 0 && !error) error = errno ? errno : EIO;
     // EINVAL: a device such as /dev/null that cannot be synced, which is not a failure.
-    const bool flushed = std::fflush(f) == 0 && (fsync(fileno(f)) == 0 || errno == EINVAL);
-    const int saved_errno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (written != content.size() || !flushed || !closed)
-      throw OutputError(path, std::string("write failed: ") + std::strerror(saved_errno ? saved_errno : EIO));
+    if (!error && fsync(fileno(f)) != 0 && errno != EINVAL) error = errno;
+    if (std::fclose(f) != 0 && !error) error = errno ? errno : EIO;
+    if (error)
+      throw OutputError(path, std::string("write failed: ") + std::strerror(error));
   });
 }
 
