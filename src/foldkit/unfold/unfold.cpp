@@ -64,7 +64,9 @@ class Search {
       polish();
       res.status = UnfoldStatus::Found;
     } else {
-      res.status = cancelled() && !(Clock::now() >= deadline_) ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
+      const bool timed_out = Clock::now() >= deadline_;
+      res.status = cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
+      res.out_of_time = timed_out && !out_of_evaluations();
     }
     if (best_parent_.empty()) {  // nothing evaluated (cancelled at once): a plain BFS net
       best_parent_ = spanning_tree(mesh_, topo_, {});
@@ -95,7 +97,8 @@ class Search {
  private:
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool cancelled() const { return (cancel_ && cancel_->cancelled()) || Clock::now() >= deadline_; }
-  bool stop() const { return found_.load() || cancelled(); }
+  bool out_of_evaluations() const { return o_.max_evaluations > 0 && evaluations_.load() >= o_.max_evaluations; }
+  bool stop() const { return found_.load() || cancelled() || out_of_evaluations(); }
 
   Evaluation evaluate(const std::vector<int>& parent) {
     ++evaluations_;
@@ -172,7 +175,9 @@ class Search {
       std::snprintf(msg, sizeof msg, "nets %lld, restarts %lld, best %s %d, %.1f s",
                     static_cast<long long>(evaluations_.load()), static_cast<long long>(restarts_.load()),
                     best_score_ >= 500 ? "flat overlaps" : "colliding pairs", best_pairs_, elapsed());
-      const double frac = o_.time_limit_seconds > 0 ? std::min(1.0, elapsed() / o_.time_limit_seconds) : -1;
+      double frac = o_.time_limit_seconds > 0 ? std::min(1.0, elapsed() / o_.time_limit_seconds) : -1;
+      if (o_.max_evaluations > 0)
+        frac = std::max(frac, std::min(1.0, static_cast<double>(evaluations_.load()) / o_.max_evaluations));
       progress_(ProgressEvent{"unfold", found_ ? 1.0 : frac, msg});
     }
   }

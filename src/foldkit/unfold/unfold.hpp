@@ -22,6 +22,9 @@ struct UnfoldOptions {
   FoldPath path = FoldPath::Linear;
   std::uint64_t seed = 1;
   double time_limit_seconds = 60;  // the best net so far is returned when it runs out
+  // > 0: also stop after this many nets evaluated (all workers). With jobs = 1 and no polishing
+  // a count budget makes the result depend only on the seed, not on the machine's speed.
+  std::int64_t max_evaluations = 0;
   int jobs = 2;                    // worker threads
   int start_candidates = 8;        // trees tried for each (re)start
   int screening_samples = 24;      // samples of the cheap collision count used as fitness
@@ -46,6 +49,7 @@ struct UnfoldResult {
   int best_colliding_pairs = 0;    // of `net` (0 when found)
   int pieces = 1;
   bool split_into_pieces = false;  // no single net was found; `net` is the best one cut into pieces
+  bool out_of_time = false;        // the time limit (not the evaluation budget) ended a search that found nothing
 };
 
 // `mesh` must be a closed 2-manifold (several components become several pieces).
