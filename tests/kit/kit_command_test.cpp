@@ -45,8 +45,8 @@ nlohmann::json report_of(const fs::path& dir) {
 
 TEST(KitCommand, GeometryKitEndToEnd) {
   const fs::path out = scratch("geometry");
-  // The star has no linearly foldable net, so its search always runs to the time limit.
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\" --time-limit 3"), 0);
+  // The star has no linearly foldable net, so its search always uses the whole budget.
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + out.string() + "\" --max-nets 3000"), 0);
   const nlohmann::json r = report_of(out);
   EXPECT_EQ(r["title"], "Geometry solids");
   EXPECT_TRUE(r["all_made"].get<bool>());
@@ -65,7 +65,9 @@ TEST(KitCommand, GeometryKitEndToEnd) {
     EXPECT_EQ(m["linearly_foldable"].get<bool>(), net.verdicts.at("linear").status == PathVerdict::Status::Free)
         << name;
     EXPECT_EQ(net.seed, m["seed"].get<std::uint64_t>());
+    EXPECT_FALSE(m.contains("search_out_of_time")) << name;
   }
+  EXPECT_EQ(r["models"][6]["nets_evaluated"].get<int>(), 3000);  // the star: the whole budget
   // The founding paper: the star has no linearly foldable net at all.
   EXPECT_EQ(r["models"][6]["name"], "star");
   EXPECT_FALSE(r["models"][6]["linearly_foldable"].get<bool>());
@@ -95,10 +97,10 @@ TEST(KitCommand, HumanOrgansKitFoldsLinearly) {
 
 TEST(KitCommand, JobsDoNotChangeTheNets) {
   const fs::path a = scratch("jobs1"), b = scratch("jobs3");
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + a.string() + "\" --jobs 1 --seed 5 --time-limit 2"), 0);
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + b.string() + "\" --jobs 3 --seed 5 --time-limit 2"), 0);
-  // Not the star: with no linearly foldable net its result is the best found when time runs out.
-  for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron", "l-shape"}) {
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + a.string() + "\" --jobs 1 --seed 5 --max-nets 2000"), 0);
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + b.string() + "\" --jobs 3 --seed 5 --max-nets 2000"), 0);
+  // The star too: with no linearly foldable net its search ends on the count budget, not the clock.
+  for (const char* name : {"tetrahedron", "cube", "icosahedron", "dodecahedron", "l-shape", "star"}) {
     const Net na = read_net_file((a / (std::string(name) + ".net.json")).string());
     const Net nb = read_net_file((b / (std::string(name) + ".net.json")).string());
     EXPECT_EQ(na.parent, nb.parent) << name;
@@ -106,28 +108,47 @@ TEST(KitCommand, JobsDoNotChangeTheNets) {
   }
   // A different kit seed gives different model seeds.
   const fs::path c = scratch("seed6");
-  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + c.string() + "\" --seed 6 --time-limit 1"), 0);
+  ASSERT_EQ(run("kit \"" + kKits + "/geometry.toml\" -o \"" + c.string() + "\" --seed 6 --max-nets 500"), 0);
   EXPECT_NE(report_of(a)["models"][0]["seed"], report_of(c)["models"][0]["seed"]);
   fs::remove_all(a);
   fs::remove_all(b);
   fs::remove_all(c);
 }
 
+// A missing mesh and an open one (a lone triangle) fail; the models around them are still
+// made, in parallel, and the log (not a terminal here) says which failed and why.
 TEST(KitCommand, BrokenModelIsReportedAndTheRestMade) {
   const fs::path dir = scratch("broken");
+  write_file_atomic((dir / "open.off").string(), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string geometry = std::string(FOLDKIT_SOURCE_DIR) + "/examples/geometry/";
   write_file_atomic((dir / "kit.toml").string(),
                     "title = \"T\"\n"
-                    "[[models]]\nname = \"cube\"\nmesh = \"" + std::string(FOLDKIT_SOURCE_DIR) +
-                        "/examples/geometry/cube.off\"\n"
-                        "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n");
+                    "[[models]]\nname = \"cube\"\nmesh = \"" + geometry + "cube.off\"\n"
+                    "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n"
+                    "[[models]]\nname = \"open\"\nmesh = \"open.off\"\n"
+                    "[[models]]\nname = \"tetra\"\nmesh = \"" + geometry + "tetrahedron.off\"\n");
   const fs::path out = dir / "out";
-  EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + out.string() + "\""), 1);
+  std::string err;
+  EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + out.string() + "\" --jobs 2", &err), 1);
   const nlohmann::json r = report_of(out);
   EXPECT_FALSE(r["all_made"].get<bool>());
-  EXPECT_FALSE(r["models"][0].contains("error"));
+  ASSERT_EQ(r["models"].size(), 4u);
+  for (int i : {0, 3}) {
+    EXPECT_FALSE(r["models"][i].contains("error")) << r["models"][i].dump();
+    EXPECT_TRUE(fs::exists(out / (r["models"][i]["name"].get<std::string>() + ".pdf")));
+  }
   ASSERT_TRUE(r["models"][1].contains("error"));
   EXPECT_NE(r["models"][1]["error"].get<std::string>().find("missing.obj"), std::string::npos);
-  EXPECT_TRUE(fs::exists(out / "cube.pdf"));
+  ASSERT_TRUE(r["models"][2].contains("error"));
+  EXPECT_FALSE(fs::exists(out / "ghost.pdf"));
+  EXPECT_FALSE(fs::exists(out / "open.pdf"));
+  EXPECT_TRUE(fs::exists(out / "kit.pdf"));
+  // Plain progress lines: every model ends with a done or FAILED line naming it.
+  for (const char* done : {"cube: done in", "tetra: done in"}) EXPECT_NE(err.find(done), std::string::npos) << err;
+  EXPECT_NE(err.find("ghost: FAILED"), std::string::npos) << err;
+  EXPECT_NE(err.find("open: FAILED"), std::string::npos) << err;
+  EXPECT_NE(err.find("cube: unfold"), std::string::npos) << err;
+  EXPECT_EQ(err.find("\033["), std::string::npos) << "no terminal escapes in a log";
   fs::remove_all(dir);
 }
 

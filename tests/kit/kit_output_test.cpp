@@ -1,16 +1,18 @@
 // `foldkit kit` output files: kit.pdf (page count), per-page GPGL/HPGL plotter jobs that match
-// the layout's cut paths, per-page SVGs, and identical reruns with the same seed (plotter
-// bytes exactly, nets up to the checker's wall times).
+// the layout's cut paths, per-page SVGs, copies on the teacher's page and in the report, and
+// reruns with the same seed that give byte-identical files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/plotter/decode_gpgl.hpp"
@@ -63,7 +65,7 @@ TEST(KitOutput, PdfPlotterJobsSvgsAndDeterminism) {
   const fs::path dir = scratch("small");
   const fs::path kit = write_kit(dir);
   const fs::path out = dir / "out", again = dir / "again";
-  ASSERT_EQ(run("kit \"" + kit.string() + "\" -o \"" + out.string() + "\" --seed 5 --time-limit 3"), 0);
+  ASSERT_EQ(run("kit \"" + kit.string() + "\" -o \"" + out.string() + "\" --seed 5"), 0);
   const nlohmann::json report = nlohmann::json::parse(read_file((out / "report.json").string()));
   ASSERT_EQ(report["models"].size(), 2u);
 
@@ -80,8 +82,9 @@ TEST(KitOutput, PdfPlotterJobsSvgsAndDeterminism) {
   for (const auto& m : report["models"]) {
     const std::string name = m["name"];
     const auto files = m["files"].get<std::vector<std::string>>();
+    // The report names files relative to the output folder.
     const auto listed = [&](const fs::path& p) {
-      return std::find(files.begin(), files.end(), p.string()) != files.end();
+      return std::find(files.begin(), files.end(), p.filename().string()) != files.end();
     };
     const plotter::LayoutDocument layout = plotter::read_layout_file((out / (name + ".layout.json")).string());
     ASSERT_EQ(static_cast<int>(layout.pages.size()), m["pages"].get<int>());
@@ -107,23 +110,73 @@ TEST(KitOutput, PdfPlotterJobsSvgsAndDeterminism) {
     }
   }
 
-  // Same seed, other job count: identical nets and plotter bytes.
-  ASSERT_EQ(run("kit \"" + kit.string() + "\" -o \"" + again.string() + "\" --seed 5 --time-limit 3 --jobs 2"), 0);
-  for (const auto& e : fs::directory_iterator(out)) {
-    const std::string f = e.path().filename().string();
-    if (f.ends_with(".net.json") || f.ends_with(".gpgl") || f.ends_with(".hpgl")) {
-      ASSERT_TRUE(fs::exists(again / f)) << f;
-      if (f.ends_with(".net.json")) {
-        // The certificates' wall times are the only thing allowed to differ.
-        auto a = nlohmann::json::parse(read_file(e.path().string()));
-        auto b = nlohmann::json::parse(read_file((again / f).string()));
-        for (auto* j : {&a, &b})
-          for (auto& [key, v] : (*j)["verdicts"].items()) v.erase("seconds");
-        EXPECT_EQ(a, b) << f;
-      } else {
-        EXPECT_EQ(read_file(e.path().string()), read_file((again / f).string())) << f;
-      }
+  // copies = 2 in the kit file: every sheet and plotter job twice.
+  int sheets = 0;
+  for (const auto& m : report["models"]) {
+    EXPECT_EQ(m["copies"].get<int>(), 2);
+    EXPECT_EQ(m["sheets_to_print"].get<int>(), 2 * m["pages"].get<int>());
+    sheets += m["sheets_to_print"].get<int>();
+    ASSERT_EQ(m["plotter_jobs"].size(), 2 * m["pages"].get<std::size_t>());  // GPGL and HPGL per page
+    for (const auto& job : m["plotter_jobs"]) EXPECT_EQ(job["runs"].get<int>(), 2);
+  }
+  EXPECT_EQ(report["sheets_to_print"].get<int>(), sheets);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// Every "seconds" field removed: the report's wall times are the one thing allowed to differ.
+void drop_seconds(nlohmann::json& j) {
+  if (j.is_object()) {
+    j.erase("seconds");
+    for (auto& [key, v] : j.items()) drop_seconds(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) drop_seconds(v);
+  }
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) names.push_back(fs::relative(e.path(), dir).string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+// The promise: the same seed gives identical files. Two runs (one and two jobs) into
+// different folders must agree byte for byte on every file: nets, layouts, PDFs (no creation
+// date), SVGs, GPGL and HPGL; report.json up to its wall times.
+TEST(KitOutput, RerunWithTheSameSeedIsByteIdentical) {
+  const fs::path dir = scratch("rerun");
+  const fs::path kit = write_kit(dir);
+  const fs::path a = dir / "a", b = dir / "b";
+  ASSERT_EQ(run("kit \"" + kit.string() + "\" -o \"" + a.string() + "\" --seed 11"), 0);
+  ASSERT_EQ(run("kit \"" + kit.string() + "\" -o \"" + b.string() + "\" --seed 11 --jobs 2"), 0);
+  const std::vector<std::string> names = files_in(a);
+  ASSERT_EQ(names, files_in(b));
+  int compared = 0;
+  for (const std::string& f : names) {
+    const std::string x = read_file((a / f).string()), y = read_file((b / f).string());
+    if (f == "report.json") {
+      nlohmann::json rx = nlohmann::json::parse(x), ry = nlohmann::json::parse(y);
+      drop_seconds(rx);
+      drop_seconds(ry);
+      EXPECT_EQ(rx, ry);
+      continue;
     }
+    EXPECT_TRUE(x == y) << f << " differs between two runs with the same seed";
+    EXPECT_EQ(x.find("CreationDate"), std::string::npos) << f;
+    ++compared;
+  }
+  // Not vacuous: the kit PDF, per model a net, a layout, a PDF, SVGs and plotter jobs.
+  EXPECT_GE(compared, 1 + 2 * 6);
+  // The net files carry no wall times at all (they are in report.json).
+  for (const char* net : {"cube.net.json", "ell.net.json"}) {
+    const auto j = nlohmann::json::parse(read_file((a / net).string()));
+    ASSERT_TRUE(j.contains("verdicts"));
+    for (const auto& [key, v] : j["verdicts"].items()) EXPECT_FALSE(v.contains("seconds")) << net << " " << key;
   }
   fs::remove_all(dir);
 }

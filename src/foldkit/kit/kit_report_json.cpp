@@ -1,5 +1,6 @@
 #include "foldkit/kit/kit_report_json.hpp"
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 namespace foldkit {
@@ -13,6 +14,10 @@ nlohmann::json verdict_json(const PathVerdict& v) {
   if (!v.note.empty()) j["note"] = v.note;
   return j;
 }
+
+// Paths relative to the output folder, so that the report is the same wherever the kit is
+// written (and stays right when the folder is moved or zipped).
+std::string in_dir(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 }  // namespace
 
@@ -29,14 +34,21 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
         {"pieces", m.pieces},
         {"pages", m.pages},
         {"copies", m.copies},
+        {"sheets_to_print", m.pages * m.copies},
         {"seed", m.seed},
         {"seconds", m.seconds},
         {"unfolder", m.unfolder},
+        {"nets_evaluated", m.nets_evaluated},
         {"valid_net", m.valid_net},
         {"verdicts", {{"linear", verdict_json(m.linear)}, {"uniform", verdict_json(m.uniform)}}},
         {"scale", m.scale},
-        {"files", m.files},
     };
+    if (m.search_out_of_time) j["search_out_of_time"] = true;
+    nlohmann::json files = nlohmann::json::array(), jobs = nlohmann::json::array();
+    for (const std::string& f : m.files) files.push_back(in_dir(f));
+    for (const std::string& f : m.plotter_jobs) jobs.push_back({{"file", in_dir(f)}, {"runs", m.copies}});
+    j["files"] = std::move(files);
+    j["plotter_jobs"] = std::move(jobs);
     if (!m.error.empty()) j["error"] = m.error;
     models.push_back(std::move(j));
   }
@@ -48,8 +60,10 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
       {"paper", kit.paper},
       {"material", kit.material},
       {"all_made", result.all_made},
-      {"kit_pdf", result.kit_pdf_path},
+      {"kit_pdf", in_dir(result.kit_pdf_path)},
       {"kit_pdf_pages", result.kit_pdf_pages},
+      {"copies", kit.copies},
+      {"sheets_to_print", result.sheets_to_print},
       {"seconds", result.seconds},
       {"models", models},
   };

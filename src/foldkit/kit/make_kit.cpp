@@ -10,7 +10,6 @@
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/kit/kit_report_json.hpp"
 #include "foldkit/kit/write_kit_pdf.hpp"
-#include "foldkit/net/net_file.hpp"
 #include "foldkit/learn/genetic_unfolder.hpp"
 #include "foldkit/plotter/material.hpp"
 #include "foldkit/plotter/silhouette_model.hpp"
@@ -30,15 +29,10 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
   if (ec || !std::filesystem::is_directory(options.output_dir))
     throw OutputError(options.output_dir, "cannot create the output folder");
 
-  // Sheet images for kit.pdf (Cairo cannot merge PDFs), removed once the kit PDF is written.
-  const std::filesystem::path png_dir = std::filesystem::path(options.output_dir) / ".kit-sheets";
-  std::filesystem::create_directories(png_dir, ec);
-  if (ec) throw OutputError(png_dir.string(), "cannot create the folder");
-
   std::mutex progress_mutex;
-  ProgressCallback progress;
+  KitProgressCallback progress;
   if (options.progress)
-    progress = [&](const ProgressEvent& e) {
+    progress = [&](const KitProgress& e) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       options.progress(e);
     };
@@ -59,12 +53,13 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
       // the output.
       mo.seed = model.seed ? *model.seed : mix_seed(options.seed, i);
       mo.unfolder = options.unfolder;
+      mo.max_nets = options.max_nets;
       mo.time_limit_seconds = options.time_limit_seconds;
       mo.max_pieces = options.max_pieces;
       mo.population = options.population;
       mo.generations = options.generations;
       mo.unfold_threads = jobs > 1 ? 1 : 0;
-      mo.sheet_png_dir = png_dir.string();
+      mo.index = static_cast<int>(i);
       mo.material = material;
       mo.device = device;
       mo.cancel = options.cancel;
@@ -82,27 +77,11 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
   for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
-  if (failure) {
-    std::filesystem::remove_all(png_dir, ec);
-    std::rethrow_exception(failure);
-  }
+  if (failure) std::rethrow_exception(failure);
 
-  std::vector<Net> nets(kit.models.size());
-  std::vector<KitPdfModel> pdf_models;
-  for (std::size_t i = 0; i < kit.models.size(); ++i) {
-    KitPdfModel pm;
-    pm.result = &result.models[i];
-    pm.sheet_pngs = result.models[i].sheet_pngs;
-    const std::string net_path = (std::filesystem::path(options.output_dir) / (kit.models[i].name + ".net.json")).string();
-    if (result.models[i].error.empty() && std::filesystem::exists(net_path)) {
-      nets[i] = read_net_file(net_path);
-      pm.net = &nets[i];
-    }
-    pdf_models.push_back(pm);
-  }
   result.kit_pdf_path = (std::filesystem::path(options.output_dir) / "kit.pdf").string();
-  result.kit_pdf_pages = write_kit_pdf(kit, pdf_models, result.kit_pdf_path);
-  std::filesystem::remove_all(png_dir, ec);
+  result.kit_pdf_pages = write_kit_pdf(kit, result.models, result.kit_pdf_path);
+  for (const auto& m : result.models) result.sheets_to_print += m.pages * m.copies;
 
   result.all_made = true;
   for (const auto& m : result.models) result.all_made = result.all_made && m.error.empty();

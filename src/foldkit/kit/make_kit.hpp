@@ -19,12 +19,13 @@ struct KitOptions {
   std::uint64_t seed = 1;        // models without their own seed get mix_seed(seed, index)
   int jobs = 1;                  // models made in parallel; each unfolds serially when > 1
   KitUnfolder unfolder = KitUnfolder::Search;
-  double time_limit_seconds = 60;  // search: per model, when no linearly foldable net is found
+  std::int64_t max_nets = 20000;    // search: per model, the budget (nets evaluated) when no linearly foldable net is found
+  double time_limit_seconds = 120; // search: per model, a safety net only (see KitModelOptions)
   int max_pieces = 1;            // search: split a net with no linear fold into at most this many
   int population = 400;          // genetic unfolder
   int generations = -1;          // -1: the unfolder's default
   const CancelToken* cancel = nullptr;
-  ProgressCallback progress;     // called from worker threads, serialised by make_kit
+  KitProgressCallback progress;  // called from worker threads, serialised by make_kit
 };
 
 struct KitResult {
@@ -32,6 +33,7 @@ struct KitResult {
   std::string report_path;
   std::string kit_pdf_path;            // DIR/kit.pdf: cover, sheets, storyboards, teacher's page
   int kit_pdf_pages = 0;
+  int sheets_to_print = 0;             // sum over models of pages x copies
   bool all_made = false;               // every model laid out (no errors)
   double seconds = 0;
 };

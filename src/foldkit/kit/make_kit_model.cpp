@@ -2,10 +2,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/kit/kit_pdf_pages.hpp"
 #include "foldkit/kit/write_kit_pdf.hpp"
 #include "foldkit/kit/write_plotter_jobs.hpp"
 #include "foldkit/layout/layout_net.hpp"
@@ -24,8 +26,19 @@ namespace foldkit {
 
 namespace {
 
-void step(const KitModelOptions& o, const KitModel& m, double fraction, const std::string& what) {
-  report(o.progress, "kit " + m.name, fraction, what);
+void step(const KitModelOptions& o, const KitModel& m, double fraction, const std::string& stage,
+          const std::string& message = {}) {
+  if (o.progress) o.progress(KitProgress{o.index, m.name, stage, fraction, message});
+}
+
+// The net file without the checker's wall times: the kit's files must be byte-identical
+// across runs with the same seed, and the times are in report.json.
+void write_net_file_without_times(const std::string& path, const Net& net) {
+  nlohmann::json j = nlohmann::json::parse(net_to_json(net));
+  if (j.contains("verdicts") && j["verdicts"].is_object())
+    for (auto& [key, v] : j["verdicts"].items())
+      if (v.is_object()) v.erase("seconds");
+  write_file_atomic(path, j.dump(1) + "\n");
 }
 
 }  // namespace
@@ -66,19 +79,25 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       uo.path = FoldPath::Linear;
       uo.seed = options.seed;
       uo.time_limit_seconds = options.time_limit_seconds;
+      uo.max_evaluations = options.max_nets;
       uo.jobs = 1;
       uo.polish_seconds = 0;
       uo.max_pieces = options.max_pieces;
-      const UnfoldResult u = unfold_mesh(simplified.mesh, uo, {}, options.cancel);
+      const ProgressCallback search_progress = [&](const ProgressEvent& e) {
+        step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
+      };
+      const UnfoldResult u = unfold_mesh(simplified.mesh, uo, search_progress, options.cancel);
       if (u.status == UnfoldStatus::Cancelled) throw InputError(model.name, "cancelled");
       net = u.net;
+      r.nets_evaluated = u.evaluations;
+      r.search_out_of_time = u.out_of_time;
       r.unfolder = "search (unfold/unfold_mesh, linear path)";
       r.linear = u.verdict;
       const auto overlaps = flat_overlaps(net);
       r.valid_net = overlaps.empty();
       if (!r.valid_net)
-        unfold_failure = "no overlap-free net found in " + std::to_string(options.time_limit_seconds) +
-                         " s (" + std::to_string(overlaps.size()) + " overlapping face pairs)";
+        unfold_failure = "no overlap-free net found in " + std::to_string(u.evaluations) + " nets (" +
+                         std::to_string(overlaps.size()) + " overlapping face pairs)";
     } else {
       GeneticOptions go;
       go.population = options.population;
@@ -112,13 +131,10 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     }
     const std::string net_path = (dir / (model.name + ".net.json")).string();
     r.seams = count_seams(net);
-    write_net_file(net_path, net);
+    write_net_file_without_times(net_path, net);
     r.files.push_back(net_path);
-    if (!r.valid_net) {
-      r.error = unfold_failure + "; not laid out";
-      r.seconds = elapsed();
-      return r;
-    }
+    r.net = std::make_shared<const Net>(net);
+    if (!r.valid_net) throw InputError("", unfold_failure + "; not laid out");
 
     step(options, model, 0.8, "layout");
     LayoutOptions lo;
@@ -137,28 +153,33 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     write_file_atomic(layout_path, layout_json);
     r.files.push_back(layout_path);
     step(options, model, 0.85, "render");
+    // The PDF is drawn here rather than by render_layout so that it carries no creation date.
+    const std::string pdf_path = (dir / (model.name + ".pdf")).string();
+    write_sheets_pdf(layout, pdf_path, options.font);
+    r.files.push_back(pdf_path);
     RenderOptions ro;
-    for (const char* ext : {".pdf", ".svg"})
-      for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ext)).string()))
-        r.files.push_back(f);
-    if (!options.sheet_png_dir.empty()) {
-      RenderOptions png;
-      png.dpi = 150;
-      r.sheet_pngs = render_layout(layout, png, (std::filesystem::path(options.sheet_png_dir) / (model.name + ".png")).string());
-    }
+    ro.font = options.font;
+    for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".svg")).string()))
+      r.files.push_back(f);
     step(options, model, 0.95, "plotter jobs");
     PlotterJobOptions po;
     po.material = options.material;
     po.device = options.device;
-    for (const std::string& f : write_plotter_jobs(layout_json, (dir / model.name).string(), po))
+    for (const std::string& f : write_plotter_jobs(layout_json, (dir / model.name).string(), po)) {
       r.files.push_back(f);
-    step(options, model, 1.0, "done");
+      r.plotter_jobs.push_back(f);
+    }
+    r.layout = std::make_shared<const LayoutResult>(layout);
   } catch (const InputError& e) {
     r.error = e.what();
   } catch (const UsageError& e) {  // e.g. a face larger than the page at this height
     r.error = e.what();
   }
   r.seconds = elapsed();
+  if (r.error.empty())
+    step(options, model, 1.0, "done");
+  else
+    step(options, model, 1.0, "failed", r.error);
   return r;
 }
 

@@ -9,6 +9,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/kit/kit_pdf_pages.hpp"
 #include "foldkit/render/draw_storyboard.hpp"
 
 namespace foldkit {
@@ -39,6 +40,8 @@ struct Writer {
   }
   // Splits at spaces so long descriptions stay on the page.
   void paragraph(double x, double size, const std::string& s, double width) {
+    // Measured in the face it is drawn in (a bold heading may have been the last face).
+    cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, size);
     std::string line, word;
     auto flush_word = [&] {
@@ -63,9 +66,10 @@ struct Writer {
 };
 
 bool linear_ok(const KitModelResult& m) { return m.linear.status == PathVerdict::Status::Free; }
+bool made(const KitModelResult& m) { return m.error.empty() && m.net && m.layout; }
 
-double minutes_per_copy(const KitPdfModel& m, const KitPdfOptions& o) {
-  return o.minutes_base + o.minutes_per_seam * (m.net ? count_seams(*m.net) : 0);
+double minutes_per_copy(const KitModelResult& m, const KitPdfOptions& o) {
+  return o.minutes_base + o.minutes_per_seam * m.seams;
 }
 
 std::string difficulty(int seams) {
@@ -74,7 +78,30 @@ std::string difficulty(int seams) {
   return "hard";
 }
 
-void cover(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel>& models, const KitPdfOptions& o) {
+std::string copies_text(int n) { return n == 1 ? "1 copy" : std::to_string(n) + " copies"; }
+
+// Where each model's pages are in kit.pdf (1-based), worked out before drawing so the
+// teacher's page can name them.
+struct PagePlan {
+  std::vector<int> first_sheet, storyboard;  // 0: the model has none
+  int pages = 0;
+};
+
+PagePlan plan_pages(const std::vector<KitModelResult>& models) {
+  PagePlan plan;
+  int page = 1;  // the cover
+  for (const KitModelResult& m : models) {
+    const bool ok = made(m);
+    plan.first_sheet.push_back(ok ? page + 1 : 0);
+    if (ok) page += static_cast<int>(m.layout->pages.size());
+    plan.storyboard.push_back(ok ? page + 1 : 0);
+    if (ok) page += 1;
+  }
+  plan.pages = page + 1;  // the teacher's page
+  return plan;
+}
+
+void cover(cairo_t* cr, const KitSpec& kit, const std::vector<KitModelResult>& models, const KitPdfOptions& o) {
   Writer w{cr, o.font, 20 * kMm};
   w.text(20 * kMm, 26, kit.title, true);
   if (!kit.audience.empty()) w.text(20 * kMm, 13, "For: " + kit.audience);
@@ -83,20 +110,20 @@ void cover(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel>& mode
   w.y += 14;
   w.text(20 * kMm, 14, "Models", true);
   w.y += 4;
-  const double cols[] = {20, 70, 90, 110, 132};
-  const char* heads[] = {"model", "faces", "seams", "pieces", "linearly foldable"};
+  const double cols[] = {20, 62, 80, 98, 118, 140};
+  const char* heads[] = {"model", "faces", "seams", "pieces", "difficulty", "linearly foldable"};
   const double row_y = w.y;
-  for (int c = 0; c < 5; ++c) {
+  for (int c = 0; c < 6; ++c) {
     w.y = row_y;
     w.text(cols[c] * kMm, 10, heads[c], true);
   }
-  for (const KitPdfModel& m : models) {
+  for (const KitModelResult& m : models) {
     const double y0 = w.y;
-    const std::string cells[] = {m.result->name, std::to_string(m.result->faces),
-                                 m.net ? std::to_string(count_seams(*m.net)) : "-",
-                                 std::to_string(m.result->pieces),
-                                 m.result->error.empty() ? (linear_ok(*m.result) ? "yes" : "no") : "not made"};
-    for (int c = 0; c < 5; ++c) {
+    const bool ok = made(m);
+    const std::string cells[] = {m.name, std::to_string(m.faces), ok ? std::to_string(m.seams) : "-",
+                                 ok ? std::to_string(m.pieces) : "-", ok ? difficulty(m.seams) : "-",
+                                 ok ? (linear_ok(m) ? "yes" : "no") : "not made"};
+    for (int c = 0; c < 6; ++c) {
       w.y = y0;
       w.text(cols[c] * kMm, 10, cells[c]);
     }
@@ -104,54 +131,103 @@ void cover(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel>& mode
   w.y += 14;
   w.paragraph(20 * kMm, 9,
               "\"Linearly foldable\": foldkit proved that every crease of the net can be folded at the "
-              "same steady rate from flat to closed without two faces ever passing through each other.",
+              "same steady rate from flat to closed without two faces ever passing through each other. "
+              "Difficulty: easy up to 10 seams to glue, medium up to 40, hard above.",
+              kW - 40 * kMm);
+  w.y += 6;
+  w.paragraph(20 * kMm, 9,
+              "The teacher's page at the end says how many copies of each sheet to print (at 100 %, "
+              "not \"fit to page\") or to cut with a plotter.",
               kW - 40 * kMm);
 }
 
-void sheet_page(cairo_t* cr, const KitPdfModel& m, const std::string& png, int page, const KitPdfOptions& o) {
-  cairo_surface_t* img = cairo_image_surface_create_from_png(png.c_str());
-  if (cairo_surface_status(img) == CAIRO_STATUS_SUCCESS) {
-    const double iw = cairo_image_surface_get_width(img), ih = cairo_image_surface_get_height(img);
-    const double top = 12 * kMm;  // room for the difficulty line
-    const double s = std::min(kW / iw, (kH - top) / ih);
-    cairo_save(cr);
-    cairo_translate(cr, (kW - iw * s) / 2, top);
-    cairo_scale(cr, s, s);
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_paint(cr);
-    cairo_restore(cr);
-  }
-  cairo_surface_destroy(img);
-  Writer w{cr, o.font, 2 * kMm};
-  const int seams = m.net ? count_seams(*m.net) : 0;
-  w.text(10 * kMm, 10,
-         m.result->name + " - sheet " + std::to_string(page + 1) + "/" + std::to_string(m.sheet_pngs.size()) +
-             " - difficulty: " + difficulty(seams) + " (" + std::to_string(seams) + " seams, " +
-             std::to_string(m.result->pieces) + " piece(s))" + (linear_ok(*m.result) ? ", folds linearly" : ""),
+// The sheet at 1:1 on a page of its own size, so that it prints at the layout's scale and
+// matches the plotter jobs; the header goes in the top margin, above the layout's title band.
+void sheet_page(cairo_t* cr, cairo_surface_t* surface, const KitModelResult& m, int page, const KitPdfOptions& o) {
+  const LayoutPage& lp = m.layout->pages[page];
+  cairo_pdf_surface_set_size(surface, lp.width_mm * kMm, lp.height_mm * kMm);
+  draw_sheet(cr, *m.layout, lp, o.font);
+  const double margin = std::max(6.0, m.layout->margin_mm);
+  Writer w{cr, o.font, (margin - 6) * kMm};
+  w.text(margin * kMm, 8,
+         m.name + ": sheet " + std::to_string(page + 1) + "/" + std::to_string(m.layout->pages.size()) +
+             ", print " + copies_text(m.copies) + " - difficulty: " + difficulty(m.seams) + " (" +
+             std::to_string(m.seams) + " seams, " + std::to_string(m.pieces) + " piece" +
+             (m.pieces == 1 ? "" : "s") + ")" + (linear_ok(m) ? ", folds linearly" : ""),
          true);
 }
 
-void storyboard_page(cairo_t* cr, const KitPdfModel& m, const KitPdfOptions& o) {
+void storyboard_page(cairo_t* cr, cairo_surface_t* surface, const KitModelResult& m, const KitPdfOptions& o) {
+  cairo_pdf_surface_set_size(surface, kW, kH);
   StoryboardOptions so;
   so.font = o.font;
-  draw_storyboard(cr, *m.net, m.result->name + ": how it folds",
-                  "Crease every fold line first (mountain and valley as printed), then fold all creases "
-                  "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-                  "Glue the seams in label order: the blue glue numbers on the sheets, 1, 2, 3, ... (" +
-                      std::to_string(count_seams(*m.net)) + " seams).",
-                  so);
+  std::string footer =
+      "Cut out the " + std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") +
+      " and crease every fold line first (mountain and valley as printed), then fold all creases "
+      "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
+      "Glue the seams in label order: the glue numbers on the sheets, 1, 2, 3, ... (" +
+      std::to_string(m.seams) + " seams).";
+  if (m.linear.status == PathVerdict::Status::Collides)
+    footer += " Folding all creases together collides for this net: fold it step by step instead, closing the "
+              "seams in order.";
+  draw_storyboard(cr, *m.net, m.name + ": how it folds", footer, so);
 }
 
-void teacher_page(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel>& models, const KitPdfOptions& o) {
+std::string page_range(int first, int count) {
+  return count <= 1 ? std::to_string(first) : std::to_string(first) + "-" + std::to_string(first + count - 1);
+}
+
+void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, const std::vector<KitModelResult>& models,
+                  const PagePlan& plan, const KitPdfOptions& o) {
+  cairo_pdf_surface_set_size(surface, kW, kH);
   Writer w{cr, o.font, 20 * kMm};
   w.text(20 * kMm, 18, "Teacher's page", true);
   w.y += 6;
-  w.text(20 * kMm, 12, "Materials", true);
   int sheets = 0;
-  for (const auto& m : models) sheets += static_cast<int>(m.sheet_pngs.size()) * m.result->copies;
-  w.text(25 * kMm, 10, "- " + std::to_string(sheets) + " sheets of " + kit.paper + " " + kit.material +
-                            " (" + std::to_string(kit.copies) + " kit copies)");
-  w.text(25 * kMm, 10, "- scissors and glue (or a cutting plotter: the .gpgl / .hpgl files, one per sheet)");
+  for (const auto& m : models)
+    if (made(m)) sheets += static_cast<int>(m.layout->pages.size()) * m.copies;
+  w.text(20 * kMm, 12, "Printing and cutting", true);
+  w.paragraph(25 * kMm, 9,
+              "For " + std::string(kit.copies == 1 ? "one kit" : std::to_string(kit.copies) + " kits") +
+                  ": print each model's sheet pages of this PDF (or its own <model>.pdf) as many times as "
+                  "the table says, at 100 % (actual size), or cut them with a plotter: one .gpgl (Silhouette) "
+                  "or .hpgl job per sheet (<model>-p<sheet>), run that many times. The storyboard pages "
+                  "are needed once per group.",
+              kW - 45 * kMm);
+  w.y += 2;
+  const double cols[] = {25, 60, 85, 105, 125};
+  const char* heads[] = {"model", "sheet pages", "print", "sheets", "plotter jobs (each run as often)"};
+  double y0 = w.y;
+  for (int c = 0; c < 5; ++c) {
+    w.y = y0;
+    w.text(cols[c] * kMm, 9, heads[c], true);
+  }
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    const KitModelResult& m = models[i];
+    y0 = w.y;
+    const int pages = made(m) ? static_cast<int>(m.layout->pages.size()) : 0;
+    std::string jobs = made(m) ? "" : "-";
+    for (int p = 1; made(m) && p <= pages; ++p) {
+      if (p > 1 && pages > 3) {  // a long list as a range
+        jobs += " ... " + m.name + "-p" + std::to_string(pages);
+        break;
+      }
+      jobs += (p > 1 ? ", " : "") + m.name + "-p" + std::to_string(p);
+    }
+    const std::string cells[] = {m.name, made(m) ? page_range(plan.first_sheet[i], pages) : "not made",
+                                 made(m) ? "x " + std::to_string(m.copies) : "-",
+                                 std::to_string(pages * m.copies), jobs};
+    for (int c = 0; c < 5; ++c) {
+      w.y = y0;
+      w.text(cols[c] * kMm, 9, cells[c]);
+    }
+  }
+  w.y += 2;
+  w.text(25 * kMm, 10, "in all: " + std::to_string(sheets) + " sheets", true);
+  w.y += 10;
+  w.text(20 * kMm, 12, "Materials", true);
+  w.text(25 * kMm, 10, "- " + std::to_string(sheets) + " sheets of " + kit.paper + " " + kit.material);
+  w.text(25 * kMm, 10, "- scissors and glue, or a cutting plotter with the .gpgl / .hpgl jobs");
   w.text(25 * kMm, 10, "- a blunt knife or empty ballpoint pen and a ruler to crease the fold lines");
   w.y += 10;
   w.text(20 * kMm, 12, "Time estimate", true);
@@ -159,11 +235,11 @@ void teacher_page(cairo_t* cr, const KitSpec& kit, const std::vector<KitPdfModel
                           " min per seam");
   double total = 0;
   for (const auto& m : models) {
+    if (!made(m)) continue;
     const double one = minutes_per_copy(m, o);
-    total += one * m.result->copies;
-    w.text(25 * kMm, 10, m.result->name + ": " + fmt("%.0f", one) + " min each, x " +
-                             std::to_string(m.result->copies) + " = " + fmt("%.0f", one * m.result->copies) +
-                             " min");
+    total += one * m.copies;
+    w.text(25 * kMm, 10, m.name + ": " + fmt("%.0f", one) + " min each, x " + std::to_string(m.copies) + " = " +
+                             fmt("%.0f", one * m.copies) + " min");
   }
   w.y += 4;
   w.text(25 * kMm, 11, "total for the kit: " + fmt("%.0f", total) + " min (" + fmt("%.1f", total / 60) + " h)", true);
@@ -178,11 +254,12 @@ int count_seams(const Net& net) {
   return 3 * net.num_faces() / 2 - creases;
 }
 
-int write_kit_pdf(const KitSpec& kit, const std::vector<KitPdfModel>& models, const std::string& path,
+int write_kit_pdf(const KitSpec& kit, const std::vector<KitModelResult>& models, const std::string& path,
                   const KitPdfOptions& options) {
+  const PagePlan plan = plan_pages(models);
   int pages = 0;
   produce_file_atomic(path, [&](const std::string& temp) {
-    cairo_surface_t* surface = cairo_pdf_surface_create(temp.c_str(), kW, kH);
+    cairo_surface_t* surface = create_reproducible_pdf(temp, kW, kH, kit.title);
     cairo_t* cr = cairo_create(surface);
     auto next = [&] {
       cairo_show_page(cr);
@@ -190,23 +267,18 @@ int write_kit_pdf(const KitSpec& kit, const std::vector<KitPdfModel>& models, co
     };
     cover(cr, kit, models, options);
     next();
-    for (const KitPdfModel& m : models) {
-      for (std::size_t p = 0; p < m.sheet_pngs.size(); ++p) {
-        sheet_page(cr, m, m.sheet_pngs[p], static_cast<int>(p), options);
+    for (const KitModelResult& m : models) {
+      if (!made(m)) continue;
+      for (std::size_t p = 0; p < m.layout->pages.size(); ++p) {
+        sheet_page(cr, surface, m, static_cast<int>(p), options);
         next();
       }
-      if (m.net && m.result->error.empty()) {
-        storyboard_page(cr, m, options);
-        next();
-      }
+      storyboard_page(cr, surface, m, options);
+      next();
     }
-    teacher_page(cr, kit, models, options);
+    teacher_page(cr, surface, kit, models, plan, options);
     next();
-    cairo_destroy(cr);
-    cairo_surface_finish(surface);
-    const cairo_status_t st = cairo_surface_status(surface);
-    cairo_surface_destroy(surface);
-    if (st != CAIRO_STATUS_SUCCESS) throw OutputError(path, cairo_status_to_string(st));
+    finish_pdf(cr, surface, path);
   });
   return pages;
 }
