@@ -16,6 +16,7 @@
 #include "foldkit/mesh/shape_generators.hpp"
 #include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/net/build_net.hpp"
+#include "foldkit/net/net_file.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/unfold.hpp"
 
@@ -91,7 +92,7 @@ double thread_cpu_seconds() {
 struct BenchArgs {
   int seeds = 10, jobs = 2;
   double time_limit = 60;
-  std::string models, only, path = "linear", json_out;
+  std::string models, only, path = "linear", json_out, save_nets;
   int repeats = 5;
 };
 
@@ -134,8 +135,11 @@ Net bench_net(const TriangleMesh& mesh, CommandContext& ctx) {
     Net net = build_net(mesh, topo, spanning_tree(mesh, topo, {TreeKind::SteepestEdge, seed, -1}));
     if (certify_path(net, FoldPath::Linear).verdict.status == PathVerdict::Status::Free) return net;
   }
+  // One worker: the same net on every run and machine, however loaded.
   UnfoldOptions o;
-  o.time_limit_seconds = 60;
+  o.seed = 1;
+  o.jobs = 1;
+  o.time_limit_seconds = 120;
   o.polish_seconds = 0;
   return unfold_mesh(mesh, o, {}, ctx.cancel).net;
 }
@@ -154,33 +158,43 @@ void bench_check(const BenchArgs& a, CommandContext& ctx) {
   add("bunny-3674@500", "classic/bunny-3674.obj", 500);
   add("heart_left_ventricle@1000", "organs/heart_left_ventricle.obj", 1000);
   std::printf("CPU ms per check (median of %d), linear path\n", a.repeats);
-  std::printf("%-26s %6s %10s %11s %12s %12s %10s\n", "mesh", "faces", "verdict", "certified", "100 samples",
-              "1000 samples", "cert/100");
+  std::printf("%-26s %6s %10s %11s %12s %12s %10s %12s %10s\n", "mesh", "faces", "verdict", "certified", "100 samples",
+              "1000 samples", "cert/100", "fastest", "fast/100");
   nlohmann::json rows = nlohmann::json::array();
   for (const BenchModel& bm : models) {
     if (ctx.cancel->requested()) return;
     if (!a.only.empty() && bm.label.find(a.only) == std::string::npos) continue;
     const Net net = bench_net(bm.mesh, ctx);
+    if (!a.save_nets.empty()) {
+      fs::create_directories(a.save_nets);
+      write_net_file((fs::path(a.save_nets) / (bm.label + "-" + std::to_string(net.num_faces()) + ".json")).string(), net);
+    }
     const CertifyOptions co;
     const ArticulatedNet an = articulated_net_for(net, co);
-    auto time_it = [&](auto&& fn) {
+    // Median and fastest CPU ms over the repeats (the fastest is the least disturbed by other
+    // processes on a shared machine).
+    auto time_it = [&](auto&& fn, double& fastest) {
       std::vector<double> t;
       for (int r = 0; r < a.repeats; ++r) {
         const double c0 = thread_cpu_seconds();
         fn();
         t.push_back(1e3 * (thread_cpu_seconds() - c0));
       }
+      fastest = *std::min_element(t.begin(), t.end());
       return percentile(t, 0.5);
     };
     PathVerdict v;
-    const double cert = time_it([&] { v = certify_path(net, an, FoldPath::Linear, co).verdict; });
-    const double s100 = time_it([&] { sample_path(net, an, FoldPath::Linear, 100, co); });
-    const double s1000 = time_it([&] { sample_path(net, an, FoldPath::Linear, 1000, co); });
-    std::printf("%-26s %6d %10s %11.2f %12.2f %12.2f %10.2f\n", bm.label.c_str(), net.num_faces(), to_string(v.status),
-                cert, s100, s1000, cert / s100);
+    double cert_min = 0, s100_min = 0, s1000_min = 0;
+    const double cert = time_it([&] { v = certify_path(net, an, FoldPath::Linear, co).verdict; }, cert_min);
+    const double s100 = time_it([&] { sample_path(net, an, FoldPath::Linear, 100, co); }, s100_min);
+    const double s1000 = time_it([&] { sample_path(net, an, FoldPath::Linear, 1000, co); }, s1000_min);
+    std::printf("%-26s %6d %10s %11.2f %12.2f %12.2f %10.2f %10.2f %10.2f\n", bm.label.c_str(), net.num_faces(),
+                to_string(v.status), cert, s100, s1000, cert / s100, cert_min, cert_min / s100_min);
     std::fflush(stdout);
     rows.push_back({{"mesh", bm.label}, {"faces", net.num_faces()}, {"verdict", to_string(v.status)},
                     {"certified_ms", cert}, {"sampled_100_ms", s100}, {"sampled_1000_ms", s1000},
+                    {"certified_fastest_ms", cert_min}, {"sampled_100_fastest_ms", s100_min},
+                    {"sampled_1000_fastest_ms", s1000_min},
                     {"intervals", v.intervals}});
   }
   if (!a.json_out.empty()) write_file_atomic(a.json_out, nlohmann::json{{"check", rows}}.dump(2) + "\n");
@@ -202,6 +216,7 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   auto* c = bench->add_subcommand("check", "Certified check vs dense sampling on the same nets");
   c->add_option("--repeats", a->repeats, "Timed repeats per figure")->capture_default_str();
   c->add_option("--only", a->only, "Only meshes whose label contains this");
+  c->add_option("--save-nets", a->save_nets, "Also write the measured nets into this folder (re-check them with foldkit check)");
   c->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");
   c->add_option("--json", a->json_out, "Also write the figures as JSON here");
   c->callback([a, &ctx] { bench_check(*a, ctx); });

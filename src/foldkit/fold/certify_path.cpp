@@ -542,6 +542,7 @@ class Certifier {
     const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
     const double min_step = 1.0 / 4096;
     double t = 0, step = 0.5;
+    int hold = 0;  // successes to wait after a failure before trying a longer step again
     std::vector<int> candidates;
     while (t < 1 && !done()) {
       if (o_.cancel && o_.cancel->cancelled()) {
@@ -558,6 +559,7 @@ class Certifier {
       // At the shortest step every candidate is taken, however many (the list must be complete).
       if (!broad_phase(0.5 * (t1 - t), t1, candidates, step > min_step ? limit : static_cast<size_t>(-1))) {
         step *= 0.5;
+        hold = 4;
         continue;
       }
       certify(t, t1, candidates);
@@ -565,7 +567,10 @@ class Certifier {
         stop_now_ = true;
         return;
       }
-      if (candidates.size() * 4 < limit) step = std::min(0.5, 2 * step);
+      // Grow only after a run of easy intervals: doubling straight after a failure would fail
+      // again and waste a broad phase every other step.
+      if (hold > 0) --hold;
+      else if (candidates.size() * 4 < limit) step = std::min(0.5, 2 * step);
       t = t1;
     }
   }
