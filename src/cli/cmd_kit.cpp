@@ -180,7 +180,11 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
   std::printf("%s (%d pages; print %d sheets in all, see its last page)\n", r.kit_pdf_path.c_str(),
               r.kit_pdf_pages, r.sheets_to_print);
   std::printf("%s (%.1f s)\n", r.report_path.c_str(), r.seconds);
-  if (!r.all_made) ctx.exit_code = kBadInput;
+  // Ctrl-C: the models not finished are reported as cancelled, the kit as interrupted.
+  if (ctx.cancel && ctx.cancel->requested())
+    ctx.exit_code = kInterrupted;
+  else if (!r.all_made)
+    ctx.exit_code = kBadInput;
 }
 
 CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
