@@ -17,7 +17,8 @@ namespace {
 struct ApptArgs {
   std::string model, params, unit = "mm", path = "linear";
   int nets = 40, plans = 10, population = 400, generations = -1;
-  int learn_unfolders = 8, learn_iterations = 10;
+  int learn_unfolders = 8, learn_iterations = 10, jobs = 0;
+  std::string motion_check = "certified";
   double learn_time = 120, plan_time = 10, resolution = PlanOptions{}.resolution_rad;
   std::uint64_t seed = 1;
   bool json = false;
@@ -45,7 +46,10 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
   cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")->capture_default_str();
   cmd->add_option("--plan-time-limit", a->plan_time, "Time limit per plan (s); timeouts count at the limit")->capture_default_str();
-  cmd->add_option("--resolution", a->resolution, "Motion-validation step (rad)")->capture_default_str();
+  cmd->add_option("--motion-check", a->motion_check, "Planner motion validator: certified (every segment proven free) or sampled")
+      ->check(CLI::IsMember({"certified", "sampled"}))->capture_default_str();
+  cmd->add_option("--resolution", a->resolution, "Sampled motion check: step (rad)")->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->callback([a, &ctx]() {
@@ -58,6 +62,8 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
     o.genetic.generations = a->generations;
     o.plan.time_limit_s = a->plan_time;
     o.plan.resolution_rad = a->resolution;
+    o.plan.motion_check = motion_check_from_string(a->motion_check);
+    o.genetic.threads = a->jobs;
     o.cancel = ctx.cancel;
     std::string params_source = a->params;
     if (!a->params.empty()) {
@@ -71,6 +77,7 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
       lo.genetic = o.genetic;
       lo.seed = a->seed;
       lo.cancel = ctx.cancel;
+      lo.threads = a->jobs;
       const LearnResult lr = learn_unfolder(mesh, lo, stderr_progress(ctx));
       o.optimised = lr.full.best_params;
       params_source = std::string("learned here (") + to_string(lr.full.status) + ", " +
@@ -81,13 +88,14 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
     for (double t : o.optimised.target) target.push_back(t);
     nlohmann::json j = {{"model", a->model}, {"faces", mesh.num_faces()}, {"dof", r.dof}, {"seed", a->seed},
                         {"nets", a->nets}, {"plans", a->plans}, {"plan_time_limit_s", a->plan_time},
+                        {"motion_check", a->motion_check},
                         {"params", params_source}, {"target", target}, {"arbitrary", row_json(r.arbitrary)},
                         {"optimised", row_json(r.optimised)}, {"speedup", r.speedup}};
     if (a->json) {
       std::cout << j.dump(2) << "\n";
     } else {
-      std::printf("APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect, limit %.1f s per plan\n",
-                  mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->plan_time);
+      std::printf("APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect (%s motion check), limit %.1f s per plan\n",
+                  mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->motion_check.c_str(), a->plan_time);
       std::printf("| model | DoF | arbitrary APPT (s) | optimised APPT (s) | speed-up |\n|---|---|---|---|---|\n");
       std::printf("| %s | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), r.dof,
                   r.arbitrary.appt_s, r.optimised.appt_s, r.speedup);

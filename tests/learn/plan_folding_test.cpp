@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "foldkit/fold/certify_path.hpp"
+#include "foldkit/fold/certify_segment.hpp"
 #include "foldkit/learn/configuration_checker.hpp"
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/spanning_tree.hpp"
@@ -81,6 +82,41 @@ TEST(PlanFolding, RrtConnectFindsAValidatedPath) {
   const ConfigurationChecker c(net);
   for (const auto& k : r.keyframes) EXPECT_FALSE(c.collides(k.data()));
   for (size_t i = 0; i < 3; ++i) EXPECT_NEAR(r.keyframes.back()[i], c.folded()[i], 1e-9);
+}
+
+// Non-linear nets of the cube planned with the certified motion check: every segment of the
+// returned path is certified again and free at 200 samples of the planner's state check.
+TEST(PlanFolding, CertifiedPlansAreFreeBetweenKeyframes) {
+  const TriangleMesh m = testing_models::shared_model("classic/cube.off");
+  const MeshTopology topo = build_topology(m);
+  int planned = 0;
+  for (std::uint64_t seed = 1; seed <= 40 && planned < 2; ++seed) {
+    SpanningTreeOptions so;
+    so.kind = TreeKind::Random;
+    so.seed = seed;
+    const Net net = build_net(m, topo, spanning_tree(m, topo, so));
+    const ConfigurationChecker c(net);
+    if (c.flat_overlaps() || certify_path(net, FoldPath::Linear).verdict.status == PathVerdict::Status::Free) continue;
+    PlanOptions o;
+    o.time_limit_s = 20;
+    o.seed = seed;
+    const PlanResult r = plan_folding(net, o);
+    if (r.status != PlanResult::Status::Planned) continue;
+    ++planned;
+    EXPECT_TRUE(r.note.empty()) << r.note;
+    const SegmentCertifier sc(net);
+    for (size_t i = 0; i + 1 < r.keyframes.size(); ++i) {
+      const auto& a = r.keyframes[i];
+      const auto& b = r.keyframes[i + 1];
+      EXPECT_EQ(sc.certify(a.data(), b.data()).status, SegmentVerdict::Status::Free);
+      std::vector<double> q(a.size());
+      for (int k = 0; k <= 200; ++k) {
+        for (size_t j = 0; j < q.size(); ++j) q[j] = a[j] + (b[j] - a[j]) * k / 200.0;
+        EXPECT_FALSE(c.collides(q.data())) << "seed " << seed << " segment " << i << " sample " << k;
+      }
+    }
+  }
+  EXPECT_EQ(planned, 2);
 }
 
 TEST(PlanFolding, OverlappingNetIsRejected) {

@@ -12,14 +12,72 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+
+#include <ompl/base/MotionValidator.h>
 
 #include "foldkit/error.hpp"
+#include "foldkit/fold/certify_path.hpp"
+#include "foldkit/fold/certify_segment.hpp"
 #include "foldkit/learn/configuration_checker.hpp"
 
 namespace foldkit {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+
+namespace {
+
+// OMPL motion validator that proves each straight segment in angle space free (a planner that
+// only samples segments can return a path that passes through a thin collision).
+class CertifiedMotionValidator : public ob::MotionValidator {
+ public:
+  CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const SegmentCertifier& certifier,
+                           std::atomic<std::int64_t>& tests, std::atomic<std::int64_t>& segments,
+                           std::atomic<std::int64_t>& unknown)
+      : ob::MotionValidator(si), certifier_(certifier), tests_(tests), segments_(segments), unknown_(unknown) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    return check(s1, s2).status == SegmentVerdict::Status::Free;
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const SegmentVerdict v = check(s1, s2);
+    if (v.status == SegmentVerdict::Status::Free) return true;
+    // Everything before v.s is proven free; step back a little from where the check stopped.
+    last_valid.second = std::max(0.0, v.s * 0.99);
+    if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+    return false;
+  }
+
+ private:
+  SegmentVerdict check(const ob::State* s1, const ob::State* s2) const {
+    const SegmentVerdict v = certifier_.certify(s1->as<ob::RealVectorStateSpace::StateType>()->values,
+                                                s2->as<ob::RealVectorStateSpace::StateType>()->values);
+    tests_.fetch_add(v.pair_tests, std::memory_order_relaxed);
+    segments_.fetch_add(1, std::memory_order_relaxed);
+    if (v.status == SegmentVerdict::Status::Unknown) unknown_.fetch_add(1, std::memory_order_relaxed);
+    if (v.status == SegmentVerdict::Status::Free) ++valid_;
+    else ++invalid_;
+    return v;
+  }
+  const SegmentCertifier& certifier_;
+  std::atomic<std::int64_t>& tests_;
+  std::atomic<std::int64_t>& segments_;
+  std::atomic<std::int64_t>& unknown_;
+};
+
+}  // namespace
+
+const char* to_string(PlanOptions::MotionCheck m) {
+  return m == PlanOptions::MotionCheck::Certified ? "certified" : "sampled";
+}
+
+PlanOptions::MotionCheck motion_check_from_string(const std::string& s) {
+  if (s == "certified") return PlanOptions::MotionCheck::Certified;
+  if (s == "sampled") return PlanOptions::MotionCheck::Sampled;
+  throw UsageError("motion check must be 'certified' or 'sampled', not '" + s + "'");
+}
 
 const char* to_string(PlanResult::Status s) {
   switch (s) {
@@ -67,6 +125,16 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
   });
   const double extent = space->getMaximumExtent();
   ss.getSpaceInformation()->setStateValidityCheckingResolution(std::min(0.5, o.resolution_rad / extent));
+  std::optional<SegmentCertifier> certifier;
+  std::atomic<std::int64_t> segment_tests{0}, segments{0}, unknown{0};
+  if (o.motion_check == PlanOptions::MotionCheck::Certified) {
+    SegmentCertifyOptions so;
+    so.shrink_relative = o.shrink_relative;
+    so.max_pair_tests = o.max_segment_tests;
+    certifier.emplace(net, so);
+    const auto si0 = ss.getSpaceInformation();
+    si0->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si0, *certifier, segment_tests, segments, unknown));
+  }
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < n; ++i) {
     start[i] = 0.0;
@@ -79,7 +147,17 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
 
   const auto t0 = Clock::now();
   bool straight = false;
-  if (o.try_straight_line) straight = si->checkMotion(start.get(), goal.get());
+  if (o.try_straight_line) {
+    // The straight line from flat to folded is the linear path: with the certified motion check
+    // it is decided by the path certifier (milliseconds, certify_path.hpp), unless a target angle
+    // had to be clamped into the bounds (then the line is not the linear path).
+    bool clamped = false;
+    for (int i = 0; i < n; ++i) clamped = clamped || goal[i] != goal_q[i];
+    if (certifier && !clamped)
+      straight = certify_path(net, FoldPath::Linear).verdict.status == PathVerdict::Status::Free;
+    else
+      straight = si->checkMotion(start.get(), goal.get());
+  }
   std::vector<std::vector<double>> frames;
   auto state_values = [n](const ob::State* s) {
     const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -120,7 +198,9 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
     }
   }
   res.keyframes = std::move(frames);
-  res.validity_checks = checks->load();
+  res.validity_checks = certifier ? segment_tests.load() : checks->load();
+  res.segments_checked = segments.load();
+  res.segments_unknown = unknown.load();
   res.foldability = res.solved() && res.plan_seconds > 0 ? std::min(1.0, res.check_seconds / res.plan_seconds) : 0.0;
   if (res.status == PlanResult::Status::StraightLine) res.foldability = 1.0;
   return res;

@@ -5,8 +5,10 @@
 //
 // The straight line (the linear path) is tried first with the motion validator; when it is
 // valid the plan is that line and T_plan = T_check, so f* = 1. Otherwise RRTConnect plans.
-// Motion validation is OMPL's discrete validator: configurations sampled along each segment at
-// `resolution_rad` (L2 in angle space) — a sampled check, not a certificate.
+// Motion validation is certified by default: every straight segment between two configurations
+// is proven collision-free by SegmentCertifier (fold/certify_segment.hpp), so a returned plan is
+// free everywhere, not only at samples. MotionCheck::Sampled keeps OMPL's discrete validator
+// (configurations every `resolution_rad`, L2 in angle space) for comparison — not a proof.
 #pragma once
 
 #include <cstdint>
@@ -19,8 +21,11 @@
 namespace foldkit {
 
 struct PlanOptions {
+  enum class MotionCheck { Certified, Sampled };
+  MotionCheck motion_check = MotionCheck::Certified;
   double time_limit_s = 10;       // planner time per plan
-  double resolution_rad = 0.01;   // motion-validation step (L2 norm over hinge angles)
+  double resolution_rad = 0.01;   // Sampled: motion-validation step (L2 norm over hinge angles)
+  std::int64_t max_segment_tests = 2'000'000;  // Certified: a segment needing more is rejected
   double shrink_relative = 1e-4;  // face shrink (configuration_checker.hpp)
   double bound_margin_rad = 0.01; // hinges move within [-π + m, π - m]
   bool try_straight_line = true;
@@ -38,11 +43,14 @@ struct PlanResult {
   double plan_seconds = 0;    // T_plan: straight-line attempt + planner
   double check_seconds = 0;   // T_check: validating the returned path once
   double foldability = 0;     // f* = T_check / T_plan (0 when no path)
-  std::int64_t validity_checks = 0;
+  std::int64_t validity_checks = 0;  // state checks (Sampled) or segment pair tests (Certified)
+  std::int64_t segments_checked = 0, segments_unknown = 0;  // Certified: motions, and those over budget
   std::string note;
   bool solved() const { return status == Status::StraightLine || status == Status::Planned; }
 };
 const char* to_string(PlanResult::Status s);
+const char* to_string(PlanOptions::MotionCheck m);
+PlanOptions::MotionCheck motion_check_from_string(const std::string& s);  // "certified" | "sampled"
 
 PlanResult plan_folding(const Net& net, const PlanOptions& options = {});
 

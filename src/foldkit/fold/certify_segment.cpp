@@ -1,0 +1,221 @@
+#include "foldkit/fold/certify_segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace foldkit {
+
+namespace {
+
+// Great-circle helpers, as in certify_path.cpp's wedge test (kept separate on purpose: that
+// file's internals are not an interface).
+double angle_between(Vec3 u, Vec3 v) { return std::atan2(norm(cross(u, v)), dot(u, v)); }
+
+double point_arc_distance(Vec3 p, Vec3 u, Vec3 w) {
+  const Vec3 n = cross(u, w);
+  const double nn = norm(n);
+  if (nn > 1e-15) {
+    const Vec3 nh = (1.0 / nn) * n;
+    const Vec3 q = p - dot(p, nh) * nh;
+    if (dot(cross(u, q), nh) >= 0 && dot(cross(q, w), nh) >= 0 && norm(q) > 0)
+      return std::atan2(std::abs(dot(p, nh)), norm(q));
+  }
+  return std::min(angle_between(p, u), angle_between(p, w));
+}
+
+bool on_arc(Vec3 x, Vec3 u, Vec3 w, Vec3 n) { return dot(cross(u, x), n) >= 0 && dot(cross(x, w), n) >= 0; }
+
+// Angular gap between two arcs shorter than pi (0 when they cross).
+double arc_gap(Vec3 u1, Vec3 w1, Vec3 u2, Vec3 w2) {
+  const Vec3 n1 = cross(u1, w1), n2 = cross(u2, w2);
+  const Vec3 d = cross(n1, n2);
+  const double dn = norm(d);
+  if (dn > 1e-15) {
+    const Vec3 x = (1.0 / dn) * d;
+    if ((on_arc(x, u1, w1, n1) && on_arc(x, u2, w2, n2)) || (on_arc(-x, u1, w1, n1) && on_arc(-x, u2, w2, n2)))
+      return 0.0;
+  }
+  return std::min({point_arc_distance(u1, u2, w2), point_arc_distance(w1, u2, w2), point_arc_distance(u2, u1, w1),
+                   point_arc_distance(w2, u1, w1)});
+}
+
+Vec3 towards(Vec3 u, Vec3 w, double eps) {
+  const Vec3 perp = w - dot(u, w) * u;
+  const double pn = norm(perp);
+  if (pn <= 0) return u;
+  return std::cos(eps) * u + (std::sin(eps) / pn) * perp;
+}
+
+// Corner arc of triangle t at corner k, shortened by eps at both ends (at most a quarter).
+void corner_arc(const Triangle3& t, int k, double eps, Vec3& u, Vec3& w) {
+  u = normalized(t[(k + 1) % 3] - t[k]);
+  w = normalized(t[(k + 2) % 3] - t[k]);
+  const double e = std::min(eps, 0.25 * angle_between(u, w));
+  const Vec3 u2 = towards(u, w, e), w2 = towards(w, u, e);
+  u = u2;
+  w = w2;
+}
+
+Vec3 rotate(const Rigid& m, Vec3 p) {
+  return {m.R[0] * p.x + m.R[1] * p.y + m.R[2] * p.z, m.R[3] * p.x + m.R[4] * p.y + m.R[5] * p.z,
+          m.R[6] * p.x + m.R[7] * p.y + m.R[8] * p.z};
+}
+
+}  // namespace
+
+const char* to_string(SegmentVerdict::Status s) {
+  switch (s) {
+    case SegmentVerdict::Status::Free: return "free";
+    case SegmentVerdict::Status::Collides: return "collides";
+    case SegmentVerdict::Status::Unknown: return "unknown";
+  }
+  return "?";
+}
+
+SegmentCertifier::SegmentCertifier(const Net& net, const SegmentCertifyOptions& o)
+    : o_(o), an_(make_articulated_net(net, 0.0)) {
+  const double shrink_mm = o.shrink_relative * an_.size;
+  an_ = make_articulated_net(net, shrink_mm);
+  tol_ = o.contact_tolerance_relative * an_.size;
+  const int n = an_.num_faces;
+  hinge_of_face_.assign(n, -1);
+  for (int f = 0; f < n; ++f)
+    if (an_.parent[f] >= 0) {
+      hinge_of_face_[f] = static_cast<int>(hinge_face_.size());
+      hinge_face_.push_back(f);
+    }
+  centre_.resize(n);
+  radius_.resize(n);
+  for (int f = 0; f < n; ++f) {
+    const Triangle3& t = an_.shrunk[f];
+    centre_[f] = (1.0 / 3.0) * (t[0] + t[1] + t[2]);
+    radius_[f] = std::max({norm(t[0] - centre_[f]), norm(t[1] - centre_[f]), norm(t[2] - centre_[f])});
+  }
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b) {
+      if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
+      Pair p{a, b, an_.lca(a, b)};
+      for (int i = 0; i < 3 && p.shared_vertex < 0; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (an_.net_vertex[a][i] == an_.net_vertex[b][j]) {
+            // Every hinge between a and b turns about an axis through this vertex.
+            p.shared_vertex = i;
+            const Vec3 va = an_.rest[a][i], vb = an_.rest[b][j];
+            for (int k = 0; k < 3; ++k) {
+              p.lever_a = std::max(p.lever_a, norm(an_.rest[a][k] - va));
+              p.lever_b = std::max(p.lever_b, norm(an_.rest[b][k] - vb));
+            }
+            // A shrunk face lies inside its corner sector narrowed by asin(shrink / r) (r the
+            // farthest corner), so arcs narrowed that much and disjoint prove the pair apart.
+            const double eps = 0.999 * std::asin(std::min(1.0, shrink_mm / std::max(p.lever_a, p.lever_b)));
+            corner_arc(an_.rest[a], i, eps, p.ua, p.wa);
+            corner_arc(an_.rest[b], j, eps, p.ub, p.wb);
+            break;
+          }
+      pairs_.push_back(p);
+    }
+}
+
+void SegmentCertifier::pose(const double* q0, const double* dq, double s, std::vector<Rigid>& rigid,
+                            std::vector<Triangle3>& out) const {
+  an_.pose_with(
+      [&](int f) {
+        const int h = hinge_of_face_[f];
+        return q0[h] + s * dq[h] - an_.theta[f];
+      },
+      rigid);
+  out.resize(an_.num_faces);
+  for (int f = 0; f < an_.num_faces; ++f) out[f] = transform(rigid[f], an_.shrunk[f]);
+}
+
+SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) const {
+  SegmentVerdict v;
+  const int n = an_.num_faces, h = num_hinges();
+  thread_local std::vector<double> dq, W, U, proven;
+  thread_local std::vector<Triangle3> tri;
+  thread_local std::vector<Rigid> rigid;
+  dq.resize(h);
+  for (int i = 0; i < h; ++i) dq[i] = q1[i] - q0[i];
+  // W(f): summed hinge rates from the root down to f; U(f): the same weighted by chain length.
+  W.assign(n, 0);
+  U.assign(n, 0);
+  for (int f : an_.order) {
+    const int p = an_.parent[f];
+    if (p < 0) continue;
+    const double w = std::abs(dq[hinge_of_face_[f]]);
+    W[f] = W[p] + w;
+    U[f] = U[p] + w * an_.chain_length[f];
+  }
+  auto speed = [&](const Pair& p) {
+    auto one = [&](int x, double lever) {
+      const double dw = W[x] - W[p.c];
+      double s = (an_.chain_length[x] + an_.reach[x]) * dw - (U[x] - U[p.c]);
+      if (p.shared_vertex >= 0) s = std::min(s, lever * dw);
+      return std::max(0.0, s);
+    };
+    return one(p.a, p.lever_a) + one(p.b, p.lever_b);
+  };
+  std::vector<double> rate(pairs_.size()), turn(pairs_.size());
+  for (size_t i = 0; i < pairs_.size(); ++i) {
+    const Pair& p = pairs_[i];
+    rate[i] = speed(p);
+    turn[i] = (W[p.a] - W[p.c]) + (W[p.b] - W[p.c]);  // bound on how fast directions from V turn
+  }
+
+  constexpr double kDone = std::numeric_limits<double>::infinity();
+  proven.assign(pairs_.size(), 0.0);
+  double s = 0, previous = 0;
+  while (true) {
+    pose(q0, dq.data(), s, rigid, tri);
+    ++v.steps;
+    // Test every pair whose proof ends before s + window (early re-tests are sound) so that
+    // pairs expiring at nearly the same time share one pose.
+    const double window = 0.5 * (s - previous);
+    double next = kDone;
+    for (size_t i = 0; i < pairs_.size(); ++i) {
+      if (proven[i] <= s + window) {
+        const Pair& p = pairs_[i];
+        if (p.shared_vertex >= 0) {
+          const double gap = arc_gap(rotate(rigid[p.a], p.ua), rotate(rigid[p.a], p.wa), rotate(rigid[p.b], p.ub),
+                                     rotate(rigid[p.b], p.wb));
+          if (gap > 1e-9) {
+            proven[i] = turn[i] > 0 ? s + (gap - 0.5e-9) / turn[i] : kDone;
+            next = std::min(next, proven[i]);
+            continue;
+          }
+        }
+        // Bounding spheres first; the triangle distance only when they are close.
+        const Vec3 ca = (1.0 / 3.0) * (tri[p.a][0] + tri[p.a][1] + tri[p.a][2]);
+        const Vec3 cb = (1.0 / 3.0) * (tri[p.b][0] + tri[p.b][1] + tri[p.b][2]);
+        double d = norm(ca - cb) - radius_[p.a] - radius_[p.b];
+        if (d <= std::max(tol_, 0.25 * (radius_[p.a] + radius_[p.b]))) {
+          d = triangle_distance(tri[p.a], tri[p.b]);
+          ++v.pair_tests;
+        }
+        if (d <= tol_) {
+          v.status = SegmentVerdict::Status::Collides;
+          v.s = s;
+          v.face_a = p.a;
+          v.face_b = p.b;
+          return v;
+        }
+        proven[i] = rate[i] > 0 ? s + (d - 0.5 * tol_) / rate[i] : kDone;
+      }
+      next = std::min(next, proven[i]);
+    }
+    if (next >= 1.0) break;
+    if (v.pair_tests + v.steps > o_.max_pair_tests) {
+      v.status = SegmentVerdict::Status::Unknown;
+      v.s = s;
+      return v;
+    }
+    previous = s;
+    s = next;
+  }
+  v.status = SegmentVerdict::Status::Free;
+  v.s = 1;
+  return v;
+}
+
+}  // namespace foldkit
