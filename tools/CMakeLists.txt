@@ -4,7 +4,7 @@
 # code (implicit organ shapes meshed and remeshed with CGAL; polyhedra built from their vertices).
 file(GLOB make_examples_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_examples/*.cpp)
 add_executable(make_examples ${make_examples_sources})
-target_link_libraries(make_examples PRIVATE foldkit_io CGAL::CGAL PkgConfig::CAIRO)
+target_link_libraries(make_examples PRIVATE foldkit_mesh foldkit_io CGAL::CGAL PkgConfig::CAIRO)
 target_include_directories(make_examples PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The kit tests regenerate the examples and compare them with the committed files.

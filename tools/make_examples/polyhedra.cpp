@@ -10,6 +10,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "foldkit/mesh/shape_generators.hpp"
+
 namespace foldkit::examples {
 
 namespace {
@@ -180,7 +182,9 @@ std::vector<NamedMesh> geometry_solids() {
   return {{"tetrahedron", tetrahedron()}, {"cube", cube()},
           {"octahedron", octahedron()},   {"icosahedron", icosahedron()},
           {"dodecahedron", dodecahedron()}, {"l-shape", l_shape()},
-          {"star", star()}};
+          {"star", star()},
+          // Benchmark stand-ins for the paper's Moneybox-48 and Fish-96 (docs/benchmarks.md).
+          {"moneybox-48", make_slotted_box()}, {"fish-96", make_fish()}};
 }
 
 }  // namespace foldkit::examples

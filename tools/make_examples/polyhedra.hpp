@@ -1,5 +1,6 @@
 // The geometry kit: the five platonic solids (triangulated), the founding paper's L-shape
-// (three cubes in an L, 28 triangles) and its star (a stellated octahedron, 24 triangles).
+// (three cubes in an L, 28 triangles), its star (a stellated octahedron, 24 triangles) and
+// stand-ins for its moneybox (a 48-face box with a coin slot) and fish (96 faces).
 #pragma once
 
 #include <string>
