@@ -35,11 +35,14 @@ void extend(View& v, const std::vector<Triangle3>& tris) {
     }
 }
 
-// One scale for all steps (the bounds of every pose), so the steps compare.
+// One scale for all steps (the bounds of every pose), so the steps compare; each pose centred
+// in its own cell (with one centre for all, a folded model sat in a corner of its cell).
 void draw_pose(cairo_t* cr, const View& v, const std::vector<Triangle3>& tris, double x, double y, double w, double h) {
   if (tris.empty() || v.maxx <= v.minx) return;
   const double s = std::min(w / (v.maxx - v.minx), h / std::max(v.maxy - v.miny, 1e-9)) * 0.9;
-  const double cx = x + w / 2, cy = y + h / 2, mx = (v.minx + v.maxx) / 2, my = (v.miny + v.maxy) / 2;
+  View own{v.d, v.right, v.up};
+  extend(own, tris);
+  const double cx = x + w / 2, cy = y + h / 2, mx = (own.minx + own.maxx) / 2, my = (own.miny + own.maxy) / 2;
   std::vector<std::pair<double, int>> order;
   for (int i = 0; i < static_cast<int>(tris.size()); ++i)
     order.push_back({dot(tris[i][0] + tris[i][1] + tris[i][2], v.d) / 3, i});
