@@ -504,7 +504,9 @@ class Certifier {
     int ax = 0;
     for (int k = 1; k < 3; ++k)
       if (hi_c[k] - lo_c[k] > hi_c[ax] - lo_c[ax]) ax = k;
-    const int ay = (ax + 1) % 3, az = (ax + 2) % 3;
+    // Test the next widest axis first: it rejects more of the pairs that overlap along ax.
+    int ay = (ax + 1) % 3, az = (ax + 2) % 3;
+    if (hi_c[az] - lo_c[az] > hi_c[ay] - lo_c[ay]) std::swap(ay, az);
     // Copied in sweep order with the sweep axis first: the inner loop reads memory in order.
     sweep_.resize(n_);
     for (int f = 0; f < n_; ++f) {
