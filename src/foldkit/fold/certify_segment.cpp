@@ -1,5 +1,7 @@
 #include "foldkit/fold/certify_segment.hpp"
 
+#include "foldkit/fold/corner_arcs.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,55 +9,6 @@
 namespace foldkit {
 
 namespace {
-
-// Great-circle helpers, as in certify_path.cpp's wedge test (kept separate on purpose: that
-// file's internals are not an interface).
-double angle_between(Vec3 u, Vec3 v) { return std::atan2(norm(cross(u, v)), dot(u, v)); }
-
-double point_arc_distance(Vec3 p, Vec3 u, Vec3 w) {
-  const Vec3 n = cross(u, w);
-  const double nn = norm(n);
-  if (nn > 1e-15) {
-    const Vec3 nh = (1.0 / nn) * n;
-    const Vec3 q = p - dot(p, nh) * nh;
-    if (dot(cross(u, q), nh) >= 0 && dot(cross(q, w), nh) >= 0 && norm(q) > 0)
-      return std::atan2(std::abs(dot(p, nh)), norm(q));
-  }
-  return std::min(angle_between(p, u), angle_between(p, w));
-}
-
-bool on_arc(Vec3 x, Vec3 u, Vec3 w, Vec3 n) { return dot(cross(u, x), n) >= 0 && dot(cross(x, w), n) >= 0; }
-
-// Angular gap between two arcs shorter than pi (0 when they cross).
-double arc_gap(Vec3 u1, Vec3 w1, Vec3 u2, Vec3 w2) {
-  const Vec3 n1 = cross(u1, w1), n2 = cross(u2, w2);
-  const Vec3 d = cross(n1, n2);
-  const double dn = norm(d);
-  if (dn > 1e-15) {
-    const Vec3 x = (1.0 / dn) * d;
-    if ((on_arc(x, u1, w1, n1) && on_arc(x, u2, w2, n2)) || (on_arc(-x, u1, w1, n1) && on_arc(-x, u2, w2, n2)))
-      return 0.0;
-  }
-  return std::min({point_arc_distance(u1, u2, w2), point_arc_distance(w1, u2, w2), point_arc_distance(u2, u1, w1),
-                   point_arc_distance(w2, u1, w1)});
-}
-
-Vec3 towards(Vec3 u, Vec3 w, double eps) {
-  const Vec3 perp = w - dot(u, w) * u;
-  const double pn = norm(perp);
-  if (pn <= 0) return u;
-  return std::cos(eps) * u + (std::sin(eps) / pn) * perp;
-}
-
-// Corner arc of triangle t at corner k, shortened by eps at both ends (at most a quarter).
-void corner_arc(const Triangle3& t, int k, double eps, Vec3& u, Vec3& w) {
-  u = normalized(t[(k + 1) % 3] - t[k]);
-  w = normalized(t[(k + 2) % 3] - t[k]);
-  const double e = std::min(eps, 0.25 * angle_between(u, w));
-  const Vec3 u2 = towards(u, w, e), w2 = towards(w, u, e);
-  u = u2;
-  w = w2;
-}
 
 Vec3 rotate(const Rigid& m, Vec3 p) {
   return {m.R[0] * p.x + m.R[1] * p.y + m.R[2] * p.z, m.R[3] * p.x + m.R[4] * p.y + m.R[5] * p.z,
