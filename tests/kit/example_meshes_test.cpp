@@ -147,7 +147,7 @@ TEST(ExampleMeshes, RegenerateIdentically) {
         << relative << " differs from what tools/make_examples generates";
     ++compared;
   }
-  EXPECT_EQ(compared, 13);
+  EXPECT_EQ(compared, 15);  // 6 organs, 9 solids (incl. the moneybox-48 and fish-96 benchmark models)
   fs::remove_all(out);
 }
 #endif
