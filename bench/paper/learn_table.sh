@@ -5,7 +5,11 @@
 # PART a: L-shape (seeds 1-3), moneybox-48 (seeds 1-2), bunny-128 without transfer (seed 1).
 # PART b: bunny-64 (seed 1, writes bunny-64.params.json), bunny-128 --init with those
 #         parameters, bunny-128 --transfer-from-faces 64 (seed 1).
-# The two parts run side by side on a 2-core machine.
+# PART c: bunny-128 --transfer-from-faces 64 and without transfer, seed 2.
+# PART d: bunny-128 --init (bunny-64 seed-1 parameters) seed 2, then bunny-64 seed 2.
+# PART e: bunny-128 --init with the bunny-64 seed-2 parameters, seed 1.
+# PART f: bunny-128 without transfer, seed 2 (the end of part c, run on its own).
+# Parts a and b run side by side on a 2-core machine, then c and d, then e.
 set -eu
 BUILD=${1:?build dir}
 OUT=${2:?output dir}
@@ -31,6 +35,16 @@ if [ "$PART" = a ]; then
   for s in 1 2 3; do run l-shape-s$s 120 $s "$ROOT/examples/geometry/l-shape.off"; done
   for s in 1 2; do run moneybox-48-s$s 240 $s "$ROOT/examples/geometry/moneybox-48.off"; done
   run bunny-128-s1 420 1 "$MODELS/paper/bunny-128.off"
+elif [ "$PART" = c ]; then
+  run bunny-128-transfer64-s2 420 2 "$MODELS/paper/bunny-128.off" --transfer-from-faces 64
+  run bunny-128-s2 420 2 "$MODELS/paper/bunny-128.off"
+elif [ "$PART" = d ]; then
+  run bunny-128-init64-s2 420 2 "$MODELS/paper/bunny-128.off" --init "$OUT/bunny-64-s1.params.json"
+  run bunny-64-s2 300 2 "$OUT/bunny-64.off"
+elif [ "$PART" = f ]; then
+  run bunny-128-s2 420 2 "$MODELS/paper/bunny-128.off"
+elif [ "$PART" = e ]; then
+  run bunny-128-init64s2-s1 420 1 "$MODELS/paper/bunny-128.off" --init "$OUT/bunny-64-s2.params.json"
 else
   run bunny-64-s1 300 1 "$OUT/bunny-64.off"
   run bunny-128-init64-s1 420 1 "$MODELS/paper/bunny-128.off" --init "$OUT/bunny-64-s1.params.json"
