@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "foldkit/net/net_file.hpp"
 
@@ -36,7 +37,16 @@ CliRun run(const std::string& args) {
 
 std::string model(const std::string& rel) { return std::string(FOLDKIT_SHARED_MODELS) + "/" + rel; }
 std::string example(const std::string& rel) { return std::string(FOLDKIT_SOURCE_DIR) + "/examples/" + rel; }
-std::string tmp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+// A folder of this process's own: test processes run in parallel (and other builds' suites may
+// run at the same time on the same machine), and fixed names in the shared temp dir collide.
+std::string tmp(const std::string& name) {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/foldkit-cli-" + std::to_string(::getpid());
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir + "/" + name;
+}
 
 TEST(NetCommand, WritesANetThatCheckReads) {
   const std::string net = tmp("octa.net.json");
