@@ -33,11 +33,26 @@ namespace {
 class CertifiedMotionValidator : public ob::MotionValidator {
  public:
   CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const SegmentCertifier& certifier,
-                           std::atomic<std::int64_t>& tests, std::atomic<std::int64_t>& segments,
-                           std::atomic<std::int64_t>& unknown)
-      : ob::MotionValidator(si), certifier_(certifier), tests_(tests), segments_(segments), unknown_(unknown) {}
+                           const ConfigurationChecker& states, std::atomic<std::int64_t>& tests,
+                           std::atomic<std::int64_t>& segments, std::atomic<std::int64_t>& unknown)
+      : ob::MotionValidator(si), certifier_(certifier), states_(states), tests_(tests), segments_(segments),
+        unknown_(unknown) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    // Most motions RRTConnect tries collide: a few state checks in bisection order (the end
+    // first) reject those cheaply — a sampled collision is a real one — and only motions that
+    // pass them are certified.
+    const double* a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+    thread_local std::vector<double> q;
+    q.resize(certifier_.num_hinges());
+    for (const double s : {1.0, 0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875}) {
+      for (size_t i = 0; i < q.size(); ++i) q[i] = a[i] + s * (b[i] - a[i]);
+      if (states_.collides(q.data())) {
+        ++invalid_;
+        return false;
+      }
+    }
     return check(s1, s2).status == SegmentVerdict::Status::Free;
   }
 
@@ -62,6 +77,7 @@ class CertifiedMotionValidator : public ob::MotionValidator {
     return v;
   }
   const SegmentCertifier& certifier_;
+  const ConfigurationChecker& states_;
   std::atomic<std::int64_t>& tests_;
   std::atomic<std::int64_t>& segments_;
   std::atomic<std::int64_t>& unknown_;
@@ -133,7 +149,8 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
     so.max_pair_tests = o.max_segment_tests;
     certifier.emplace(net, so);
     const auto si0 = ss.getSpaceInformation();
-    si0->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si0, *certifier, segment_tests, segments, unknown));
+    si0->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si0, *certifier, checker, segment_tests, segments,
+                                                                       unknown));
   }
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < n; ++i) {
