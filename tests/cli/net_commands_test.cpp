@@ -20,8 +20,19 @@ struct CliRun {
   std::string out, err;
 };
 
+// A folder of this process's own: test processes run in parallel (and other builds' suites may
+// run at the same time on the same machine), and fixed names in the shared temp dir collide.
+std::string tmp(const std::string& name) {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/foldkit-cli-" + std::to_string(::getpid());
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir + "/" + name;
+}
+
 CliRun run(const std::string& args) {
-  const std::string err_path = ::testing::TempDir() + "/stderr.txt";
+  const std::string err_path = tmp("stderr.txt");
   const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_path;
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -37,17 +48,6 @@ CliRun run(const std::string& args) {
 
 std::string model(const std::string& rel) { return std::string(FOLDKIT_SHARED_MODELS) + "/" + rel; }
 std::string example(const std::string& rel) { return std::string(FOLDKIT_SOURCE_DIR) + "/examples/" + rel; }
-// A folder of this process's own: test processes run in parallel (and other builds' suites may
-// run at the same time on the same machine), and fixed names in the shared temp dir collide.
-std::string tmp(const std::string& name) {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/foldkit-cli-" + std::to_string(::getpid());
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir + "/" + name;
-}
-
 TEST(NetCommand, WritesANetThatCheckReads) {
   const std::string net = tmp("octa.net.json");
   const CliRun r = run("net " + example("geometry/octahedron.off") + " --tree bfs -o " + net);
