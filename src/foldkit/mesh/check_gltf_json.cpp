@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foldkit/error.hpp"
+#include "foldkit/io/json_nesting.hpp"
 
 namespace foldkit {
 
@@ -13,24 +14,7 @@ using json = nlohmann::json;
 constexpr int kMaxNesting = 128;  // real glTF nests < 10 deep
 
 // Bracket depth outside strings, so neither parser recurses into a pathological document.
-void check_nesting(const std::string& s, const std::string& where) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxNesting)
-        throw InputError(where, "JSON nested deeper than " + std::to_string(kMaxNesting) + " levels");
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-}
+void check_nesting(const std::string& s, const std::string& where) { check_json_nesting(s, where, kMaxNesting); }
 
 class Checker {
  public:
