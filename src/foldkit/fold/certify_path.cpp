@@ -486,14 +486,7 @@ class Certifier {
     int hold = 0;  // successes to wait after a failure before trying a longer step again
     std::vector<int> candidates;
     while (t < 1 && !done()) {
-      if (o_.cancel && o_.cancel->cancelled()) {
-        set_unknown("cancelled", -1, -1, t);
-        return;
-      }
-      if (++intervals_ > o_.max_intervals) {
-        set_unknown("interval limit reached", -1, -1, t);
-        return;
-      }
+      if (!take_interval(t, true)) return;
       const double t1 = std::min(1.0, t + step);
       prepare(t, t1);
       candidates.clear();
@@ -554,16 +547,24 @@ class Certifier {
   // Certifies the still-open `pairs` on [t0,t1] (only their faces and ancestors are posed).
   void interval(double t0, double t1, const std::vector<int>& pairs) {
     if (done()) return;
-    if (o_.cancel && (intervals_ & 63) == 0 && o_.cancel->cancelled()) {
-      set_unknown("cancelled", -1, -1, t0);
-      return;
-    }
-    if (++intervals_ > o_.max_intervals) {
-      set_unknown("interval limit reached", -1, -1, t0);
-      return;
-    }
+    // Deep in the bisection intervals are cheap: poll the cancel token every 64th only.
+    if (!take_interval(t0, (intervals_ & 63) == 0)) return;
     prepare(t0, t1, &pairs);
     certify(t0, t1, pairs);
+  }
+
+  // Counts one more interval starting at t; false (verdict Unknown) when the check is
+  // cancelled (polled only if `poll_cancel`) or the interval budget is spent.
+  bool take_interval(double t, bool poll_cancel) {
+    if (poll_cancel && o_.cancel && o_.cancel->cancelled()) {
+      set_unknown("cancelled", -1, -1, t);
+      return false;
+    }
+    if (++intervals_ > o_.max_intervals) {
+      set_unknown("interval limit reached", -1, -1, t);
+      return false;
+    }
+    return true;
   }
 
   void set_unknown(const char* why, int a, int b, double t) {
