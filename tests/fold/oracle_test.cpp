@@ -12,6 +12,7 @@
 #include "foldkit/mesh/prepare_mesh.hpp"
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/spanning_tree.hpp"
+#include "sanitizer_build.hpp"
 #include "test_meshes.hpp"
 
 namespace foldkit {
@@ -137,9 +138,12 @@ std::vector<TriangleMesh> oracle_meshes() {
 TEST(Oracle, CertifiedFreeNetsNeverCollideUnderDenseExactSampling) {
   int nets = 0, free_nets = 0, oracle_checked = 0, disagreements = 0, agree_collide = 0, conservative = 0;
   const int samples = 240;
+  // 4000 nets take 25 s in a release build and 5 minutes under ASan+UBSan; there 1120 nets
+  // (still over 400 certified free) run the same certifier and oracle code.
+  const std::uint64_t seeds = test::kSanitizerBuild ? 30 : 120;
   for (const TriangleMesh& mesh : oracle_meshes()) {
     const MeshTopology topo = build_topology(mesh);
-    for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
       for (TreeKind kind : {TreeKind::Random, TreeKind::SteepestEdge, TreeKind::DepthFirst}) {
         if (kind == TreeKind::DepthFirst && seed > 10) continue;
         SpanningTreeOptions so{kind, seed, static_cast<int>(seed % mesh.num_faces())};
