@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -40,11 +39,24 @@ std::vector<SvgPath> paths_of_group(const std::string& svg, const std::string& i
   const auto end = svg.find("</g>", at);
   const std::string body = svg.substr(at, end - at);
   std::vector<SvgPath> out;
-  const std::regex element("<path([^>]*)/>"), attr("([a-z-]+)=\"([^\"]*)\"");
-  for (std::sregex_iterator it(body.begin(), body.end(), element), e; it != e; ++it) {
+  // Scanned by hand, not with std::regex: libstdc++'s regex recurses once per character, so
+  // "<path([^>]*)/>" over a long d attribute overflowed the stack (found by the ASan build).
+  const auto npos = std::string::npos;
+  for (auto start = body.find("<path"); start != npos; start = body.find("<path", start + 1)) {
+    const auto gt = body.find('>', start);
+    if (gt == npos) break;
+    if (body[gt - 1] != '/') continue;  // only self-closing <path .../> elements
     SvgPath p;
-    const std::string a = (*it)[1];
-    for (std::sregex_iterator jt(a.begin(), a.end(), attr); jt != e; ++jt) p.attrs[(*jt)[1]] = (*jt)[2];
+    const std::string a = body.substr(start + 5, gt - 1 - (start + 5));
+    // name="value" pairs; the name is the run of [a-z-] before ="
+    for (auto eq = a.find("=\""); eq != npos; eq = a.find("=\"", eq)) {
+      auto name = eq;
+      while (name > 0 && ((a[name - 1] >= 'a' && a[name - 1] <= 'z') || a[name - 1] == '-')) --name;
+      const auto close = a.find('"', eq + 2);
+      if (close == npos) break;
+      if (name < eq) p.attrs[a.substr(name, eq - name)] = a.substr(eq + 2, close - eq - 2);
+      eq = close + 1;
+    }
     std::istringstream d(p.attrs["d"]);
     std::string tok;
     char cmd = 0;
