@@ -31,6 +31,12 @@ if(UMOCKDEV_RUN)
     COMMAND ${UMOCKDEV_RUN} -d ${fake_cameo3} -- $<TARGET_FILE:foldkit> cut ${two_pieces} --device usb:cameo4)
   set_tests_properties(plotter.cut_missing_model_umockdev PROPERTIES
     PASS_REGULAR_EXPRESSION "no cameo4 found on USB; found: Silhouette Cameo 3 at 001:002" TIMEOUT 60)
+  # Sanitizer build (scripts/test-sanitizers.sh): umockdev-run preloads its library ahead of the
+  # ASan runtime, and ASan's log_path segfaults under that preload, so these two keep sanitizer
+  # reports on stderr, where a report fails them even though the pass regex ignores exit codes.
+  set_tests_properties(plotter.plotters_command_umockdev plotter.cut_missing_model_umockdev PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=verify_asan_link_order=0:detect_leaks=1:exitcode=66"
+    FAIL_REGULAR_EXPRESSION "Sanitizer|runtime error:")
 else()
   foreach(name plotters_command_umockdev cut_missing_model_umockdev)
     add_test(NAME plotter.${name} COMMAND sh -c "echo 'SKIP: umockdev-run not installed'; exit 77")
