@@ -236,11 +236,6 @@ class Certifier {
     lin += v;
     quad += (theta_sum_[f] - theta_sum_[anc]) * relative_speed(f, anc);
   }
-  double taylor_displacement(int f, int anc, const Triangle3& posed, double h) const {
-    double lin = 0, quad = 0;
-    taylor_terms(f, anc, posed, lin, quad);
-    return lin * h + quad * h * h;
-  }
 
   // Speed bound of face f's points relative to ancestor `anc` within r of the midpoint:
   // sum over hinges j in (anc, f] of rate_j * (distance of f's corners from axis j at the
@@ -337,10 +332,11 @@ class Certifier {
     const double c = d - tol_;
     safe = reach(0, v, c);
     if (rates_constant_) {
-      const Triangle3 pa = transform(world_[p.a], an_.rest[p.a]), pb = transform(world_[p.b], an_.rest[p.b]);
+      // Velocities at the corners of the triangles measured (the shrunk ones for pairs that
+      // touch at the end): the fastest point of a triangle is a corner.
       double va = 0, aa = 0, vb = 0, ab = 0;
-      taylor_terms(p.a, p.c, pa, va, aa);
-      taylor_terms(p.b, p.c, pb, vb, ab);
+      taylor_terms(p.a, p.c, wa, va, aa);
+      taylor_terms(p.b, p.c, wb, vb, ab);
       safe = std::max(safe, std::min(taylor_reach_, reach(aa + ab, va + vb, c)));
     }
     if (safe > h) return Outcome::Free;
@@ -376,41 +372,76 @@ class Certifier {
     colliding_.insert(std::upper_bound(colliding_.begin(), colliding_.end(), key(p.a, p.b)), key(p.a, p.b));
   }
 
-  // The pair table entry of faces a and b, classified once per check (-1: never tested).
-  // Open addressing with linear probing: the broad phase looks pairs up millions of times.
-  int pair_index(int a, int b) {
-    if (a > b) std::swap(a, b);
-    const std::uint64_t k = key(a, b) + 1;  // 0 marks an empty slot
-    if (slot_key_.empty() || 2 * (pairs_.size() + 1) > slot_key_.size()) grow_pair_slots();
-    const size_t mask = slot_key_.size() - 1;
-    size_t i = static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & mask;
-    while (slot_key_[i] != 0) {
-      if (slot_key_[i] == k) return pairs_[slot_index_[i]].skip ? -1 : slot_index_[i];
+  // The pair table: every pair the broad phase has met, classified once per check. Open
+  // addressing with linear probing; a slot holds what the broad phase needs (how long the pair
+  // is proven apart, whether it counts towards the candidate limit) so that a lookup touches
+  // one cache line. Hinge neighbours and pairs across pieces are filtered before any lookup.
+  struct Slot {
+    std::uint64_t key = 0;   // pair key + 1, 0 when empty
+    float safe_until = 0;    // PairEntry::safe_until rounded down; +inf: never collides
+    std::int32_t info = -1;  // (index into pairs_) * 2 + (1 if a General pair), -1 if never tested
+  };
+
+  struct PairEntry {
+    Pair p;
+    double safe_until = -1;  // proven apart from the interval where it was tested up to here
+    size_t slot = 0;         // its slot in slots_
+  };
+
+  static size_t slot_of(std::uint64_t k, size_t mask) {
+    return static_cast<size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+  }
+
+  // Rounded towards -inf: the broad phase may skip a pair only when it is really proven apart.
+  static float float_below(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+  }
+
+  // The slot of pair (a, b) with key k (= key(a, b) + 1), inserted and classified if new.
+  const Slot& find_or_insert(std::uint64_t k, int a, int b) {
+    if (2 * (slots_used_ + 1) > slots_.size()) grow_pair_slots();
+    const size_t mask = slots_.size() - 1;
+    size_t i = slot_of(k, mask);
+    while (slots_[i].key != 0) {
+      if (slots_[i].key == k) return slots_[i];
       i = (i + 1) & mask;
     }
-    slot_key_[i] = k;
-    slot_index_[i] = static_cast<int>(pairs_.size());
+    Slot& s = slots_[i];
+    s.key = k;
+    ++slots_used_;
     PairEntry e;
-    e.skip = !classify(a, b, e.p);
+    if (!classify(a, b, e.p)) {
+      s.safe_until = std::numeric_limits<float>::infinity();
+      return s;
+    }
+    e.slot = i;
+    s.safe_until = float_below(e.safe_until);
+    s.info = static_cast<std::int32_t>(2 * pairs_.size() + (e.p.kind == PairKind::General ? 1 : 0));
     pairs_.push_back(e);
-    return e.skip ? -1 : slot_index_[i];
+    return s;
+  }
+
+  void set_safe_until(PairEntry& e, double t) {
+    if (t <= e.safe_until) return;
+    e.safe_until = t;
+    slots_[e.slot].safe_until = float_below(t);
   }
 
   void grow_pair_slots() {
-    size_t size = std::max<size_t>(1024, 2 * slot_key_.size());
-    while (size < 4 * (pairs_.size() + 1)) size *= 2;
-    std::vector<std::uint64_t> keys(size, 0);
-    std::vector<int> index(size, -1);
+    size_t size = std::max<size_t>(1024, 2 * slots_.size());
+    while (size < 4 * (slots_used_ + 1)) size *= 2;
+    std::vector<Slot> grown(size);
     const size_t mask = size - 1;
-    for (size_t j = 0; j < slot_key_.size(); ++j) {
-      if (slot_key_[j] == 0) continue;
-      size_t i = static_cast<size_t>((slot_key_[j] * 0x9E3779B97F4A7C15ull) >> 20) & mask;
-      while (keys[i] != 0) i = (i + 1) & mask;
-      keys[i] = slot_key_[j];
-      index[i] = slot_index_[j];
+    for (const Slot& s : slots_) {
+      if (s.key == 0) continue;
+      size_t i = slot_of(s.key, mask);
+      while (grown[i].key != 0) i = (i + 1) & mask;
+      grown[i] = s;
+      if (s.info >= 0) pairs_[static_cast<size_t>(s.info >> 1)].slot = i;
     }
-    slot_key_.swap(keys);
-    slot_index_.swap(index);
+    slots_.swap(grown);
   }
 
   // Broad phase over all faces on [t0,t1] (h = half its length): boxes inflated by each face's
@@ -421,17 +452,42 @@ class Certifier {
     double lo_c[3] = {kInfinity, kInfinity, kInfinity}, hi_c[3] = {-kInfinity, -kInfinity, -kInfinity};
     for (int f = 0; f < n_; ++f) {
       const Triangle3 t = transform(world_[f], an_.rest[f]);
-      const int root = an_.order.empty() ? f : piece_root_[f];
-      const double move = rates_constant_ ? std::min(speed_[f] * h, taylor_displacement(f, root, t, h)) : speed_[f] * h;
-      const double r = move + tol_ + margin_;
-      auto lo = [&](double a, double b, double c) { return static_cast<float>(std::min({a, b, c}) - r); };
-      auto hi = [&](double a, double b, double c) { return static_cast<float>(std::max({a, b, c}) + r); };
-      // Boxes are floats for a cache-friendly sweep: pad by far more than float rounding.
-      const float pad = static_cast<float>(1e-6 * an_.size);
+      const double chain = speed_[f] * h;
+      double lo[3] = {kInfinity, kInfinity, kInfinity}, hi[3] = {-kInfinity, -kInfinity, -kInfinity};
+      if (rates_constant_) {
+        // Swept along each axis corner by corner: a corner's coordinate stays within |v_k| h +
+        // quad h^2 of its midpoint value (v its exact velocity, quad the acceleration term of
+        // the Taylor bound), and within the chain bound. A rigid motion keeps every point of
+        // the face a fixed blend of its corners, so the corners' hull holds the whole face.
+        const int root = piece_root_[f];
+        const Vec3 w = omega_[f] - omega_[root], c = v0_[f] - v0_[root];
+        const double quad = (theta_sum_[f] - theta_sum_[root]) * relative_speed(f, root) * h * h;
+        for (const Vec3& q : t) {
+          const Vec3 v = cross(w, q) + c;
+          const double d[3] = {std::min(chain, std::abs(v.x) * h + quad), std::min(chain, std::abs(v.y) * h + quad),
+                               std::min(chain, std::abs(v.z) * h + quad)};
+          const double x[3] = {q.x, q.y, q.z};
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], x[k] - d[k]);
+            hi[k] = std::max(hi[k], x[k] + d[k]);
+          }
+        }
+      } else {
+        for (const Vec3& q : t) {
+          const double x[3] = {q.x, q.y, q.z};
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], x[k] - chain);
+            hi[k] = std::max(hi[k], x[k] + chain);
+          }
+        }
+      }
+      const double r = tol_ + margin_;
       BoxF& B = boxes_[f];
-      B.lo[0] = lo(t[0].x, t[1].x, t[2].x) - pad, B.hi[0] = hi(t[0].x, t[1].x, t[2].x) + pad;
-      B.lo[1] = lo(t[0].y, t[1].y, t[2].y) - pad, B.hi[1] = hi(t[0].y, t[1].y, t[2].y) + pad;
-      B.lo[2] = lo(t[0].z, t[1].z, t[2].z) - pad, B.hi[2] = hi(t[0].z, t[1].z, t[2].z) + pad;
+      for (int k = 0; k < 3; ++k) {
+        // Floats for a cache-friendly sweep, rounded outwards so no box shrinks.
+        B.lo[k] = float_below(lo[k] - r);
+        B.hi[k] = -float_below(-(hi[k] + r));
+      }
       for (int k = 0; k < 3; ++k) {
         const double c = 0.5 * (B.lo[k] + B.hi[k]);
         lo_c[k] = std::min(lo_c[k], c);
@@ -453,7 +509,24 @@ class Certifier {
       sweep_[f] = {B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f};
     }
     std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
+    // Box overlaps go through a short queue: each one's table slot is prefetched when it is
+    // found and looked up a few overlaps later, so the cache misses of the (large) pair table
+    // overlap with the sweep instead of stalling it.
+    if (slots_.empty()) grow_pair_slots();
     size_t general = 0;
+    constexpr int kQueue = 8;
+    struct Queued { std::uint64_t k; int a, b; };
+    Queued queue[kQueue];
+    int queued = 0, next = 0;
+    // False when the candidate limit is exceeded.
+    auto look_up = [&](const Queued& q) {
+      const Slot& s = find_or_insert(q.k, q.a, q.b);
+      if (static_cast<double>(s.safe_until) >= t1 || already_colliding(q.a, q.b)) return true;
+      out.push_back(s.info >> 1);
+      // Faces around shared mesh vertices are candidates at every scale: only the other
+      // pairs tell whether a smaller interval would prune better.
+      return (s.info & 1) == 0 || ++general <= limit;
+    };
     for (int i = 0; i < n_; ++i) {
       const SweepBox& A = sweep_[i];
       const int a = A.face;
@@ -464,23 +537,28 @@ class Certifier {
         const int b = B.face;
         // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
         if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
-        const int idx = pair_index(a, b);
-        if (idx < 0) continue;
-        const PairEntry& e = pairs_[idx];
-        if (e.safe_until >= t1 || already_colliding(a, b)) continue;
-        out.push_back(idx);
-        // Faces around shared mesh vertices are candidates at every scale: only the other
-        // pairs tell whether a smaller interval would prune better.
-        if (e.p.kind == PairKind::General && ++general > limit) return false;
+        const Queued q{key(a, b) + 1, a, b};
+        __builtin_prefetch(&slots_[slot_of(q.k, slots_.size() - 1)]);
+        if (queued < kQueue) {
+          queue[queued++] = q;
+          continue;
+        }
+        if (!look_up(queue[next])) return false;
+        queue[next] = q;
+        next = (next + 1) % kQueue;
       }
     }
+    for (int k = 0; k < queued; ++k)
+      if (!look_up(queue[(next + k) % kQueue])) return false;
     return true;
   }
 
   // The whole path, left to right, in intervals whose length adapts to how many candidate
   // pairs the broad phase finds: halve it when there are too many, double it again when few.
   void sweep_path() {
-    const size_t limit = static_cast<size_t>(4) * static_cast<size_t>(n_) + 64;
+    // About one general candidate per face: measured over the bench check nets (1/2, 1, 2 and
+    // 4 per face), fewer makes too many broad phases on big nets, more too deep a bisection.
+    const size_t limit = static_cast<size_t>(n_) + 64;
     const double min_step = 1.0 / 4096;
     double t = 0, step = 0.5;
     int hold = 0;  // successes to wait after a failure before trying a longer step again
@@ -519,7 +597,7 @@ class Certifier {
       if (e.safe_until >= t1 || already_colliding(e.p.a, e.p.b)) continue;
       double safe = 0;
       switch (test(e.p, h, safe)) {
-        case Outcome::Free: e.safe_until = std::max(e.safe_until, tm + safe); break;
+        case Outcome::Free: set_safe_until(e, tm + safe); break;
         case Outcome::Open: open.push_back(i); break;
         case Outcome::Collides:
           record(e.p, tm);
@@ -593,14 +671,9 @@ class Certifier {
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
   struct BoxF { float lo[3], hi[3]; };
-  struct PairEntry {
-    Pair p;
-    double safe_until = -1;  // proven apart from the interval where it was tested up to here
-    bool skip = false;       // never collide (other piece, hinge neighbours)
-  };
   std::vector<PairEntry> pairs_;
-  std::vector<std::uint64_t> slot_key_;  // pair key + 1, 0 when empty
-  std::vector<int> slot_index_;          // index into pairs_
+  std::vector<Slot> slots_;
+  size_t slots_used_ = 0;
   double taylor_reach_ = 0;  // how far past the midpoint the joint rates stay constant
   std::vector<BoxF> boxes_;
   struct SweepBox { float x0, x1, y0, y1, z0, z1; int face; };

@@ -19,6 +19,9 @@ bool triangles_intersect(const Triangle3& a, const Triangle3& b);
 
 // Euclidean distance between two closed triangles (0 when they intersect).
 double triangle_distance(const Triangle3& a, const Triangle3& b);
+// The same by brute force (an intersection test, then all 6 corner-face and 9 edge-edge
+// distances): slower, kept as the fast one's reference in tests.
+double triangle_distance_reference(const Triangle3& a, const Triangle3& b);
 
 // Closest-point helpers (Ericson, Real-Time Collision Detection, 5.1.5 and 5.1.9).
 double point_triangle_squared_distance(Vec3 p, const Triangle3& t);
