@@ -206,7 +206,13 @@ TEST_F(CutCommand, InterruptLiftsTheToolAndParks) {
   const std::string record = (dir_ / "got.gpgl").string(), progress = (dir_ / "p.json").string();
   const std::string cmd = "sh -c '" + std::string(FOLDKIT_BINARY) + " cut " + test::data("layout/hexagon-grid.layout.json") +
                           " --device mock:delay-ms=150,record=" + record + " --resume-file " + progress +
-                          " >/dev/null 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid; echo $?'";
+                          " >/dev/null 2>&1 & pid=$!; "
+                          // Interrupt only once the cut is under way (its progress file is written
+                          // after the first chunk): a fixed sleep raced a slow start (sanitizer
+                          // build), and a background job ignores SIGINT until main installs its
+                          // handler.
+                          "i=0; while [ ! -s " + progress + " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; "
+                          "kill -INT $pid; wait $pid; echo $?'";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_TRUE(p);
   char buf[64] = {0};
