@@ -258,7 +258,7 @@ class Certifier {
 
   // Largest r with a r^2 + b r <= c (a, b >= 0, c > 0): how far from the midpoint a distance
   // c is proven to last under a quadratic displacement bound.
-  static double reach(double a, double b, double c) {
+  static double proven_radius(double a, double b, double c) {
     if (c <= 0) return 0;
     const double disc = b * b + 4 * a * c;
     const double den = b + std::sqrt(disc);
@@ -308,10 +308,10 @@ class Certifier {
       const double gap = arc_gap(u1, w1, u2, w2) - 1e-12;
       if (gap <= 0) return Outcome::Collides;
       const double omega = (theta_sum_[p.a] - theta_sum_[p.c]) + (theta_sum_[p.b] - theta_sum_[p.c]);
-      safe = reach(0, omega, gap);
+      safe = proven_radius(0, omega, gap);
       if (rates_constant_) {
         // Relative rotation angle within r of the midpoint: |w_rel(tm)| r + Theta^2 r^2 / 2.
-        safe = std::max(safe, std::min(taylor_reach_, reach(0.5 * omega * omega, norm(omega_[p.a] - omega_[p.b]), gap)));
+        safe = std::max(safe, std::min(taylor_reach_, proven_radius(0.5 * omega * omega, norm(omega_[p.a] - omega_[p.b]), gap)));
       }
       return safe > h ? Outcome::Free : Outcome::Open;
     }
@@ -320,7 +320,7 @@ class Certifier {
     const double centres = norm(world_[p.a].apply(centre_[p.a]) - world_[p.b].apply(centre_[p.b]));
     const double sphere_gap = centres - radius_[p.a] - radius_[p.b] - margin_ - tol_;
     if (sphere_gap > v * h) {
-      safe = reach(0, v, sphere_gap);
+      safe = proven_radius(0, v, sphere_gap);
       return Outcome::Free;
     }
     const auto& ta = p.kind == PairKind::TouchAtEnd ? an_.shrunk[p.a] : an_.rest[p.a];
@@ -330,20 +330,20 @@ class Certifier {
     const double d = triangle_distance(wa, wb) - margin_;
     if (d <= tol_) return Outcome::Collides;
     const double c = d - tol_;
-    safe = reach(0, v, c);
+    safe = proven_radius(0, v, c);
     if (rates_constant_) {
       // Velocities at the corners of the triangles measured (the shrunk ones for pairs that
       // touch at the end): the fastest point of a triangle is a corner.
       double va = 0, aa = 0, vb = 0, ab = 0;
       taylor_terms(p.a, p.c, wa, va, aa);
       taylor_terms(p.b, p.c, wb, vb, ab);
-      safe = std::max(safe, std::min(taylor_reach_, reach(aa + ab, va + vb, c)));
+      safe = std::max(safe, std::min(taylor_reach_, proven_radius(aa + ab, va + vb, c)));
     }
     if (safe > h) return Outcome::Free;
     // The chain bound is loose for faces far apart in the tree; bound each hinge's lever arm
     // by the face's actual distance from that hinge's axis instead.
     double lb = 0, la = 0;
-    if (lever_speed(p.a, p.c, lb, la) && lever_speed(p.b, p.c, lb, la)) safe = std::max(safe, reach(la, lb, c));
+    if (lever_speed(p.a, p.c, lb, la) && lever_speed(p.b, p.c, lb, la)) safe = std::max(safe, proven_radius(la, lb, c));
     return safe > h ? Outcome::Free : Outcome::Open;
   }
 
