@@ -149,22 +149,11 @@ bool segment_closest_points(Vec3 p, Vec3 a, Vec3 q, Vec3 b, Vec3& sep, Vec3& x, 
   if (t < 0 || std::isnan(t)) t = 0;
   else if (t > 1) t = 1;
   const double u = (t * ab - bd) / bb;
-  if (u <= 0 || std::isnan(u)) {
-    y = q;
-    t = ad / aa;
-    if (t <= 0 || std::isnan(t)) {
-      x = p;
-      sep = q - p;
-    } else if (t >= 1) {
-      x = p + a;
-      sep = q - x;
-    } else {
-      x = p + t * a;
-      sep = cross(a, cross(d, a));
-    }
-  } else if (u >= 1) {
-    y = q + b;
-    t = (ab + ad) / aa;
+  if (u <= 0 || std::isnan(u) || u >= 1) {
+    // The closest point of b is one of its ends; x is the point of a closest to that end.
+    const bool far_end = u >= 1;
+    y = far_end ? q + b : q;
+    t = (far_end ? ab + ad : ad) / aa;
     if (t <= 0 || std::isnan(t)) {
       x = p;
       sep = y - p;
@@ -173,8 +162,7 @@ bool segment_closest_points(Vec3 p, Vec3 a, Vec3 q, Vec3 b, Vec3& sep, Vec3& x, 
       sep = y - x;
     } else {
       x = p + t * a;
-      d = y - p;
-      sep = cross(a, cross(d, a));
+      sep = cross(a, cross(y - p, a));
     }
   } else {
     y = q + u * b;
