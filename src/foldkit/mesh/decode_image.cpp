@@ -77,17 +77,24 @@ void jpeg_scan_limit(j_common_ptr cinfo) {
   }
 }
 
-// Plain C state only between setjmp and longjmp: no C++ object is constructed there, so
-// jumping out skips no destructor.
-bool decode_jpeg_raw(const std::string& bytes, const ImageLimits& lim, std::vector<std::uint8_t>& rgba, int& w,
-                     int& h, char* message, std::size_t message_size) {
-  jpeg_decompress_struct cinfo;
-  JpegError err;
-  jpeg_progress_mgr progress;
+// libjpeg's fatal errors become a longjmp to err.jump (set by the caller), its warnings quiet.
+void attach_error_manager(jpeg_decompress_struct& cinfo, JpegError& err) {
   cinfo.err = jpeg_std_error(&err.mgr);
   err.mgr.error_exit = &jpeg_fail;
   err.mgr.emit_message = &jpeg_quiet;
   err.message[0] = 0;
+}
+
+// Decodes into `rgba`, already sized for the w x h image that jpeg_size read (and the caller
+// checked against the limits); a header that now says otherwise is an error, before any row
+// is written. Plain C state only between setjmp and longjmp: no C++ object is constructed
+// there, so jumping out skips no destructor.
+bool decode_jpeg_raw(const std::string& bytes, std::vector<std::uint8_t>& rgba, int w, int h, char* message,
+                     std::size_t message_size) {
+  jpeg_decompress_struct cinfo;
+  JpegError err;
+  jpeg_progress_mgr progress;
+  attach_error_manager(cinfo, err);
   if (setjmp(err.jump)) {
     std::snprintf(message, message_size, "%s", err.message);
     jpeg_destroy_decompress(&cinfo);
@@ -99,12 +106,9 @@ bool decode_jpeg_raw(const std::string& bytes, const ImageLimits& lim, std::vect
   cinfo.progress = &progress;
   jpeg_mem_src(&cinfo, reinterpret_cast<const unsigned char*>(bytes.data()), static_cast<unsigned long>(bytes.size()));
   jpeg_read_header(&cinfo, TRUE);
-  w = static_cast<int>(cinfo.image_width);
-  h = static_cast<int>(cinfo.image_height);
-  if (w <= 0 || h <= 0 || w > lim.max_side || h > lim.max_side ||
-      static_cast<double>(w) * h > lim.max_pixels) {
+  if (static_cast<int>(cinfo.image_width) != w || static_cast<int>(cinfo.image_height) != h) {
+    std::snprintf(message, message_size, "its size changed");
     jpeg_destroy_decompress(&cinfo);
-    message[0] = 0;  // the caller reports the size
     return false;
   }
   cinfo.out_color_space = JCS_EXT_RGBA;  // libjpeg-turbo converts grey, YCbCr and CMYK
@@ -129,10 +133,7 @@ bool decode_jpeg_raw(const std::string& bytes, const ImageLimits& lim, std::vect
 bool jpeg_size(const std::string& bytes, int& w, int& h, char* message, std::size_t message_size) {
   jpeg_decompress_struct cinfo;
   JpegError err;
-  cinfo.err = jpeg_std_error(&err.mgr);
-  err.mgr.error_exit = &jpeg_fail;
-  err.mgr.emit_message = &jpeg_quiet;
-  err.message[0] = 0;
+  attach_error_manager(cinfo, err);
   if (setjmp(err.jump)) {
     std::snprintf(message, message_size, "%s", err.message);
     jpeg_destroy_decompress(&cinfo);
@@ -154,10 +155,11 @@ DecodedImage decode_jpeg(const std::string& bytes, const std::string& where, con
   check_size(w, h, "JPEG", where, lim);
   DecodedImage out;
   out.mime = "image/jpeg";
+  out.width = w;
+  out.height = h;
   out.rgba.assign(static_cast<std::size_t>(w) * h * 4, 0);
-  if (!decode_jpeg_raw(bytes, lim, out.rgba, out.width, out.height, message, sizeof message))
+  if (!decode_jpeg_raw(bytes, out.rgba, w, h, message, sizeof message))
     throw InputError(where, std::string("corrupt JPEG image: ") + message);
-  if (out.width != w || out.height != h) throw InputError(where, "corrupt JPEG image: its size changed");
   return out;
 }
 
