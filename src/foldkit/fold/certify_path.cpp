@@ -37,8 +37,6 @@ class Certifier {
     needed_.assign(n_, 0);
     omega_.resize(n_);
     v0_.resize(n_);
-    piece_root_.resize(n_);
-    for (int f : an.order) piece_root_[f] = an.parent[f] < 0 ? f : piece_root_[an.parent[f]];
     if (path == FoldPath::Uniform && an.max_abs_theta > 0) {
       for (int f = 0; f < n_; ++f)
         if (an.parent[f] >= 0) stop_times_.push_back(std::abs(an.theta[f]) / an.max_abs_theta);
@@ -459,9 +457,9 @@ class Certifier {
         // quad h^2 of its midpoint value (v its exact velocity, quad the acceleration term of
         // the Taylor bound), and within the chain bound. A rigid motion keeps every point of
         // the face a fixed blend of its corners, so the corners' hull holds the whole face.
-        const int root = piece_root_[f];
-        const Vec3 w = omega_[f] - omega_[root], c = v0_[f] - v0_[root];
-        const double quad = (theta_sum_[f] - theta_sum_[root]) * relative_speed(f, root) * h * h;
+        // Twists, rate sums and speed bounds are relative to the piece's root, which stays fixed.
+        const Vec3 w = omega_[f], c = v0_[f];
+        const double quad = theta_sum_[f] * speed_[f] * h * h;
         for (const Vec3& q : t) {
           const Vec3 v = cross(w, q) + c;
           const double d[3] = {std::min(chain, std::abs(v.x) * h + quad), std::min(chain, std::abs(v.y) * h + quad),
@@ -662,7 +660,6 @@ class Certifier {
   std::vector<Rigid> world_;
   std::vector<Vec3> axis_point_, axis_dir_;  // posed hinge axes of the current interval
   std::vector<Vec3> omega_, v0_;             // twist of each face relative to its root, at the midpoint
-  std::vector<int> piece_root_;
   std::vector<double> stop_times_;           // uniform path: when each hinge stops (sorted)
   bool rates_constant_ = true;
   std::vector<std::uint32_t> needed_;  // faces posed in the current interval (== epoch_)
