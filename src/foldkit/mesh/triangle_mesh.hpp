@@ -51,6 +51,11 @@ struct TriangleMesh {
   // Empty, or one entry per face (with face_texture): the texture coordinates of the corners,
   // in the order of `faces` (unused where face_texture is -1).
   std::vector<FaceUv> face_uvs;
+  // Empty, or one entry per face: index into `group_names`, the named part of the file the face
+  // came from (a glTF node or mesh name, an OBJ object/group name). Parts without a name in the
+  // file are connected components only (see select_part.hpp).
+  std::vector<int> face_group;
+  std::vector<std::string> group_names;
   // What loading and later stages noticed but did not refuse (a broken texture, UVs dropped).
   std::vector<std::string> warnings;
   std::string name;  // model name (file stem) for titles and reports
