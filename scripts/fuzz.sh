@@ -2,9 +2,12 @@
 # Builds the libFuzzer targets (tests/fuzz) in a separate clang build (build-fuzz, with ASan and
 # UBSan), seeds their corpora and runs each for a bounded time, then prints executions and the
 # result per target. Usage: scripts/fuzz.sh [seconds-per-target] [target...]
-#   targets: obj polygon gltf net layout kit gpgl (default: all)
+#   targets: obj polygon gltf draco meshopt net layout kit gpgl (default: all)
+#   FOLDKIT_FUZZ_RUNS=N stops each target after N executions (or the time, whichever is first);
+#   FOLDKIT_FUZZ_MAX_LEN caps the input size (default 65536).
 # Seeds: meshes from ../shared/models, nets/layouts generated from examples/ by build/src/foldkit
-# (if built), kit files from templates/kits, GPGL jobs from tests/data/plotter, and every
+# (if built), kit files from templates/kits, GPGL jobs from tests/data/plotter, Draco and meshopt
+# payloads (and their GLBs, for gltf) written by make_compressed_seeds from the real encoders, and every
 # regression input in tests/data/fuzz-regressions/. Crash inputs land in build-fuzz/crashes/;
 # once fixed, copy them to tests/data/fuzz-regressions/ with the extension of their parser
 # (.obj .off .ply .stl .gltf .glb for the mesh loaders, .net.json, .layout.json, .toml, .gpgl)
@@ -14,7 +17,9 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${FOLDKIT_FUZZ_BUILD:-$ROOT/build-fuzz}
 SECONDS_PER_TARGET=${1:-60}
 shift || true
-TARGETS=${*:-obj polygon gltf net layout kit gpgl}
+TARGETS=${*:-obj polygon gltf draco meshopt net layout kit gpgl}
+RUNS=${FOLDKIT_FUZZ_RUNS:--1}
+MAX_LEN=${FOLDKIT_FUZZ_MAX_LEN:-65536}
 MODELS=${FOLDKIT_SHARED_MODELS:-$ROOT/../shared/models}
 FOLDKIT=${FOLDKIT_BINARY:-$ROOT/build/src/foldkit}
 REG=$ROOT/tests/data/fuzz-regressions
@@ -23,11 +28,13 @@ cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD
   -DFOLDKIT_FUZZ=ON -DFOLDKIT_BUILD_TESTS=OFF \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" >/dev/null
 # shellcheck disable=SC2086
-cmake --build "$BUILD" -j"$(nproc)" --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
+cmake --build "$BUILD" -j"$(nproc)" --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done) make_compressed_seeds
 
 S=$BUILD/seeds
 rm -rf "$S"
-mkdir -p "$S"/{obj,polygon,gltf,net,layout,kit,gpgl} "$BUILD/corpus" "$BUILD/crashes"
+mkdir -p "$S"/{obj,polygon,gltf,draco,meshopt,net,layout,kit,gpgl} "$BUILD/corpus" "$BUILD/crashes"
+# Draco and meshopt payloads from the encoders (their whole GLBs seed fuzz_gltf too).
+ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/make_compressed_seeds" "$S/draco" "$S/meshopt" "$S/gltf" >/dev/null
 # Mesh seeds: files under 64 KiB (bigger ones make a sanitized run take a second each, and
 # libFuzzer would spend its time replaying them instead of mutating); whole files; the polygon target's first byte picks off(0)/ply(1)/stl(2).
 add_mesh_seed() {  # file name-in-corpus
@@ -84,7 +91,7 @@ for t in $TARGETS; do
   set +e
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$BUILD/tests/fuzz/fuzz_$t" "$BUILD/corpus/$t" "$S/$t" -max_total_time="$SECONDS_PER_TARGET" \
-    -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+    -max_len="$MAX_LEN" -runs="$RUNS" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$BUILD/crashes/$t-" >"$log" 2>&1
   rc=$?
   set -e

@@ -1,7 +1,8 @@
 # One static library per stage, each from the .cpp files of its folder.
 foldkit_area_library(foldkit_io ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/io)
 foldkit_area_library(foldkit_mesh ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/mesh
-  foldkit_io OpenMeshCore OpenMeshTools TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json CGAL::CGAL PNG::PNG JPEG::JPEG)
+  foldkit_io OpenMeshCore OpenMeshTools TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json CGAL::CGAL PNG::PNG JPEG::JPEG
+  draco::draco meshoptimizer::meshoptimizer)
 foldkit_area_library(foldkit_net ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/net
   foldkit_mesh nlohmann_json::nlohmann_json CGAL::CGAL)
 foldkit_area_library(foldkit_fold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/fold

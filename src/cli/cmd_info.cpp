@@ -1,5 +1,7 @@
-// `foldkit info MODEL`: what the mesh is (counts, components, genus, holes, size) and what
-// repair did. Works on open and broken-topology meshes: it reports, it does not refuse.
+// `foldkit info MODEL`: what the mesh is (counts, components, genus, holes, size), the unit it
+// was read in, its parts (components, named after the file's parts) and what repair did. Works
+// on open and broken-topology meshes: it reports, it does not refuse.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -9,6 +11,7 @@
 #include "command_registry.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/select_part.hpp"
 
 namespace foldkit::cli {
 
@@ -16,9 +19,29 @@ namespace {
 
 struct InfoArgs {
   std::string model;
-  std::string unit = "mm";
+  std::string unit = "auto";
   bool json = false;
 };
+
+// One line per part: index, name, faces, closed or its defects (the first 40; --json has all).
+void print_parts(const std::vector<PartInfo>& parts) {
+  std::printf("parts:       %zu (connected components; --part NAME|INDEX of the folding commands)\n", parts.size());
+  const std::size_t shown = std::min<std::size_t>(parts.size(), 40);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const PartInfo& p = parts[i];
+    std::string state;
+    if (p.closed) {
+      state = "closed";
+    } else {
+      state = "open";
+      if (p.boundary_edges) state += ", " + std::to_string(p.boundary_edges) + " boundary edges";
+      if (p.non_manifold_edges) state += ", " + std::to_string(p.non_manifold_edges) + " non-manifold edges";
+      if (!p.boundary_edges && !p.non_manifold_edges) state += " (non-manifold vertex or inconsistent winding)";
+    }
+    std::printf("  %3d  %-36s %8d faces  %s\n", p.index, p.name.c_str(), p.faces, state.c_str());
+  }
+  if (parts.size() > shown) std::printf("  ... and %zu more (--json lists every part)\n", parts.size() - shown);
+}
 
 void run_info(const InfoArgs& args) {
   LoadOptions load;
@@ -27,8 +50,11 @@ void run_info(const InfoArgs& args) {
   const TriangleMesh raw = load_mesh(args.model, load);
   const auto t1 = std::chrono::steady_clock::now();
   MeshReport r;
-  repair_mesh(raw, RepairOptions{}, &r);
+  const TriangleMesh repaired = repair_mesh(raw, RepairOptions{}, &r);
   const auto t2 = std::chrono::steady_clock::now();
+  const std::vector<PartInfo> parts = list_parts(repaired);
+  const double unit_mm = resolve_unit_mm(load.unit_mm, args.model);
+  const bool unit_auto = load.unit_mm == 0;
   const double load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double repair_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   const Vec3 size = r.bbox_max - r.bbox_min;
@@ -36,7 +62,9 @@ void run_info(const InfoArgs& args) {
   if (args.json) {
     nlohmann::json j;
     j["file"] = args.model;
-    j["unit_mm"] = load.unit_mm;
+    j["unit"] = unit_name(unit_mm);
+    j["unit_mm"] = unit_mm;
+    j["unit_auto"] = unit_auto;
     j["file_vertices"] = raw.num_vertices();
     j["file_faces"] = raw.num_faces();
     j["vertices"] = r.vertices;
@@ -56,6 +84,15 @@ void run_info(const InfoArgs& args) {
     j["area_mm2"] = r.area_mm2;
     j["volume_mm3"] = r.volume_mm3;
     j["has_colors"] = !raw.face_colors.empty();
+    j["parts"] = nlohmann::json::array();
+    for (const PartInfo& p : parts)
+      j["parts"].push_back({{"index", p.index},
+                            {"name", p.name},
+                            {"faces", p.faces},
+                            {"closed", p.closed},
+                            {"area_mm2", p.area_mm2},
+                            {"boundary_edges", p.boundary_edges},
+                            {"non_manifold_edges", p.non_manifold_edges}});
     j["repair"] = {{"welded_vertices", r.welded_vertices},
                    {"dropped_faces", r.dropped_faces},
                    {"reoriented_faces", r.reoriented_faces},
@@ -66,6 +103,11 @@ void run_info(const InfoArgs& args) {
     return;
   }
   std::printf("file:        %s\n", args.model.c_str());
+  if (unit_auto)
+    std::printf("unit:        %s (the format's unit%s; --unit to change)\n", unit_name(unit_mm).c_str(),
+                unit_mm == 1000 ? ": glTF is in metres" : "");
+  else
+    std::printf("unit:        %s (--unit)\n", unit_name(unit_mm).c_str());
   std::printf("read:        %d vertices, %d triangles%s\n", raw.num_vertices(), raw.num_faces(),
               raw.face_colors.empty() ? "" : " (with colours)");
   std::printf("repair:      welded %d vertices, dropped %d faces, reoriented %d faces, turned %d "
@@ -91,6 +133,7 @@ void run_info(const InfoArgs& args) {
   std::printf("size:        %.3f x %.3f x %.3f mm\n", size.x, size.y, size.z);
   std::printf("area:        %.3f mm^2\n", r.area_mm2);
   if (r.closed_manifold) std::printf("volume:      %.3f mm^3\n", r.volume_mm3);
+  print_parts(parts);
   std::printf("time:        load %.1f ms, repair %.1f ms\n", load_ms, repair_ms);
 }
 
@@ -99,8 +142,8 @@ const CommandRegistrar registrar(10, [](CLI::App& app, CommandContext&) {
   CLI::App* cmd = app.add_subcommand("info", "Describe a model: counts, components, genus, holes, size");
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON");
-  cmd->add_option("--unit", args->unit, "model unit: mm, cm, m or in (default mm)")
-      ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
+  cmd->add_option("--unit", args->unit, "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
+      ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}));
   cmd->callback([args] { run_info(*args); });
 });
 

@@ -66,7 +66,7 @@ TEST(BrokenFiles, TruncatedCopiesOfGoodFilesNeverCrash) {
   // Cut every good file at several lengths; each must load or throw InputError.
   const auto dir = test::temp_dir("truncated");
   int refused = 0, loaded = 0;
-  for (const std::string rel : {"classic", "gltf", "organs", "paper"})
+  for (const std::string rel : {"classic", "gltf", "organs", "paper", "atlas"})
     for (const fs::path& f : models_under(rel)) {
       std::ifstream in(f, std::ios::binary);
       std::stringstream ss;
@@ -88,11 +88,10 @@ TEST(BrokenFiles, TruncatedCopiesOfGoodFilesNeverCrash) {
   fs::remove_all(dir);
 }
 
-TEST(GoodFiles, EveryNonDracoModelLoads) {
+TEST(GoodFiles, EveryModelLoads) {
   int count = 0;
-  for (const std::string rel : {"classic", "gltf", "organs", "paper"})
+  for (const std::string rel : {"classic", "gltf", "organs", "paper", "atlas"})
     for (const fs::path& f : models_under(rel)) {
-      if (f.string().find("Draco") != std::string::npos) continue;
       EXPECT_NO_THROW({
         const TriangleMesh m = load_mesh(f.string());
         EXPECT_GT(m.num_faces(), 0) << f;

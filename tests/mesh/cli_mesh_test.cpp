@@ -41,10 +41,16 @@ CliRun run(const std::string& args) {
 }
 
 TEST(CliInfo, ReportsAClosedMeshAsJson) {
-  const CliRun r = run("info " + test::model("organs/stomach_unindexed.glb") + " --json");
+  // This GLB was written in millimetres (glTF's unit is the metre): --unit mm.
+  const CliRun r = run("info " + test::model("organs/stomach_unindexed.glb") + " --unit mm --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["unit"], "mm");
+  EXPECT_EQ(j["unit_auto"], false);
   EXPECT_EQ(j["faces"], 1810);
+  ASSERT_EQ(j["parts"].size(), 1u);
+  EXPECT_EQ(j["parts"][0]["faces"], 1810);
+  EXPECT_EQ(j["parts"][0]["closed"], true);
   EXPECT_EQ(j["closed"], true);
   EXPECT_EQ(j["components"], 1);
   EXPECT_EQ(j["genus"], 0);
@@ -65,6 +71,44 @@ TEST(CliInfo, UnitScalesTheSize) {
   const double x = j["bbox_size_mm"][0];
   const MeshReport rep = analyze_mesh(load_mesh(test::model("classic/cube.off")));
   EXPECT_NEAR(x, 25.4 * (rep.bbox_max.x - rep.bbox_min.x), 1e-9);
+}
+
+TEST(CliInfo, GltfIsInMetresByDefaultAndSaysSo) {
+  const std::string f = test::model("gltf/Box/glTF-Binary/Box.glb");
+  const CliRun r = run("info " + f + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["unit"], "m");
+  EXPECT_EQ(j["unit_mm"], 1000);
+  EXPECT_EQ(j["unit_auto"], true);
+  EXPECT_NEAR(j["bbox_size_mm"][0].get<double>(), 1000, 1e-6);  // the Box is 1 x 1 x 1 m
+  const CliRun t = run("info " + f);
+  EXPECT_NE(t.out.find("unit:        m (the format's unit: glTF is in metres; --unit to change)"), std::string::npos) << t.out;
+  const CliRun o = run("info " + test::model("classic/cube.off"));
+  EXPECT_NE(o.out.find("unit:        mm (the format's unit; --unit to change)"), std::string::npos) << o.out;
+  const CliRun mm = run("info " + f + " --unit mm --json");
+  EXPECT_NEAR(nlohmann::json::parse(mm.out)["bbox_size_mm"][0].get<double>(), 1, 1e-9);
+}
+
+TEST(CliInfo, ListsTheNamedParts) {
+  const std::string f = test::model("atlas/VH_M_Kidney_R.glb");
+  const CliRun r = run("info " + f + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["parts"].size(), 14u);
+  int faces = 0;
+  for (const auto& p : j["parts"]) {
+    faces += p["faces"].get<int>();
+    EXPECT_EQ(p["name"].get<std::string>().rfind("VH_M_", 0), 0u) << p;
+    EXPECT_TRUE(p.contains("boundary_edges") && p.contains("non_manifold_edges") && p.contains("area_mm2"));
+  }
+  EXPECT_EQ(faces, j["faces"].get<int>());
+  EXPECT_EQ(j["parts"][0]["index"], 1);
+  const CliRun t = run("info " + f);
+  EXPECT_NE(t.out.find("parts:       14 "), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("VH_M_kidney_capsule_R"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find(" faces  closed"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find(" faces  open, "), std::string::npos) << t.out;
 }
 
 TEST(CliInfo, BadInputExitsOneWithTheFileInTheMessage) {

@@ -51,6 +51,36 @@ TEST(LoadMesh, UnitScalesVertices) {
   EXPECT_THROW(unit_to_mm("furlong"), UsageError);
 }
 
+TEST(LoadMesh, UnitAutoIsMetresForGltfAndMillimetresOtherwise) {
+  EXPECT_EQ(unit_to_mm("auto"), 0.0);
+  EXPECT_EQ(LoadOptions{}.unit_mm, 0.0) << "auto is the default";
+  EXPECT_EQ(resolve_unit_mm(0, "a/b/Model.GLB"), 1000.0);
+  EXPECT_EQ(resolve_unit_mm(0, "x.gltf"), 1000.0);
+  EXPECT_EQ(resolve_unit_mm(0, "gltf"), 1000.0);
+  EXPECT_EQ(resolve_unit_mm(0, "x.obj"), 1.0);
+  EXPECT_EQ(resolve_unit_mm(0, "x.stl"), 1.0);
+  EXPECT_EQ(resolve_unit_mm(25.4, "x.glb"), 25.4);
+  EXPECT_EQ(unit_name(1000), "m");
+  EXPECT_EQ(unit_name(2), "2 mm");
+  // The unit cube glTF is 1 m by default, 1 mm with --unit mm.
+  const TriangleMesh metres = load_mesh_from_memory(test::cube_gltf(), "gltf", "cube.gltf");
+  LoadOptions mm;
+  mm.unit_mm = unit_to_mm("mm");
+  const TriangleMesh millimetres = load_mesh_from_memory(test::cube_gltf(), "gltf", "cube.gltf", mm);
+  const MeshReport a = analyze_mesh(metres), b = analyze_mesh(millimetres);
+  EXPECT_DOUBLE_EQ(a.bbox_max.x - a.bbox_min.x, 1000);
+  EXPECT_DOUBLE_EQ(b.bbox_max.x - b.bbox_min.x, 1);
+  // OFF/OBJ/PLY/STL stay in millimetres.
+  const MeshReport off = analyze_mesh(load_mesh(model("classic/cube.off")));
+  LoadOptions one;
+  one.unit_mm = 1;
+  const MeshReport off_mm = analyze_mesh(load_mesh(model("classic/cube.off"), one));
+  EXPECT_DOUBLE_EQ(off.bbox_max.x, off_mm.bbox_max.x);
+  LoadOptions bad;
+  bad.unit_mm = -1;
+  EXPECT_THROW(load_mesh(model("classic/cube.off"), bad), UsageError);
+}
+
 TEST(LoadMesh, PolygonsAreTriangulatedWithSourceMap) {
   // A cube of quads, one of them concave-free; an L-shaped (concave) hexagon face checks ear clipping.
   const auto dir = test::temp_dir("quads");
@@ -145,8 +175,9 @@ TEST(LoadGltf, BoxInEveryStorageVariant) {
     const MeshReport r = repaired_report(m);
     EXPECT_TRUE(r.closed_manifold) << v << ": " << r.first_problem;
     EXPECT_EQ(r.vertices, 8) << v;
-    EXPECT_NEAR(r.volume_mm3, 1.0, 1e-6) << v << " (positive volume: outward winding after node transforms)";
-    EXPECT_NEAR(r.bbox_max.x - r.bbox_min.x, 1.0, 1e-6) << v;
+    // A 1 m cube: glTF is read in metres by default.
+    EXPECT_NEAR(r.volume_mm3, 1e9, 1e-3) << v << " (positive volume: outward winding after node transforms)";
+    EXPECT_NEAR(r.bbox_max.x - r.bbox_min.x, 1000, 1e-9) << v;
   }
 }
 
@@ -187,7 +218,7 @@ TEST(LoadGltf, MeshUsedByTwoNodesAppearsTwice) {
   double min_x[2] = {1e9, 1e9};
   for (int f = 0; f < 2; ++f)
     for (int v : m.faces[f]) min_x[f] = std::min(min_x[f], m.vertices[v].x);
-  EXPECT_NEAR(std::fabs(min_x[1] - min_x[0]), 1.0, 1e-6);
+  EXPECT_NEAR(std::fabs(min_x[1] - min_x[0]), 1000, 1e-6);  // 1 m
   EXPECT_EQ(analyze_mesh(m).components, 2);
 }
 
@@ -201,16 +232,10 @@ TEST(LoadGltf, DuckIsClosed) {
   }
 }
 
-TEST(LoadGltf, DracoIsRefusedClearly) {
-  for (const char* v : {"gltf/Box/glTF-Draco/Box.gltf", "gltf/Duck/glTF-Draco/Duck.gltf"}) {
-    try {
-      load_mesh(model(v));
-      ADD_FAILURE() << v << " loaded";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("Draco"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(v), std::string::npos) << "message names the file";
-    }
-  }
+TEST(LoadGltf, DracoSamplesLoad) {
+  // Decoded now (tests/mesh/compressed_gltf_test.cpp compares them with the uncompressed files).
+  EXPECT_EQ(load_mesh(model("gltf/Box/glTF-Draco/Box.gltf")).num_faces(), 12);
+  EXPECT_EQ(load_mesh(model("gltf/Duck/glTF-Draco/Duck.gltf")).num_faces(), 4212);
 }
 
 TEST(LoadGltf, MirroringNodeKeepsOutwardWinding) {
@@ -220,10 +245,10 @@ TEST(LoadGltf, MirroringNodeKeepsOutwardWinding) {
     EXPECT_GT(test::signed_volume(m), 0) << node;
   }
   const TriangleMesh plain = load_mesh_from_memory(test::cube_gltf("\"translation\":[5,0,0]"), "gltf", "t.gltf");
-  EXPECT_NEAR(test::signed_volume(plain), 1.0, 1e-9);
+  EXPECT_NEAR(test::signed_volume(plain), 1e9, 1e-3);  // a 1 m cube 5 m along x
   double min_x = 1e9;
   for (const Vec3& p : plain.vertices) min_x = std::min(min_x, p.x);
-  EXPECT_NEAR(min_x, 5.0, 1e-9);
+  EXPECT_NEAR(min_x, 5000, 1e-9);
 }
 
 TEST(LoadGltf, StripsAndFansAreConverted) {
@@ -266,8 +291,8 @@ TEST(LoadGltf, SparseAccessorOverridesPositions) {
       ",\"byteLength\":12}],\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
       ",\"uri\":\"data:application/octet-stream;base64," + test::base64(buf) + "\"}]}";
   const TriangleMesh m = load_mesh_from_memory(doc, "gltf", "sparse.gltf");
-  EXPECT_DOUBLE_EQ(m.vertices[6].x, 2.0);
-  EXPECT_DOUBLE_EQ(m.vertices[5].x, 1.0);
+  EXPECT_DOUBLE_EQ(m.vertices[6].x, 2000);  // metres
+  EXPECT_DOUBLE_EQ(m.vertices[5].x, 1000);
 }
 
 TEST(LoadGltf, NormalizedIntegerPositions) {
@@ -281,8 +306,8 @@ TEST(LoadGltf, NormalizedIntegerPositions) {
       "\"buffers\":[{\"byteLength\":12,\"uri\":\"data:application/octet-stream;base64," + test::base64(pos) + "\"}]}";
   const TriangleMesh m = load_mesh_from_memory(doc, "gltf", "quantized.gltf");
   ASSERT_EQ(m.num_faces(), 1);
-  EXPECT_DOUBLE_EQ(m.vertices[1].x, 1.0);
-  EXPECT_DOUBLE_EQ(m.vertices[2].y, 1.0);
+  EXPECT_DOUBLE_EQ(m.vertices[1].x, 1000);  // 1 m
+  EXPECT_DOUBLE_EQ(m.vertices[2].y, 1000);
 }
 
 TEST(LoadGltf, UrisOutsideTheModelFolderAreRefused) {

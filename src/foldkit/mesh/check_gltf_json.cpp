@@ -97,18 +97,57 @@ class Checker {
   const std::string& where_;
 };
 
-bool has_draco(const json& doc) {
-  // Only a required extension means there is no uncompressed fallback to read instead.
-  for (const char* list : {"extensionsRequired"})
-    if (doc.contains(list) && doc[list].is_array())
-      for (const auto& e : doc[list])
-        if (e.is_string() && e.get<std::string>() == "KHR_draco_mesh_compression") return true;
-  return false;
+const char* const kMeshoptExtensions[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
+
+std::uint64_t get_uint(const json& o, const char* key, std::uint64_t fallback = 0) {
+  return o.contains(key) ? o[key].get<std::uint64_t>() : fallback;
+}
+
+// KHR_draco_mesh_compression of a primitive: {"bufferView": n, "attributes": {"POSITION": id, ...}}.
+DracoPrimitive check_draco(const Checker& c, const json& e, const std::string& p, const std::string& where) {
+  c.object(e, p);
+  for (const char* k : {"bufferView", "attributes"})
+    if (!e.contains(k)) throw InputError(where, "JSON: " + p + "." + k + " is missing");
+  c.uint(e, "bufferView", p);
+  c.object(e["attributes"], p + ".attributes");
+  DracoPrimitive d;
+  d.buffer_view = e["bufferView"].get<std::uint64_t>();
+  for (auto it = e["attributes"].begin(); it != e["attributes"].end(); ++it) {
+    if (!(it.value().is_number_unsigned() || (it.value().is_number_integer() && it.value().get<long long>() >= 0)))
+      c.fail(p + ".attributes." + it.key(), "a non-negative integer", it.value());
+    d.attributes[it.key()] = it.value().get<std::uint64_t>();
+  }
+  return d;
+}
+
+// EXT_meshopt_compression of a bufferView (the same shape for KHR_meshopt_compression).
+MeshoptView check_meshopt(const Checker& c, const json& e, const std::string& p, const std::string& where,
+                          const char* extension) {
+  c.object(e, p);
+  for (const char* k : {"buffer", "byteLength", "byteStride", "count", "mode"})
+    if (!e.contains(k)) throw InputError(where, "JSON: " + p + "." + k + " is missing");
+  for (const char* k : {"buffer", "byteOffset", "byteLength", "byteStride", "count"}) c.uint(e, k, p);
+  c.string(e, "mode", p);
+  c.string(e, "filter", p);
+  MeshoptView v;
+  v.extension = extension;
+  v.buffer = get_uint(e, "buffer");
+  v.byte_offset = get_uint(e, "byteOffset");
+  v.byte_length = get_uint(e, "byteLength");
+  v.byte_stride = get_uint(e, "byteStride");
+  v.count = get_uint(e, "count");
+  v.mode = e["mode"].get<std::string>();
+  if (e.contains("filter")) v.filter = e["filter"].get<std::string>();
+  if (v.mode != "ATTRIBUTES" && v.mode != "TRIANGLES" && v.mode != "INDICES")
+    c.fail(p + ".mode", "\"ATTRIBUTES\", \"TRIANGLES\" or \"INDICES\"", e["mode"]);
+  return v;
 }
 
 }  // namespace
 
-void check_gltf_json(const std::string& text, const std::string& where) {
+GltfCompression check_gltf_json(const std::string& text, const std::string& where, bool glb,
+                                std::string* tinygltf_json) {
+  GltfCompression out;
   check_nesting(text, where);
   json doc;
   try {
@@ -146,7 +185,10 @@ void check_gltf_json(const std::string& text, const std::string& where) {
     c.numbers(n, "scale", p, 3);
     c.numbers(n, "weights", p);
   });
+  std::uint64_t mesh_index = 0;
+  bool draco_indices = false;  // a Draco primitive names an indices accessor (without bufferView)
   c.objects(doc, "meshes", "$", [&](const json& m, const std::string& p) {
+    std::uint64_t prim_index = 0;
     if (!m.contains("primitives")) throw InputError(where, "JSON: " + p + ".primitives is missing");
     c.objects(m, "primitives", p, [&](const json& pr, const std::string& pp) {
       if (!pr.contains("attributes")) throw InputError(where, "JSON: " + pp + ".attributes is missing");
@@ -158,10 +200,14 @@ void check_gltf_json(const std::string& text, const std::string& where) {
       c.uint(pr, "indices", pp);
       c.uint(pr, "material", pp);
       c.uint(pr, "mode", pp);
-      if (pr.contains("extensions") && pr["extensions"].contains("KHR_draco_mesh_compression") && has_draco(doc))
-        throw InputError(where, pp + " is Draco-compressed (KHR_draco_mesh_compression), which foldkit cannot "
-                                     "decode; export the model without Draco compression");
+      if (pr.contains("extensions") && pr["extensions"].contains("KHR_draco_mesh_compression")) {
+        out.draco[{mesh_index, prim_index}] = check_draco(
+            c, pr["extensions"]["KHR_draco_mesh_compression"], pp + ".extensions.KHR_draco_mesh_compression", where);
+        draco_indices = draco_indices || pr.contains("indices");
+      }
+      ++prim_index;
     });
+    ++mesh_index;
     c.numbers(m, "weights", p);
   });
   c.objects(doc, "accessors", "$", [&](const json& a, const std::string& p) {
@@ -182,12 +228,31 @@ void check_gltf_json(const std::string& text, const std::string& where) {
       }
     }
   });
+  std::uint64_t view_index = 0;
   c.objects(doc, "bufferViews", "$", [&](const json& v, const std::string& p) {
     for (const char* k : {"buffer", "byteOffset", "byteLength", "byteStride", "target"}) c.uint(v, k, p);
+    if (v.contains("extensions"))
+      for (const char* ext : kMeshoptExtensions)
+        if (v["extensions"].contains(ext) && !out.meshopt_views.count(view_index))
+          out.meshopt_views[view_index] =
+              check_meshopt(c, v["extensions"][ext], p + ".extensions." + ext, where, ext);
+    ++view_index;
   });
+  std::uint64_t buffer_index = 0;
   c.objects(doc, "buffers", "$", [&](const json& b, const std::string& p) {
     c.string(b, "uri", p);
     c.uint(b, "byteLength", p);
+    bool fallback = false;
+    if (b.contains("extensions"))
+      for (const char* ext : kMeshoptExtensions)
+        if (b["extensions"].contains(ext)) {
+          const std::string ep = p + ".extensions." + ext;
+          c.boolean(b["extensions"][ext], "fallback", ep);
+          fallback = fallback || b["extensions"][ext].value("fallback", false);
+        }
+    // In a GLB, buffer 0 without a uri is the BIN chunk.
+    if (fallback && !b.contains("uri") && !(glb && buffer_index == 0)) out.fallback_buffers.insert(buffer_index);
+    ++buffer_index;
   });
   c.objects(doc, "materials", "$", [&](const json& m, const std::string& p) {
     if (m.contains("pbrMetallicRoughness")) {
@@ -222,9 +287,22 @@ void check_gltf_json(const std::string& text, const std::string& where) {
   });
   for (const char* list : {"cameras", "skins", "animations"})
     c.objects(doc, list, "$", [](const json&, const std::string&) {});
-  if (has_draco(doc))
-    throw InputError(where, "the model uses Draco mesh compression (KHR_draco_mesh_compression), which "
-                            "foldkit cannot decode; export it without Draco compression");
+  if (tinygltf_json) {
+    tinygltf_json->clear();
+    if (!out.fallback_buffers.empty() || draco_indices) {
+      for (std::uint64_t b : out.fallback_buffers) {
+        json& buf = doc["buffers"][static_cast<std::size_t>(b)];
+        buf["byteLength"] = 1;
+        buf["uri"] = "data:application/octet-stream;base64,AA==";
+      }
+      // tinygltf refuses an indices accessor without a bufferView, which is how a Draco
+      // primitive's indices are declared; the triangles come from the Draco data anyway.
+      for (const auto& [key, params] : out.draco)
+        doc["meshes"][static_cast<std::size_t>(key.first)]["primitives"][static_cast<std::size_t>(key.second)].erase("indices");
+      *tinygltf_json = doc.dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+  }
+  return out;
 }
 
 }  // namespace foldkit

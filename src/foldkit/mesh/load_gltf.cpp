@@ -2,8 +2,13 @@
 // strides, sparse indices, index ranges, node cycles) is checked here before a byte is read,
 // because hostile files are expected. External files go through our own file callbacks, which
 // only open files inside the model's folder (no "../", no absolute paths, no symlinks out).
+// Compressed data is decoded here too: KHR_draco_mesh_compression primitives with Draco's
+// decoder, EXT_/KHR_meshopt_compression bufferViews with meshoptimizer's (every size and
+// stride checked before the decoder runs, every return code checked after).
 #include "foldkit/mesh/load_gltf.hpp"
 
+#include <draco/compression/decode.h>
+#include <meshoptimizer.h>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -14,7 +19,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
@@ -145,6 +152,28 @@ void check_glb_container(const std::string& b, const std::string& where) {
   }
 }
 
+// The GLB with its JSON chunk replaced by `json` (padded with spaces), the other chunks kept.
+std::string replace_glb_json(const std::string& b, std::string json) {
+  while (json.size() % 4) json += ' ';
+  const std::size_t length = u32(b, 8), rest = 20 + static_cast<std::size_t>(u32(b, 12));
+  const std::size_t tail = length > rest ? length - rest : 0;
+  std::string out;
+  out.reserve(20 + json.size() + tail);
+  auto put32 = [&](std::uint32_t v) {
+    char c[4];
+    std::memcpy(c, &v, 4);
+    out.append(c, 4);
+  };
+  out += "glTF";
+  put32(2);
+  put32(static_cast<std::uint32_t>(20 + json.size() + tail));
+  put32(static_cast<std::uint32_t>(json.size()));
+  put32(0x4E4F534Au);
+  out += json;
+  if (tail) out.append(b, rest, tail);
+  return out;
+}
+
 // ---- accessors ------------------------------------------------------------------------
 
 int component_size(int type) {
@@ -218,17 +247,24 @@ double read_component(const unsigned char* p, int type, bool normalized) {
 
 class GltfReader {
  public:
-  GltfReader(const tinygltf::Model& model, const std::string& where, const LoadOptions& options)
-      : m_(model), where_(where), opt_(options) {}
+  GltfReader(const tinygltf::Model& model, const std::string& where, const LoadOptions& options,
+             const GltfCompression& compression)
+      : m_(model), where_(where), opt_(options), comp_(compression) {}
 
-  // Bytes [offset, offset+length) of a buffer view, checked against its buffer.
+  // Bytes [offset, offset+length) of a buffer view, checked against its buffer; a view with
+  // EXT_/KHR_meshopt_compression is decoded (once) and its decoded bytes returned.
   const unsigned char* view_bytes(int view_index, std::size_t& length, const std::string& what) const {
     if (view_index < 0 || view_index >= static_cast<int>(m_.bufferViews.size()))
       fail(what + ": bufferView " + std::to_string(view_index) + " does not exist");
+    if (const auto it = comp_.meshopt_views.find(static_cast<std::uint64_t>(view_index)); it != comp_.meshopt_views.end())
+      return meshopt_view(view_index, it->second, length, what);
     const auto& bv = m_.bufferViews[view_index];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(m_.buffers.size()))
       fail(what + ": bufferView " + std::to_string(view_index) + " refers to missing buffer " +
            std::to_string(bv.buffer));
+    if (comp_.fallback_buffers.count(static_cast<std::uint64_t>(bv.buffer)))
+      fail(what + ": bufferView " + std::to_string(view_index) + " is not compressed but refers to buffer " +
+           std::to_string(bv.buffer) + ", a meshopt fallback buffer without data");
     const auto& data = m_.buffers[bv.buffer].data;
     if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
       fail(what + ": bufferView " + std::to_string(view_index) + " (offset " +
@@ -279,7 +315,78 @@ class GltfReader {
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
 
+  const tinygltf::Model& model() const { return m_; }
+
  private:
+  // Decodes an EXT_/KHR_meshopt_compression bufferView. Everything the decoders assert on or
+  // trust (strides, counts, the source range) is checked first; their return codes after.
+  const unsigned char* meshopt_view(int view_index, const MeshoptView& e, std::size_t& length,
+                                    const std::string& what) const {
+    if (const auto it = decoded_.find(view_index); it != decoded_.end()) {
+      length = it->second.size();
+      return it->second.data();
+    }
+    const std::string name = what + ": bufferView " + std::to_string(view_index) + " (" + e.extension + ")";
+    if (e.buffer >= m_.buffers.size())
+      fail(name + " refers to missing buffer " + std::to_string(e.buffer));
+    if (comp_.fallback_buffers.count(e.buffer))
+      fail(name + ": its compressed data is in buffer " + std::to_string(e.buffer) + ", a fallback buffer without data");
+    const auto& src = m_.buffers[e.buffer].data;
+    if (e.byte_offset > src.size() || e.byte_length > src.size() - e.byte_offset)
+      fail(name + ": compressed data (offset " + std::to_string(e.byte_offset) + ", length " +
+           std::to_string(e.byte_length) + ") runs past buffer " + std::to_string(e.buffer) + " of " +
+           std::to_string(src.size()) + " bytes");
+    const std::uint64_t stride = e.byte_stride, count = e.count;
+    const std::uint64_t max_count = std::max<std::uint64_t>(static_cast<std::uint64_t>(opt_.max_vertices),
+                                                            static_cast<std::uint64_t>(opt_.max_faces) * 3 + 3);
+    if (count == 0) fail(name + ": count is 0");
+    if (count > max_count) fail(name + " claims " + std::to_string(count) + " elements, above the limit");
+    if (e.mode == "ATTRIBUTES") {
+      if (stride == 0 || stride > 256 || stride % 4 != 0)
+        fail(name + ": byteStride " + std::to_string(stride) + " must be a multiple of 4 from 4 to 256 for ATTRIBUTES");
+    } else {
+      if (stride != 2 && stride != 4) fail(name + ": byteStride " + std::to_string(stride) + " must be 2 or 4 for " + e.mode);
+      if (e.mode == "TRIANGLES" && count % 3 != 0) fail(name + ": count " + std::to_string(count) + " is not a multiple of 3");
+      if (e.filter != "NONE") fail(name + ": filter " + e.filter + " is only allowed for ATTRIBUTES");
+    }
+    if (e.filter == "OCTAHEDRAL" && stride != 4 && stride != 8) fail(name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
+    if (e.filter == "QUATERNION" && stride != 8) fail(name + ": QUATERNION filter needs byteStride 8");
+    if (e.filter != "NONE" && e.filter != "OCTAHEDRAL" && e.filter != "QUATERNION" && e.filter != "EXPONENTIAL")
+      fail(name + ": filter " + e.filter + " is not supported (meshoptimizer 0.18 decodes OCTAHEDRAL, QUATERNION, EXPONENTIAL)");
+    const std::uint64_t out_len = count * stride;  // at most (3 * max_faces + 3) * 256: no overflow
+    const auto& bv = m_.bufferViews[view_index];
+    if (bv.byteLength != out_len)
+      fail(name + ": byteLength " + std::to_string(bv.byteLength) + " is not count x byteStride (" +
+           std::to_string(count) + " x " + std::to_string(stride) + ")");
+    if (out_len > opt_.max_file_bytes || decoded_bytes_ > opt_.max_file_bytes - out_len)
+      fail(name + ": decoded data would exceed the limit of " + std::to_string(opt_.max_file_bytes) + " bytes");
+    std::vector<unsigned char> out;
+    try {
+      out.resize(static_cast<std::size_t>(out_len));
+    } catch (const std::bad_alloc&) {
+      fail(name + ": out of memory decoding it");
+    }
+    const unsigned char* in = src.data() + e.byte_offset;
+    const std::size_t in_len = static_cast<std::size_t>(e.byte_length);
+    int rc = 0;
+    if (e.mode == "ATTRIBUTES")
+      rc = meshopt_decodeVertexBuffer(out.data(), count, stride, in, in_len);
+    else if (e.mode == "TRIANGLES")
+      rc = meshopt_decodeIndexBuffer(out.data(), count, stride, in, in_len);
+    else
+      rc = meshopt_decodeIndexSequence(out.data(), count, stride, in, in_len);
+    if (rc != 0)
+      fail(name + ": compressed data could not be decoded (meshoptimizer error " + std::to_string(rc) +
+           (e.byte_length == 0 ? ", empty" : "") + ")");
+    if (e.filter == "OCTAHEDRAL") meshopt_decodeFilterOct(out.data(), count, stride);
+    if (e.filter == "QUATERNION") meshopt_decodeFilterQuat(out.data(), count, stride);
+    if (e.filter == "EXPONENTIAL") meshopt_decodeFilterExp(out.data(), count, stride);
+    decoded_bytes_ += out_len;
+    auto& kept = decoded_[view_index] = std::move(out);
+    length = kept.size();
+    return kept.data();
+  }
+
   void apply_sparse(const tinygltf::Accessor& a, const std::string& name, int ncomp, int csize,
                     std::vector<double>& out) const {
     const auto& s = a.sparse;
@@ -312,6 +419,9 @@ class GltfReader {
   const tinygltf::Model& m_;
   const std::string& where_;
   const LoadOptions& opt_;
+  const GltfCompression& comp_;
+  mutable std::map<int, std::vector<unsigned char>> decoded_;  // meshopt bufferViews decoded so far
+  mutable std::uint64_t decoded_bytes_ = 0;
 };
 
 // ---- transforms -----------------------------------------------------------------------
@@ -383,12 +493,109 @@ Vec3 apply(const Mat4& m, double x, double y, double z) {
           m[2] * x + m[6] * y + m[10] * z + m[14]};
 }
 
+// ---- Draco ----------------------------------------------------------------------------
+
+// glTF component type of a Draco attribute's data type (0 when glTF has none).
+int gltf_component_type(draco::DataType t) {
+  switch (t) {
+    case draco::DT_INT8: return TINYGLTF_COMPONENT_TYPE_BYTE;
+    case draco::DT_UINT8: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    case draco::DT_INT16: return TINYGLTF_COMPONENT_TYPE_SHORT;
+    case draco::DT_UINT16: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    case draco::DT_INT32: return TINYGLTF_COMPONENT_TYPE_INT;
+    case draco::DT_UINT32: return TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    case draco::DT_FLOAT32: return TINYGLTF_COMPONENT_TYPE_FLOAT;
+    case draco::DT_FLOAT64: return TINYGLTF_COMPONENT_TYPE_DOUBLE;
+    default: return 0;
+  }
+}
+
+// A primitive's KHR_draco_mesh_compression data, decoded.
+struct DracoMesh {
+  std::unique_ptr<draco::Mesh> mesh;
+  const DracoPrimitive* params = nullptr;
+};
+
+DracoMesh decode_draco(const GltfReader& r, const DracoPrimitive& params, const std::string& name,
+                       const LoadOptions& opt) {
+  if (params.buffer_view > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+    r.fail(name + ": Draco bufferView " + std::to_string(params.buffer_view) + " does not exist");
+  std::size_t len = 0;
+  const unsigned char* bytes = r.view_bytes(static_cast<int>(params.buffer_view), len, name + " Draco data");
+  if (len == 0) r.fail(name + ": Draco buffer could not be decoded: the compressed bufferView is empty");
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(bytes), len);
+  draco::Decoder decoder;
+  DracoMesh out;
+  out.params = &params;
+  try {
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok())
+      r.fail(name + ": Draco buffer could not be decoded: " +
+             (decoded.status().error_msg_string().empty() ? std::string("unknown error")
+                                                          : decoded.status().error_msg_string()));
+    out.mesh = std::move(decoded).value();
+  } catch (const std::bad_alloc&) {
+    r.fail(name + ": Draco buffer could not be decoded: out of memory (absurd counts?)");
+  } catch (const std::length_error&) {
+    r.fail(name + ": Draco buffer could not be decoded: absurd counts");
+  }
+  if (!out.mesh) r.fail(name + ": Draco buffer could not be decoded: no mesh");
+  if (out.mesh->num_faces() > static_cast<std::uint32_t>(opt.max_faces))
+    r.fail(name + ": Draco mesh has " + std::to_string(out.mesh->num_faces()) + " triangles, above the limit");
+  if (out.mesh->num_points() > static_cast<std::uint32_t>(opt.max_vertices))
+    r.fail(name + ": Draco mesh has " + std::to_string(out.mesh->num_points()) + " vertices, above the limit");
+  return out;
+}
+
+// The values of Draco attribute `id` for every point, as the glTF accessor `accessor` describes
+// them (type, normalization); count x ncomp doubles.
+std::vector<double> draco_attribute(const GltfReader& r, const DracoMesh& d, std::uint64_t id, int accessor,
+                                    const std::string& what, std::initializer_list<int> types, int& ncomp_out) {
+  const auto& m = r.model();
+  if (accessor < 0 || accessor >= static_cast<int>(m.accessors.size()))
+    r.fail(what + ": accessor " + std::to_string(accessor) + " does not exist");
+  const auto& a = m.accessors[accessor];
+  if (std::find(types.begin(), types.end(), a.type) == types.end())
+    r.fail(what + " accessor " + std::to_string(accessor) + " has the wrong type (" + std::to_string(a.type) + ")");
+  const int ncomp = component_count(a.type);
+  const draco::PointAttribute* att =
+      id <= std::numeric_limits<std::uint32_t>::max() ? d.mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id)) : nullptr;
+  if (!att) r.fail(what + ": Draco attribute id " + std::to_string(id) + " is not in the compressed data");
+  if (att->num_components() != ncomp)
+    r.fail(what + ": Draco attribute " + std::to_string(id) + " has " + std::to_string(att->num_components()) +
+           " components, the accessor " + std::to_string(ncomp));
+  const int ctype = gltf_component_type(att->data_type());
+  const int csize = component_size(ctype);
+  if (ctype == 0 || !att->buffer()) r.fail(what + ": Draco attribute " + std::to_string(id) + " has an unsupported data type");
+  const std::size_t np = d.mesh->num_points();
+  if (!att->is_mapping_identity() && att->indices_map_size() < np)
+    r.fail(what + ": Draco attribute " + std::to_string(id) + " maps fewer points than the mesh has");
+  const std::size_t stride = static_cast<std::size_t>(att->byte_stride());
+  const std::size_t elem = static_cast<std::size_t>(csize) * ncomp;
+  const std::size_t data_size = att->buffer()->data_size();
+  const bool normalized = a.normalized || att->normalized();
+  std::vector<double> out(np * ncomp);
+  for (std::size_t p = 0; p < np; ++p) {
+    const draco::AttributeValueIndex avi = att->mapped_index(draco::PointIndex(static_cast<std::uint32_t>(p)));
+    const std::size_t at = static_cast<std::size_t>(att->byte_offset()) + stride * avi.value();
+    if (avi.value() >= att->size() || stride < elem || at > data_size || elem > data_size - at)
+      r.fail(what + ": Draco attribute " + std::to_string(id) + " has no value for point " + std::to_string(p));
+    const unsigned char* e = att->buffer()->data() + at;
+    for (int c = 0; c < ncomp; ++c) out[p * ncomp + c] = read_component(e + c * csize, ctype, normalized);
+  }
+  ncomp_out = ncomp;
+  return out;
+}
+
 // ---- scene walk -----------------------------------------------------------------------
 
 class SceneBuilder {
  public:
-  SceneBuilder(const tinygltf::Model& m, const std::string& where, const LoadOptions& opt, const ImageBytes& images)
-      : m_(m), reader_(m, where, opt), opt_(opt), images_(images), on_path_(m.nodes.size(), false) {}
+  SceneBuilder(const tinygltf::Model& m, const std::string& where, const LoadOptions& opt, const ImageBytes& images,
+               const GltfCompression& compression)
+      : m_(m), reader_(m, where, opt, compression), opt_(opt), images_(images), comp_(compression),
+        on_path_(m.nodes.size(), false) {}
 
   void visit(int node, const Mat4& parent, int depth) {
     if (node < 0 || node >= static_cast<int>(m_.nodes.size()))
@@ -403,6 +610,11 @@ class SceneBuilder {
     if (n.mesh >= 0) {
       if (n.mesh >= static_cast<int>(m_.meshes.size()))
         reader_.fail("node " + std::to_string(node) + " refers to missing mesh " + std::to_string(n.mesh));
+      // One named part per node instance: the node's name, else the mesh's, else "mesh N".
+      std::string part = n.name.empty() ? m_.meshes[n.mesh].name : n.name;
+      if (part.empty()) part = "mesh " + std::to_string(n.mesh);
+      group_ = static_cast<int>(mesh.group_names.size());
+      mesh.group_names.push_back(part);
       add_mesh(n.mesh, world);
     } else if (n.mesh < -1) {
       reader_.fail("node " + std::to_string(node) + " has an invalid mesh index");
@@ -419,10 +631,17 @@ class SceneBuilder {
   void add_mesh(int mesh_index, const Mat4& world) {
     const auto& gm = m_.meshes[mesh_index];
     for (std::size_t p = 0; p < gm.primitives.size(); ++p)
-      add_primitive(gm.primitives[p], "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p), world);
+      add_primitive(gm.primitives[p], mesh_index, static_cast<int>(p), world);
   }
 
-  void add_primitive(const tinygltf::Primitive& prim, const std::string& name, const Mat4& world) {
+  // Reads attribute `attr` (accessor `accessor`) of the primitive: from the decoded Draco mesh
+  // when the Draco extension lists it, else from the accessor.
+  using AttributeReader =
+      std::function<std::vector<double>(const std::string& attr, int accessor, const std::string& what,
+                                        std::initializer_list<int> types, int& ncomp)>;
+
+  void add_primitive(const tinygltf::Primitive& prim, int mesh_index, int prim_index, const Mat4& world) {
+    const std::string name = "primitive " + std::to_string(prim_index) + " of mesh " + std::to_string(mesh_index);
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
         mode == TINYGLTF_MODE_LINE_STRIP)
@@ -431,13 +650,43 @@ class SceneBuilder {
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
         mode != TINYGLTF_MODE_TRIANGLE_FAN)
       reader_.fail(name + " has an unknown mode " + std::to_string(mode));
+    static const DracoMesh no_draco;
+    const DracoMesh* dp = &no_draco;
+    const std::pair<std::uint64_t, std::uint64_t> key{static_cast<std::uint64_t>(mesh_index), static_cast<std::uint64_t>(prim_index)};
+    if (const auto d = comp_.draco.find(key); d != comp_.draco.end()) {
+      if (mode != TINYGLTF_MODE_TRIANGLES)
+        reader_.fail(name + " is Draco-compressed but its mode is " + std::to_string(mode) + " (Draco stores triangle lists)");
+      auto cached = draco_cache_.find(key);  // a mesh used by several nodes is decoded once
+      if (cached == draco_cache_.end()) cached = draco_cache_.emplace(key, decode_draco(reader_, d->second, name, opt_)).first;
+      dp = &cached->second;
+    }
+    const DracoMesh& draco = *dp;
+    const AttributeReader read_attribute = [&](const std::string& attr, int accessor, const std::string& what,
+                                               std::initializer_list<int> types, int& ncomp) {
+      if (draco.mesh)
+        if (const auto it = draco.params->attributes.find(attr); it != draco.params->attributes.end())
+          return draco_attribute(reader_, draco, it->second, accessor, what, types, ncomp);
+      return reader_.read(accessor, what, types, ncomp);
+    };
     const auto pos_it = prim.attributes.find("POSITION");
     if (pos_it == prim.attributes.end()) reader_.fail(name + " has no POSITION attribute");
     int nc = 0;
-    const std::vector<double> pos = reader_.read(pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
+    const std::vector<double> pos = read_attribute("POSITION", pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
     const std::size_t nv = pos.size() / 3;
     std::vector<int> corners;  // vertex index per triangle-list corner
-    if (prim.indices >= 0) {
+    if (draco.mesh) {
+      // The triangles are the Draco mesh's faces (the indices accessor only describes them).
+      const draco::Mesh& dm = *draco.mesh;
+      corners.reserve(static_cast<std::size_t>(dm.num_faces()) * 3);
+      for (std::uint32_t f = 0; f < dm.num_faces(); ++f)
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t v = dm.face(draco::FaceIndex(f))[k].value();
+          if (v >= nv)
+            reader_.fail(name + ": Draco face " + std::to_string(f) + " refers to point " + std::to_string(v) +
+                         " (" + std::to_string(nv) + " vertices)");
+          corners.push_back(static_cast<int>(v));
+        }
+    } else if (prim.indices >= 0) {
       const auto& acc = prim.indices < static_cast<int>(m_.accessors.size()) ? &m_.accessors[prim.indices] : nullptr;
       if (acc && acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
           acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
@@ -485,7 +734,8 @@ class SceneBuilder {
     // Base-colour texture: an unreadable one leaves the face in the material colour (a warning).
     int texture = -1;
     std::vector<double> uvs;
-    if (prim.material >= 0) uvs = texture_coordinates(prim, m_.materials[prim.material], name, nv, texture);
+    if (prim.material >= 0)
+      uvs = texture_coordinates(prim, m_.materials[prim.material], name, nv, texture, read_attribute);
     if (texture >= 0 && !has_texture_) {
       mesh.face_texture.assign(mesh.faces.size(), -1);
       mesh.face_uvs.assign(mesh.faces.size(), FaceUv{});
@@ -495,7 +745,7 @@ class SceneBuilder {
     int vcomp = 0;
     const auto col_it = prim.attributes.find("COLOR_0");
     if (col_it != prim.attributes.end()) {
-      vcol = reader_.read(col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
+      vcol = read_attribute("COLOR_0", col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
       if (vcol.size() / vcomp != nv) reader_.fail(name + ": COLOR_0 count differs from POSITION count");
       colored = true;
     }
@@ -524,6 +774,7 @@ class SceneBuilder {
         c = multiply(vc, average_texture_color(*mesh.textures[texture], uv));
       }
       mesh.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+      mesh.face_group.push_back(group_);
       if (has_color) mesh.face_colors.push_back(c);
       if (has_texture_) {
         mesh.face_texture.push_back(texture);
@@ -537,7 +788,8 @@ class SceneBuilder {
   // TEXCOORD_n (2 per vertex) of the material's base-colour texture and that texture's index in
   // mesh.textures (`texture`, -1 and an empty result when there is none or it cannot be used).
   std::vector<double> texture_coordinates(const tinygltf::Primitive& prim, const tinygltf::Material& mat,
-                                          const std::string& name, std::size_t nv, int& texture) {
+                                          const std::string& name, std::size_t nv, int& texture,
+                                          const AttributeReader& read_attribute) {
     texture = -1;
     const auto& info = mat.pbrMetallicRoughness.baseColorTexture;
     if (info.index < 0 || !opt_.load_textures) return {};
@@ -551,7 +803,7 @@ class SceneBuilder {
     std::vector<double> uv;
     try {
       int nc = 0;
-      uv = reader_.read(it->second, name + " " + set, {TINYGLTF_TYPE_VEC2}, nc);
+      uv = read_attribute(set, it->second, name + " " + set, {TINYGLTF_TYPE_VEC2}, nc);
     } catch (const InputError& e) {
       warn(std::string(e.what()) + "; drawn in the material colour");
       return {};
@@ -630,7 +882,10 @@ class SceneBuilder {
   GltfReader reader_;
   const LoadOptions& opt_;
   const ImageBytes& images_;
+  const GltfCompression& comp_;
   std::vector<bool> on_path_;
+  int group_ = -1;  // index in mesh.group_names of the node instance being added
+  std::map<std::pair<std::uint64_t, std::uint64_t>, DracoMesh> draco_cache_;  // by (mesh, primitive)
   int instances_ = 0;
   bool has_texture_ = false;
   std::map<std::tuple<int, float, float, float, float>, int> slots_;
@@ -655,12 +910,17 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
                        const LoadOptions& options) {
   const bool binary = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
   if (bytes.empty()) throw InputError(where, "file is empty");
+  GltfCompression compression;
+  std::string tinygltf_json;  // the JSON with meshopt fallback buffers given one byte, when it has any
   if (binary) {
     check_glb_container(bytes, where);
-    check_gltf_json(bytes.substr(20, u32(bytes, 12)), where);
+    compression = check_gltf_json(bytes.substr(20, u32(bytes, 12)), where, true, &tinygltf_json);
   } else {
-    check_gltf_json(bytes, where);
+    compression = check_gltf_json(bytes, where, false, &tinygltf_json);
   }
+  std::string rebuilt;
+  if (!tinygltf_json.empty()) rebuilt = binary ? replace_glb_json(bytes, tinygltf_json) : std::move(tinygltf_json);
+  const std::string& input = rebuilt.empty() ? bytes : rebuilt;
 
   FilePolicy policy;
   if (!base_dir.empty()) {
@@ -689,10 +949,10 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
   bool ok = false;
   try {
     if (binary)
-      ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                       static_cast<unsigned int>(bytes.size()), tg_base);
+      ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(input.data()),
+                                       static_cast<unsigned int>(input.size()), tg_base);
     else
-      ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+      ok = loader.LoadASCIIFromString(&model, &err, &warn, input.data(), static_cast<unsigned int>(input.size()),
                                       tg_base);
   } catch (const std::bad_alloc&) {
     throw InputError(where, "out of memory while parsing glTF");
@@ -704,12 +964,8 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
                                               [](const tinygltf::Buffer& b) { return b.data.empty(); })))
     throw InputError(where, policy.refusal);
   if (!ok) throw InputError(where, "invalid glTF: " + (err.empty() ? std::string("unknown error") : first_lines(err)));
-  for (const auto& ext : model.extensionsRequired)
-    if (ext == "KHR_draco_mesh_compression")
-      throw InputError(where, "the model is Draco-compressed (KHR_draco_mesh_compression), which foldkit cannot "
-                              "decode; export it without Draco compression");
 
-  SceneBuilder builder(model, where, options, images);
+  SceneBuilder builder(model, where, options, images, compression);
   std::vector<int> roots;
   int scene = model.defaultScene;
   if (scene >= static_cast<int>(model.scenes.size())) throw InputError(where, "default scene " + std::to_string(scene) + " does not exist");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "foldkit/error.hpp"
@@ -21,14 +22,43 @@ double unit_to_mm(const std::string& unit) {
   if (unit == "cm") return 10.0;
   if (unit == "m") return 1000.0;
   if (unit == "in") return 25.4;
-  throw UsageError("unknown unit '" + unit + "' (use mm, cm, m or in)");
+  if (unit == "auto") return 0.0;
+  throw UsageError("unknown unit '" + unit + "' (use auto, mm, cm, m or in)");
+}
+
+namespace {
+
+std::string lower_extension(const std::string& path_or_format) {
+  std::string ext = fs::path(path_or_format).extension().string();
+  ext = ext.empty() ? path_or_format : ext.substr(1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+double resolve_unit_mm(double unit_mm, const std::string& path_or_format) {
+  if (unit_mm != 0) return unit_mm;
+  const std::string ext = lower_extension(path_or_format);
+  return ext == "gltf" || ext == "glb" ? 1000.0 : 1.0;
+}
+
+std::string unit_name(double unit_mm) {
+  if (unit_mm == 1) return "mm";
+  if (unit_mm == 10) return "cm";
+  if (unit_mm == 1000) return "m";
+  if (unit_mm == 25.4) return "in";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g mm", unit_mm);
+  return buf;
 }
 
 TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format,
                                    const std::string& where, const LoadOptions& options,
                                    const std::string& base_dir) {
-  if (!(options.unit_mm > 0) || !std::isfinite(options.unit_mm))
-    throw UsageError("unit scale must be a positive number of millimetres");
+  if (!(options.unit_mm >= 0) || !std::isfinite(options.unit_mm))
+    throw UsageError("unit scale must be a positive number of millimetres (or 0 for the format's unit)");
+  const double unit_mm = resolve_unit_mm(options.unit_mm, format);
   if (bytes.size() > options.max_file_bytes)
     throw InputError(where, "file is " + std::to_string(bytes.size()) + " bytes, larger than the limit of " +
                                 std::to_string(options.max_file_bytes));
@@ -52,7 +82,7 @@ TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& 
       throw InputError(where, "vertex " + std::to_string(i) + " has a non-finite coordinate (" +
                                   std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
                                   std::to_string(p.z) + ")");
-    p = options.unit_mm * p;
+    p = unit_mm * p;
     if (!is_finite(p))
       throw InputError(where, "vertex " + std::to_string(i) + " overflows when scaled to mm");
   }

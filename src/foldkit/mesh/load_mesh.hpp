@@ -10,7 +10,9 @@
 namespace foldkit {
 
 struct LoadOptions {
-  double unit_mm = 1.0;  // millimetres per model unit (--unit mm=1, cm=10, m=1000, in=25.4)
+  // Millimetres per model unit (--unit mm=1, cm=10, m=1000, in=25.4); 0 = "auto": the format's
+  // own unit, metres for glTF/GLB (the glTF specification's unit), millimetres for the others.
+  double unit_mm = 0;
   std::size_t max_file_bytes = std::size_t(512) << 20;  // refuse larger files
   int max_faces = 5'000'000;                             // refuse absurd counts
   int max_vertices = 15'000'000;                         // refuse absurd counts
@@ -35,7 +37,15 @@ TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& 
                                    const std::string& where, const LoadOptions& options = {},
                                    const std::string& base_dir = "");
 
-// Millimetres per unit for "mm", "cm", "m", "in"; throws UsageError otherwise.
+// Millimetres per unit for "mm", "cm", "m", "in", and 0 for "auto" (LoadOptions::unit_mm's
+// "by format"); throws UsageError otherwise.
 double unit_to_mm(const std::string& unit);
+
+// The scale load_mesh applies for `unit_mm` (0: auto) to a file named `path` (or a bare format
+// such as "glb"): `unit_mm` itself, or for auto 1000 for .gltf/.glb and 1 for every other format.
+double resolve_unit_mm(double unit_mm, const std::string& path_or_format);
+
+// "mm", "cm", "m", "in" for those scales, else the number of millimetres (for messages).
+std::string unit_name(double unit_mm);
 
 }  // namespace foldkit

@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -190,10 +191,22 @@ bool parse_long(std::string_view t, long long& out) {
   return r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
 
+// The named parts of an OBJ file ("o NAME", "g NAME..."), which OpenMesh does not report: the
+// group of every "f" line, in file order.
+struct ObjGroups {
+  std::vector<std::string> names;
+  std::vector<int> face_group;  // per "f" line: index into names
+  bool named = false;           // the file has at least one o/g line with a name
+};
+
 // OBJ: OpenMesh parses numbers with operator>> and stops silently at garbage ("3.1+e2" reads as
-// 3.1), and trusts face indices; both are checked here, line by line.
-void prescan_obj(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
+// 3.1), and trusts face indices; both are checked here, line by line. The same pass collects
+// the groups: a face belongs to the last "g" names (joined by a space) since the last "o", else
+// to the last "o" name, else to "default" (the OBJ default group).
+void prescan_obj(const std::string& bytes, const std::string& where, const LoadOptions& opt, ObjGroups& groups) {
   long long nv = 0, nvt = 0, nvn = 0, nf = 0;
+  std::string object, group;
+  std::map<std::string, int> group_index;
   size_t line_no = 0, pos = 0;
   while (pos < bytes.size()) {
     size_t end = bytes.find('\n', pos);
@@ -226,9 +239,20 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
       } else {
         ++nvn;
       }
+    } else if (tok[0] == "o" || tok[0] == "g") {
+      std::string name;
+      for (size_t i = 1; i < tok.size(); ++i) name += (i > 1 ? " " : "") + std::string(tok[i]);
+      if (name.size() > 200) name = name.substr(0, 200);
+      if (tok[0] == "o") object = name, group.clear();
+      else group = name;
+      if (!name.empty()) groups.named = true;
     } else if (tok[0] == "f") {
       if (tok.size() < 4) throw at("face needs at least 3 corners");
       if (++nf > opt.max_faces) throw at("more than " + std::to_string(opt.max_faces) + " faces");
+      const std::string& name = !group.empty() ? group : !object.empty() ? object : std::string("default");
+      auto [it, inserted] = group_index.emplace(name, static_cast<int>(groups.names.size()));
+      if (inserted) groups.names.push_back(name);
+      groups.face_group.push_back(it->second);
       for (size_t i = 1; i < tok.size(); ++i) {
         // v, v/vt, v//vn, v/vt/vn
         std::string_view c = tok[i];
@@ -470,8 +494,9 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
                                const std::string& where, const LoadOptions& options) {
   if (bytes.empty()) throw InputError(where, "file is empty");
   OMIO::Options opt;
+  ObjGroups groups;
   if (format == "obj") {
-    prescan_obj(bytes, where, options);
+    prescan_obj(bytes, where, options, groups);
   } else if (format == "off") {
     prescan_off(bytes, where, options);
   } else if (format == "ply") {
@@ -507,6 +532,12 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
   mesh.vertices = std::move(importer.points);
   bool polygons_split = false;
   const bool colors = importer.any_face_color || importer.any_vertex_color;
+  // OpenMesh reads every "f" line as one polygon (ours keeps invalid ones as empty polygons), so
+  // the pre-scan's groups line up with the polygons; if they ever do not, the parts stay unnamed.
+  const bool grouped = groups.named && groups.face_group.size() == importer.polygons.size();
+  if (groups.named && !grouped)
+    mesh.warnings.push_back("the OBJ groups could not be matched to the faces OpenMesh read; parts are unnamed");
+  if (grouped) mesh.group_names = groups.names;
   for (std::size_t p = 0; p < importer.polygons.size(); ++p) {
     const auto& poly = importer.polygons[p];
     if (poly.size() < 3) continue;  // the reader passed a point or a line: nothing to fold
@@ -515,6 +546,7 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
     for (const Face& t : tris) {
       mesh.faces.push_back(t);
       mesh.source_face.push_back(static_cast<int>(p));
+      if (grouped) mesh.face_group.push_back(groups.face_group[p]);
       if (colors) {
         Color c;
         if (importer.face_color[p]) {

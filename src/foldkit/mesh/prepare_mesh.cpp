@@ -345,6 +345,8 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
   const double min_area = options.min_area_relative * diag * diag;
   TriangleMesh out;
   copy_mesh_attributes(mesh, out);
+  const bool has_groups = mesh.face_group.size() == mesh.faces.size();
+  if (has_groups) out.group_names = mesh.group_names;
   std::vector<int> new_index(nv, -1);
   std::set<std::array<int, 3>> seen;
   int dropped = 0;
@@ -376,6 +378,7 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
     }
     out.faces.push_back(t);
     copy_face_attributes(mesh, f, out);
+    if (has_groups) out.face_group.push_back(mesh.face_group[f]);
     out.source_face.push_back(has_source ? mesh.source_face[f] : f);
   }
   const int reoriented = orient_consistently(out);
@@ -436,6 +439,7 @@ std::vector<TriangleMesh> split_components(const TriangleMesh& mesh) {
   std::vector<TriangleMesh> parts(ncomp);
   std::vector<std::unordered_map<int, int>> remap(ncomp);
   const bool has_source = mesh.source_face.size() == mesh.faces.size();
+  const bool has_groups = mesh.face_group.size() == mesh.faces.size();
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const int c = label[f];
     TriangleMesh& part = parts[c];
@@ -447,10 +451,12 @@ std::vector<TriangleMesh> split_components(const TriangleMesh& mesh) {
     }
     part.faces.push_back(t);
     copy_face_attributes(mesh, f, part);
+    if (has_groups) part.face_group.push_back(mesh.face_group[f]);
     part.source_face.push_back(has_source ? mesh.source_face[f] : f);
   }
   for (int c = 0; c < ncomp; ++c) {
     copy_mesh_attributes(mesh, parts[c]);
+    if (has_groups) parts[c].group_names = mesh.group_names;
     parts[c].name = ncomp == 1 ? mesh.name : mesh.name + "-" + std::to_string(c + 1);
   }
   return parts;
