@@ -15,7 +15,7 @@ namespace foldkit::cli {
 namespace {
 
 struct ApptArgs {
-  std::string model, params, unit = "mm", path = "linear";
+  std::string model, params, unit = "auto", path = "linear";
   int nets = 40, plans = 10, population = 400, generations = -1;
   int learn_unfolders = 8, learn_iterations = 10, jobs = 0;
   std::string motion_check = "certified";
@@ -50,7 +50,7 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"certified", "sampled"}))->capture_default_str();
   cmd->add_option("--resolution", a->resolution, "Sampled motion check: step (rad)")->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->callback([a, &ctx]() {
     TriangleMesh mesh = load_closed_model(a->model, a->unit);

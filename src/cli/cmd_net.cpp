@@ -14,7 +14,7 @@ namespace foldkit::cli {
 namespace {
 
 struct NetArgs {
-  std::string model, out, tree = "bfs", unit = "mm";
+  std::string model, out, tree = "bfs", unit = "auto";
   std::uint64_t seed = 1;
   int root = -1;
 };
@@ -29,7 +29,7 @@ CommandRegistrar reg(30, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed for random and steepest-edge trees")->capture_default_str();
   cmd->add_option("--root", args->root, "Root face (default: the face nearest the centroid)");
-  cmd->add_option("--unit", args->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", args->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   cmd->callback([args, &ctx]() {
     TriangleMesh mesh = load_closed_model(args->model, args->unit);
     const MeshTopology topo = build_topology(mesh, args->model);

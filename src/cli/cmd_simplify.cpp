@@ -23,7 +23,7 @@ namespace {
 
 struct SimplifyArgs {
   std::string model, output;
-  std::string unit = "mm";
+  std::string unit = "auto";
   int faces = 0;
   double min_angle = 10.0;
 };
@@ -96,8 +96,8 @@ const CommandRegistrar registrar(20, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_option("--faces", args->faces, "target number of triangles")->required();
   cmd->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .stl)")->required();
-  cmd->add_option("--unit", args->unit, "model unit: mm, cm, m or in (default mm)")
-      ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
+  cmd->add_option("--unit", args->unit, "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
+      ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}));
   cmd->add_option("--min-angle", args->min_angle, "avoid triangle angles below this, in degrees (default 10)")
       ->check(CLI::Range(0.0, 59.0));
   CommandContext* c = &ctx;

@@ -14,7 +14,7 @@ namespace foldkit::cli {
 namespace {
 
 struct UnfoldArgs {
-  std::string model, out, path = "linear", unit = "mm";
+  std::string model, out, path = "linear", unit = "auto";
   int faces = 0, jobs = 2, max_pieces = 1;
   std::uint64_t seed = 1;
   double time_limit = 60, polish = UnfoldOptions{}.polish_seconds;
@@ -38,7 +38,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--polish", a->polish, "Seconds spent making a found net more compact")->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   cmd->callback([a, &ctx]() {
     TriangleMesh mesh = load_closed_model(a->model, a->unit);
     const int input_faces = mesh.num_faces();

@@ -13,7 +13,7 @@ struct KitModel {
   std::string name;          // unique in the kit; letters, digits, '-', '_' (used in file names)
   std::string mesh;          // as written in the kit file
   std::string mesh_path;     // `mesh` resolved against the kit file's folder
-  std::string unit = "mm";   // model units: mm, cm, m, in
+  std::string unit = "auto"; // model units: auto (m for glTF/GLB, mm otherwise), mm, cm, m, in
   double height_mm = 100;    // printed height of the folded model
   int faces = 200;           // simplification target (meshes at or below it are kept)
   int copies = 1;            // copies of this model per kit

@@ -121,8 +121,8 @@ bool is_paper_spec(const std::string& s) {
 
 void check_unit(const KitReader& r, const toml::table& t, const std::string& unit,
                 const std::string& context) {
-  if (unit != "mm" && unit != "cm" && unit != "m" && unit != "in")
-    r.fail(t.get("unit"), context + "unit must be one of mm, cm, m, in (got '" + unit + "')");
+  if (unit != "auto" && unit != "mm" && unit != "cm" && unit != "m" && unit != "in")
+    r.fail(t.get("unit"), context + "unit must be one of auto, mm, cm, m, in (got '" + unit + "')");
 }
 
 }  // namespace
