@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "foldkit/mesh/find_self_intersections.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/shape_generators.hpp"
+#include "foldkit/mesh/wrap_mesh.hpp"
+#include "foldkit/error.hpp"
 #include "mesh_test_support.hpp"
 
 namespace foldkit {
@@ -26,6 +30,11 @@ void expect_valid(const SimplifyResult& s, const TriangleMesh& input, int target
     EXPECT_LT(f, input.num_faces());
   }
   EXPECT_NO_THROW(build_topology(s.mesh, what));
+  EXPECT_EQ(find_self_intersections(s.mesh).pairs, 0) << what << " intersects itself";
+  // The shape error is measured and small at papercraft sizes.
+  EXPECT_GT(s.shape_error.symmetric, 0) << what;
+  EXPECT_LT(s.shape_error.symmetric, 0.08) << what;
+  EXPECT_LE(s.shape_error.to_reference, s.shape_error.symmetric);
 }
 
 TEST(SimplifyMesh, OrgansToPapercraftSizes) {
@@ -41,8 +50,32 @@ TEST(SimplifyMesh, OrgansToPapercraftSizes) {
       // The volume stays close to the original: quadric decimation keeps the shape.
       const double v0 = analyze_mesh(input).volume_mm3, v1 = analyze_mesh(s.mesh).volume_mm3;
       EXPECT_NEAR(v1 / v0, 1.0, 0.2) << name << " " << target;
+      EXPECT_GE(s.min_angle_deg, 10.0) << name << " " << target;
     }
   }
+}
+
+// The atlas spleen is a clean closed 2-manifold that a collapse-only simplifier crosses through
+// itself at 200 faces (3 pairs before the collapse guard).
+TEST(SimplifyMesh, AtlasSpleenNeverIntersectsItself) {
+  LoadOptions lo;
+  lo.unit_mm = 1000;
+  const TriangleMesh input = prepare_closed_mesh(load_mesh(test::model("atlas/VH_M_Spleen.glb"), lo), "spleen");
+  ASSERT_EQ(find_self_intersections(input).pairs, 0);
+  for (int target : {150, 200, 300}) {
+    SimplifyOptions opt;
+    opt.target_faces = target;
+    expect_valid(simplify_mesh(input, opt), input, target, "spleen -> " + std::to_string(target));
+  }
+}
+
+TEST(SimplifyMesh, RefusesAnInputThatIntersectsItself) {
+  TriangleMesh m = make_icosphere(3, 20.0);
+  m.vertices[0] = -1.5 * m.vertices[0];  // pulled through the far side
+  ASSERT_GT(find_self_intersections(m).pairs, 0);
+  SimplifyOptions opt;
+  opt.target_faces = 100;
+  EXPECT_THROW(simplify_mesh(m, opt), InputError);
 }
 
 TEST(SimplifyMesh, BunnyTo64And128) {
@@ -66,8 +99,12 @@ TEST(SimplifyMesh, SmallMeshIsReturnedUnchanged) {
 TEST(SimplifyMesh, ColoursFollowTheSourceFaces) {
   TriangleMesh duck = prepare_closed_mesh(load_mesh(test::model("gltf/Duck/glTF-Binary/Duck.glb")), "duck");
   ASSERT_EQ(duck.face_colors.size(), duck.faces.size());
+  // The Duck crosses itself near its eye (4 face pairs): simplify refuses it as it is, and takes
+  // its wrap.
   SimplifyOptions opt;
   opt.target_faces = 300;
+  EXPECT_THROW(simplify_mesh(duck, opt), InputError);
+  duck = wrap_mesh(duck).mesh;
   const SimplifyResult s = simplify_mesh(duck, opt);
   ASSERT_EQ(s.mesh.face_colors.size(), s.mesh.faces.size());
   EXPECT_LE(s.mesh.num_faces(), 300);

@@ -13,6 +13,7 @@
 #include "foldkit/mesh/decode_image.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/mesh/texture.hpp"
 #include "mesh_test_support.hpp"
@@ -237,14 +238,20 @@ Vec2 uv_near(const TriangleMesh& m, int g, Vec3 p) {
   return uv[0] + v * (uv[1] - uv[0]) + w * (uv[2] - uv[0]);
 }
 
+// The Duck intersects itself (4 face pairs near its eye), so it is wrapped before it is
+// simplified: the texture goes through both remeshings.
 TEST(Texture, SimplifiedDuckKeepsItsTextureWhereItCan) {
   const TriangleMesh duck = prepare_closed_mesh(load_mesh(test::model("gltf/Duck/glTF/Duck.gltf")), "duck");
-  SimplifyOptions so;
-  so.target_faces = 200;
-  const SimplifyResult r = simplify_mesh(duck, so);
-  const TriangleMesh& m = r.mesh;
+  PrepareOptions po;
+  po.target_faces = 200;
+  const PreparedModel p = prepare_model(duck, "duck", po);
+  EXPECT_TRUE(p.wrapped);
+  const TriangleMesh& m = p.mesh;
   ASSERT_TRUE(m.has_texture());
-  EXPECT_EQ(r.textured_faces + r.texture_dropped_faces, m.num_faces());
+  struct {
+    int textured_faces = 0, texture_dropped_faces = 0;
+  } r;
+  for (int t : m.face_texture) ++(t >= 0 ? r.textured_faces : r.texture_dropped_faces);
   // The duck's atlas has many small islands: a 200-face duck keeps its texture on about half
   // of its faces (109 of 200 when written); the rest straddle island borders.
   EXPECT_GT(r.textured_faces, m.num_faces() * 2 / 5);

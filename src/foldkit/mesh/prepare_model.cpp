@@ -1,0 +1,150 @@
+#include "foldkit/mesh/prepare_model.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "foldkit/error.hpp"
+#include "foldkit/mesh/select_part.hpp"
+
+namespace foldkit {
+
+namespace {
+
+std::string plural(long long n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// "18 parts / 1236 boundary edges / 3 self-intersections": what made the wrap necessary.
+std::string defects_in(const PreparedModel& m) {
+  std::string s = plural(m.part.components, "part", "parts");
+  if (m.part.boundary_edges) s += " / " + plural(m.part.boundary_edges, "boundary edge", "boundary edges");
+  if (m.part.non_manifold_edges) s += " / " + plural(m.part.non_manifold_edges, "non-manifold edge", "non-manifold edges");
+  if (m.part.non_manifold_vertices)
+    s += " / " + plural(m.part.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices");
+  if (m.part_self_intersections) s += " / " + plural(m.part_self_intersections, "self-intersection", "self-intersections");
+  return s;
+}
+
+}  // namespace
+
+RepairMode repair_mode_from_string(const std::string& s) {
+  if (s == "auto") return RepairMode::Auto;
+  if (s == "wrap") return RepairMode::Wrap;
+  if (s == "none") return RepairMode::None;
+  throw UsageError("--repair must be auto, wrap or none (got '" + s + "')");
+}
+
+std::string to_string(RepairMode mode) {
+  switch (mode) {
+    case RepairMode::Auto: return "auto";
+    case RepairMode::Wrap: return "wrap";
+    case RepairMode::None: return "none";
+  }
+  return "auto";
+}
+
+void require_no_self_intersections(const TriangleMesh& mesh, const std::string& where) {
+  const SelfIntersections si = find_self_intersections(mesh);
+  if (si.pairs > 0)
+    throw InputError(where, "the mesh intersects itself: " + describe_self_intersections(si) +
+                                "; no net can fold into a mesh that intersects itself (--repair wrap makes a clean "
+                                "closed shell of it)");
+}
+
+PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, const PrepareOptions& options,
+                            const ProgressCallback& progress) {
+  PreparedModel out;
+  report(progress, "prepare", 0.0, "welding and orienting");
+  TriangleMesh welded = repair_mesh(raw, options.weld, &out.input);
+  if (out.input.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");
+
+  PartSelection selection = select_part(welded, options.part);
+  out.part_count = static_cast<int>(list_parts(welded).size());
+  out.parts = selection.chosen;
+  if (!selection.note.empty()) out.notes.push_back(selection.note);
+  TriangleMesh part = std::move(selection.mesh);
+  part.name = raw.name;
+  out.part = analyze_mesh(part);
+
+  report(progress, "prepare", 0.1, "looking for self-intersections");
+  out.part_self_intersections = find_self_intersections(part).pairs;
+  const bool one_clean_shell = out.part.closed_manifold && out.part.components == 1 && out.part_self_intersections == 0;
+  if (options.repair == RepairMode::None) {
+    if (!out.part.closed_manifold) prepare_closed_mesh(part, where, options.weld);  // throws today's message
+    require_no_self_intersections(part, where);
+  }
+  const bool wrap = options.repair == RepairMode::Wrap || (options.repair == RepairMode::Auto && !one_clean_shell);
+
+  TriangleMesh mesh;
+  if (wrap) {
+    WrapOptions wo = options.wrap;
+    if (options.target_faces > 0) wo.target_faces = options.target_faces;
+    report(progress, "prepare", 0.2, "wrapping " + defects_in(out));
+    out.wrap = wrap_mesh(part, wo, progress);
+    MeshReport shell_report;
+    mesh = repair_mesh(out.wrap.mesh, options.weld, &shell_report);  // turns each shell outward
+    out.wrap.mesh = TriangleMesh{};
+    if (!shell_report.closed_manifold)
+      throw InputError(where, "wrapping did not give a closed 2-manifold (" + shell_report.first_problem +
+                                  "); try --wrap-alpha larger");
+    out.wrapped = true;
+  } else {
+    mesh = std::move(part);
+  }
+
+  if (options.target_faces > 0 && mesh.num_faces() > options.target_faces) {
+    SimplifyOptions so = options.simplify;
+    so.target_faces = options.target_faces;
+    so.measure_shape_error = false;  // measured below, against the part rather than the wrap
+    report(progress, "prepare", 0.6, "simplifying " + std::to_string(mesh.num_faces()) + " faces to " +
+                                         std::to_string(options.target_faces));
+    SimplifyResult sr = simplify_mesh(mesh, so, progress);
+    out.simplified = true;
+    out.reached_target = sr.reached_target;
+    const int before = mesh.num_faces();
+    mesh = std::move(sr.mesh);
+    if (!sr.reached_target)
+      out.notes.push_back("simplified " + std::to_string(before) + " faces to " + std::to_string(mesh.num_faces()) +
+                          ", not " + std::to_string(options.target_faces) +
+                          ": every further collapse would make faces cross or break the surface");
+  }
+
+  // What every folding stage relies on, checked on the mesh as handed on.
+  report(progress, "prepare", 0.9, "checking the result");
+  const MeshReport final_report = analyze_mesh(mesh);
+  if (!final_report.closed_manifold)
+    throw InputError(where, "prepared mesh is not a closed 2-manifold: " + final_report.first_problem);
+  require_no_self_intersections(mesh, where);
+
+  if (out.wrapped || out.simplified) {
+    // Against the chosen part as the file has it, not the intermediate wrap.
+    TriangleMesh reference = select_part(welded, options.part).mesh;
+    out.shape_error = shape_distance(mesh, reference);
+  }
+  if (out.wrapped)
+    out.notes.push_back("wrapped: " + defects_in(out) + " in -> " +
+                        plural(final_report.components, "closed shell", "closed shells") + " (alpha " +
+                        fixed(out.wrap.alpha_mm, 2) + " mm, offset " + fixed(out.wrap.offset_mm, 2) +
+                        " mm), Hausdorff distance " + fixed(100 * out.shape_error.symmetric, 2) + " % of the diagonal");
+  out.min_angle_deg = 180;
+  for (const Face& f : mesh.faces) {
+    const Vec3 p[3] = {mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]};
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+      const double c = dot(u, v) / (norm(u) * norm(v));
+      out.min_angle_deg = std::min(out.min_angle_deg, std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / M_PI);
+    }
+  }
+  mesh.name = raw.name;
+  out.mesh = std::move(mesh);
+  report(progress, "prepare", 1.0, std::to_string(out.mesh.num_faces()) + " faces");
+  return out;
+}
+
+}  // namespace foldkit

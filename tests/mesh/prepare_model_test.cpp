@@ -1,0 +1,114 @@
+#include "foldkit/mesh/prepare_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foldkit/error.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/shape_generators.hpp"
+#include "mesh_test_support.hpp"
+
+namespace foldkit {
+namespace {
+
+void expect_foldable(const PreparedModel& p, const std::string& what) {
+  const MeshReport r = analyze_mesh(p.mesh);
+  EXPECT_TRUE(r.closed_manifold) << what << ": " << r.first_problem;
+  EXPECT_GT(r.volume_mm3, 0) << what;
+  EXPECT_EQ(find_self_intersections(p.mesh).pairs, 0) << what;
+}
+
+TEST(PrepareModel, CleanModelIsKeptAsItIs) {
+  const TriangleMesh sphere = make_icosphere(2, 30.0);
+  const PreparedModel p = prepare_model(sphere, "sphere");
+  expect_foldable(p, "sphere");
+  EXPECT_FALSE(p.wrapped);
+  EXPECT_FALSE(p.simplified);
+  EXPECT_EQ(p.mesh.num_faces(), sphere.num_faces());
+  EXPECT_EQ(p.shape_error.symmetric, 0);
+  EXPECT_TRUE(p.notes.empty());
+}
+
+TEST(PrepareModel, SelfIntersectingModelIsWrappedOrRefused) {
+  TriangleMesh m = make_icosphere(3, 20.0);
+  m.vertices[0] = -1.5 * m.vertices[0];
+  PrepareOptions o;
+  o.target_faces = 200;
+  const PreparedModel p = prepare_model(m, "dented", o);
+  expect_foldable(p, "dented");
+  EXPECT_TRUE(p.wrapped);
+  EXPECT_GT(p.part_self_intersections, 0);
+  EXPECT_LE(p.mesh.num_faces(), 200);
+  ASSERT_FALSE(p.notes.empty());
+  EXPECT_NE(p.notes.back().find("wrapped"), std::string::npos) << p.notes.back();
+  EXPECT_NE(p.notes.back().find("self-intersection"), std::string::npos) << p.notes.back();
+
+  o.repair = RepairMode::None;
+  try {
+    prepare_model(m, "dented.obj", o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no net can fold into a mesh that intersects itself"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PrepareModel, OpenModelIsRefusedWithRepairNone) {
+  TriangleMesh m = make_icosphere(2, 20.0);
+  m.faces.pop_back();
+  PrepareOptions o;
+  o.repair = RepairMode::None;
+  try {
+    prepare_model(m, "open.obj", o);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a closed 2-manifold"), std::string::npos) << e.what();
+  }
+  o.repair = RepairMode::Auto;
+  const PreparedModel p = prepare_model(m, "open.obj", o);
+  expect_foldable(p, "open");
+  EXPECT_TRUE(p.wrapped);
+}
+
+TEST(PrepareModel, WrapAlwaysWrapsWhenAsked) {
+  PrepareOptions o;
+  o.repair = RepairMode::Wrap;
+  o.target_faces = 100;
+  const PreparedModel p = prepare_model(make_grid_box(4), "box", o);
+  expect_foldable(p, "box");
+  EXPECT_TRUE(p.wrapped);
+  EXPECT_GT(p.shape_error.symmetric, 0);
+  EXPECT_LT(p.shape_error.symmetric, 0.1);
+}
+
+TEST(PrepareModel, RepairModeNames) {
+  EXPECT_EQ(repair_mode_from_string("auto"), RepairMode::Auto);
+  EXPECT_EQ(repair_mode_from_string("wrap"), RepairMode::Wrap);
+  EXPECT_EQ(repair_mode_from_string("none"), RepairMode::None);
+  EXPECT_THROW(repair_mode_from_string("fix"), UsageError);
+  EXPECT_EQ(to_string(RepairMode::Wrap), "wrap");
+}
+
+// Every atlas organ (several parts, open borders, non-manifold edges, or a spleen that
+// simplifies into itself) becomes a foldable 200-face mesh with the default settings.
+TEST(PrepareModel, AtlasOrgansBecomeFoldable) {
+  for (const char* name : {"atlas/VH_F_Heart.glb", "atlas/VH_M_Kidney_R.glb", "atlas/VH_F_Pancreas.glb",
+                           "atlas/VH_F_Urinary_Bladder.glb", "atlas/VH_F_Uterus.glb", "atlas/VH_M_Spleen.glb"}) {
+    LoadOptions lo;
+    lo.unit_mm = 1000;  // glTF is in metres
+    const TriangleMesh raw = load_mesh(test::model(name), lo);
+    PrepareOptions o;
+    o.target_faces = 200;
+    const PreparedModel p = prepare_model(raw, name, o);
+    for (auto& n : p.notes) std::printf("DEBUG %s: %s\n", name, n.c_str());
+    std::printf("DEBUG %s: faces %d, min angle %.2f, hausdorff %.4f / %.4f, parts %d\n", name, p.mesh.num_faces(), p.min_angle_deg, p.shape_error.to_reference, p.shape_error.from_reference, p.part_count);
+    expect_foldable(p, name);
+    EXPECT_EQ(analyze_mesh(p.mesh).components, 1) << name;
+    EXPECT_LE(p.mesh.num_faces(), 200) << name;
+    EXPECT_GE(p.mesh.num_faces(), 150) << name;
+    EXPECT_LT(p.shape_error.symmetric, 0.1) << name;
+    EXPECT_GE(p.min_angle_deg, 5.0) << name;
+  }
+}
+
+}  // namespace
+}  // namespace foldkit
