@@ -22,7 +22,8 @@ struct LayoutArgs {
   double height = 0, width = 0, scale = 0, margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
          rotation_step = 5;
   bool hide_flat = false, color = false, no_color = false, marks = false, instructions = false,
-       no_fallback_tabs = false;
+       no_fallback_tabs = false, one_per_page = false, no_glue_strips = false;
+  double gap = 2;
 };
 
 std::string templates_dir() {
@@ -62,6 +63,12 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                 "Add the folding storyboard with the glue order and a legend: a last PDF page, or OUT-instructions.png/.svg");
   cmd->add_flag("--no-fallback-tabs", a->no_fallback_tabs,
                 "Only full-length trapezoid tabs (no shorter or triangular tabs where those do not fit)");
+  cmd->add_flag("--one-piece-per-page", a->one_per_page,
+                "Each piece on a page of its own (default: pieces share pages when they fit)");
+  cmd->add_option("--gap", a->gap, "Paper (mm) kept between pieces that share a page, for the blade")
+      ->capture_default_str();
+  cmd->add_flag("--no-glue-strips", a->no_glue_strips,
+                "No separate glue strips for seams that take no tab (they are then left to tape)");
   cmd->callback([a, &ctx]() {
     const Net net = read_net_file(a->net);
     LayoutOptions lo;
@@ -83,6 +90,10 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     lo.rotation_step_deg = a->rotation_step;
     lo.registration_marks = a->marks;
     lo.fallback_tabs = !a->no_fallback_tabs;
+    lo.glue_strips = !a->no_glue_strips;
+    lo.one_piece_per_page = a->one_per_page;
+    if (!(a->gap >= 0)) throw UsageError("--gap must be >= 0");
+    lo.pack_gap_mm = a->gap;
     lo.net_name = std::filesystem::path(a->net).filename().string();
     lo.cancel = ctx.cancel;
     lo.progress = stderr_progress(ctx);
@@ -116,7 +127,9 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
       std::cout << " (net split into " << layout.pieces.size() << " pieces to fit the paper)";
     std::cout << ", scale " << layout.scale << " mm/mm, " << layout.seams.size() << " seams, "
               << layout.tabs.size() << " tabs (" << layout.tabs_moved << " moved to the other side, "
-              << layout.tabs_reduced << " reduced), " << layout.untabbed_seams << " untabbed\n";
+              << layout.tabs_reduced << " reduced), " << layout.untabbed_seams << " untabbed ("
+              << layout.glue_strips << " with a glue strip), pages >= " << layout.pages_lower_bound
+              << " by area\n";
     for (const auto& wmsg : layout.warnings) std::cout << "warning: " << wmsg << "\n";
     for (const auto& f : files) std::cout << f << "\n";
     std::cout << layout_path << "\n";

@@ -13,6 +13,8 @@
 #include "foldkit/error.hpp"
 #include "foldkit/layout/glue_tab.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
+#include "foldkit/layout/pack_pages.hpp"
+#include "foldkit/net/net_file.hpp"
 #include "test_nets.hpp"
 
 namespace foldkit {
@@ -206,6 +208,135 @@ void expect_glue_order_grows(const LayoutResult& L, const Net& net) {
   }
 }
 
+
+// Every item on a page (a piece with its tabs, a glue strip) keeps the blade gap from every
+// other: grown by the gap's inscribed part, no polygon of one meets a polygon of another
+// (exact constructions, Epeck).
+void expect_items_apart(const LayoutResult& L, double gap_mm) {
+  struct Poly {
+    std::vector<Vec2> pts;
+    int item, page;
+    double x0, y0, x1, y1;
+  };
+  std::vector<Poly> polys;
+  auto add = [&](std::vector<Vec2> pts, int item, int page) {
+    Poly p{std::move(pts), item, page, 1e300, 1e300, -1e300, -1e300};
+    for (const Vec2& q : p.pts) p.x0 = std::min(p.x0, q.x), p.y0 = std::min(p.y0, q.y), p.x1 = std::max(p.x1, q.x), p.y1 = std::max(p.y1, q.y);
+    polys.push_back(std::move(p));
+  };
+  const int npieces = static_cast<int>(L.pieces.size());
+  for (std::size_t f = 0; f < L.face_points.size(); ++f)
+    add({L.face_points[f].begin(), L.face_points[f].end()}, L.face_piece[f], L.face_page[f]);
+  for (const GlueTab& t : L.tabs) add({t.corners.begin(), t.corners.end()}, L.face_piece[t.face], t.page);
+  for (std::size_t k = 0; k < L.strips.size(); ++k) add(L.strips[k].outline, npieces + static_cast<int>(k), L.strips[k].page);
+  const double d = 0.999 * gap_mm * std::cos(M_PI / 8);
+  int pairs = 0;
+  for (std::size_t i = 0; i < polys.size(); ++i)
+    for (std::size_t j = i + 1; j < polys.size(); ++j) {
+      const Poly &a = polys[i], &b = polys[j];
+      if (a.page != b.page || a.item == b.item) continue;
+      if (a.x1 + gap_mm < b.x0 || b.x1 + gap_mm < a.x0 || a.y1 + gap_mm < b.y0 || b.y1 + gap_mm < a.y0) continue;
+      ++pairs;
+      const auto ga = fan(grow_convex(a.pts, d));
+      bool meet = false;
+      for (const auto& s : ga)
+        for (const auto& t : fan(b.pts)) meet = meet || exact_overlap(s, t);
+      EXPECT_FALSE(meet) << "items " << a.item << " and " << b.item << " on page " << a.page << " closer than "
+                         << gap_mm << " mm";
+    }
+  (void)pairs;
+}
+
+// Nothing is left ungluable: every seam has a tab on the net or a glue strip, whose halves are
+// tabs under the seam's two faces (side angles within 0.8 of their corners and 45 degrees),
+// scored on the seam, and carry the seam's label; the counts match.
+void expect_every_seam_glued(const LayoutResult& L, const Net& net) {
+  int strips = 0;
+  for (const Seam& s : L.seams) {
+    if (s.tab >= 0) {
+      EXPECT_EQ(s.strip, -1);
+      continue;
+    }
+    ASSERT_GE(s.strip, 0) << "seam " << s.label << " has neither a tab nor a glue strip";
+    ++strips;
+    const GlueStrip& st = L.strips[s.strip];
+    EXPECT_EQ(st.seam, s.index);
+    EXPECT_EQ(st.edge, s.edge);
+    ASSERT_EQ(st.outline.size(), 6u);
+    // The fold is the seam's length at print size; the outline is convex and counter-clockwise
+    // on paper (negative shoelace area, y down).
+    const Vec2 a = st.fold[0], b = st.fold[1];
+    const MeshTopology topo = build_topology(net.mesh);
+    const MeshEdge& me = topo.edges[s.edge];
+    EXPECT_NEAR(norm(b - a), L.scale * norm(net.mesh.vertices[me.v1] - net.mesh.vertices[me.v0]), 1e-6);
+    double area = 0;
+    for (std::size_t i = 0; i < 6; ++i) {
+      const Vec2 p = st.outline[i], q = st.outline[(i + 1) % 6], r = st.outline[(i + 2) % 6];
+      EXPECT_LE(cross(q - p, r - q), 1e-9) << "strip of seam " << s.label << " not convex";
+      area += cross(p, q) / 2;
+    }
+    EXPECT_LT(area, 0);
+    EXPECT_TRUE(norm(st.outline[0] - a) < 1e-9 && norm(st.outline[3] - b) < 1e-9);
+    // Half i (outline corners 1, 2 for the first face, 4, 5 for the second) hides under face i.
+    const Vec2 u = (1.0 / norm(b - a)) * (b - a);
+    for (int half = 0; half < 2; ++half) {
+      const int face = st.faces[half];
+      auto corner = [&](int v) {
+        for (int i = 0; i < 3; ++i)
+          if (net.mesh.faces[face][i] == v) return corner_angle(net.flat[face], i);
+        ADD_FAILURE();
+        return 0.0;
+      };
+      const Vec2 top_a = st.outline[half == 0 ? 1 : 5], top_b = st.outline[half == 0 ? 2 : 4];
+      const double ang_a = std::atan2(std::abs(cross(u, top_a - a)), dot(u, top_a - a));
+      const double ang_b = std::atan2(std::abs(cross(u, top_b - b)), -dot(u, top_b - b));
+      EXPECT_LE(ang_a, std::min(M_PI / 4, 0.8 * corner(me.v0)) + 1e-9);
+      EXPECT_LE(ang_b, std::min(M_PI / 4, 0.8 * corner(me.v1)) + 1e-9);
+      EXPECT_GT(std::abs(cross(u, top_a - a)), 0.5) << "a strip half lower than 0.5 mm";
+    }
+    // Labels: the seam's text on each half, inside the strip.
+    int texts = 0;
+    bool scored = false;
+    for (const LayoutPage& p : L.pages) {
+      if (p.index != st.page) continue;
+      for (const LayoutLabel& l : p.labels)
+        if (l.role == LayoutLabel::Role::Strip && l.seam == s.index) {
+          ++texts;
+          EXPECT_EQ(l.text, s.label);
+          for (std::size_t i = 0; i < 6; ++i)
+            EXPECT_LE(cross(st.outline[(i + 1) % 6] - st.outline[i], l.pos - st.outline[i]), 0);
+        }
+      for (const LayoutPath& path : p.paths)
+        scored = scored || (path.op == PathOp::Score && path.strip == s.strip && path.points.size() == 2 &&
+                            norm(path.points[0] - a) < 1e-9 && norm(path.points[1] - b) < 1e-9);
+    }
+    EXPECT_EQ(texts, 2) << "strip of seam " << s.label;
+    EXPECT_TRUE(scored) << "strip of seam " << s.label << " has no fold line";
+  }
+  EXPECT_EQ(strips, L.glue_strips);
+  EXPECT_EQ(static_cast<int>(L.strips.size()), L.glue_strips);
+  EXPECT_EQ(L.glue_strips, L.untabbed_seams);
+}
+
+// A seam label whose other side is on another page says which: "p.N" after it.
+void expect_page_refs(const LayoutResult& L, const MeshTopology& topo) {
+  for (const LayoutPage& p : L.pages)
+    for (const LayoutLabel& l : p.labels) {
+      if (l.role != LayoutLabel::Role::Seam) continue;
+      const Seam& s = L.seams[l.seam];
+      const int other = topo.other_face(s.edge, l.face);
+      std::string want;
+      if (s.strip >= 0 && L.strips[s.strip].page != p.index)
+        want = "strip p." + std::to_string(L.strips[s.strip].page + 1);
+      else if (L.face_page[other] != p.index)
+        want = "p." + std::to_string(L.face_page[other] + 1);
+      std::string got;
+      for (const LayoutLabel& r : p.labels)
+        if (r.role == LayoutLabel::Role::PageRef && r.seam == l.seam && r.face == l.face) got = r.text;
+      EXPECT_EQ(got, want) << "seam " << s.label << " on page " << p.index + 1;
+    }
+}
+
 void expect_well_formed(const LayoutResult& L, const Net& net) {
   expect_one_tab_per_seam_or_reported(L);
   expect_tabs_clear(L);
@@ -215,6 +346,15 @@ void expect_well_formed(const LayoutResult& L, const Net& net) {
   expect_everything_on_the_page(L);
   expect_scale_honoured(L, net);
   EXPECT_EQ(static_cast<int>(L.seams.size()), topo.num_edges() - (net.num_faces() - static_cast<int>(L.pieces.size())));
+  expect_items_apart(L, 2);
+  expect_every_seam_glued(L, net);
+  expect_page_refs(L, topo);
+  // Every page's title names the pieces on it.
+  for (const LayoutPage& p : L.pages)
+    for (int piece : p.pieces) {
+      EXPECT_EQ(L.pieces[piece].page, p.index);
+      EXPECT_NE(p.title.find(std::to_string(piece + 1)), std::string::npos) << p.title;
+    }
 }
 
 bool collides_independently(const LayoutResult& L, const std::array<Vec2, 4>& tab, int page) {
@@ -508,6 +648,74 @@ TEST(LayoutNet, PlannedNetNumbersCreasesInPlanOrder) {
   const LayoutResult straight = layout_net(net);
   EXPECT_FALSE(straight.planned);
   for (const LayoutLabel& l : straight.pages[0].labels) EXPECT_NE(l.role, LayoutLabel::Role::FoldStep);
+}
+
+}  // namespace
+}  // namespace foldkit
+
+namespace foldkit {
+namespace {
+
+Net kidney_unfold_net() { return read_net_file(std::string(FOLDKIT_TEST_DATA) + "/layout/kidney-unfold-seed1.net.json"); }
+
+// A net from `foldkit unfold` (kidney, seed 1): its untabbed seams are slits, and each gets a
+// glue strip; everything else stays well formed.
+TEST(LayoutNet, SlitsOfAnUnfoldNetGetGlueStrips) {
+  const Net net = kidney_unfold_net();
+  LayoutOptions o;
+  o.size = LayoutOptions::Size::Scale;
+  o.size_value = 0.9266;  // 100 mm, as in docs/benchmarks.md
+  const LayoutResult L = layout_net(net, o);
+  expect_well_formed(L, net);
+  expect_untabbed_justified(L, net);
+  EXPECT_GT(L.untabbed_seams, 0);
+  EXPECT_EQ(L.glue_strips, L.untabbed_seams);
+  const auto j = nlohmann::json::parse(layout_to_json(L));
+  EXPECT_EQ(j["glue_strips"], L.glue_strips);
+  EXPECT_EQ(j["strips"].size(), L.strips.size());
+  int strip_cuts = 0;
+  for (const auto& page : j["pages"])
+    for (const auto& p : page["paths"]) strip_cuts += p["op"] == "cut" && p.contains("strip");
+  EXPECT_EQ(strip_cuts, L.glue_strips);
+  o.glue_strips = false;
+  const LayoutResult none = layout_net(net, o);
+  EXPECT_EQ(none.glue_strips, 0);
+  EXPECT_EQ(none.untabbed_seams, L.untabbed_seams);
+}
+
+// Packing: pieces of a split net share pages, never overlap (exact, 2 mm apart), and take no
+// more pages than one piece per page; --one-piece-per-page keeps a page per piece, in order.
+TEST(LayoutNet, PackingSharesPagesAndNeverNeedsMore) {
+  // The kidney at 3 mm/mm splits into 8 pieces, of which some share a page; the bunny's BFS
+  // net at 2.5 x its one-page scale splits into pieces that each fill most of a page.
+  for (const auto& [net, scale, must_share] :
+       {std::tuple{kidney_unfold_net(), 3.0, true}, std::tuple{test::bfs_net("paper/bunny-128.off"), 0.0, false}}) {
+    LayoutOptions o;
+    if (scale > 0) {
+      o.size = LayoutOptions::Size::Scale;
+      o.size_value = scale;
+    } else {
+      o.size = LayoutOptions::Size::Scale;
+      o.size_value = 2.5 * layout_net(net).scale;
+    }
+    const LayoutResult packed = layout_net(net, o);
+    o.one_piece_per_page = true;
+    const LayoutResult single = layout_net(net, o);
+    expect_well_formed(packed, net);
+    expect_well_formed(single, net);
+    ASSERT_GT(packed.pieces.size(), 2u);
+    EXPECT_LE(packed.pages.size(), single.pages.size());
+    if (must_share) EXPECT_LT(packed.pages.size(), packed.pieces.size());
+    EXPECT_GE(static_cast<int>(packed.pages.size()), packed.pages_lower_bound);
+    for (const PlacedPiece& p : single.pieces) EXPECT_EQ(p.page, p.index);
+    for (const LayoutPage& p : single.pages) EXPECT_LE(p.pieces.size(), 1u);
+    bool shared = false;
+    for (const LayoutPage& p : packed.pages) shared = shared || p.pieces.size() > 1;
+    EXPECT_EQ(shared, packed.pages.size() < packed.pieces.size());
+    // The same tabs either way: packing moves whole pieces.
+    EXPECT_EQ(packed.tabs.size(), single.tabs.size());
+    EXPECT_EQ(packed.untabbed_seams, single.untabbed_seams);
+  }
 }
 
 }  // namespace

@@ -153,6 +153,9 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
   std::vector<std::vector<Vec2>> tabs;              // every tab polygon, with its page
   std::vector<int> tab_page;
   std::map<int, std::vector<std::pair<std::string, int>>> labels_of_seam;  // seam -> (text, face)
+  std::vector<std::vector<Vec2>> strips;            // glue strip outlines, with their page
+  std::vector<int> strip_page, strip_seam_of_cut;   // ... and the strip index of the cut
+  std::map<int, std::vector<std::string>> strip_labels;  // seam -> texts printed on its strip
   for (std::size_t pg = 0; pg < files.size(); ++pg) {
     const std::string svg = read_file(files[pg]);
     EXPECT_EQ(svg.find("transform"), std::string::npos) << "a transform in " << files[pg];
@@ -173,6 +176,16 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
     const std::vector<SvgPath> cuts = paths_of_group(svg, "cut");
     for (const SvgPath& cut : cuts) {
       EXPECT_TRUE(cut.closed);
+      if (cut.attrs.count("data-strip")) {
+        // A glue strip: a separate convex outline, read back below.
+        EXPECT_EQ(cut.subpaths.size(), 1u);
+        if (cut.subpaths.size() == 1) {
+          strips.push_back(cut.subpaths[0]);
+          strip_page.push_back(static_cast<int>(pg));
+          strip_seam_of_cut.push_back(std::stoi(cut.attrs.at("data-strip")));
+        }
+        continue;
+      }
       EXPECT_EQ(cut.subpaths.size(), 1u);
       if (cut.subpaths.size() != 1) continue;
       const std::vector<Vec2>& poly = cut.subpaths[0];
@@ -224,6 +237,8 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
                                  << " times in the cut outlines";
 
     for (const SvgPath& p : paths_of_group(svg, "print")) {
+      if (p.attrs.count("data-role") && p.attrs.at("data-role") == "strip")
+        strip_labels[std::stoi(p.attrs.at("data-seam"))].push_back(p.attrs.at("data-text"));
       if (p.attrs.count("data-role") == 0 || p.attrs.at("data-role") != "seam") continue;
       const int face = std::stoi(p.attrs.at("data-face"));
       labels_of_seam[std::stoi(p.attrs.at("data-seam"))].push_back({p.attrs.at("data-text"), face});
@@ -241,7 +256,9 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
     // Creases are on the score layer, and only there.
     int creases_here = 0;
     for (int f = 0; f < net.num_faces(); ++f) creases_here += L.face_page[f] == static_cast<int>(pg) && L.parent[f] >= 0;
-    EXPECT_EQ(static_cast<int>(paths_of_group(svg, "score").size()), creases_here) << name;
+    int score_paths = 0;
+    for (const SvgPath& p : paths_of_group(svg, "score")) score_paths += p.attrs.count("data-strip") == 0;
+    EXPECT_EQ(score_paths, creases_here) << name;
   }
 
   // Every seam: at most one tab (exactly one unless reported untabbed), two equal labels in the
@@ -283,6 +300,25 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
       if (tab_page[u] != tab_page[t]) continue;
       EXPECT_FALSE(interiors_overlap(tabs[t], tabs[u])) << name << ": tabs " << t << ", " << u;
     }
+  }
+  // Every seam without a tab has a glue strip (a separate convex outline) with the seam's label
+  // on both halves; strips overlap no face, tab or other strip (exact).
+  EXPECT_EQ(static_cast<int>(strips.size()), L.glue_strips) << name;
+  EXPECT_EQ(L.glue_strips, r.untabbed) << name;
+  for (const Seam& s : L.seams) {
+    if (s.tab >= 0) continue;
+    EXPECT_EQ(strip_labels[s.index], std::vector<std::string>(2, s.label)) << name << ": strip of seam " << s.label;
+  }
+  for (std::size_t k = 0; k < strips.size(); ++k) {
+    for (int f = 0; f < net.num_faces(); ++f) {
+      if (L.face_page[f] != strip_page[k]) continue;
+      const auto& tri = L.face_points[f];
+      EXPECT_FALSE(interiors_overlap(strips[k], {tri.begin(), tri.end()})) << name << ": strip " << k << " on face " << f;
+    }
+    for (std::size_t t = 0; t < tabs.size(); ++t)
+      if (tab_page[t] == strip_page[k]) EXPECT_FALSE(interiors_overlap(strips[k], tabs[t])) << name << ": strip on tab";
+    for (std::size_t u = k + 1; u < strips.size(); ++u)
+      if (strip_page[u] == strip_page[k]) EXPECT_FALSE(interiors_overlap(strips[k], strips[u])) << name << ": strips";
   }
   fs::remove_all(dir);
   return r;

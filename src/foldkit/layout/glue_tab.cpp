@@ -90,8 +90,15 @@ std::vector<K::Point_2> ccw_points(const std::vector<Vec2>& poly) {
   std::vector<K::Point_2> pts;
   pts.reserve(poly.size());
   for (const Vec2& v : poly) pts.push_back(P(v));
-  // The orientation of a convex polygon is that of any three corners not on one line; the
-  // exact predicate decides it, so nearly degenerate slivers are handled too.
+  // The orientation of a convex polygon is the sign of its area. Three consecutive corners do
+  // not tell it when they lie on one line in exact arithmetic but not in doubles (the convex
+  // hull of rounded points, e.g. a grown polygon): their exact orientation may then be either.
+  // Only for slivers of (nearly) no area does the exact predicate on three corners decide.
+  const double area = signed_area(poly);
+  if (std::abs(area) > 1e-9) {
+    if (area < 0) std::reverse(pts.begin(), pts.end());
+    return pts;
+  }
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const auto o = CGAL::orientation(pts[i], pts[(i + 1) % pts.size()], pts[(i + 2) % pts.size()]);
     if (o == CGAL::COLLINEAR) continue;
@@ -135,6 +142,25 @@ std::vector<Vec2> inset_convex(const std::vector<Vec2>& poly, double d) {
     out[i] = origin[prev] + t * dir[prev];
   }
   return out;
+}
+
+}  // namespace foldkit
+
+namespace foldkit {
+
+StripShape glue_strip_shape(double len, double angle0_a, double angle0_b, double angle1_a, double angle1_b,
+                            double max_height) {
+  StripShape s;
+  s.height0 = std::min(max_height, max_tab_height(len, angle0_a, angle0_b));
+  s.height1 = std::min(max_height, max_tab_height(len, angle1_a, angle1_b));
+  const double h0 = s.height0, h1 = s.height1;
+  s.outline = {Vec2{0, 0},
+               Vec2{h0 / std::tan(angle0_a), -h0},
+               Vec2{len - h0 / std::tan(angle0_b), -h0},
+               Vec2{len, 0},
+               Vec2{len - h1 / std::tan(angle1_b), h1},
+               Vec2{h1 / std::tan(angle1_a), h1}};
+  return s;
 }
 
 }  // namespace foldkit

@@ -43,3 +43,20 @@ bool convex_interiors_overlap(const std::vector<Vec2>& a, const std::vector<Vec2
 std::vector<Vec2> inset_convex(const std::vector<Vec2>& poly, double d);
 
 }  // namespace foldkit
+
+namespace foldkit {
+
+// A glue strip for a seam that takes no tab: a separate small piece glued under both faces of
+// the seam, its fold line on the seam. In its own frame the fold runs from (0, 0) to (len, 0);
+// the half glued under the first face lies at y < 0 with side angles angle0_a (at x = 0) and
+// angle0_b, the other half at y > 0 with angle1_a and angle1_b; each half is a tab under its
+// face (height at most max_height, the top keeping 15 % of the edge). Convex, counter-clockwise
+// in a y-up frame: (0,0), the two corners of the y < 0 half, (len,0), the two of the y > 0 half.
+struct StripShape {
+  std::vector<Vec2> outline;
+  double height0 = 0, height1 = 0;
+};
+StripShape glue_strip_shape(double len, double angle0_a, double angle0_b, double angle1_a, double angle1_b,
+                            double max_height);
+
+}  // namespace foldkit

@@ -15,6 +15,7 @@
 #include "foldkit/layout/fold_order.hpp"
 #include "foldkit/layout/glue_tab.hpp"
 #include "foldkit/layout/net_outline.hpp"
+#include "foldkit/layout/pack_pages.hpp"
 #include "foldkit/layout/seam_label.hpp"
 #include "foldkit/layout/split_to_fit.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
@@ -90,11 +91,14 @@ std::vector<int> planned_fold_steps(const Net& net) {
 constexpr double kContactTolerance_mm = 1e-3;
 // The flattest tab sides tried, as a fraction of the allowed side angle.
 constexpr double kSteepestTabFraction = 0.35;
-// Fallback tabs: the top of a near-triangular tab keeps this fraction of the edge, and the
-// parts of an edge (fractions from its first to its second corner) tried for shorter tabs.
+// Fallback tabs: the top of a near-triangular tab keeps this fraction of the edge; the side
+// angles tried (fractions of the allowed angle, at each end independently); shorter tabs cover
+// [i, j] / kSpanSteps of their edge (at least two steps).
 constexpr double kTriangleTop = 0.03;
-constexpr std::pair<double, double> kPartialSpans[] = {{0.2, 1.0}, {0.0, 0.8}, {0.4, 1.0}, {0.0, 0.6},
-                                                       {0.2, 0.8}, {0.6, 1.0}, {0.0, 0.4}, {0.35, 0.65}};
+constexpr double kFallbackAngleFractions[] = {1.0, 0.6, 0.35, 0.15};
+constexpr int kSpanSteps = 10;
+// Repair pass: candidates tried per untabbed seam that only one earlier tab is in the way of.
+constexpr int kRepairTries = 40;
 
 struct Box2 {
   double x0, y0, x1, y1;
@@ -248,13 +252,16 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   for (int f = 0; f < nf; ++f)
     if (res.parent[f] >= 0) crease[net.parent_edge[f]] = true;
 
-  // 3. Place: one piece per page, rotated for the smallest box, centred in the printable box.
+  // 3. Each piece in its own frame: rotated for the smallest box that fits, scaled, y flipped
+  // (the net's frame is y up, the page's y down; the picture is not mirrored), its faces' box
+  // starting at (0, 0). Tabs and strips are made in this frame; packing then moves each piece
+  // rigidly onto a page.
   const std::vector<std::vector<int>> pieces = faces_by_piece(res.parent);
-  const int npages = static_cast<int>(pieces.size());
+  const int npieces = static_cast<int>(pieces.size());
   res.face_points.assign(nf, {});
   res.face_page.assign(nf, -1);
   res.face_piece.assign(nf, -1);
-  for (int p = 0; p < npages; ++p) {
+  for (int p = 0; p < npieces; ++p) {
     const RotationFit fit = fit_rotation(points_of(pieces[p]), res.scale, box_w, box_h, o.rotation_step_deg);
     const double a = fit.angle_deg * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
     double minx = std::numeric_limits<double>::infinity(), maxy = -minx;
@@ -264,15 +271,11 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         const Vec2 r = rot(q);
         minx = std::min(minx, r.x), maxy = std::max(maxy, r.y);
       }
-    const double x0 = res.content.x0 + o.tab_width_mm + (box_w - fit.width) / 2;
-    const double y0 = res.content.y0 + o.title_band_mm + o.tab_width_mm + (box_h - fit.height) / 2;
     for (int f : pieces[p]) {
       for (int i = 0; i < 3; ++i) {
         const Vec2 r = rot(net.flat[f][i]);
-        // y flips: the net's frame is y up, the page's y down; the picture is not mirrored.
-        res.face_points[f][i] = {x0 + (r.x - minx), y0 + (maxy - r.y)};
+        res.face_points[f][i] = {r.x - minx, maxy - r.y};
       }
-      res.face_page[f] = p;
       res.face_piece[f] = p;
     }
     PlacedPiece placed;
@@ -281,7 +284,6 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     for (int f : pieces[p])
       if (res.parent[f] < 0) placed.root = f;
     placed.faces = pieces[p];
-    placed.page = p;
     placed.rotation_deg = fit.angle_deg;
     res.pieces.push_back(std::move(placed));
   }
@@ -313,31 +315,14 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   check_cancel(o);
 
   // 5. Glue tabs, greedily in glue order, each checked exactly against every face and every
-  // tab already placed on its page.
+  // tab already on its piece (pieces are packed apart later, with a gap).
   report(o.progress, "layout", 0.4, "glue tabs");
-  std::vector<std::vector<int>> faces_on_page(npages);
-  for (int f = 0; f < nf; ++f) faces_on_page[res.face_page[f]].push_back(f);
+  const int nseams = static_cast<int>(res.seams.size());
+  std::vector<std::vector<int>> faces_of_piece(npieces);
+  for (int f = 0; f < nf; ++f) faces_of_piece[res.face_piece[f]].push_back(f);
   std::vector<Box2> face_box(nf);
   for (int f = 0; f < nf; ++f) face_box[f] = box_of(res.face_points[f]);
-  std::vector<std::vector<int>> tabs_on_page(npages);
-  std::vector<Box2> tab_box;
   const double max_angle = o.tab_max_angle_deg * M_PI / 180.0;
-
-  auto tab_is_free = [&](const std::array<Vec2, 4>& tab, int page) {
-    const std::vector<Vec2> probe = inset_convex({tab.begin(), tab.end()}, kContactTolerance_mm);
-    const Box2 b = box_of(probe);
-    for (int f : faces_on_page[page]) {
-      if (!b.overlaps(face_box[f])) continue;
-      const std::vector<Vec2> tri(res.face_points[f].begin(), res.face_points[f].end());
-      if (convex_interiors_overlap(probe, tri)) return false;
-    }
-    for (int t : tabs_on_page[page]) {
-      if (!b.overlaps(tab_box[t])) continue;
-      const auto& q = res.tabs[t].corners;
-      if (convex_interiors_overlap(probe, {q.begin(), q.end()})) return false;
-    }
-    return true;
-  };
 
   struct Side {
     int face, k, other;
@@ -367,17 +352,48 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     return sd;
   };
 
-  // Fallback tabs for seams where no full-length trapezoid is free (narrow wedges, notches of
-  // the net): shorter tabs on part of the edge, and near-triangular ones, largest area first.
-  // Their top corners stay in the same glue region of the face they are glued under.
   struct Candidate {
     std::array<Vec2, 4> corners;
     double height;
-    int side;
+    int side;      // 0: the side that allows the taller tab, 1: the other
+    bool reduced;  // smaller than the full tab
     double area;
   };
-  auto fallback_candidates = [&](const Side (&sides)[2]) {
+  std::vector<std::array<Side, 2>> seam_sides(nseams);
+  for (const Seam& s : res.seams) {
+    std::array<Side, 2> sides = {side_of(s.edge, s.faces[0]), side_of(s.edge, s.faces[1])};
+    if (sides[1].max_h > sides[0].max_h * (1 + 1e-9)) std::swap(sides[0], sides[1]);
+    seam_sides[s.index] = sides;
+  }
+  // Full-length trapezoids, largest first: heights as fractions of the full tab, the last one
+  // the smallest tab worth printing; flatter sides (smaller angles) keep clear of the
+  // neighbours at the corners; each on the side that allows the taller tab first.
+  auto primary_candidates = [&](const Seam& s) {
     std::vector<Candidate> out;
+    const auto& sides = seam_sides[s.index];
+    for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0})
+      for (double angle_frac : {1.0, 0.6, kSteepestTabFraction})
+        for (int si = 0; si < 2; ++si) {
+          const Side& sd = sides[si];
+          const auto& pts = res.face_points[sd.face];
+          const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
+          const double angle_a = sd.angle_a * angle_frac, angle_b = sd.angle_b * angle_frac;
+          if (!(angle_a > 0 && angle_b > 0)) continue;
+          // Flatter sides take less height before the tab's top closes up.
+          const double wanted = frac > 0 ? sd.max_h * frac : o.min_tab_mm;
+          const double h = std::min(wanted, max_tab_height(norm(b - a), angle_a, angle_b));
+          if (h < o.min_tab_mm) continue;
+          out.push_back({tab_trapezoid(a, b, inside, h, angle_a, angle_b), h, si, frac < 1 || angle_frac < 1, 0});
+        }
+    return out;
+  };
+  // Fallback tabs for seams where no full-length trapezoid is free (narrow wedges, notches of
+  // the net): full-length tabs with one flat and one steep side, shorter tabs on part of the
+  // edge, and near-triangular ones, largest area first. Their top corners stay in the glue
+  // region of the face they are glued under.
+  auto fallback_candidates = [&](const Seam& s) {
+    std::vector<Candidate> out;
+    const auto& sides = seam_sides[s.index];
     for (int si = 0; si < 2; ++si) {
       const Side& sd = sides[si];
       if (sd.region_a <= 0 || sd.region_b <= 0) continue;
@@ -389,19 +405,31 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
             !inside_glue_region(a, b, inside, c[2], sd.region_a, sd.region_b))
           return;
         const double base = norm(c[3] - c[0]), top = norm(c[2] - c[1]);
-        out.push_back({c, h, si, 0.5 * h * (base + top)});
+        out.push_back({c, h, si, true, 0.5 * h * (base + top)});
       };
       for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
         const double h_full = frac > 0 ? o.tab_width_mm * frac : o.min_tab_mm;
-        // Near-triangular: the whole edge, the top shrunk to a sliver.
-        const double ht = std::min(h_full, max_tab_height(len, sd.angle_a, sd.angle_b, kTriangleTop));
-        if (ht >= o.min_tab_mm) consider(tab_trapezoid(a, b, inside, ht, sd.angle_a, sd.angle_b), ht);
-        for (const auto& [s0, s1] : kPartialSpans)
-          for (double side_angle : {max_angle, 0.6 * max_angle}) {
-            const double span = (s1 - s0) * len;
-            const double h = std::min(h_full, max_tab_height(span, side_angle, side_angle));
-            if (h < o.min_tab_mm) continue;
-            consider(partial_tab(a, b, inside, s0, s1, h, side_angle), h);
+        // Near-triangular and lopsided: the whole edge, one or both sides flat.
+        for (double fa : kFallbackAngleFractions)
+          for (double fb : kFallbackAngleFractions) {
+            const double aa = sd.angle_a * fa, ab = sd.angle_b * fb;
+            if (!(aa > 0 && ab > 0)) continue;
+            for (double top : {0.15, kTriangleTop}) {
+              const double ht = std::min(h_full, max_tab_height(len, aa, ab, top));
+              if (ht >= o.min_tab_mm) consider(tab_trapezoid(a, b, inside, ht, aa, ab), ht);
+            }
+          }
+        // On part of the edge.
+        for (int i0 = 0; i0 < kSpanSteps; ++i0)
+          for (int i1 = i0 + 2; i1 <= kSpanSteps; ++i1) {
+            const double s0 = static_cast<double>(i0) / kSpanSteps, s1 = static_cast<double>(i1) / kSpanSteps;
+            if (s0 == 0 && s1 == 1) continue;  // the whole edge: above
+            for (double side_angle : {max_angle, 0.6 * max_angle, 0.35 * max_angle}) {
+              const double span = (s1 - s0) * len;
+              const double h = std::min(h_full, max_tab_height(span, side_angle, side_angle));
+              if (h < o.min_tab_mm) continue;
+              consider(partial_tab(a, b, inside, s0, s1, h, side_angle), h);
+            }
           }
       }
     }
@@ -409,96 +437,279 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     return out;
   };
 
+  // The tabs chosen so far, by seam, and the seams tabbed on each piece.
+  std::vector<std::optional<Candidate>> chosen(nseams);
+  std::vector<std::vector<int>> tabbed_on_piece(npieces);
+  std::vector<Box2> chosen_box(nseams);
+  auto piece_of_side = [&](const Seam& s, int side) { return res.face_piece[seam_sides[s.index][side].face]; };
+  // Whether the tab overlaps a face of its piece (then *blocking is not filled) or which tabs it
+  // overlaps; stops at the first face, or after `max_tabs` tabs.
+  auto collisions = [&](const std::array<Vec2, 4>& tab, int piece, std::vector<int>* blocking, std::size_t max_tabs) {
+    const std::vector<Vec2> probe = inset_convex({tab.begin(), tab.end()}, kContactTolerance_mm);
+    const Box2 b = box_of(probe);
+    for (int f : faces_of_piece[piece]) {
+      if (!b.overlaps(face_box[f])) continue;
+      const std::vector<Vec2> tri(res.face_points[f].begin(), res.face_points[f].end());
+      if (convex_interiors_overlap(probe, tri)) return true;
+    }
+    for (int t : tabbed_on_piece[piece]) {
+      if (!b.overlaps(chosen_box[t])) continue;
+      const auto& q = chosen[t]->corners;
+      if (convex_interiors_overlap(probe, {q.begin(), q.end()})) {
+        if (!blocking) return true;
+        blocking->push_back(t);
+        if (blocking->size() > max_tabs) return true;
+      }
+    }
+    return false;
+  };
+  auto is_free = [&](const Seam& s, const Candidate& c) {
+    std::vector<int> blocking;
+    return !collisions(c.corners, piece_of_side(s, c.side), &blocking, 0) && blocking.empty();
+  };
+  auto choose = [&](const Seam& s, const Candidate& c) {
+    chosen[s.index] = c;
+    chosen_box[s.index] = box_of(c.corners);
+    tabbed_on_piece[piece_of_side(s, c.side)].push_back(s.index);
+  };
+  auto unchoose = [&](const Seam& s) {
+    auto& v = tabbed_on_piece[piece_of_side(s, chosen[s.index]->side)];
+    v.erase(std::find(v.begin(), v.end(), s.index));
+    chosen[s.index].reset();
+  };
+  auto try_tab = [&](const Seam& s) {
+    for (const Candidate& c : primary_candidates(s))
+      if (is_free(s, c)) return choose(s, c), true;
+    if (o.fallback_tabs)
+      for (const Candidate& c : fallback_candidates(s))
+        if (is_free(s, c)) return choose(s, c), true;
+    return false;
+  };
+  if (o.tab_width_mm > 0) {
+    for (const Seam& s : res.seams) try_tab(s);
+    // Repair: a seam left without a tab where only one tab of an earlier seam is in the way
+    // takes that place when the earlier seam finds another place for its tab.
+    if (o.fallback_tabs)
+      for (const Seam& s : res.seams) {
+        if (chosen[s.index]) continue;
+        std::vector<Candidate> cands = primary_candidates(s);
+        for (const Candidate& c : fallback_candidates(s)) cands.push_back(c);
+        int tried = 0;
+        for (const Candidate& c : cands) {
+          std::vector<int> blocking;
+          if (collisions(c.corners, piece_of_side(s, c.side), &blocking, 1) || blocking.size() != 1) continue;
+          if (++tried > kRepairTries) break;
+          const Seam& other = res.seams[blocking[0]];
+          const Candidate old = *chosen[other.index];
+          unchoose(other);
+          choose(s, c);
+          if (try_tab(other)) break;
+          unchoose(s);
+          choose(other, old);
+        }
+      }
+  }
   for (Seam& s : res.seams) {
-    if (o.tab_width_mm <= 0) break;
-    Side sides[2] = {side_of(s.edge, s.faces[0]), side_of(s.edge, s.faces[1])};
-    if (sides[1].max_h > sides[0].max_h * (1 + 1e-9)) std::swap(sides[0], sides[1]);
-    auto place = [&](const std::array<Vec2, 4>& tab, double h, int side, bool reduced) {
-      const Side& sd = sides[side];
-      GlueTab t;
-      t.seam = s.index;
-      t.face = sd.face;
-      t.edge = s.edge;
-      t.page = res.face_page[sd.face];
-      t.height_mm = h;
-      t.corners = tab;
-      s.tab = static_cast<int>(res.tabs.size());
-      s.tab_on_face = sd.face;
-      tabs_on_page[t.page].push_back(s.tab);
-      tab_box.push_back(box_of(tab));
-      res.tabs.push_back(t);
-      res.tabs_moved += side == 1;
-      res.tabs_reduced += reduced;
-    };
-    bool placed = false;
-    // Largest first: heights as fractions of the full tab, the last one the smallest tab worth
-    // printing; flatter sides (smaller angles) keep clear of the neighbours at the corners.
-    for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
-      for (double angle_frac : {1.0, 0.6, kSteepestTabFraction}) {
-        for (int si = 0; si < 2; ++si) {
-          const Side& sd = sides[si];
-          const auto& pts = res.face_points[sd.face];
-          const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
-          const double angle_a = sd.angle_a * angle_frac, angle_b = sd.angle_b * angle_frac;
-          // Flatter sides take less height before the tab's top closes up.
-          const double wanted = frac > 0 ? sd.max_h * frac : o.min_tab_mm;
-          const double h = std::min(wanted, max_tab_height(norm(b - a), angle_a, angle_b));
-          if (h < o.min_tab_mm) continue;
-          const auto tab = tab_trapezoid(a, b, inside, h, angle_a, angle_b);
-          if (!tab_is_free(tab, res.face_page[sd.face])) continue;
-          place(tab, h, si, frac < 1 || angle_frac < 1);
-          placed = true;
-          break;
-        }
-        if (placed) break;
-      }
-      if (placed) break;
-    }
-    if (!placed && o.fallback_tabs)
-      for (const Candidate& c : fallback_candidates(sides))
-        if (tab_is_free(c.corners, res.face_page[sides[c.side].face])) {
-          place(c.corners, c.height, c.side, true);
-          placed = true;
-          break;
-        }
-    if (!placed) {
-      ++res.untabbed_seams;
-      // Most often the two sides of the seam meet at a corner of the net and close a narrow
-      // slit, whose other side is the very face the tab would be glued under.
-      std::string why = "none fits without overlapping";
-      if (res.face_page[s.faces[0]] == res.face_page[s.faces[1]]) {
-        const auto& p0 = res.face_points[sides[0].face];
-        const auto& p1 = res.face_points[sides[1].face];
-        const Vec2 a0 = p0[sides[0].k], b0 = p0[(sides[0].k + 1) % 3];
-        const Vec2 a1 = p1[sides[1].k], b1 = p1[(sides[1].k + 1) % 3];
-        // The sides run opposite ways along the mesh edge: a0 and b1 are one mesh vertex.
-        for (const auto& [apex, twin, u, v] : {std::tuple{a0, b1, b0, a1}, std::tuple{b0, a1, a0, b1}})
-          if (norm(apex - twin) < 1e-6) {
-            const double angle = std::atan2(std::abs(cross(u - apex, v - apex)), dot(u - apex, v - apex));
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "its sides close a %.1f degree slit of the net", angle * 180 / M_PI);
-            why = buf;
-          }
-      }
-      res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) + ") has no glue tab: " + why +
-                             " (close it with tape)");
-    }
+    if (!chosen[s.index]) continue;
+    const Candidate& c = *chosen[s.index];
+    const Side& sd = seam_sides[s.index][c.side];
+    GlueTab t;
+    t.seam = s.index;
+    t.face = sd.face;
+    t.edge = s.edge;
+    t.height_mm = c.height;
+    t.corners = c.corners;
+    s.tab = static_cast<int>(res.tabs.size());
+    s.tab_on_face = sd.face;
+    res.tabs.push_back(t);
+    res.tabs_moved += c.side == 1;
+    res.tabs_reduced += c.reduced;
   }
   check_cancel(o);
 
-  // 6. Pages: outlines with tabs, creases by kind (numbered by step for a planned net), labels.
+  // 5b. A glue strip for every seam still without a tab: a separate piece, each half a tab
+  // under one of the seam's faces, its fold line on the seam.
+  std::vector<std::vector<Vec2>> strip_apex;  // per strip: the apex of each half (labels)
+  for (Seam& s : res.seams) {
+    if (s.tab >= 0 || !o.glue_strips || o.tab_width_mm <= 0) continue;
+    const MeshEdge& me = topo.edges[s.edge];
+    auto half_angle = [&](int face, int v) {
+      for (int i = 0; i < 3; ++i)
+        if (mesh.faces[face][i] == v) return std::min(max_angle, o.tab_corner_fraction * corner_angle(net.flat[face], i));
+      return 0.0;
+    };
+    const double a0 = half_angle(s.faces[0], me.v0), b0 = half_angle(s.faces[0], me.v1);
+    const double a1 = half_angle(s.faces[1], me.v0), b1 = half_angle(s.faces[1], me.v1);
+    if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) continue;
+    const double len = res.scale * norm(mesh.vertices[me.v1] - mesh.vertices[me.v0]);
+    const StripShape shape = glue_strip_shape(len, a0, b0, a1, b1, o.tab_width_mm);
+    GlueStrip strip;
+    strip.seam = s.index;
+    strip.edge = s.edge;
+    strip.faces = s.faces;
+    strip.height_mm = {shape.height0, shape.height1};
+    // Page frame (y down): the half glued under the first face ends up below the fold.
+    for (const Vec2& q : shape.outline) strip.outline.push_back({q.x, -q.y});
+    strip.fold = {Vec2{0, 0}, Vec2{len, 0}};
+    // Mountain or valley as the seam itself: the strip's printed side faces out, under the faces.
+    const Vec3 p0 = mesh.vertices[me.v0], p1 = mesh.vertices[me.v1];
+    int c1 = -1;
+    for (int v : mesh.faces[s.faces[1]])
+      if (v != me.v0 && v != me.v1) c1 = v;
+    Vec3 n0{0, 0, 0};
+    {
+      const auto& f0 = mesh.faces[s.faces[0]];
+      n0 = cross(mesh.vertices[f0[1]] - mesh.vertices[f0[0]], mesh.vertices[f0[2]] - mesh.vertices[f0[0]]);
+    }
+    strip.kind = c1 >= 0 && dot(n0, mesh.vertices[c1] - p0) > 0 ? CreaseKind::Valley : CreaseKind::Mountain;
+    (void)p1;
+    auto apex = [&](double ha, double hb, double sign) {
+      const double h = len / (1 / std::tan(ha) + 1 / std::tan(hb));
+      return Vec2{h / std::tan(ha), sign * h};
+    };
+    strip_apex.push_back({apex(a0, b0, 1), apex(a1, b1, -1)});
+    s.strip = static_cast<int>(res.strips.size());
+    res.strips.push_back(std::move(strip));
+  }
+  res.glue_strips = static_cast<int>(res.strips.size());
+  check_cancel(o);
+
+  // 6. Packing: pieces (faces and tabs) and strips onto the fewest pages, apart by the blade gap.
+  report(o.progress, "layout", 0.55, "packing");
+  const Vec2 region_origin{res.content.x0, res.content.y0 + o.title_band_mm};
+  PackOptions po;
+  po.width = res.content.x1 - res.content.x0;
+  po.height = res.content.y1 - res.content.y0 - o.title_band_mm;
+  po.gap_mm = o.pack_gap_mm;
+  po.rotation_step_deg = o.pack_rotation_step_deg;
+  po.grid_mm = o.pack_grid_mm;
+  std::vector<PackItem> items(npieces + res.strips.size());
+  for (int f = 0; f < nf; ++f)
+    items[res.face_piece[f]].polygons.push_back({res.face_points[f].begin(), res.face_points[f].end()});
+  for (const GlueTab& t : res.tabs) items[res.face_piece[t.face]].polygons.push_back({t.corners.begin(), t.corners.end()});
+  for (int p = 0; p < npieces; ++p) items[p].own_page = o.one_piece_per_page;
+  for (std::size_t k = 0; k < res.strips.size(); ++k) items[npieces + k].polygons.push_back(res.strips[k].outline);
+  const PackResult packed = pack_items(items, po);
+  const int npages = packed.pages;
+  res.pages_lower_bound = packed.lower_bound;
+  res.page_fill = packed.fill;
+  auto to_page = [&](int item, Vec2 q) {
+    const PackPlacement& pl = packed.placements[item];
+    return rotate_deg(q, pl.rotation_deg) + pl.offset + region_origin;
+  };
+  for (int f = 0; f < nf; ++f) {
+    const int p = res.face_piece[f];
+    for (Vec2& q : res.face_points[f]) q = to_page(p, q);
+    res.face_page[f] = packed.placements[p].page;
+  }
+  for (GlueTab& t : res.tabs) {
+    const int p = res.face_piece[t.face];
+    for (Vec2& q : t.corners) q = to_page(p, q);
+    t.page = packed.placements[p].page;
+  }
+  for (PlacedPiece& piece : res.pieces) {
+    const PackPlacement& pl = packed.placements[piece.index];
+    piece.page = pl.page;
+    // Turning clockwise on the y-down page is turning clockwise in the net's y-up frame too
+    // (the flip is applied first): the net's counter-clockwise angle drops by as much.
+    piece.rotation_deg = std::fmod(piece.rotation_deg - pl.rotation_deg + 720.0, 360.0);
+  }
+  for (std::size_t k = 0; k < res.strips.size(); ++k) {
+    GlueStrip& st = res.strips[k];
+    const int item = npieces + static_cast<int>(k);
+    for (Vec2& q : st.outline) q = to_page(item, q);
+    for (Vec2& q : st.fold) q = to_page(item, q);
+    for (Vec2& q : strip_apex[k]) q = to_page(item, q);
+    st.page = packed.placements[item].page;
+  }
+  for (Seam& s : res.seams) {
+    s.pages = {res.face_page[s.faces[0]], res.face_page[s.faces[1]]};
+    if (s.tab >= 0) continue;
+    ++res.untabbed_seams;
+    // Most often the two sides of the seam meet at a corner of the net and close a narrow
+    // slit, whose other side is the very face the tab would be glued under.
+    std::string why = "none fits without overlapping";
+    const auto& sides = seam_sides[s.index];
+    if (res.face_piece[s.faces[0]] == res.face_piece[s.faces[1]]) {
+      const auto& p0 = res.face_points[sides[0].face];
+      const auto& p1 = res.face_points[sides[1].face];
+      const Vec2 a0 = p0[sides[0].k], b0 = p0[(sides[0].k + 1) % 3];
+      const Vec2 a1 = p1[sides[1].k], b1 = p1[(sides[1].k + 1) % 3];
+      // The sides run opposite ways along the mesh edge: a0 and b1 are one mesh vertex.
+      for (const auto& [apex, twin, u, v] : {std::tuple{a0, b1, b0, a1}, std::tuple{b0, a1, a0, b1}})
+        if (norm(apex - twin) < 1e-6) {
+          const double angle = std::atan2(std::abs(cross(u - apex, v - apex)), dot(u - apex, v - apex));
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "its sides close a %.1f degree slit of the net", angle * 180 / M_PI);
+          why = buf;
+        }
+    }
+    res.warnings.push_back("seam " + s.label + " (edge " + std::to_string(s.edge) + ") has no glue tab: " + why +
+                           (s.strip >= 0 ? " (a glue strip " + s.label + " is printed on page " +
+                                               std::to_string(res.strips[s.strip].page + 1) + ")"
+                                         : std::string(" (close it with tape)")));
+  }
+  check_cancel(o);
+
+  // 7. Pages: outlines with tabs, creases by kind (numbered by step for a planned net), labels.
   const std::vector<int> fold_steps = planned_fold_steps(net);
   res.planned = !fold_steps.empty();
   report(o.progress, "layout", 0.7, "pages");
   std::vector<int> seam_of_edge(topo.num_edges(), -1);
   for (const Seam& s : res.seams) seam_of_edge[s.edge] = s.index;
-  for (int p = 0; p < npages; ++p) {
-    LayoutPage page;
-    page.index = p;
-    page.width_mm = o.paper.width_mm;
-    page.height_mm = o.paper.height_mm;
-    page.pieces = {p};
-    page.marks = marks;
+  constexpr double kOrderRatio = 0.7;  // the order number (and page note) is set smaller than the label
+  // A glue strip: its outline (cut), its fold line (scored as the seam folds) and the seam's
+  // label with its order number on each half, upright with the foot towards the fold.
+  auto draw_strip = [&](LayoutPage& page, int k) {
+    const GlueStrip& st = res.strips[k];
+    const Seam& s = res.seams[st.seam];
+    LayoutPath cut;
+    cut.op = PathOp::Cut;
+    cut.closed = true;
+    cut.strip = k;
+    cut.points = st.outline;
+    page.paths.push_back(std::move(cut));
+    LayoutPath score;
+    score.op = PathOp::Score;
+    score.kind = st.kind;
+    score.strip = k;
+    score.edge = st.edge;
+    score.points = {st.fold[0], st.fold[1]};
+    page.paths.push_back(std::move(score));
+    const std::string order_text = letters ? std::to_string(s.order) : std::string();
+    const double gap_em = order_text.empty() ? 0.0 : 0.25;
+    const double width_em = text_width_em(s.label) + gap_em + kOrderRatio * text_width_em(order_text);
+    for (int half = 0; half < 2; ++half) {
+      // The label stays below the top of the half: cap line and gap within 90 % of its height.
+      const double max_size = std::clamp((0.9 * st.height_mm[half] - 0.3) / (0.2 + kCapHeightEm), 0.5, o.max_label_mm);
+      const LabelPlacement pl = place_label_along_edge(st.fold[0], st.fold[1], strip_apex[k][half], width_em,
+                                                       std::min(o.min_label_mm, max_size), max_size);
+      const double left_edge = -0.5 * width_em * pl.size_mm;
+      LayoutLabel lab;
+      lab.role = LayoutLabel::Role::Strip;
+      lab.text = s.label;
+      lab.size_mm = pl.size_mm;
+      lab.angle_deg = pl.angle_deg;
+      lab.pos = pl.center + (left_edge + 0.5 * text_width_em(s.label) * pl.size_mm) * pl.along;
+      lab.underline = reads_differently_rotated(s.label);
+      lab.seam = s.index;
+      lab.face = -1;
+      lab.strip = k;
+      lab.fits = pl.fits;
+      page.labels.push_back(lab);
+      if (!order_text.empty()) {
+        LayoutLabel num = lab;
+        num.role = LayoutLabel::Role::StripOrder;
+        num.text = order_text;
+        num.size_mm = kOrderRatio * pl.size_mm;
+        const double start = left_edge + (text_width_em(s.label) + gap_em) * pl.size_mm;
+        num.pos = pl.center + (start + 0.5 * text_width_em(order_text) * num.size_mm) * pl.along;
+        num.underline = reads_differently_rotated(order_text);
+        page.labels.push_back(num);
+      }
+    }
+  };
+  auto draw_piece = [&](LayoutPage& page, int p, int pg) {
     const PlacedPiece& piece = res.pieces[p];
 
     LayoutPath cut;
@@ -561,9 +772,18 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
         const Seam& s = res.seams[seam_of_edge[e]];
         const auto& pts = res.face_points[f];
         const std::string order_text = letters ? std::to_string(s.order) : std::string();
-        constexpr double kOrderRatio = 0.7;  // the order number is set smaller than the label
+        // Where the other side is, when not on this page: "p.2"; for a seam closed with a glue
+        // strip printed on another page: "strip p.2".
+        const int other_page = res.face_page[topo.other_face(e, f)];
+        std::string ref_text;
+        if (s.strip >= 0 && res.strips[s.strip].page != pg)
+          ref_text = "strip p." + std::to_string(res.strips[s.strip].page + 1);
+        else if (other_page != pg)
+          ref_text = "p." + std::to_string(other_page + 1);
         const double gap_em = order_text.empty() ? 0.0 : 0.25;
-        const double width_em = text_width_em(s.label) + gap_em + kOrderRatio * text_width_em(order_text);
+        const double ref_gap_em = ref_text.empty() ? 0.0 : 0.25;
+        const double width_em = text_width_em(s.label) + gap_em + kOrderRatio * text_width_em(order_text) +
+                                ref_gap_em + kOrderRatio * text_width_em(ref_text);
         // Each label keeps to the third of the face between its edge and the centroid, so the
         // labels of a face with two or three cut edges never run into each other.
         const Vec2 centroid = (1.0 / 3.0) * (pts[0] + pts[1] + pts[2]);
@@ -594,19 +814,55 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
           num.underline = reads_differently_rotated(order_text);
           page.labels.push_back(num);
         }
+        if (!ref_text.empty()) {
+          LayoutLabel ref = lab;
+          ref.role = LayoutLabel::Role::PageRef;
+          ref.text = ref_text;
+          ref.underline = false;
+          ref.size_mm = kOrderRatio * pl.size_mm;
+          const double start = left_edge + (text_width_em(s.label) + gap_em) * pl.size_mm +
+                               kOrderRatio * text_width_em(order_text) * pl.size_mm + ref_gap_em * pl.size_mm;
+          ref.pos = pl.center + (start + 0.5 * text_width_em(ref_text) * ref.size_mm) * pl.along;
+          page.labels.push_back(ref);
+        }
       }
 
-    std::string title = (res.model.empty() ? std::string("model") : res.model) + " - piece " +
-                        std::to_string(p + 1) + "/" + std::to_string(npages) + " - scale " +
-                        format_scale(res.scale) + " mm/mm - page " + std::to_string(p + 1) + "/" +
-                        std::to_string(npages);
+  };
+
+  for (int pg = 0; pg < npages; ++pg) {
+    LayoutPage page;
+    page.index = pg;
+    page.width_mm = o.paper.width_mm;
+    page.height_mm = o.paper.height_mm;
+    page.marks = marks;
+    for (const PlacedPiece& piece : res.pieces)
+      if (piece.page == pg) page.pieces.push_back(piece.index);
+    for (int k = 0; k < static_cast<int>(res.strips.size()); ++k)
+      if (res.strips[k].page == pg) page.strips.push_back(k);
+    for (int p : page.pieces) draw_piece(page, p, pg);
+    for (int k : page.strips) draw_strip(page, k);
+
+    // Title: the pieces on this page (and the strips), so that a piece can be found.
+    std::string title = (res.model.empty() ? std::string("model") : res.model);
+    if (page.pieces.size() == 1)
+      title += " - piece " + std::to_string(page.pieces[0] + 1) + "/" + std::to_string(npieces);
+    else if (!page.pieces.empty()) {
+      title += " - pieces ";
+      for (std::size_t i = 0; i < page.pieces.size(); ++i)
+        title += (i ? ", " : "") + std::to_string(page.pieces[i] + 1);
+      title += " of " + std::to_string(npieces);
+    }
+    if (!page.strips.empty())
+      title += " - " + std::to_string(page.strips.size()) + (page.strips.size() == 1 ? " glue strip" : " glue strips");
+    title += " - scale " + format_scale(res.scale) + " mm/mm - page " + std::to_string(pg + 1) + "/" +
+             std::to_string(npages);
     title += " - seed " + (res.seed ? std::to_string(*res.seed) : std::string("none"));
     page.title = title;
     res.pages.push_back(std::move(page));
   }
   if (res.status == LayoutResult::Status::Split)
     res.warnings.push_back("the net does not fit one page at this size: split into " +
-                           std::to_string(npages) + " pieces");
+                           std::to_string(npieces) + " pieces");
   if (res.labels_not_fitting > 0)
     res.warnings.push_back(std::to_string(res.labels_not_fitting) +
                            " labels do not fit their face at the minimum size");

@@ -30,6 +30,13 @@ struct LayoutOptions {
   double tab_corner_fraction = 0.8; // ... and at most this fraction of the matching face's corner
   double min_tab_mm = 1.0;          // smaller tabs are not worth printing: leave the seam untabbed
   bool fallback_tabs = true;        // when no full-length tab is free: shorter and near-triangular tabs
+  bool glue_strips = true;          // a separate glue strip for every seam that takes no tab
+
+  // Packing pieces and glue strips onto pages (docs/layout.md).
+  bool one_piece_per_page = false;  // each piece on a page of its own (strips still fill gaps)
+  double pack_gap_mm = 2;           // paper between two pieces, for the blade
+  double pack_rotation_step_deg = 30;  // rotations tried when packing
+  double pack_grid_mm = 1.5;        // step of the positions tried
 
   double flat_crease_deg = 2;       // creases flatter than this are drawn lightly ...
   bool hide_flat_creases = false;   // ... or left out

@@ -27,11 +27,15 @@ struct LayoutPath {
   int piece = -1;           // piece it belongs to
   int edge = -1;            // Score: the mesh edge of the crease
   int fold_step = 0;        // Score, planned nets: 1-based order of the crease in the plan
+  int strip = -1;           // a glue strip's outline (Cut) or fold line (Score): index into strips
   std::vector<Vec2> points;  // page mm
 };
 
 struct LayoutLabel {
-  enum class Role { Seam, Order, FoldStep };  // FoldStep: a crease's number in a planned fold
+  // FoldStep: a crease's number in a planned fold; PageRef: where the other side of the seam
+  // is when not on this page ("p.2", "strip p.2"); Strip, StripOrder: a glue strip's label and
+  // its order number.
+  enum class Role { Seam, Order, FoldStep, PageRef, Strip, StripOrder };
   Role role = Role::Seam;
   std::string text;
   Vec2 pos;                 // centre of the text box, page mm
@@ -39,7 +43,8 @@ struct LayoutLabel {
   double size_mm = 3;       // font size (em) in mm
   bool underline = false;   // text reads as a different valid label when turned 180 degrees
   int seam = -1;
-  int face = -1;            // face the label is printed in
+  int face = -1;            // face the label is printed in (-1 on a glue strip)
+  int strip = -1;           // glue strip the label is printed on
   bool fits = true;         // false when even the minimum size does not fit inside the face
 };
 
@@ -62,8 +67,22 @@ struct Seam {
   std::array<int, 2> pages{-1, -1};    // page of each side
   int order = 0;                       // 1-based glue order
   int tab = -1;                        // index into LayoutResult::tabs, -1 when untabbed
+  int strip = -1;                      // index into LayoutResult::strips (untabbed seams only)
   int tab_on_face = -1;
   bool between_pieces = false;         // the two sides lie on different pieces
+};
+
+// A seam that takes no tab on the net gets a glue strip: a separate small piece, each half a
+// tab glued under one of the seam's faces, folded along the seam. Page mm.
+struct GlueStrip {
+  int seam = -1;
+  int edge = -1;
+  int page = -1;
+  std::array<int, 2> faces{-1, -1};        // the seam's faces; half i is glued under faces[i]
+  std::array<double, 2> height_mm{0, 0};   // height of each half
+  std::vector<Vec2> outline;               // convex; counter-clockwise on paper
+  std::array<Vec2, 2> fold;                // the fold line (the seam's length)
+  CreaseKind kind = CreaseKind::Mountain;  // as the seam folds, seen on the printed side
 };
 
 struct PlacedPiece {
@@ -96,6 +115,7 @@ struct LayoutPage {
   int index = 0;
   double width_mm = 0, height_mm = 0;
   std::vector<int> pieces;
+  std::vector<int> strips;   // glue strips on this page (indices into LayoutResult::strips)
   std::vector<LayoutPath> paths;
   std::vector<LayoutLabel> labels;
   std::string title;         // model, piece, scale, page n/N, seed
@@ -121,6 +141,7 @@ struct LayoutResult {
   std::vector<LayoutPage> pages;
   std::vector<Seam> seams;   // sorted by order
   std::vector<GlueTab> tabs;
+  std::vector<GlueStrip> strips;
   std::vector<int> parent;   // the net's tree after splitting (-1 at every piece root)
   std::vector<std::array<Vec2, 3>> face_points;  // each face's corners on its page (mm)
   std::vector<int> face_page;
@@ -131,7 +152,10 @@ struct LayoutResult {
   std::vector<int> face_texture;
   std::vector<FaceUv> face_uvs;
   bool planned = false;      // creases numbered in the order of the net's planned steps
-  int untabbed_seams = 0;
+  int untabbed_seams = 0;    // seams without a tab on the net
+  int glue_strips = 0;       // of those, how many have a glue strip (all, unless strips are off)
+  int pages_lower_bound = 0; // ceil(area of pieces, tabs and strips / printable area)
+  double page_fill = 0;      // that area / (pages x printable area)
   int tabs_moved = 0;        // tabs on the other side of their seam than the one tried first
   int tabs_reduced = 0;      // tabs smaller than the full tab (lower, flatter, shorter or a triangle)
   int labels_not_fitting = 0;

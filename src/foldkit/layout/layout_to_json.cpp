@@ -12,6 +12,18 @@ using nlohmann::json;
 double r6(double v) { return std::round(v * 1e6) / 1e6; }
 json point(Vec2 p) { return json::array({r6(p.x), r6(p.y)}); }
 
+const char* role_name(LayoutLabel::Role r) {
+  switch (r) {
+    case LayoutLabel::Role::Seam: return "seam";
+    case LayoutLabel::Role::Order: return "order";
+    case LayoutLabel::Role::FoldStep: return "fold_step";
+    case LayoutLabel::Role::PageRef: return "page_ref";
+    case LayoutLabel::Role::Strip: return "strip";
+    case LayoutLabel::Role::StripOrder: return "strip_order";
+  }
+  return "?";
+}
+
 json path_json(const LayoutPath& p) {
   json j;
   j["op"] = p.op == PathOp::Cut ? "cut" : p.op == PathOp::Score ? "score" : "draw";
@@ -23,6 +35,7 @@ json path_json(const LayoutPath& p) {
   }
   j["closed"] = p.closed;
   j["piece"] = p.piece;
+  if (p.strip >= 0) j["strip"] = p.strip;
   json pts = json::array();
   for (const Vec2& q : p.points) pts.push_back(point(q));
   j["points"] = std::move(pts);
@@ -45,6 +58,8 @@ std::string layout_to_json(const LayoutResult& L) {
   j["pieces_in_net"] = L.pieces_in_net;
   j["pieces_split"] = L.pieces_split;
   j["untabbed_seams"] = L.untabbed_seams;
+  j["glue_strips"] = L.glue_strips;
+  j["pages_lower_bound"] = L.pages_lower_bound;
   if (L.planned) j["fold_order"] = "planned";
   j["tabs_moved"] = L.tabs_moved;
   j["tabs_reduced"] = L.tabs_reduced;
@@ -60,23 +75,25 @@ std::string layout_to_json(const LayoutResult& L) {
     page["width_mm"] = pg.width_mm;
     page["height_mm"] = pg.height_mm;
     page["pieces"] = pg.pieces;
+    page["strips"] = pg.strips;
     page["title"] = pg.title;
     json paths = json::array();
     for (const LayoutPath& p : pg.paths) paths.push_back(path_json(p));
     page["paths"] = std::move(paths);
     json labels = json::array();
-    for (const LayoutLabel& l : pg.labels)
-      labels.push_back({{"text", l.text},
-                        {"x", r6(l.pos.x)},
-                        {"y", r6(l.pos.y)},
-                        {"angle_deg", r6(l.angle_deg)},
-                        {"size_mm", r6(l.size_mm)},
-                        {"role", l.role == LayoutLabel::Role::Seam    ? "seam"
-                                 : l.role == LayoutLabel::Role::Order ? "order"
-                                                                      : "fold_step"},
-                        {"underline", l.underline},
-                        {"seam", l.seam},
-                        {"face", l.face}});
+    for (const LayoutLabel& l : pg.labels) {
+      json jl = {{"text", l.text},
+                 {"x", r6(l.pos.x)},
+                 {"y", r6(l.pos.y)},
+                 {"angle_deg", r6(l.angle_deg)},
+                 {"size_mm", r6(l.size_mm)},
+                 {"role", role_name(l.role)},
+                 {"underline", l.underline},
+                 {"seam", l.seam},
+                 {"face", l.face}};
+      if (l.strip >= 0) jl["strip"] = l.strip;
+      labels.push_back(std::move(jl));
+    }
     page["labels"] = std::move(labels);
     page["registration_marks"] = pg.marks.has_value();
     if (pg.marks) {
@@ -103,6 +120,7 @@ std::string layout_to_json(const LayoutResult& L) {
     json js = {{"label", s.label}, {"edge", s.edge},         {"faces", s.faces},
                {"order", s.order}, {"pages", s.pages},       {"between_pieces", s.between_pieces}};
     js["tab_on_face"] = s.tab_on_face >= 0 ? json(s.tab_on_face) : json(nullptr);
+    js["strip"] = s.strip >= 0 ? json(s.strip) : json(nullptr);
     seams.push_back(std::move(js));
   }
   j["seams"] = std::move(seams);
@@ -114,6 +132,20 @@ std::string layout_to_json(const LayoutResult& L) {
                     {"height_mm", r6(t.height_mm)}, {"corners", std::move(c)}});
   }
   j["tabs"] = std::move(tabs);
+  json strips = json::array();
+  for (const GlueStrip& st : L.strips) {
+    json outline = json::array();
+    for (const Vec2& p : st.outline) outline.push_back(point(p));
+    strips.push_back({{"seam", st.seam},
+                      {"edge", st.edge},
+                      {"page", st.page},
+                      {"faces", st.faces},
+                      {"height_mm", {r6(st.height_mm[0]), r6(st.height_mm[1])}},
+                      {"outline", std::move(outline)},
+                      {"fold", {point(st.fold[0]), point(st.fold[1])}},
+                      {"kind", st.kind == CreaseKind::Mountain ? "mountain" : "valley"}});
+  }
+  j["strips"] = std::move(strips);
   j["warnings"] = L.warnings;
   j["seed"] = L.seed ? json(*L.seed) : json(nullptr);
   return j.dump(1) + "\n";

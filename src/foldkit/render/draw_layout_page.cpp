@@ -42,7 +42,7 @@ void draw_legend(Canvas& c, double x, double y, double width) {
   legend_item(c, x + 60, y, "valley fold", {kValley, kScoreWidth, kValleyDash});
   // The note goes on a second line when the room is narrower than the whole legend (marks).
   const bool one_line = width >= kLegendWidth_mm;
-  c.text(CanvasLayer::Print, "grey: glue tab   blue: glue order   underlined: read upright",
+  c.text(CanvasLayer::Print, "grey: glue   blue: glue order   underlined: read upright",
          one_line ? Vec2{x + 95, y + 0.9} : Vec2{x, y + 4.2}, 0, 2.6, kText, false, false, {{"role", "legend"}});
 }
 
@@ -71,6 +71,12 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.fill_polygon(CanvasLayer::Print, {t.corners.begin(), t.corners.end()}, kTabFill,
                    {{"tab-seam", std::to_string(t.seam)}, {"face", std::to_string(t.face)}});
   }
+  // Glue strips are glue area all over: shaded like tabs.
+  for (int k : page.strips) {
+    const GlueStrip& st = L.strips[k];
+    c.fill_polygon(CanvasLayer::Print, st.outline, kTabFill,
+                   {{"strip", std::to_string(k)}, {"strip-seam", std::to_string(st.seam)}});
+  }
 
   for (const LayoutPath& p : page.paths) {
     if (p.op != PathOp::Score) continue;
@@ -78,13 +84,16 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
                     {"edge", std::to_string(p.edge)},
                     {"piece", std::to_string(p.piece)}};
     if (p.flat) tags.push_back({"flat", "true"});
+    if (p.strip >= 0) tags.push_back({"strip", std::to_string(p.strip)});
     c.stroke_polyline(CanvasLayer::Score, p.points, p.closed, score_style(p), tags);
   }
   for (const LayoutPath& p : page.paths) {
     if (p.op == PathOp::Score) continue;
     const bool cut = p.op == PathOp::Cut;
+    CanvasTags tags{{"piece", std::to_string(p.piece)}};
+    if (p.strip >= 0) tags.push_back({"strip", std::to_string(p.strip)});
     c.stroke_polyline(cut ? CanvasLayer::Cut : CanvasLayer::Print, p.points, p.closed,
-                      {kCut, cut ? kCutWidth : kScoreWidth, {}}, {{"piece", std::to_string(p.piece)}});
+                      {kCut, cut ? kCutWidth : kScoreWidth, {}}, tags);
   }
   for (const LayoutLabel& l : page.labels) {
     if (l.role == LayoutLabel::Role::FoldStep) {
@@ -92,9 +101,17 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
              {{"role", "fold_step"}, {"face", std::to_string(l.face)}});
       continue;
     }
-    const bool order = l.role == LayoutLabel::Role::Order;
-    c.text(CanvasLayer::Print, l.text, l.pos, l.angle_deg, l.size_mm, order ? kOrderText : kText, true, l.underline,
-           {{"role", order ? "order" : "seam"}, {"seam", std::to_string(l.seam)}, {"face", std::to_string(l.face)}});
+    const bool blue = l.role == LayoutLabel::Role::Order || l.role == LayoutLabel::Role::StripOrder ||
+                      l.role == LayoutLabel::Role::PageRef;
+    const char* role = l.role == LayoutLabel::Role::Order        ? "order"
+                       : l.role == LayoutLabel::Role::PageRef    ? "page_ref"
+                       : l.role == LayoutLabel::Role::Strip      ? "strip"
+                       : l.role == LayoutLabel::Role::StripOrder ? "strip_order"
+                                                                 : "seam";
+    CanvasTags tags{{"role", role}, {"seam", std::to_string(l.seam)}, {"face", std::to_string(l.face)}};
+    if (l.strip >= 0) tags.push_back({"strip", std::to_string(l.strip)});
+    c.text(CanvasLayer::Print, l.text, l.pos, l.angle_deg, l.size_mm, blue ? kOrderText : kText, true, l.underline,
+           tags);
   }
 
   if (page.marks) {
