@@ -43,6 +43,11 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
         {"verdicts", {{"linear", verdict_json(m.linear)}, {"uniform", verdict_json(m.uniform)}}},
         {"scale", m.scale},
     };
+    // Seams with no glue tab on the net, and how many of them have a printed glue strip.
+    if (m.layout) {
+      j["untabbed_seams"] = m.layout->untabbed_seams;
+      j["glue_strips"] = m.layout->glue_strips;
+    }
     if (m.search_out_of_time) j["search_out_of_time"] = true;
     nlohmann::json files = nlohmann::json::array(), jobs = nlohmann::json::array();
     for (const std::string& f : m.files) files.push_back(in_dir(f));

@@ -224,6 +224,20 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
   }
   w.y += 2;
   w.text(25 * kMm, 10, "in all: " + std::to_string(sheets) + " sheets", true);
+  // Seams without a glue tab on the net: each has a small glue strip (same label) on a sheet.
+  std::string strips;
+  int untabbed = 0;
+  for (const auto& m : models)
+    if (made(m) && m.layout->untabbed_seams > 0) {
+      untabbed += m.layout->untabbed_seams;
+      strips += (strips.empty() ? "" : ", ") + m.name + " " + std::to_string(m.layout->untabbed_seams);
+    }
+  w.paragraph(25 * kMm, 9,
+              untabbed == 0 ? std::string("Every seam has a glue tab.")
+                            : "Seams without a glue tab: " + strips +
+                                  ". Each has a glue strip on the sheets (a small grey piece with the seam's label): "
+                                  "cut it out, fold it on its line and glue it under both edges of that seam.",
+              kW - 45 * kMm);
   w.y += 10;
   w.text(20 * kMm, 12, "Materials", true);
   w.text(25 * kMm, 10, "- " + std::to_string(sheets) + " sheets of " + kit.paper + " " + kit.material);
