@@ -35,7 +35,9 @@ export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$ROOT/scripts/lsan.supp:print_
 
 start=$SECONDS
 status=0
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" --timeout 900 "$@" || status=$?
+# The corpus test (label "corpus": every shared model through unfold and check, minutes even
+# unsanitized) is left out here; its code paths run sanitized through the mesh and unfold tests.
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" --timeout 900 -LE corpus "$@" || status=$?
 echo "sanitizer job: test suite took $((SECONDS - start)) s"
 
 shopt -s nullglob

@@ -26,7 +26,13 @@ foldkit_area_tests(plotter foldkit_plotter nlohmann_json::nlohmann_json)
 foldkit_area_tests(cli foldkit_net nlohmann_json::nlohmann_json)
 # Fuzz regressions of the non-mesh parsers, limits, and the bad-input matrix of every command.
 foldkit_area_tests(reliability foldkit_kit nlohmann_json::nlohmann_json)
-foreach(t test_cli test_reliability)
+# The corpus (issue 15): every shared model through `foldkit unfold --faces 200` and `check`.
+# Labelled so the sanitizer job can leave it out (scripts/test-sanitizers.sh).
+add_executable(test_corpus corpus/corpus_test.cpp)
+target_link_libraries(test_corpus PRIVATE foldkit_options nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_corpus PRIVATE FOLDKIT_BINARY="$<TARGET_FILE:foldkit>")
+gtest_discover_tests(test_corpus DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS corpus)
+foreach(t test_cli test_reliability test_corpus)
   if(TARGET ${t})
     add_dependencies(${t} foldkit)
   endif()

@@ -15,6 +15,7 @@ namespace foldkit::cli {
 namespace {
 
 struct ApptArgs {
+  ModelPrepArgs prep;
   std::string model, params, unit = "auto", path = "linear";
   int nets = 40, plans = 10, population = 400, generations = -1;
   int learn_unfolders = 8, learn_iterations = 10, jobs = 0;
@@ -52,8 +53,9 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as JSON");
+  add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
-    TriangleMesh mesh = load_closed_model(a->model, a->unit);
+    TriangleMesh mesh = load_closed_model(a->model, a->unit, a->prep);
     ApptOptions o;
     o.nets = a->nets;
     o.plans = a->plans;

@@ -1,4 +1,4 @@
-// foldkit bench unfold | check — the benchmarks recorded in docs/benchmarks.md.
+// foldkit bench unfold | check | corpus — the benchmarks recorded in docs/benchmarks.md.
 //   unfold: the model set over N seeds: success rate, median and worst time, hull-area ratio.
 //   check:  certified path check vs dense sampling (100 and 1,000 samples) on the same nets.
 #include <time.h>
@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bench_corpus.hpp"
 #include "command_registry.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -220,6 +221,7 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   c->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");
   c->add_option("--json", a->json_out, "Also write the figures as JSON here");
   c->callback([a, &ctx] { bench_check(*a, ctx); });
+  add_bench_corpus(bench, ctx);
 });
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "command_registry.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/find_self_intersections.hpp"
 #include "foldkit/mesh/select_part.hpp"
 
 namespace foldkit::cli {
@@ -53,6 +54,16 @@ void run_info(const InfoArgs& args) {
   const TriangleMesh repaired = repair_mesh(raw, RepairOptions{}, &r);
   const auto t2 = std::chrono::steady_clock::now();
   const std::vector<PartInfo> parts = list_parts(repaired);
+  // Crossing faces (exact; any mesh), and what the folding commands' --repair auto will do.
+  const SelfIntersections crossings = find_self_intersections(repaired);
+  const PartSelection default_part = repaired.faces.empty() ? PartSelection{} : select_part(repaired, "");
+  const MeshReport part_report = analyze_mesh(default_part.mesh);
+  const long long part_crossings = default_part.chosen.size() == parts.size() ? crossings.pairs
+                                                                               : find_self_intersections(default_part.mesh).pairs;
+  const bool keeps = part_report.closed_manifold && part_report.components == 1 && part_crossings == 0;
+  std::string folding = keeps ? "kept as it is (one closed, intersection-free 2-manifold)"
+                              : "wrapped into one closed shell (--repair auto; --repair none refuses it)";
+  if (default_part.chosen.size() != parts.size()) folding = "the largest part " + folding;
   const double unit_mm = resolve_unit_mm(load.unit_mm, args.model);
   const bool unit_auto = load.unit_mm == 0;
   const double load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
@@ -80,6 +91,11 @@ void run_info(const InfoArgs& args) {
     j["inconsistent_edges"] = r.inconsistent_edges;
     j["non_manifold_vertices"] = r.non_manifold_vertices;
     j["first_problem"] = r.first_problem;
+    j["self_intersections"] = crossings.pairs;
+    j["self_intersections_capped"] = crossings.count_capped;
+    j["first_self_intersections"] = crossings.first;
+    j["repair_auto"] = keeps ? "keep" : "wrap";
+    j["default_part"] = default_part.chosen;
     j["bbox_size_mm"] = {size.x, size.y, size.z};
     j["area_mm2"] = r.area_mm2;
     j["volume_mm3"] = r.volume_mm3;
@@ -130,16 +146,18 @@ void run_info(const InfoArgs& args) {
   if (r.inconsistent_edges) std::printf("inconsistent edges:  %d\n", r.inconsistent_edges);
   if (r.non_manifold_vertices) std::printf("non-manifold vertices: %d\n", r.non_manifold_vertices);
   if (!r.first_problem.empty()) std::printf("first problem: %s\n", r.first_problem.c_str());
+  std::printf("self-intersections:  %s\n", crossings.pairs == 0 ? "none" : describe_self_intersections(crossings).c_str());
   std::printf("size:        %.3f x %.3f x %.3f mm\n", size.x, size.y, size.z);
   std::printf("area:        %.3f mm^2\n", r.area_mm2);
   if (r.closed_manifold) std::printf("volume:      %.3f mm^3\n", r.volume_mm3);
   print_parts(parts);
+  std::printf("folding:     %s\n", folding.c_str());
   std::printf("time:        load %.1f ms, repair %.1f ms\n", load_ms, repair_ms);
 }
 
 const CommandRegistrar registrar(10, [](CLI::App& app, CommandContext&) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a model: counts, components, genus, holes, size");
+  CLI::App* cmd = app.add_subcommand("info", "Describe a model: counts, parts, genus, holes, self-intersections, size, what repair will do");
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON");
   cmd->add_option("--unit", args->unit, "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")

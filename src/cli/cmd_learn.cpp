@@ -18,6 +18,7 @@ namespace foldkit::cli {
 namespace {
 
 struct LearnArgs {
+  ModelPrepArgs prep;
   std::string model, out, params_out, init, path = "linear", unit = "auto";
   int unfolders = 40, iterations = 50, population = 400, generations = -1, jobs = 0, transfer = 0;
   std::uint64_t seed = 1;
@@ -57,8 +58,9 @@ CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--transfer-from-faces", a->transfer, "Learn on the model simplified to N faces first (transfer learning)");
   cmd->add_option("--sigma", a->sigma, "Initial CMA-ES step size")->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
-    TriangleMesh mesh = load_closed_model(a->model, a->unit);
+    TriangleMesh mesh = load_closed_model(a->model, a->unit, a->prep);
     LearnOptions o;
     o.path = fold_path_from_string(a->path);
     o.unfolders = a->unfolders;

@@ -17,6 +17,7 @@ struct NetArgs {
   std::string model, out, tree = "bfs", unit = "auto";
   std::uint64_t seed = 1;
   int root = -1;
+  ModelPrepArgs prep;
 };
 
 CommandRegistrar reg(30, [](CLI::App& app, CommandContext& ctx) {
@@ -30,8 +31,9 @@ CommandRegistrar reg(30, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--seed", args->seed, "Seed for random and steepest-edge trees")->capture_default_str();
   cmd->add_option("--root", args->root, "Root face (default: the face nearest the centroid)");
   cmd->add_option("--unit", args->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  add_model_prep_options(cmd, args->prep);
   cmd->callback([args, &ctx]() {
-    TriangleMesh mesh = load_closed_model(args->model, args->unit);
+    TriangleMesh mesh = load_model_for_folding(args->model, args->unit, args->prep, 0, ctx).mesh;
     const MeshTopology topo = build_topology(mesh, args->model);
     SpanningTreeOptions so;
     so.kind = tree_kind_from_string(args->tree);

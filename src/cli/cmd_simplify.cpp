@@ -15,7 +15,10 @@
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
-#include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/mesh/prepare_model.hpp"
+#include "foldkit/render/draw_mesh_view.hpp"
+#include "model_input.hpp"
+#include <nlohmann/json.hpp>
 
 namespace foldkit::cli {
 
@@ -26,6 +29,9 @@ struct SimplifyArgs {
   std::string unit = "auto";
   int faces = 0;
   double min_angle = 10.0;
+  bool json = false;
+  std::string preview;
+  ModelPrepArgs prep;
 };
 
 struct WriteTraits : public OpenMesh::DefaultTraits {
@@ -67,32 +73,80 @@ void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {
   LoadOptions load;
   load.unit_mm = unit_to_mm(args.unit);
   const auto t0 = std::chrono::steady_clock::now();
-  const TriangleMesh raw = load_mesh(args.model, load);
-  const TriangleMesh closed = prepare_closed_mesh(raw, args.model);
+  TriangleMesh raw = load_mesh(args.model, load);
+  raw.name = model_name(args.model);
+  PrepareOptions po;
+  po.repair = repair_mode_from_string(args.prep.repair);
+  po.part = args.prep.part;
+  po.target_faces = args.faces;
+  po.wrap.relative_alpha = args.prep.wrap_alpha;
+  po.wrap.relative_offset = args.prep.wrap_offset;
+  po.simplify.min_angle_deg = args.min_angle;
+  const PreparedModel res = prepare_model(raw, args.model, po, args.json ? ProgressCallback{} : stderr_progress(ctx));
   const auto t1 = std::chrono::steady_clock::now();
-  SimplifyOptions opt;
-  opt.target_faces = args.faces;
-  opt.min_angle_deg = args.min_angle;
-  const SimplifyResult res = simplify_mesh(closed, opt, stderr_progress(ctx));
-  const auto t2 = std::chrono::steady_clock::now();
   write_mesh_file(res.mesh, args.output);
+  if (!args.preview.empty()) {
+    // The model as the file has it beside the mesh that will be folded, at one scale.
+    const TriangleMesh input = repair_mesh(raw);
+    char before[160], after[160];
+    std::snprintf(before, sizeof before, "input: %d faces, %d part%s", raw.num_faces(), res.part_count,
+                  res.part_count == 1 ? "" : "s");
+    std::snprintf(after, sizeof after, "%s%d faces, Hausdorff %.1f %%", res.wrapped ? "wrapped, " : "",
+                  res.mesh.num_faces(), 100 * res.shape_error.symmetric);
+    MeshViewOptions dense, sparse;
+    dense.edges = input.num_faces() <= 3000;
+    write_mesh_views_png(args.preview, {&input, &res.mesh}, {before, after}, {dense, sparse});
+  }
   const MeshReport r = analyze_mesh(res.mesh);
-  std::printf("input:     %d faces (%d after repair)\n", raw.num_faces(), closed.num_faces());
+  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  if (args.json) {
+    const nlohmann::json j = {
+        {"model", args.model},
+        {"output", args.output},
+        {"input_faces", raw.num_faces()},
+        {"faces_after_repair", res.input.faces},
+        {"parts_in_file", res.part_count},
+        {"parts_folded", res.parts},
+        {"repair", args.prep.repair},
+        {"wrapped", res.wrapped},
+        {"wrap_alpha_mm", res.wrap.alpha_mm},
+        {"wrap_offset_mm", res.wrap.offset_mm},
+        {"faces", res.mesh.num_faces()},
+        {"vertices", res.mesh.num_vertices()},
+        {"target_faces", args.faces},
+        {"reached_target", res.reached_target},
+        {"closed_manifold", r.closed_manifold},
+        {"genus", r.genus},
+        {"components", r.components},
+        {"self_intersections", 0},  // prepare_model refuses a result with any
+        {"min_angle_deg", res.min_angle_deg},
+        {"hausdorff", {{"to_input", res.shape_error.to_reference},
+                       {"from_input", res.shape_error.from_reference},
+                       {"symmetric", res.shape_error.symmetric},
+                       {"diagonal_mm", res.shape_error.diagonal_mm}}},
+        {"notes", res.notes},
+        {"milliseconds", ms}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  for (const std::string& note : res.notes) std::printf("note:      %s\n", note.c_str());
+  std::printf("input:     %d faces (%d after repair)\n", raw.num_faces(), res.input.faces);
   std::printf("output:    %d faces, %d vertices -> %s\n", res.mesh.num_faces(), res.mesh.num_vertices(),
               args.output.c_str());
-  std::printf("closed:    %s, genus %d, %d components\n", r.closed_manifold ? "yes" : "no", r.genus,
-              r.components);
+  std::printf("closed:    %s, genus %d, %d components, no self-intersection\n", r.closed_manifold ? "yes" : "no",
+              r.genus, r.components);
   std::printf("min angle: %.2f deg\n", res.min_angle_deg);
-  if (!res.reached_target)
-    std::printf("note:      no further collapse kept the mesh valid; stopped above %d faces\n", args.faces);
-  std::printf("time:      load+repair %.1f ms, simplify %.1f ms\n",
-              std::chrono::duration<double, std::milli>(t1 - t0).count(),
-              std::chrono::duration<double, std::milli>(t2 - t1).count());
+  std::printf("shape:     Hausdorff distance %.3f %% of the diagonal (%.3f %% to the input, %.3f %% from it; "
+              "diagonal %.1f mm)\n",
+              100 * res.shape_error.symmetric, 100 * res.shape_error.to_reference,
+              100 * res.shape_error.from_reference, res.shape_error.diagonal_mm);
+  std::printf("time:      %.1f ms\n", ms);
 }
 
 const CommandRegistrar registrar(20, [](CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<SimplifyArgs>();
-  CLI::App* cmd = app.add_subcommand("simplify", "Decimate a closed mesh to a target face count");
+  CLI::App* cmd = app.add_subcommand(
+      "simplify", "Decimate a model to a target face count (closed, 2-manifold, never self-intersecting; wraps broken models first)");
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_option("--faces", args->faces, "target number of triangles")->required();
   cmd->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .stl)")->required();
@@ -100,6 +154,9 @@ const CommandRegistrar registrar(20, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}));
   cmd->add_option("--min-angle", args->min_angle, "avoid triangle angles below this, in degrees (default 10)")
       ->check(CLI::Range(0.0, 59.0));
+  cmd->add_flag("--json", args->json, "print the result as JSON");
+  cmd->add_option("--preview", args->preview, "also draw the input beside the result into this PNG");
+  add_model_prep_options(cmd, args->prep);
   CommandContext* c = &ctx;
   cmd->callback([args, c] { run_simplify(*args, *c); });
 });

@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
-#include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/unfold/unfold.hpp"
 #include "model_input.hpp"
@@ -13,11 +12,30 @@
 namespace foldkit::cli {
 namespace {
 
+// What prepare_model did, for the net file's extras (docs/net-format.md).
+nlohmann::json prepare_json(const PreparedModel& p, const ModelPrepArgs& args) {
+  return {{"repair", args.repair},
+          {"part", args.part.empty() ? "default" : args.part},
+          {"parts_in_file", p.part_count},
+          {"parts_folded", p.parts},
+          {"wrapped", p.wrapped},
+          {"wrap_alpha_mm", p.wrap.alpha_mm},
+          {"wrap_offset_mm", p.wrap.offset_mm},
+          {"simplified", p.simplified},
+          {"reached_target", p.reached_target},
+          {"min_angle_deg", p.min_angle_deg},
+          {"hausdorff", {{"to_input", p.shape_error.to_reference},
+                         {"from_input", p.shape_error.from_reference},
+                         {"symmetric", p.shape_error.symmetric}}},
+          {"notes", p.notes}};
+}
+
 struct UnfoldArgs {
   std::string model, out, path = "linear", unit = "auto";
   int faces = 0, jobs = 2, max_pieces = 1;
   std::uint64_t seed = 1;
   double time_limit = 60, polish = UnfoldOptions{}.polish_seconds;
+  ModelPrepArgs prep;
 };
 
 CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
@@ -39,17 +57,11 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--polish", a->polish, "Seconds spent making a found net more compact")->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
-    TriangleMesh mesh = load_closed_model(a->model, a->unit);
-    const int input_faces = mesh.num_faces();
-    if (a->faces > 0 && mesh.num_faces() > a->faces) {
-      SimplifyOptions so;
-      so.target_faces = a->faces;
-      SimplifyResult sr = simplify_mesh(mesh, so, stderr_progress(ctx));
-      const std::string name = mesh.name;
-      mesh = std::move(sr.mesh);
-      mesh.name = name;
-    }
+    PreparedModel prepared = load_model_for_folding(a->model, a->unit, a->prep, a->faces, ctx);
+    const int input_faces = prepared.input.faces;
+    TriangleMesh mesh = std::move(prepared.mesh);
     UnfoldOptions o;
     o.path = fold_path_from_string(a->path);
     o.seed = a->seed;
@@ -72,7 +84,8 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                                {"winning_seed", r.winning_seed},
                                {"input_faces", input_faces},
                                {"pieces", r.pieces},
-                               {"split_into_pieces", r.split_into_pieces}}}};
+                               {"split_into_pieces", r.split_into_pieces}}},
+                             {"prepare", prepare_json(prepared, a->prep)}};
     r.net.extras_json = extras.dump();
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;

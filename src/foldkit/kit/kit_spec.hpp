@@ -17,6 +17,8 @@ struct KitModel {
   double height_mm = 100;    // printed height of the folded model
   int faces = 200;           // simplification target (meshes at or below it are kept)
   int copies = 1;            // copies of this model per kit
+  std::string part;          // which part to fold (select_part's selector); "" = default
+  std::string repair = "auto";  // auto | wrap | none (prepare_model's RepairMode)
   std::optional<std::uint64_t> seed;  // unfolding seed; the kit command picks one when absent
 };
 

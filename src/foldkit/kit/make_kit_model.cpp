@@ -16,7 +16,7 @@
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
-#include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/net/flat_overlap.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/render/render_layout.hpp"
@@ -58,17 +58,22 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     step(options, model, 0.0, "load");
     LoadOptions load;
     load.unit_mm = unit_to_mm(model.unit);
-    TriangleMesh mesh = prepare_closed_mesh(load_mesh(model.mesh_path, load), model.mesh_path);
-    mesh.name = model.name;
-    r.input_faces = mesh.num_faces();
+    TriangleMesh raw = load_mesh(model.mesh_path, load);
+    raw.name = model.name;
 
-    step(options, model, 0.1, "simplify");
-    SimplifyOptions so;
-    so.target_faces = model.faces;
-    SimplifyResult simplified = simplify_mesh(mesh, so);
+    step(options, model, 0.1, "prepare");
+    PrepareOptions prep;
+    prep.repair = repair_mode_from_string(model.repair);
+    prep.part = model.part;
+    prep.target_faces = model.faces;
+    PreparedModel simplified = prepare_model(raw, model.mesh_path, prep);
     simplified.mesh.name = model.name;
+    r.input_faces = simplified.input.faces;
     r.faces = simplified.mesh.num_faces();
     r.min_angle_deg = simplified.min_angle_deg;
+    r.wrapped = simplified.wrapped;
+    r.hausdorff = simplified.shape_error.symmetric;
+    r.prepare_notes = simplified.notes;
     const MeshTopology topo = build_topology(simplified.mesh, model.mesh_path);
 
     step(options, model, 0.2, "unfold");

@@ -67,6 +67,9 @@ struct KitModelResult {
   int input_faces = 0;              // after repair
   int faces = 0;                    // after simplification
   double min_angle_deg = 0;         // of the simplified mesh
+  bool wrapped = false;             // prepare_model wrapped the model (--repair)
+  double hausdorff = 0;             // symmetric Hausdorff distance of the folded mesh to the model (x diagonal)
+  std::vector<std::string> prepare_notes;  // what prepare_model chose and did, one line each
   std::string unfolder;             // which unfolder made the net
   bool valid_net = false;           // the flat net has no overlapping faces
   PathVerdict linear, uniform;      // certified verdicts (NotChecked when no valid net)

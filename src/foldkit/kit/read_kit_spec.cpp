@@ -186,7 +186,7 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
   for (std::size_t i = 0; i < models->size(); ++i) {
     const toml::table& t = *models->get(i)->as_table();
     const std::string context = "models[" + std::to_string(i + 1) + "].";
-    r.only_keys(t, {"name", "mesh", "unit", "height_mm", "faces", "copies", "seed"}, context);
+    r.only_keys(t, {"name", "mesh", "unit", "height_mm", "faces", "copies", "seed", "part", "repair"}, context);
     KitModel m = defaults;
     m.name = r.string(t, "name", context).value_or("");
     if (m.name.empty()) r.fail(&t, context + "name is missing or empty");
@@ -204,6 +204,10 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
     m.height_mm = r.number(t, "height_mm", 0, 5000, context).value_or(m.height_mm);
     m.faces = static_cast<int>(r.integer(t, "faces", 4, 1'000'000, context).value_or(m.faces));
     m.copies = static_cast<int>(r.integer(t, "copies", 1, 1000, context).value_or(m.copies));
+    m.part = r.string(t, "part", context).value_or(m.part);
+    m.repair = r.string(t, "repair", context).value_or(m.repair);
+    if (m.repair != "auto" && m.repair != "wrap" && m.repair != "none")
+      r.fail(t.get("repair"), context + "repair must be one of auto, wrap, none (got '" + m.repair + "')");
     if (auto seed = r.integer(t, "seed", 0, std::numeric_limits<std::int64_t>::max(), context))
       m.seed = static_cast<std::uint64_t>(*seed);
     kit.models.push_back(std::move(m));

@@ -22,6 +22,7 @@
 #include "foldkit/mesh/carry_face_attributes.hpp"
 #include "foldkit/mesh/collapse_guard.hpp"
 #include "foldkit/mesh/find_self_intersections.hpp"
+#include "foldkit/mesh/flip_slivers.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
 
 namespace foldkit {
@@ -183,6 +184,8 @@ SimplifyResult simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& op
     if (find_self_intersections(candidate).pairs > 0) continue;
     if (candidate.num_faces() < best.num_faces()) best = std::move(candidate);
   }
+  // Slivers the relaxed steps left where the surface is flat become fair triangles.
+  if (best.num_faces() < mesh.num_faces()) flip_slivers(best);
   report(progress, "simplify", 1.0, std::to_string(best.num_faces()) + " faces");
 
   const CarriedAttributes carried = carry_face_attributes(mesh, best);
