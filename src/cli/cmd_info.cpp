@@ -12,6 +12,7 @@
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
 #include "foldkit/mesh/find_self_intersections.hpp"
+#include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/mesh/select_part.hpp"
 
 namespace foldkit::cli {
@@ -56,14 +57,16 @@ void run_info(const InfoArgs& args) {
   const std::vector<PartInfo> parts = list_parts(repaired);
   // Crossing faces (exact; any mesh), and what the folding commands' --repair auto will do.
   const SelfIntersections crossings = find_self_intersections(repaired);
-  const PartSelection default_part = repaired.faces.empty() ? PartSelection{} : select_part(repaired, "");
+  const PartSelection default_part =
+      repaired.faces.empty() ? PartSelection{} : select_part(repaired, resolve_part_selector(repaired, ""));
   const MeshReport part_report = analyze_mesh(default_part.mesh);
   const long long part_crossings = default_part.chosen.size() == parts.size() ? crossings.pairs
                                                                                : find_self_intersections(default_part.mesh).pairs;
   const bool keeps = part_report.closed_manifold && part_report.components == 1 && part_crossings == 0;
   std::string folding = keeps ? "kept as it is (one closed, intersection-free 2-manifold)"
                               : "wrapped into one closed shell (--repair auto; --repair none refuses it)";
-  if (default_part.chosen.size() != parts.size()) folding = "the largest part " + folding;
+  if (default_part.chosen.size() != parts.size()) folding = "the largest part (it encloses the others) " + folding;
+  else if (parts.size() > 1) folding = "all parts together " + folding;
   const double unit_mm = resolve_unit_mm(load.unit_mm, args.model);
   const bool unit_auto = load.unit_mm == 0;
   const double load_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();

@@ -65,7 +65,12 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   // the bytes go to disk through write_file_atomic, which checks every write.
   std::ostringstream bytes(std::ios::out | std::ios::binary);
   if (!OpenMesh::IO::write_mesh(m, bytes, ext, opt, 10)) throw OutputError(path, "OpenMesh could not write the mesh");
-  write_file_atomic(path, bytes.str());
+  std::string text = bytes.str();
+  // OpenMesh 9 heads an OFF file with face colours "COFF", which the OFF convention (and
+  // OpenMesh's own reader) takes for colours on every vertex line: the file would not read
+  // back. Face colours after the indices need the plain "OFF" header.
+  if (ext == ".off" && colors && text.compare(0, 5, "COFF\n") == 0) text.replace(0, 4, "OFF");
+  write_file_atomic(path, text);
 }
 
 void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {

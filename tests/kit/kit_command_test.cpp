@@ -125,7 +125,8 @@ TEST(KitCommand, BrokenModelIsReportedAndTheRestMade) {
                     "title = \"T\"\n"
                     "[[models]]\nname = \"cube\"\nmesh = \"" + geometry + "cube.off\"\n"
                     "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n"
-                    "[[models]]\nname = \"open\"\nmesh = \"open.off\"\n"
+                    // repair = "none": refused as open (by default it would be wrapped and made)
+                    "[[models]]\nname = \"open\"\nmesh = \"open.off\"\nrepair = \"none\"\n"
                     "[[models]]\nname = \"tetra\"\nmesh = \"" + geometry + "tetrahedron.off\"\n");
   const fs::path out = dir / "out";
   std::string err;

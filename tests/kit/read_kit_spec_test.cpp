@@ -115,7 +115,7 @@ TEST(ReadKitSpec, BadValuesNameTheKeyAndLine) {
   EXPECT_THAT(error_of(base + "faces = 2\n"), HasSubstr("models[1].faces must be between 4 and"));
   EXPECT_THAT(error_of(base + "faces = 200.5\n"), HasSubstr("faces must be a whole number"));
   EXPECT_THAT(error_of(base + "seed = -1\n"), HasSubstr("seed must be between 0"));
-  EXPECT_THAT(error_of(base + "unit = \"furlong\"\n"), HasSubstr("unit must be one of mm, cm, m, in"));
+  EXPECT_THAT(error_of(base + "unit = \"furlong\"\n"), HasSubstr("unit must be one of auto, mm, cm, m, in"));
   EXPECT_THAT(error_of("copies = 0\n" + base), HasSubstr("copies must be between 1 and 1000"));
   EXPECT_THAT(error_of("paper = \"A4 landscape!\"\n" + base), HasSubstr("paper must be a preset name"));
   EXPECT_THAT(error_of("version = 2\n" + base), HasSubstr("version must be between 1 and 1"));
@@ -142,4 +142,24 @@ TEST(ReadKitSpec, ModelNamesAreUniqueFileSafe) {
 TEST(ReadKitSpec, UnreadableFile) {
   EXPECT_THROW(read_kit_spec("/nonexistent/kit.toml"), InputError);
   EXPECT_THROW(read_kit_spec(kKits), InputError);
+}
+
+TEST(ReadKitSpec, PartAndRepairPerModel) {
+  const KitSpec kit = parse_kit_spec(R"(
+title = "T"
+[[models]]
+name = "kidney"
+mesh = "kidney.glb"
+part = "VH_M_kidney_capsule_R"
+repair = "wrap"
+[[models]]
+name = "b"
+mesh = "b.obj"
+)", "/k/kit.toml");
+  ASSERT_EQ(kit.models.size(), 2u);
+  EXPECT_EQ(kit.models[0].part, "VH_M_kidney_capsule_R");
+  EXPECT_EQ(kit.models[0].repair, "wrap");
+  EXPECT_EQ(kit.models[1].part, "");       // default: all for one part, else the largest
+  EXPECT_EQ(kit.models[1].repair, "auto");
+  EXPECT_THAT(error_of(std::string(kMinimal) + "repair = \"mend\"\n"), HasSubstr("repair must be one of auto, wrap, none"));
 }

@@ -146,17 +146,49 @@ TEST(CliSimplify, WritesAValidMeshAtomically) {
   std::filesystem::remove_all(dir);
 }
 
+// A coloured model written as OFF reads back (OpenMesh heads it "COFF", meaning vertex colours).
+TEST(CliSimplify, ColouredOffReadsBack) {
+  const auto dir = test::temp_dir("cli-simplify-off");
+  const std::string out = (dir / "duck.off").string();
+  const CliRun r = run("simplify " + test::model("gltf/Duck/glTF-Binary/Duck.glb") + " --faces 300 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const TriangleMesh back = load_mesh(out);
+  EXPECT_EQ(back.num_faces(), 300);
+  EXPECT_EQ(back.face_colors.size(), back.faces.size());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliSimplify, JsonReportsShapeErrorAndNoSelfIntersection) {
+  const auto dir = test::temp_dir("cli-simplify-json");
+  const std::string out = (dir / "spleen.obj").string();
+  const CliRun r = run("simplify " + test::model("atlas/VH_M_Spleen.glb") + " --faces 200 --json -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("faces"), 200);
+  EXPECT_EQ(j.at("self_intersections"), 0);
+  EXPECT_GT(j.at("hausdorff").at("symmetric").get<double>(), 0);
+  EXPECT_GE(j.at("min_angle_deg").get<double>(), 10);
+  EXPECT_FALSE(j.at("wrapped").get<bool>());
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliSimplify, ExitCodes) {
   const auto dir = test::temp_dir("cli-simplify-codes");
   const std::string out = (dir / "x.obj").string();
   EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " -o " + out).code, 2) << "--faces missing";
   EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " --faces 2 -o " + out).code, 2);
   EXPECT_EQ(run("simplify " + test::model("organs/stomach.obj") + " --faces 100 -o " + (dir / "x.xyz").string()).code, 2);
-  const CliRun open = run("simplify " + test::model("gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf") +
-                       " --faces 100 -o " + out);
+  const std::string triangle = test::model("gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf");
+  const CliRun open = run("simplify " + triangle + " --faces 100 --repair none -o " + out);
   EXPECT_EQ(open.code, 1);
   EXPECT_NE(open.err.find("not a closed 2-manifold"), std::string::npos) << open.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+  // By default (--repair auto) the open triangle is wrapped into a closed shell and said so.
+  const CliRun wrapped = run("simplify " + triangle + " --faces 100 -o " + out);
+  EXPECT_EQ(wrapped.code, 0) << wrapped.err;
+  EXPECT_NE(wrapped.out.find("wrapped"), std::string::npos) << wrapped.out;
+  EXPECT_TRUE(analyze_mesh(repair_mesh(load_mesh(out))).closed_manifold);
+  EXPECT_EQ(run("simplify " + triangle + " --faces 100 --repair mend -o " + out).code, 2);
   EXPECT_EQ(run("simplify --help").code, 0);
   std::filesystem::remove_all(dir);
 }

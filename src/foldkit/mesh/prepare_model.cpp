@@ -1,5 +1,6 @@
 #include "foldkit/mesh/prepare_model.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -49,6 +50,28 @@ std::string to_string(RepairMode mode) {
   return "auto";
 }
 
+std::string resolve_part_selector(const TriangleMesh& welded, const std::string& selector, std::string* note) {
+  if (!(selector.empty() || selector == "default")) return selector;
+  const std::vector<PartInfo> parts = list_parts(welded);
+  if (parts.size() <= 1) return "all";
+  // Fold what the model looks like from outside: the largest part when it envelops the others
+  // (a kidney's capsule around its cortex, medulla and pelvis), otherwise all of them together
+  // (a heart's chambers, atria and vessels side by side), wrapped into one shell.
+  const TriangleMesh largest = select_part(welded, "largest").mesh;
+  const MeshReport whole = analyze_mesh(welded), outer = analyze_mesh(largest);
+  const double slack = 0.05 * norm(whole.bbox_max - whole.bbox_min);
+  const Vec3 lo = outer.bbox_min - whole.bbox_min, hi = whole.bbox_max - outer.bbox_max;
+  const bool envelops = std::max({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) <= slack;
+  const auto big = std::max_element(parts.begin(), parts.end(),
+                                    [](const PartInfo& a, const PartInfo& b) { return a.area_mm2 < b.area_mm2; });
+  if (note)
+    *note = std::to_string(parts.size()) + " parts; " +
+            (envelops ? "folding the largest, '" + big->name + "', which encloses the others"
+                      : std::string("folding them all together (none encloses the others)")) +
+            "; --part NAME|INDEX|largest|all chooses";
+  return envelops ? "largest" : "all";
+}
+
 void require_no_self_intersections(const TriangleMesh& mesh, const std::string& where) {
   const SelfIntersections si = find_self_intersections(mesh);
   if (si.pairs > 0)
@@ -64,8 +87,11 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
   TriangleMesh welded = repair_mesh(raw, options.weld, &out.input);
   if (out.input.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");
 
-  PartSelection selection = select_part(welded, options.part);
   out.part_count = static_cast<int>(list_parts(welded).size());
+  std::string default_note;
+  const std::string selector = resolve_part_selector(welded, options.part, &default_note);
+  PartSelection selection = select_part(welded, selector);
+  if (!default_note.empty()) selection.note = default_note;
   out.parts = selection.chosen;
   if (!selection.note.empty()) out.notes.push_back(selection.note);
   TriangleMesh part = std::move(selection.mesh);
@@ -124,7 +150,7 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
 
   if (out.wrapped || out.simplified) {
     // Against the chosen part as the file has it, not the intermediate wrap.
-    TriangleMesh reference = select_part(welded, options.part).mesh;
+    TriangleMesh reference = select_part(welded, selector).mesh;
     out.shape_error = shape_distance(mesh, reference);
   }
   if (out.wrapped)

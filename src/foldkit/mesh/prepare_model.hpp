@@ -33,7 +33,7 @@ std::string to_string(RepairMode mode);
 
 struct PrepareOptions {
   RepairMode repair = RepairMode::Auto;
-  std::string part;      // select_part's selector: "" (default), all, largest, an index or a name
+  std::string part;      // select_part's selector: "" (default, see resolve_part_selector), all, largest, an index or a name
   int target_faces = 0;  // simplify to this many faces when there are more; 0 = keep the count
   RepairOptions weld;
   WrapOptions wrap;      // wrap.target_faces is taken from target_faces when that is set
@@ -61,6 +61,11 @@ struct PreparedModel {
 // into a mesh that intersects itself"), UsageError for a bad part selector.
 PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, const PrepareOptions& options = {},
                             const ProgressCallback& progress = {});
+
+// The selector `prepare_model` uses for `selector` ("" or "default" resolved: "all" for one
+// part; "largest" when the largest part's bounding box holds the others' (within 5 % of the
+// diagonal: an outer surface around inner parts); otherwise "all"), with the note saying so.
+std::string resolve_part_selector(const TriangleMesh& welded, const std::string& selector, std::string* note = nullptr);
 
 // The refusal every folding stage applies to a mesh it is handed (net files made elsewhere,
 // meshes from the library): throws InputError naming `where` when `mesh` intersects itself.

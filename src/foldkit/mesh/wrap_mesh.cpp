@@ -77,7 +77,7 @@ WrapResult wrap_mesh(const TriangleMesh& mesh, const WrapOptions& options, const
   if (!(options.relative_alpha > 0)) {
     const double by_target = 0.03 * std::sqrt(200.0 / std::max(4, options.target_faces));
     alpha = std::clamp(by_target, 0.006, 0.10) * diagonal;
-    alpha = std::max(alpha, std::min(1.2 * result.widest_border_mm, 0.10 * diagonal));
+    alpha = std::max(alpha, std::min(1.2 * result.widest_border_mm, 0.05 * diagonal));
   }
   const double offset = options.relative_offset > 0 ? options.relative_offset * diagonal : alpha / 20;
   result.alpha_mm = alpha;

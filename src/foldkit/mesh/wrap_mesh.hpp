@@ -14,7 +14,8 @@ struct WrapOptions {
   // alpha (the carving ball's size) as a fraction of the bounding-box diagonal; 0 = automatic:
   // 3 % for a 200-face target, scaled by sqrt(200 / target_faces) (the wrap then has ~20x the
   // faces the simplification keeps), clamped to 0.6 %..10 %, and raised to seal the widest open
-  // border (its loop's extent x 1.2, at most 10 %) so that a cut-open organ is closed, not lined.
+  // border (its loop's extent x 1.2, at most 5 %: wider openings are lined rather than sealed, since
+  // sealing them would blur the whole shape) so that a cut-open organ is closed, not lined.
   double relative_alpha = 0;
   // offset as a fraction of the diagonal; 0 = automatic: alpha / 20.
   double relative_offset = 0;
