@@ -50,7 +50,10 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   for (const Vec3& p : mesh.vertices) vh.push_back(m.add_vertex(WriteMesh::Point(p.x, p.y, p.z)));
   for (const Face& f : mesh.faces) m.add_face(vh[f[0]], vh[f[1]], vh[f[2]]);
   OpenMesh::IO::Options opt;
-  const bool colors = mesh.face_colors.size() == mesh.faces.size() && (ext == ".off" || ext == ".ply");
+  // Face colours go into PLY only: OpenMesh 9 writes OFF face colours under a "COFF" header
+  // (which means vertex colours) and its OFF reader misaligns on them either way, so a coloured
+  // OFF would not read back.
+  const bool colors = mesh.face_colors.size() == mesh.faces.size() && ext == ".ply";
   if (colors) {
     opt += OpenMesh::IO::Options::FaceColor;
     int i = 0;
@@ -65,11 +68,7 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   // the bytes go to disk through write_file_atomic, which checks every write.
   std::ostringstream bytes(std::ios::out | std::ios::binary);
   if (!OpenMesh::IO::write_mesh(m, bytes, ext, opt, 10)) throw OutputError(path, "OpenMesh could not write the mesh");
-  std::string text = bytes.str();
-  // OpenMesh 9 heads an OFF file with face colours "COFF", which the OFF convention (and
-  // OpenMesh's own reader) takes for colours on every vertex line: the file would not read
-  // back. Face colours after the indices need the plain "OFF" header.
-  if (ext == ".off" && colors && text.compare(0, 5, "COFF\n") == 0) text.replace(0, 4, "OFF");
+  const std::string text = bytes.str();
   write_file_atomic(path, text);
 }
 

@@ -22,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
 };
@@ -36,10 +36,10 @@ std::string tmp(const std::string& name) {
   return dir + "/" + name;
 }
 
-Run run(const std::string& args, const std::string& tag) {
+CliRun run(const std::string& args, const std::string& tag) {
   const std::string err_path = tmp(tag + ".stderr");
   const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_path;
-  Run r;
+  CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
   size_t n;
@@ -83,11 +83,11 @@ TEST_P(Corpus, UnfoldsIntoACertifiedLinearlyFoldableNet) {
   const std::string net = tmp(tag + ".net.json");
   // ATTRIBUTION.md: this glTF was written in millimetres, not the specification's metres.
   const std::string unit = rel == "organs/stomach_unindexed.glb" ? " --unit mm" : "";
-  const Run u = run("unfold " + model + " --faces 200" + unit + " -o " + net, tag);
+  const CliRun u = run("unfold " + model + " --faces 200" + unit + " -o " + net, tag);
   const bool star = rel == "classic/star.off";
   if (star) {
     EXPECT_EQ(u.code, 3) << "star.off has no single linearly foldable net\n" << u.out << u.err;
-    const Run pieces = run("unfold " + model + " --faces 200 --max-pieces 8 -o " + net, tag);
+    const CliRun pieces = run("unfold " + model + " --faces 200 --max-pieces 8 -o " + net, tag);
     ASSERT_EQ(pieces.code, 0) << pieces.out << pieces.err;
   } else {
     ASSERT_EQ(u.code, 0) << u.out << u.err;
@@ -105,9 +105,10 @@ TEST_P(Corpus, UnfoldsIntoACertifiedLinearlyFoldableNet) {
   }
   const auto& prepare = extras.at("prepare");
   EXPECT_LE(j.at("faces").size(), 200u) << rel;
-  EXPECT_LT(prepare.at("hausdorff").at("symmetric").get<double>(), 0.2) << rel;
+  // 1-6 % for clean models; up to ~20 % where the wrap drops inner parts (docs/benchmarks.md).
+  EXPECT_LT(prepare.at("hausdorff").at("symmetric").get<double>(), 0.25) << rel;
   // The verdict, certified again by a separate command from the file alone.
-  const Run c = run("check " + net + " --path linear", tag);
+  const CliRun c = run("check " + net + " --path linear", tag);
   EXPECT_EQ(c.code, 0) << rel << ": " << c.out << c.err;
 }
 

@@ -146,15 +146,17 @@ TEST(CliSimplify, WritesAValidMeshAtomically) {
   std::filesystem::remove_all(dir);
 }
 
-// A coloured model written as OFF reads back (OpenMesh heads it "COFF", meaning vertex colours).
-TEST(CliSimplify, ColouredOffReadsBack) {
-  const auto dir = test::temp_dir("cli-simplify-off");
-  const std::string out = (dir / "duck.off").string();
-  const CliRun r = run("simplify " + test::model("gltf/Duck/glTF-Binary/Duck.glb") + " --faces 300 -o " + out);
-  ASSERT_EQ(r.code, 0) << r.err;
-  const TriangleMesh back = load_mesh(out);
-  EXPECT_EQ(back.num_faces(), 300);
-  EXPECT_EQ(back.face_colors.size(), back.faces.size());
+// A coloured model reads back from every output format; PLY keeps its face colours.
+TEST(CliSimplify, ColouredModelReadsBack) {
+  const auto dir = test::temp_dir("cli-simplify-colours");
+  for (const char* ext : {".off", ".ply", ".obj", ".stl"}) {
+    const std::string out = (dir / (std::string("duck") + ext)).string();
+    const CliRun r = run("simplify " + test::model("gltf/Duck/glTF-Binary/Duck.glb") + " --faces 300 -o " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const TriangleMesh back = load_mesh(out);
+    EXPECT_EQ(back.num_faces(), 300) << ext;
+    if (std::string(ext) == ".ply") EXPECT_EQ(back.face_colors.size(), back.faces.size());
+  }
   std::filesystem::remove_all(dir);
 }
 

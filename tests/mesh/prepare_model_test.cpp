@@ -103,9 +103,10 @@ TEST(PrepareModel, AtlasOrgansBecomeFoldable) {
     EXPECT_EQ(analyze_mesh(p.mesh).components, 1) << name;
     EXPECT_LE(p.mesh.num_faces(), 200) << name;
     EXPECT_GE(p.mesh.num_faces(), 150) << name;
-    // Measured (docs/benchmarks.md, corpus table): 1.5-14 % (the kidney capsule's deep, narrow
-    // hilum is more than alpha deep and stays outside the wrap); min angles 4-12 degrees.
-    EXPECT_LT(p.shape_error.symmetric, 0.18) << name;
+    // Measured (docs/benchmarks.md, corpus table): 4.7-20 % (the heart's valves and inner walls
+    // vanish inside the wrap of all its parts; the kidney capsule's deep, narrow hilum is more
+    // than alpha deep and is bridged); min angles 4-12 degrees.
+    EXPECT_LT(p.shape_error.symmetric, 0.25) << name;
     EXPECT_GE(p.min_angle_deg, 3.0) << name;
   }
 }

@@ -501,6 +501,9 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
     prescan_off(bytes, where, options);
   } else if (format == "ply") {
     prescan_ply(bytes, where, options);
+    // OpenMesh's PLY reader reads colour properties only when asked to.
+    opt += OMIO::Options::VertexColor;
+    opt += OMIO::Options::FaceColor;
   } else if (format == "stl") {
     if (stl_is_binary(bytes, where)) opt += OMIO::Options::Binary;
   } else {
