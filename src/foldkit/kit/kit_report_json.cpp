@@ -42,6 +42,11 @@ std::string kit_report_json(const KitSpec& kit, const KitResult& result) {
         {"valid_net", m.valid_net},
         {"verdicts", {{"linear", verdict_json(m.linear)}, {"uniform", verdict_json(m.uniform)}}},
         {"scale", m.scale},
+        // What prepare_model did to the file: wrapped (--repair), its Hausdorff distance to the
+        // part(s) folded (fraction of their diagonal), the notes the CLI prints.
+        {"wrapped", m.wrapped},
+        {"hausdorff", m.hausdorff},
+        {"prepare_notes", m.prepare_notes},
     };
     // Seams with no glue tab on the net, and how many of them have a printed glue strip.
     if (m.layout) {
