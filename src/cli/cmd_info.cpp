@@ -58,7 +58,7 @@ void run_info(const InfoArgs& args) {
   // Crossing faces (exact; any mesh), and what the folding commands' --repair auto will do.
   const SelfIntersections crossings = find_self_intersections(repaired);
   const PartSelection default_part =
-      repaired.faces.empty() ? PartSelection{} : select_part(repaired, resolve_part_selector(repaired, ""));
+      repaired.faces.empty() ? PartSelection{} : select_part(repaired, resolve_part_selector(repaired, parts, ""));
   const MeshReport part_report = analyze_mesh(default_part.mesh);
   const long long part_crossings = default_part.chosen.size() == parts.size() ? crossings.pairs
                                                                                : find_self_intersections(default_part.mesh).pairs;

@@ -68,8 +68,7 @@ void write_mesh_file(const TriangleMesh& mesh, const std::string& path) {
   // the bytes go to disk through write_file_atomic, which checks every write.
   std::ostringstream bytes(std::ios::out | std::ios::binary);
   if (!OpenMesh::IO::write_mesh(m, bytes, ext, opt, 10)) throw OutputError(path, "OpenMesh could not write the mesh");
-  const std::string text = bytes.str();
-  write_file_atomic(path, text);
+  write_file_atomic(path, bytes.str());
 }
 
 void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {
@@ -79,12 +78,7 @@ void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   TriangleMesh raw = load_mesh(args.model, load);
   raw.name = model_name(args.model);
-  PrepareOptions po;
-  po.repair = repair_mode_from_string(args.prep.repair);
-  po.part = args.prep.part;
-  po.target_faces = args.faces;
-  po.wrap.relative_alpha = args.prep.wrap_alpha;
-  po.wrap.relative_offset = args.prep.wrap_offset;
+  PrepareOptions po = prepare_options(args.prep, args.faces);
   po.simplify.min_angle_deg = args.min_angle;
   const PreparedModel res = prepare_model(raw, args.model, po, args.json ? ProgressCallback{} : stderr_progress(ctx));
   const auto t1 = std::chrono::steady_clock::now();

@@ -26,6 +26,16 @@ void add_model_prep_options(CLI::App* cmd, ModelPrepArgs& args) {
       ->check(CLI::Range(0.0, 1.0));
 }
 
+PrepareOptions prepare_options(const ModelPrepArgs& args, int target_faces) {
+  PrepareOptions po;
+  po.repair = repair_mode_from_string(args.repair);
+  po.part = args.part;
+  po.target_faces = target_faces;
+  po.wrap.relative_alpha = args.wrap_alpha;
+  po.wrap.relative_offset = args.wrap_offset;
+  return po;
+}
+
 namespace {
 
 PreparedModel prepare_file(const std::string& path, const std::string& unit, const ModelPrepArgs& args,
@@ -34,13 +44,7 @@ PreparedModel prepare_file(const std::string& path, const std::string& unit, con
   lo.unit_mm = unit_to_mm(unit);
   TriangleMesh raw = load_mesh(path, lo);
   raw.name = model_name(path);
-  PrepareOptions po;
-  po.repair = repair_mode_from_string(args.repair);
-  po.part = args.part;
-  po.target_faces = target_faces;
-  po.wrap.relative_alpha = args.wrap_alpha;
-  po.wrap.relative_offset = args.wrap_offset;
-  PreparedModel prepared = prepare_model(raw, path, po, progress);
+  PreparedModel prepared = prepare_model(raw, path, prepare_options(args, target_faces), progress);
   for (const std::string& note : prepared.notes) std::fprintf(stderr, "%s: %s\n", path.c_str(), note.c_str());
   prepared.mesh.name = model_name(path);
   return prepared;

@@ -24,6 +24,9 @@ struct ModelPrepArgs {
 // Adds --repair, --part, --wrap-alpha, --wrap-offset to `cmd`.
 void add_model_prep_options(CLI::App* cmd, ModelPrepArgs& args);
 
+// prepare_model's options for these arguments and a target face count (0: no simplification).
+PrepareOptions prepare_options(const ModelPrepArgs& args, int target_faces);
+
 // Loads MODEL scaled by `unit`, then prepare_model with `target_faces` (0: no simplification).
 // Prints prepare_model's notes on stderr ("MODEL: wrapped: ..."). Throws InputError/UsageError.
 PreparedModel load_model_for_folding(const std::string& path, const std::string& unit, const ModelPrepArgs& args,

@@ -7,22 +7,11 @@
 #include <vector>
 
 #include "foldkit/mesh/find_self_intersections.hpp"
+#include "foldkit/mesh/triangle_angles.hpp"
 
 namespace foldkit {
 
 namespace {
-
-double smallest_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 p[3] = {a, b, c};
-  double best = 180;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    const double nu = norm(u), nv = norm(v);
-    if (!(nu > 0 && nv > 0)) return 0;
-    best = std::min(best, std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * 180.0 / M_PI);
-  }
-  return best;
-}
 
 Vec3 unit_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = cross(b - a, c - a);
@@ -66,8 +55,8 @@ int flip_slivers(TriangleMesh& mesh, const FlipOptions& options) {
           if (v != a && v != b) d = v;
         if (d < 0 || d == c || edges.count({std::min(c, d), std::max(c, d)})) continue;
         const Vec3 &pa = mesh.vertices[a], &pb = mesh.vertices[b], &pc = mesh.vertices[c], &pd = mesh.vertices[d];
-        const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
-        const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
+        const double before = std::min(smallest_angle_deg(pa, pb, pc), smallest_angle_deg(pb, pa, pd));
+        const double after = std::min(smallest_angle_deg(pa, pd, pc), smallest_angle_deg(pd, pb, pc));
         if (after < before + options.min_gain_deg) continue;
         // Flat enough: the old pair and the new pair each fold by at most max_fold_deg, and the
         // new faces keep the old orientation (no flip through the surface).

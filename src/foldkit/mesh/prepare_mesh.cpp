@@ -57,20 +57,6 @@ EdgeUses collect_edges(const TriangleMesh& m) {
   return uses;
 }
 
-void bounding_box(const TriangleMesh& m, Vec3& lo, Vec3& hi) {
-  lo = {0, 0, 0}, hi = {0, 0, 0};
-  bool first = true;
-  for (const Face& f : m.faces)
-    for (int v : f) {
-      const Vec3 p = m.vertices[v];
-      if (first) {
-        lo = hi = p;
-        first = false;
-      }
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-}
 
 // Face components through shared (undirected) edges; labels ordered by first face.
 std::vector<int> face_components(const TriangleMesh& m, const EdgeUses& uses, int& count) {
@@ -174,6 +160,21 @@ int orient_consistently(TriangleMesh& m) {
 }
 
 }  // namespace
+
+void bounding_box(const TriangleMesh& m, Vec3& lo, Vec3& hi) {
+  lo = {0, 0, 0}, hi = {0, 0, 0};
+  bool first = true;
+  for (const Face& f : m.faces)
+    for (int v : f) {
+      const Vec3 p = m.vertices[v];
+      if (first) {
+        lo = hi = p;
+        first = false;
+      }
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+}
 
 MeshReport analyze_mesh(const TriangleMesh& mesh) {
   MeshReport r;

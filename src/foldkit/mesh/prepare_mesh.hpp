@@ -41,6 +41,10 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options 
 
 MeshReport analyze_mesh(const TriangleMesh& mesh);
 
+// The box around the vertices the faces use (unused vertices do not count); zeros when there
+// are no faces.
+void bounding_box(const TriangleMesh& mesh, Vec3& lo, Vec3& hi);
+
 // repair_mesh + require a closed oriented 2-manifold: throws InputError naming `where`, the
 // defect counts and the first offending vertex/edge otherwise.
 TriangleMesh prepare_closed_mesh(const TriangleMesh& mesh, const std::string& where,

@@ -6,6 +6,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/mesh/select_part.hpp"
+#include "foldkit/mesh/triangle_angles.hpp"
 
 namespace foldkit {
 
@@ -50,17 +51,18 @@ std::string to_string(RepairMode mode) {
   return "auto";
 }
 
-std::string resolve_part_selector(const TriangleMesh& welded, const std::string& selector, std::string* note) {
+std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<PartInfo>& parts,
+                                  const std::string& selector, std::string* note) {
   if (!(selector.empty() || selector == "default")) return selector;
-  const std::vector<PartInfo> parts = list_parts(welded);
   if (parts.size() <= 1) return "all";
   // Fold what the model looks like from outside: the largest part when it envelops the others
   // (a kidney's capsule around its cortex, medulla and pelvis), otherwise all of them together
   // (a heart's chambers, atria and vessels side by side), wrapped into one shell.
-  const TriangleMesh largest = select_part(welded, "largest").mesh;
-  const MeshReport whole = analyze_mesh(welded), outer = analyze_mesh(largest);
-  const double slack = 0.05 * norm(whole.bbox_max - whole.bbox_min);
-  const Vec3 lo = outer.bbox_min - whole.bbox_min, hi = whole.bbox_max - outer.bbox_max;
+  Vec3 whole_lo, whole_hi, outer_lo, outer_hi;
+  bounding_box(welded, whole_lo, whole_hi);
+  bounding_box(select_part(welded, "largest").mesh, outer_lo, outer_hi);
+  const double slack = 0.05 * norm(whole_hi - whole_lo);
+  const Vec3 lo = outer_lo - whole_lo, hi = whole_hi - outer_hi;
   const bool envelops = std::max({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) <= slack;
   const auto big = std::max_element(parts.begin(), parts.end(),
                                     [](const PartInfo& a, const PartInfo& b) { return a.area_mm2 < b.area_mm2; });
@@ -87,14 +89,15 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
   TriangleMesh welded = repair_mesh(raw, options.weld, &out.input);
   if (out.input.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");
 
-  out.part_count = static_cast<int>(list_parts(welded).size());
+  const std::vector<PartInfo> parts = list_parts(welded);
+  out.part_count = static_cast<int>(parts.size());
   std::string default_note;
-  const std::string selector = resolve_part_selector(welded, options.part, &default_note);
-  PartSelection selection = select_part(welded, selector);
+  PartSelection selection = select_part(welded, resolve_part_selector(welded, parts, options.part, &default_note));
   if (!default_note.empty()) selection.note = default_note;
   out.parts = selection.chosen;
   if (!selection.note.empty()) out.notes.push_back(selection.note);
-  TriangleMesh part = std::move(selection.mesh);
+  // Kept as chosen: the reference of the shape error at the end.
+  TriangleMesh& part = selection.mesh;
   part.name = raw.name;
   out.part = analyze_mesh(part);
 
@@ -121,7 +124,7 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
                                   "); try --wrap-alpha larger");
     out.wrapped = true;
   } else {
-    mesh = std::move(part);
+    mesh = part;
   }
 
   if (options.target_faces > 0 && mesh.num_faces() > options.target_faces) {
@@ -148,25 +151,14 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
     throw InputError(where, "prepared mesh is not a closed 2-manifold: " + final_report.first_problem);
   require_no_self_intersections(mesh, where);
 
-  if (out.wrapped || out.simplified) {
-    // Against the chosen part as the file has it, not the intermediate wrap.
-    TriangleMesh reference = select_part(welded, selector).mesh;
-    out.shape_error = shape_distance(mesh, reference);
-  }
+  // Against the chosen part as the file has it, not the intermediate wrap.
+  if (out.wrapped || out.simplified) out.shape_error = shape_distance(mesh, part);
   if (out.wrapped)
     out.notes.push_back("wrapped: " + defects_in(out) + " in -> " +
                         plural(final_report.components, "closed shell", "closed shells") + " (alpha " +
                         fixed(out.wrap.alpha_mm, 2) + " mm, offset " + fixed(out.wrap.offset_mm, 2) +
                         " mm), Hausdorff distance " + fixed(100 * out.shape_error.symmetric, 2) + " % of the diagonal");
-  out.min_angle_deg = 180;
-  for (const Face& f : mesh.faces) {
-    const Vec3 p[3] = {mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]};
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-      const double c = dot(u, v) / (norm(u) * norm(v));
-      out.min_angle_deg = std::min(out.min_angle_deg, std::acos(std::max(-1.0, std::min(1.0, c))) * 180.0 / M_PI);
-    }
-  }
+  out.min_angle_deg = min_angle_deg(mesh);
   mesh.name = raw.name;
   out.mesh = std::move(mesh);
   report(progress, "prepare", 1.0, std::to_string(out.mesh.num_faces()) + " faces");

@@ -14,6 +14,7 @@
 
 #include "foldkit/mesh/find_self_intersections.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/select_part.hpp"
 #include "foldkit/mesh/shape_distance.hpp"
 #include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/mesh/triangle_mesh.hpp"
@@ -65,7 +66,9 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
 // The selector `prepare_model` uses for `selector` ("" or "default" resolved: "all" for one
 // part; "largest" when the largest part's bounding box holds the others' (within 5 % of the
 // diagonal: an outer surface around inner parts); otherwise "all"), with the note saying so.
-std::string resolve_part_selector(const TriangleMesh& welded, const std::string& selector, std::string* note = nullptr);
+// `parts` = list_parts(welded).
+std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<PartInfo>& parts,
+                                  const std::string& selector, std::string* note = nullptr);
 
 // The refusal every folding stage applies to a mesh it is handed (net files made elsewhere,
 // meshes from the library): throws InputError naming `where` when `mesh` intersects itself.

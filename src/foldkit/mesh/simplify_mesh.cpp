@@ -24,6 +24,7 @@
 #include "foldkit/mesh/find_self_intersections.hpp"
 #include "foldkit/mesh/flip_slivers.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/triangle_angles.hpp"
 
 namespace foldkit {
 
@@ -61,25 +62,6 @@ TriangleMesh from_surface_mesh(SurfaceMesh& m) {
     out.faces.push_back(t);
   }
   return out;
-}
-
-double smallest_angle_deg(Vec3 a, Vec3 b, Vec3 c) {
-  const Vec3 p[3] = {a, b, c};
-  double best = 180;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    const double nu = norm(u), nv = norm(v);
-    if (nu == 0 || nv == 0) return 0;
-    best = std::min(best, std::acos(std::clamp(dot(u, v) / (nu * nv), -1.0, 1.0)) * 180.0 / M_PI);
-  }
-  return best;
-}
-
-double min_angle_deg(const TriangleMesh& m) {
-  double best = 180;
-  for (const Face& f : m.faces)
-    best = std::min(best, smallest_angle_deg(m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]));
-  return best;
 }
 
 struct Limits {

@@ -12,6 +12,7 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/mesh/carry_face_attributes.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
 
 namespace foldkit {
 
@@ -62,13 +63,8 @@ double widest_border(const TriangleMesh& mesh) {
 
 WrapResult wrap_mesh(const TriangleMesh& mesh, const WrapOptions& options, const ProgressCallback& progress) {
   if (mesh.faces.empty()) throw InputError(mesh.name, "nothing to wrap: the mesh has no faces");
-  Vec3 lo = mesh.vertices[mesh.faces[0][0]], hi = lo;
-  for (const Face& f : mesh.faces)
-    for (int v : f) {
-      const Vec3& p = mesh.vertices[v];
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
+  Vec3 lo, hi;
+  bounding_box(mesh, lo, hi);
   const double diagonal = norm(hi - lo);
   if (!(diagonal > 0)) throw InputError(mesh.name, "nothing to wrap: the mesh has no extent");
   WrapResult result;
