@@ -10,41 +10,15 @@
 #include <unistd.h>
 
 #include "foldkit/net/net_file.hpp"
+#include "run_cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-// A folder of this process's own: test processes run in parallel (and other builds' suites may
-// run at the same time on the same machine), and fixed names in the shared temp dir collide.
-std::string tmp(const std::string& name) {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/foldkit-cli-" + std::to_string(::getpid());
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir + "/" + name;
-}
-
-CliRun run(const std::string& args) {
-  const std::string err_path = tmp("stderr.txt");
-  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_path;
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using foldkit::test::CliRun;
+std::string tmp(const std::string& name) { return foldkit::test::cli_tmp(name); }
+CliRun run(const std::string& args) { return foldkit::test::run_cli(args); }
 
 std::string model(const std::string& rel) { return std::string(FOLDKIT_SHARED_MODELS) + "/" + rel; }
 std::string example(const std::string& rel) { return std::string(FOLDKIT_SOURCE_DIR) + "/examples/" + rel; }

@@ -6,50 +6,23 @@
 // Labelled "corpus": the sanitizer job leaves it out (the same code paths run there through
 // the mesh and unfold tests; the whole corpus sanitized takes far too long).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "run_cli.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string tmp(const std::string& name) {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/foldkit-corpus-" + std::to_string(::getpid());
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir + "/" + name;
-}
-
-CliRun run(const std::string& args, const std::string& tag) {
-  const std::string err_path = tmp(tag + ".stderr");
-  const std::string cmd = std::string(FOLDKIT_BINARY) + " " + args + " 2>" + err_path;
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
-}
+using foldkit::test::CliRun;
+using foldkit::test::run_cli;
+std::string tmp(const std::string& name) { return foldkit::test::cli_tmp(name); }
 
 std::vector<std::string> corpus() {
   const fs::path root(FOLDKIT_SHARED_MODELS);
@@ -83,11 +56,11 @@ TEST_P(Corpus, UnfoldsIntoACertifiedLinearlyFoldableNet) {
   const std::string net = tmp(tag + ".net.json");
   // ATTRIBUTION.md: this glTF was written in millimetres, not the specification's metres.
   const std::string unit = rel == "organs/stomach_unindexed.glb" ? " --unit mm" : "";
-  const CliRun u = run("unfold " + model + " --faces 200" + unit + " -o " + net, tag);
+  const CliRun u = run_cli("unfold " + model + " --faces 200" + unit + " -o " + net);
   const bool star = rel == "classic/star.off";
   if (star) {
     EXPECT_EQ(u.code, 3) << "star.off has no single linearly foldable net\n" << u.out << u.err;
-    const CliRun pieces = run("unfold " + model + " --faces 200 --max-pieces 8 -o " + net, tag);
+    const CliRun pieces = run_cli("unfold " + model + " --faces 200 --max-pieces 8 -o " + net);
     ASSERT_EQ(pieces.code, 0) << pieces.out << pieces.err;
   } else {
     ASSERT_EQ(u.code, 0) << u.out << u.err;
@@ -108,7 +81,7 @@ TEST_P(Corpus, UnfoldsIntoACertifiedLinearlyFoldableNet) {
   // 1-6 % for clean models; up to ~20 % where the wrap drops inner parts (docs/benchmarks.md).
   EXPECT_LT(prepare.at("hausdorff").at("symmetric").get<double>(), 0.25) << rel;
   // The verdict, certified again by a separate command from the file alone.
-  const CliRun c = run("check " + net + " --path linear", tag);
+  const CliRun c = run_cli("check " + net + " --path linear");
   EXPECT_EQ(c.code, 0) << rel << ": " << c.out << c.err;
 }
 
