@@ -24,6 +24,7 @@ ToolSetting blade_setting(const Material& m, int force, double hpgl_force) {
   t.force = force;
   t.speed = m.cut_speed;
   t.depth = m.blade_depth;
+  t.tool = m.holder_tools[0];
   t.hpgl_force_g = hpgl_force;
   t.hpgl_velocity_cm_s = m.hpgl_velocity_cm_s;
   return t;
@@ -84,6 +85,7 @@ CutJob cut_job_from_layout(const LayoutDocument& layout, int page_number, const 
     case ScoreMethod::Tool:
       score.kind = ToolKind::ScoringTool;
       score.holder = material.score_holder;
+      score.tool = material.holder_tools[static_cast<std::size_t>(material.score_holder - 1)];
       score.force = material.score_force;
       score.speed = material.score_speed;
       score.hpgl_force_g = material.hpgl_score_force_g;
@@ -100,6 +102,7 @@ CutJob cut_job_from_layout(const LayoutDocument& layout, int page_number, const 
   ToolSetting pen;
   pen.kind = ToolKind::Pen;
   pen.holder = material.pen_holder;
+  pen.tool = material.holder_tools[static_cast<std::size_t>(material.pen_holder - 1)];
   pen.force = material.pen_force;
   pen.speed = material.pen_speed;
   pen.hpgl_force_g = material.hpgl_draw_force_g;

@@ -96,6 +96,8 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
       out.registration_search = true;
     } else if (has("J")) {
       holder = static_cast<int>(first(numbers(std::string_view(cmd).substr(1), cmd), cmd));
+      // `J0` ends the Cameo 3+ end of job; `L0` alone does not (the legacy set-up sends it).
+      if (holder == 0) out.ended = true;
     } else if (has("!")) {
       const auto v = numbers(std::string_view(cmd).substr(1), cmd);
       holders[v.size() > 1 ? static_cast<int>(v[1]) : holder].speed = static_cast<int>(first(v, cmd));
@@ -105,7 +107,7 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
     } else if (has("FC")) {
       const auto v = numbers(std::string_view(cmd).substr(2), cmd);
       holders[v.size() > 2 ? static_cast<int>(v[2]) : holder].blade = first(v, cmd) > 0;
-    } else if (cmd == "L0" || cmd == "H" || cmd == "SO0") {
+    } else if (cmd == "H" || cmd == "SO0") {
       out.ended = true;
     }
   }

@@ -26,6 +26,24 @@ const char* to_string(ScoreMethod m) {
   return "?";
 }
 
+const char* to_string(HolderTool t) {
+  switch (t) {
+    case HolderTool::AutoBlade: return "autoblade";
+    case HolderTool::RatchetBlade: return "ratchet";
+    case HolderTool::ScoringTool: return "scoring-tool";
+    case HolderTool::Pen: return "pen";
+  }
+  return "?";
+}
+
+std::optional<HolderTool> holder_tool_from_string(const std::string& name) {
+  if (name == "autoblade") return HolderTool::AutoBlade;
+  if (name == "ratchet" || name == "ratchet-blade" || name == "ratchet_blade") return HolderTool::RatchetBlade;
+  if (name == "scoring-tool" || name == "scoring_tool") return HolderTool::ScoringTool;
+  if (name == "pen") return HolderTool::Pen;
+  return std::nullopt;
+}
+
 namespace {
 
 const json& section(const json& doc, const char* key, const std::string& where) {
@@ -99,10 +117,33 @@ Material parse_material(const std::string& json_text, const std::string& where) 
   m.pen_holder = get_int(draw, "holder", 1, 2, where, "draw");
   m.pen_force = get_int(draw, "force", 1, 33, where, "draw");
   m.pen_speed = get_int(draw, "speed", 1, 30, where, "draw");
+  // Optional: what the holders hold (default AutoBlade in 1, a scoring tool in 2).
+  if (auto tools = doc.find("tools"); tools != doc.end()) {
+    if (!tools->is_object()) throw InputError(where, "\"tools\" must be an object such as {\"1\": \"autoblade\"}");
+    for (const auto& [key, value] : tools->items()) {
+      if (key != "1" && key != "2") throw InputError(where, "tools: holder \"" + key + "\" is not 1 or 2");
+      const auto tool = value.is_string() ? holder_tool_from_string(value.get<std::string>()) : std::nullopt;
+      if (!tool)
+        throw InputError(where, "tools." + key + " must be \"autoblade\", \"ratchet\", \"scoring-tool\" or \"pen\"");
+      m.holder_tools[key == "1" ? 0 : 1] = *tool;
+    }
+  }
   const json& hpgl = section(doc, "hpgl", where);
-  m.hpgl_cut_force_g = get_double(hpgl, "cut_force_g", 1, 2000, where, "hpgl");
-  m.hpgl_score_force_g = get_double(hpgl, "score_force_g", 1, 2000, where, "hpgl");
-  m.hpgl_draw_force_g = get_double(hpgl, "draw_force_g", 1, 2000, where, "hpgl");
+  const std::string unit = hpgl.value("force_unit", "grams");
+  if (unit == "grams") {
+    m.hpgl_force_unit = HpglForceUnit::Grams;
+    m.hpgl_cut_force_g = get_double(hpgl, "cut_force_g", 1, 2000, where, "hpgl");
+    m.hpgl_score_force_g = get_double(hpgl, "score_force_g", 1, 2000, where, "hpgl");
+    m.hpgl_draw_force_g = get_double(hpgl, "draw_force_g", 1, 2000, where, "hpgl");
+  } else if (unit == "levels") {
+    // Cutters whose FS takes a force level, not grams: whole levels, as the cutter's manual lists them.
+    m.hpgl_force_unit = HpglForceUnit::Levels;
+    m.hpgl_cut_force_g = get_int(hpgl, "cut_force", 1, 999, where, "hpgl");
+    m.hpgl_score_force_g = get_int(hpgl, "score_force", 1, 999, where, "hpgl");
+    m.hpgl_draw_force_g = get_int(hpgl, "draw_force", 1, 999, where, "hpgl");
+  } else {
+    throw InputError(where, "hpgl.force_unit must be \"grams\" or \"levels\"");
+  }
   m.hpgl_velocity_cm_s = get_double(hpgl, "velocity_cm_s", 0.1, 200, where, "hpgl");
   m.hpgl_blade_offset_mm = get_double(hpgl, "blade_offset_mm", 0, 2, where, "hpgl");
   return m;

@@ -24,7 +24,8 @@ void MockTransport::write(std::string_view bytes) {
 
 std::string MockTransport::read(std::chrono::milliseconds) {
   if (vanished_) throw DeviceError("mock plotter: device disconnected");
-  return device_.take_replies();
+  // One reply per read, as one USB IN transfer carries one: a stale reply stays queued.
+  return device_.take_reply();
 }
 
 TransportStatus MockTransport::status() const {

@@ -104,22 +104,43 @@ class Session {
          std::max(at, delivered_), at + n);
   }
 
-  // Reads until an ETX arrives or the timeout passes; the reply without its ETX.
+  // Reads until an ETX arrives or the timeout passes; the reply without its ETX. Bytes after
+  // that ETX belong to the next reply and are kept for it.
   std::optional<std::string> reply(milliseconds timeout, std::size_t at) {
     const auto deadline = Clock::now() + timeout;
-    std::string got;
     while (true) {
+      if (const auto etx = pending_.find('\x03'); etx != std::string::npos) {
+        std::string r = pending_.substr(0, etx);
+        pending_.erase(0, etx + 1);
+        return r;
+      }
+      if (Clock::now() >= deadline) return std::nullopt;
       const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now());
-      std::string part;
       try {
-        part = t_.read(std::max(milliseconds(1), left));
+        pending_ += t_.read(std::max(milliseconds(1), left));
       } catch (const DeviceError& e) {
         fail(e.what(), at);
       }
-      got += part;
-      if (const auto etx = got.find('\x03'); etx != std::string::npos) return got.substr(0, etx);
-      if (Clock::now() >= deadline) return std::nullopt;
     }
+  }
+
+  // Drops replies nobody waits for any more (a late answer, a duplicate), so that the next
+  // status answer read is the one to the poll about to be sent. Bounded: a device that keeps
+  // talking cannot hold the sender here.
+  void drain_stale(std::size_t at) {
+    bool dropped = !pending_.empty();
+    pending_.clear();
+    for (int i = 0; i < 16; ++i) {
+      std::string part;
+      try {
+        part = t_.read(o_.drain_timeout);
+      } catch (const DeviceError& e) {
+        fail(e.what(), at);
+      }
+      if (part.empty()) break;
+      dropped = true;
+    }
+    if (dropped) ++r_.stale_replies_dropped;
   }
 
   // Polls status until "0". Moving, paused and no-media each have their own bounded wait,
@@ -129,6 +150,7 @@ class Session {
     Clock::time_point since{};
     while (true) {
       check_cancel(at);
+      if (o_.drain_stale_replies) drain_stale(at);
       write("\x1b\x05", at);
       ++r_.status_polls;
       const auto s = reply(o_.status_timeout, at);
@@ -163,7 +185,10 @@ class Session {
           if (waited >= o_.pause_timeout) fail("the plotter stayed paused for " + seconds(o_.pause_timeout), at);
           break;
         case '1':
-          if (waited >= o_.ready_timeout) fail("the plotter stayed busy for " + seconds(o_.ready_timeout), at);
+          if (waited >= o_.ready_timeout)
+            fail("the plotter stayed busy (moving) for " + seconds(o_.ready_timeout) +
+                     " (raise --busy-timeout if a slow, dense job needs longer)",
+                 at);
           break;
         default: fail("unexpected status \"" + *s + "\"", at);
       }
@@ -180,6 +205,7 @@ class Session {
   const CancelToken* cancel_;
   bool plain_file_;
   std::size_t delivered_ = 0;
+  std::string pending_;  // bytes read past the last reply's ETX
 };
 
 bool is_marks_search(std::string_view command) {

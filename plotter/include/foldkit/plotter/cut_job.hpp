@@ -11,6 +11,7 @@
 
 namespace foldkit::plotter {
 
+// What a path needs: the cutting knife, a crease or a line.
 enum class ToolKind { Blade, ScoringTool, Pen };
 const char* to_string(ToolKind k);
 
@@ -22,6 +23,9 @@ struct ToolSetting {
   int force = 14;        // Silhouette force 1..33
   int speed = 5;         // Silhouette speed
   int depth = 0;         // AutoBlade depth, 0 = do not set
+  // What sits in `holder` (material `tools`, `foldkit cut --tool1/--tool2`): decides the GPGL
+  // tool sequence (knife offset or not) and whether an AutoBlade depth `TF` is sent at all.
+  HolderTool tool = HolderTool::AutoBlade;
   double hpgl_force_g = 110;
   double hpgl_velocity_cm_s = 10;
   bool operator==(const ToolSetting&) const = default;

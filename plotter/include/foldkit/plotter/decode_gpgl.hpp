@@ -24,7 +24,7 @@ struct DecodedGpgl {
   int mat = -1;                        // `TG`
   double area_bottom_mm = 0, area_right_mm = 0;  // `Z`
   bool registration_search = false;    // TB123 or TB23 seen
-  bool ended = false;                  // an end-of-job sequence (`L0`, `H` or `SO0`) seen
+  bool ended = false;                  // an end of job seen (`J0` of `L0 ... J0 FN0 TB50,0`, `H` or `SO0`)
 };
 
 // Throws InputError for a malformed command (bad numbers, odd coordinate count, trailing bytes

@@ -2,6 +2,8 @@
 // make creases, for one kind of paper. Read at run time so users can add their own.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,19 @@ enum class ScoreMethod {
 
 const char* to_string(ScoreMethod m);
 
+// What is mounted in a tool holder. Silhouette Studio sends the AutoBlade depth `TF` only when
+// the AutoBlade is the chosen tool (its ratchet-blade capture has none); pens and scoring tools
+// get no knife offset (its pen capture: `FC0`, `FF0,0`).
+enum class HolderTool { AutoBlade, RatchetBlade, ScoringTool, Pen };
+const char* to_string(HolderTool t);
+// "autoblade", "ratchet", "scoring-tool", "pen" (also "ratchet-blade", "scoring_tool");
+// nullopt for anything else.
+std::optional<HolderTool> holder_tool_from_string(const std::string& name);
+inline bool is_blade(HolderTool t) { return t == HolderTool::AutoBlade || t == HolderTool::RatchetBlade; }
+
+// HPGL `FS`: grams on most vinyl cutters, a force level (1..N) on others.
+enum class HpglForceUnit { Grams, Levels };
+
 struct Material {
   std::string name;
   std::string description;
@@ -26,7 +41,12 @@ struct Material {
   int score_holder = 2, score_force = 10, score_speed = 5;  // Tool / LowForce
   double dash_mm = 2.0, gap_mm = 1.0;                         // Perforate
   int pen_holder = 2, pen_force = 10, pen_speed = 5;          // draw paths
-  // HPGL cutters: force in grams (FS), velocity in cm/s (VS), drag-knife offset.
+  // What holders 1 and 2 hold (JSON "tools": {"1": "autoblade", "2": "scoring-tool"}).
+  std::array<HolderTool, 2> holder_tools{HolderTool::AutoBlade, HolderTool::ScoringTool};
+  // HPGL cutters: force (FS) in hpgl_force_unit (JSON "force_unit": "grams" with
+  // cut/score/draw_force_g, or "levels" with cut/score/draw_force), velocity in cm/s (VS),
+  // drag-knife offset.
+  HpglForceUnit hpgl_force_unit = HpglForceUnit::Grams;
   double hpgl_cut_force_g = 110, hpgl_score_force_g = 50, hpgl_draw_force_g = 40;
   double hpgl_velocity_cm_s = 10, hpgl_blade_offset_mm = 0.25;
 };

@@ -1,6 +1,6 @@
 // Sending an encoded job through a transport. GPGL: init, ask the model (`FG`), then chunks of
-// at most 1 KiB each ending on an ETX, polling status (ESC 0x05 -> "0"+ETX) before each chunk;
-// a registration-mark search waits for its answer. HPGL: plain chunked writes.
+// at most 1 KiB each ending on an ETX, polling status (ESC 0x05 -> "0"+ETX) before each chunk
+// (stale replies drained first); a registration-mark search waits for its answer. HPGL: plain chunked writes.
 // On failure throws SendError saying how far it got and which layout path was interrupted.
 // Cancelling (Ctrl-C) stops between chunks and sends the job's end-of-job commands, which lift
 // the tool and park it.
@@ -25,7 +25,14 @@ struct SendOptions {
   std::chrono::milliseconds status_timeout{5000};
   std::chrono::milliseconds fg_timeout{10000};
   std::chrono::milliseconds marks_timeout{40000};
-  std::chrono::milliseconds ready_timeout{120000};  // waiting for "0" while the machine moves
+  // How long the machine may keep answering "1" (moving) before a chunk: a dense 1 KiB chunk
+  // at low speed can take minutes, so this is long (`foldkit cut --busy-timeout`); it only
+  // bounds a machine that never gets ready. Counted from the first "1" of a wait.
+  std::chrono::milliseconds ready_timeout{1800000};
+  // Before each status poll, replies already waiting (a late answer to an earlier query) are
+  // read and dropped, up to this long, so the poll's own answer is the one read.
+  std::chrono::milliseconds drain_timeout{2};
+  bool drain_stale_replies = true;  // false only to show, in a test, what draining prevents
   // Status "2" (no media): 0 gives up at once, otherwise wait this long for a sheet.
   std::chrono::milliseconds media_timeout{0};
   // Status "3" (paused on the machine): wait this long for the user to resume it.
@@ -40,6 +47,7 @@ struct SendResult {
   std::size_t bytes_sent = 0;
   int chunks = 0;
   int status_polls = 0;
+  int stale_replies_dropped = 0;  // replies drained before a status poll
   std::string device_model;  // `FG` answer, trimmed; empty if not asked
 };
 

@@ -1,6 +1,7 @@
 // The Silhouette (Graphtec GPGL) machines we know, as data: USB identity, name, tool holders,
 // speed/force ranges, mats and cut area, command dialect and end-of-job sequence. Adding a
-// machine is adding a row (docs/plotters.md).
+// machine is adding a row (docs/plotters.md). Every value's source is cited beside its row
+// in silhouette_model.cpp.
 #pragma once
 
 #include <cstdint>
@@ -9,9 +10,19 @@
 
 namespace foldkit::plotter {
 
+// Which command sequence a machine gets. Each follows a capture or a reference driver
+// (docs/plotters.md, "What foldkit sends and why").
 enum class GpglDialect {
-  Modern,  // Cameo 3 and later, Portrait 3 and later: `J n`, per-holder ",n" suffixes, end `L0 ...`
-  Legacy,  // Cameo, Cameo 2, Portrait, Portrait 2, Curio: no `J`, no suffixes, end `H`
+  // Cameo, Cameo 2, Portrait, Portrait 2, Curio: no `TG`, no `J`, no ",n" holder suffixes;
+  // `FW`, `FY1`, `FN0 TB50,0`, `FE0,0`, `\0,0 Z L0 FE0,0 FF0,0,0` before the strokes, end `H`
+  // (inkscape-silhouette Graphtec.py setup()/plot(), robocut Plotter.cpp Cut()).
+  Legacy,
+  // Cameo 3: `TG FN0 TB50,0 \ Z`, `J n`, ",n" suffixes, end `L0 \0,0 M0,0 J0 FN0 TB50,0`
+  // (Silhouette Studio's USB captures of a Cameo 3, V1.60).
+  Cameo3,
+  // Cameo 4 and later, Portrait 3/4: the Cameo 3 sequence plus `TJ0`/`TJ3` (acceleration) and
+  // force and knife offset sent twice (inkscape-silhouette Graphtec.py setup(), PRODUCT_LINE_CAMEO4).
+  Cameo4,
 };
 
 struct SilhouetteModel {
@@ -21,7 +32,7 @@ struct SilhouetteModel {
   std::uint16_t product_id = 0;
   std::string fg_prefix;      // what `FG` answers starts with, e.g. "CAMEO 3"
   int tool_holders = 1;
-  bool autoblade = false;     // holder 1 takes an AutoBlade (`TF depth,1`)
+  bool autoblade = false;     // holder 1 can take an AutoBlade (`TF depth,1`)
   int speed_max = 10;         // speeds are 1..speed_max
   int force_max = 33;         // forces are 1..force_max
   int mat_small = 1;          // `TG` code of the machine's standard mat
@@ -29,8 +40,13 @@ struct SilhouetteModel {
   double mat_small_length_mm = 304.8;  // feed length the standard mat covers
   double cut_width_mm = 304.8;  // along the carriage
   double cut_length_mm = 3000;  // along the feed (rolls / long mats)
-  GpglDialect dialect = GpglDialect::Modern;
+  GpglDialect dialect = GpglDialect::Cameo3;
+  // False where neither a capture nor a reference driver confirms the row's width, mats or
+  // identity: `foldkit plotters --models` says so and docs/plotters.md lists what is missing.
+  bool confirmed = true;
 };
+
+const char* to_string(GpglDialect d);
 
 // All known models, in a stable order.
 const std::vector<SilhouetteModel>& silhouette_models();
