@@ -13,3 +13,8 @@ apt-get install -y -qq --no-install-recommends \
   libbullet-dev \
   googletest libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev
+# foldkit serve (docs/serve.md): cpp-httplib; Node for the page's npm packages (three.js) and
+# for its browser test (playwright-core driving Debian's chromium headless).
+apt-get install -y -qq --no-install-recommends libcpp-httplib-dev chromium nodejs
+command -v npm >/dev/null || apt-get install -y -qq --no-install-recommends npm
+(cd "$(dirname "$0")/../web" && npm ci --no-audit --no-fund)
