@@ -1,6 +1,7 @@
 // foldkit cut LAYOUT.json [--device usb[:MODEL]|mock[:OPTIONS]|file:PATH|tty:PATH] [--protocol gpgl|hpgl]
 //            [--model KEY] [--page N|all] [--material NAME] [--dry-run] [-o JOB.gpgl|JOB.hpgl]
-//            [--preview OUT.svg|png] [--resume] [--wait-media S] [--pause-timeout S]
+//            [--preview OUT.svg|png] [--resume] [--wait-media S] [--pause-timeout S] [--busy-timeout S]
+//            [--tool1 KIND] [--tool2 KIND] [--mat CODE] [--hpgl-swap-xy]
 // Turns the pages of a layout into plotter jobs: plans the cut order, encodes GPGL or HPGL,
 // then writes the job to a file or sends it to a plotter. A send that stops part-way (cable
 // pulled, Ctrl-C, no media) leaves a small resume file; `--resume` carries on from the last
@@ -41,12 +42,12 @@ using namespace foldkit::plotter;
 
 struct CutArgs {
   std::string layout, page = "all", material = "card-160gsm", device = "usb", protocol, model;
-  std::string output, templates, preview, resume_file, transport;
+  std::string output, templates, preview, resume_file, transport, tool1, tool2;
   bool dry_run = false, list_devices = false, list_materials = false, draw = false, no_score = false;
-  bool no_optimise = false, feed = false, yes = false, skip_flat = false, resume = false;
+  bool no_optimise = false, feed = false, yes = false, skip_flat = false, resume = false, hpgl_swap_xy = false;
   double overcut_mm = 0.5, blade_offset_mm = -1, hpgl_units_per_mm = 40;
-  double wait_media_s = 0, pause_timeout_s = 300;
-  int baud = 9600;
+  double wait_media_s = 0, pause_timeout_s = 300, busy_timeout_s = 1800;
+  int baud = 9600, mat = -1;
 };
 
 // Where the job goes, from --device.
@@ -244,6 +245,7 @@ void run_cut(CutArgs a, CommandContext& ctx) {
   if (a.dry_run && !a.output.empty()) throw UsageError("cut: --dry-run and -o exclude each other");
   if (a.overcut_mm < 0 || a.overcut_mm > 5) throw UsageError("--overcut must be 0..5 mm");
   if (a.wait_media_s < 0 || a.pause_timeout_s < 0) throw UsageError("--wait-media and --pause-timeout must be >= 0");
+  if (!(a.busy_timeout_s > 0)) throw UsageError("--busy-timeout must be more than 0 seconds");
 
   // Before --device named where the job goes it named the model (and --transport the way);
   // old command lines keep working.
@@ -289,7 +291,16 @@ void run_cut(CutArgs a, CommandContext& ctx) {
 
   const std::string layout_text = read_file(a.layout);
   const LayoutDocument layout = parse_layout(layout_text, a.layout);
-  const Material material = load_material(templates, a.material);
+  Material material = load_material(templates, a.material);
+  // The tools mounted today override the material's (Studio sends `TF` only for an AutoBlade).
+  for (const auto& [holder, name] : {std::pair{0, a.tool1}, std::pair{1, a.tool2}}) {
+    if (name.empty()) continue;
+    const auto tool = holder_tool_from_string(name);
+    if (!tool)
+      throw UsageError("--tool" + std::to_string(holder + 1) + " must be autoblade, ratchet, scoring-tool or pen, not \"" +
+                       name + "\"");
+    material.holder_tools[static_cast<std::size_t>(holder)] = *tool;
+  }
   const std::vector<int> pages = pages_to_cut(a.page, layout.pages.size());
 
   // A connected USB plotter says which model it is.
@@ -305,6 +316,13 @@ void run_cut(CutArgs a, CommandContext& ctx) {
     } else if (dev.kind == Device::Node) {
       transport = std::make_unique<FileTransport>(dev.path, FileTransportOptions{a.baud});
     } else {
+      if (const SilhouetteModel* m = model ? model : find_silhouette_model("cameo3")) {
+        const FakeSilhouetteOptions profile = fake_options_for(*m);
+        dev.mock.device.tool_holders = profile.tool_holders;
+        dev.mock.device.speed_max = profile.speed_max;
+        dev.mock.device.force_max = profile.force_max;
+        dev.mock.device.autoblade_in_holder1 = profile.autoblade_in_holder1;
+      }
       auto m = std::make_unique<MockTransport>(dev.mock);
       mock = m.get();
       transport = std::move(m);
@@ -326,8 +344,10 @@ void run_cut(CutArgs a, CommandContext& ctx) {
   po.blade_offset_mm = hpgl ? (a.blade_offset_mm >= 0 ? a.blade_offset_mm : material.hpgl_blade_offset_mm) : 0;
   GpglOptions go;
   go.end = a.feed ? JobEnd::FeedPast : JobEnd::Home;
+  go.mat = a.mat;
   HpglOptions ho;
   ho.units_per_mm = a.hpgl_units_per_mm;
+  ho.swap_xy = a.hpgl_swap_xy;
 
   // Encode every page before sending anything, so a bad page stops the run up front.
   std::vector<EncodedJob> jobs;
@@ -404,6 +424,7 @@ void run_cut(CutArgs a, CommandContext& ctx) {
   SendOptions so;
   so.media_timeout = std::chrono::milliseconds(static_cast<long>(a.wait_media_s * 1000));
   so.pause_timeout = std::chrono::milliseconds(static_cast<long>(a.pause_timeout_s * 1000));
+  so.ready_timeout = std::chrono::milliseconds(static_cast<long>(a.busy_timeout_s * 1000));
   const bool ask = !a.yes && dev.kind != Device::Mock && isatty(STDIN_FILENO);
   bool first_sent = true;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -509,6 +530,15 @@ CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--pause-timeout", a->pause_timeout_s, "Seconds to wait while the plotter is paused")
       ->capture_default_str();
+  cmd->add_option("--busy-timeout", a->busy_timeout_s,
+                  "Seconds the plotter may stay busy (moving) before a chunk; dense slow jobs need long")
+      ->capture_default_str();
+  cmd->add_option("--tool1", a->tool1, "What holder 1 holds: autoblade, ratchet, scoring-tool or pen (default: the material's)");
+  cmd->add_option("--tool2", a->tool2, "What holder 2 holds (default: the material's, scoring-tool)");
+  cmd->add_option("--mat", a->mat, "GPGL mat code TG: 0 none, 1 12x12, 2 12x24, 3 Portrait 8x12, 8 15x15, 9 24x24 "
+                                   "(default: the model's standard mat, or its long mat for long sheets)")
+      ->check(CLI::IsMember(std::vector<int>{0, 1, 2, 3, 8, 9}));
+  cmd->add_flag("--hpgl-swap-xy", a->hpgl_swap_xy, "HPGL: send x along the feed (cutters that take the sheet sideways)");
   cmd->add_flag("--list-devices", a->list_devices, "List known plotter models (as `foldkit plotters --models`)");
   cmd->add_flag("--list-materials", a->list_materials, "List material presets");
   cmd->add_flag("--draw", a->draw, "Also draw the layout's draw paths with the pen (material's pen holder)");

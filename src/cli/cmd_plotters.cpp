@@ -24,7 +24,8 @@ void print_plotter_models(std::ostream& out) {
     out << "  " << std::left << std::setw(14) << m.key << id << "  " << std::setw(40) << m.name << m.tool_holders
         << (m.tool_holders == 1 ? " holder, " : " holders, ") << "speed 1-" << m.speed_max << ", width "
         << std::fixed << std::setprecision(1) << m.cut_width_mm << " mm"
-        << (m.dialect == GpglDialect::Legacy ? " (legacy dialect, untested)" : "") << "\n";
+        << ", " << to_string(m.dialect) << " commands"
+        << (m.confirmed ? "" : " (width/mats/identity not confirmed by a capture or reference driver)") << "\n";
   }
   out << "  HPGL cutters: --device tty:/dev/ttyUSB0 (or file:/dev/usb/lp0) --protocol hpgl\n";
 }

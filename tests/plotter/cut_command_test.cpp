@@ -99,6 +99,33 @@ TEST_F(CutCommand, ExitCodes) {
   EXPECT_EQ(run(two_pieces() + " --device portrait3 --material copy-paper-80gsm --dry-run").code, 0);
 }
 
+// Issue 20: the tools in the holders, the mat, the busy limit and the HPGL axes from the command line.
+TEST_F(CutCommand, ToolsMatBusyLimitAndHpglSwap) {
+  const std::string a = (dir_ / "auto.gpgl").string(), r = (dir_ / "ratchet.gpgl").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 -o " + a).code, 0);
+  ASSERT_EQ(run(two_pieces() + " --page 1 --tool1 ratchet -o " + r).code, 0);
+  EXPECT_THAT(read_file(a), HasSubstr("FC18,1,1\x03TF3,1\x03"));
+  EXPECT_THAT(read_file(r), ::testing::Not(HasSubstr("TF")));
+  // A pen where the blade should be: refused before anything is written.
+  const CliRun pen = run(two_pieces() + " --page 1 --tool1 pen --dry-run");
+  EXPECT_EQ(pen.code, 2) << pen.output;
+  EXPECT_THAT(pen.output, HasSubstr("holds a pen"));
+  EXPECT_EQ(run(two_pieces() + " --tool2 laser --dry-run").code, 2);
+  EXPECT_EQ(run(two_pieces() + " --busy-timeout 0 --dry-run").code, 2);
+  const std::string m = (dir_ / "mat.gpgl").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 --mat 0 -o " + m).code, 0);
+  EXPECT_TRUE(read_file(m).starts_with("TG0\x03"));
+  EXPECT_EQ(run(two_pieces() + " --mat 5 --dry-run").code, 2);
+  const std::string h = (dir_ / "plain.hpgl").string(), s = (dir_ / "swapped.hpgl").string();
+  ASSERT_EQ(run(two_pieces() + " --page 1 -o " + h).code, 0);
+  ASSERT_EQ(run(two_pieces() + " --page 1 --hpgl-swap-xy -o " + s).code, 0);
+  EXPECT_NE(read_file(h), read_file(s));
+  // The Cameo 4 job goes to a mock playing a Cameo 4: nothing refused.
+  const CliRun c4 = run(two_pieces() + " --model cameo4 --device mock");
+  EXPECT_EQ(c4.code, 0) << c4.output;
+  EXPECT_THAT(c4.output, ::testing::Not(HasSubstr("rejected")));
+}
+
 TEST_F(CutCommand, ListsDevicesAndMaterials) {
   const CliRun d = run("--list-devices");
   EXPECT_EQ(d.code, 0);
@@ -166,7 +193,7 @@ TEST_F(CutCommand, ResumeAfterUnplugSendsNothingTwice) {
   EXPECT_EQ(a.code, 1) << a.output;
   EXPECT_THAT(a.output, HasSubstr("reached page 1, inside path"));
   EXPECT_THAT(a.output, HasSubstr("run the same command with --resume"));
-  EXPECT_THAT(read_file(progress), HasSubstr("\"delivered_bytes\": 263"));
+  EXPECT_THAT(read_file(progress), HasSubstr("\"delivered_bytes\": 291"));
   // Without --resume an existing progress file is not overwritten.
   EXPECT_EQ(run(two_pieces() + " --page 1 --device mock --resume-file " + progress).code, 2);
   // Other options make other bytes: refused.
@@ -185,7 +212,9 @@ TEST_F(CutCommand, ResumeAfterUnplugSendsNothingTwice) {
     for (const auto& s : d->strokes) segments += s.points.size() - 1;
   for (const auto& s : w.strokes) whole_segments += s.points.size() - 1;
   EXPECT_EQ(segments, whole_segments);
-  EXPECT_EQ(x.strokes.size() + y.strokes.size(), w.strokes.size());
+  // One pair per D: the cable went inside a stroke, whose first segments the first plotter cut
+  // and whose rest the resumed run cuts after a tool-up move: one stroke in two parts.
+  EXPECT_EQ(x.strokes.size() + y.strokes.size(), w.strokes.size() + 1);
   EXPECT_TRUE(y.ended);
 }
 
