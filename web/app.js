@@ -59,13 +59,13 @@ const view = (() => {
   };
   new ResizeObserver(resize).observe(container);
 
-  function show(obj, keepCamera) {
+  function show(obj, keepCamera, frame) {
     if (object) scene.remove(object);
     object = obj;
     scene.add(obj);
     obj.updateMatrixWorld(true);
     if (!keepCamera) {
-      const box = new THREE.Box3().setFromObject(obj);
+      const box = frame || new THREE.Box3().setFromObject(obj);
       const size = box.getSize(new THREE.Vector3()).length() || 1;
       const center = box.getCenter(new THREE.Vector3());
       controls.target.copy(center);
@@ -111,11 +111,18 @@ const view = (() => {
         mixer = new THREE.AnimationMixer(gltf.scene);
         duration = 0;
         for (const clip of gltf.animations) {
-          mixer.clipAction(clip).play();
+          const action = mixer.clipAction(clip);
+          action.setLoop(THREE.LoopOnce);  // t = 1 stays folded instead of wrapping to flat
+          action.clampWhenFinished = true;
+          action.play();
           duration = Math.max(duration, clip.duration);
         }
-        mixer.setTime(duration);  // fit the camera to the folded model
-        show(gltf.scene);
+        // The camera frames the folded model with room around it for the unfolding flaps.
+        mixer.setTime(duration * 0.9999);
+        gltf.scene.updateMatrixWorld(true);
+        const box = new THREE.Box3().setFromObject(gltf.scene);
+        box.expandByScalar(box.getSize(new THREE.Vector3()).length() * 0.3);
+        show(gltf.scene, false, box);
         setT(t);
         resolve();
       }, undefined, (e) => reject(new Error('The folding animation could not be loaded: ' + (e.message || e))));
@@ -269,6 +276,7 @@ function describeFile(name) {
   if (name.endsWith('.hpgl')) return name + ' (HPGL plotter)';
   if (name.endsWith('.fold')) return name + ' (FOLD crease pattern)';
   if (name.endsWith('.gltf')) return name + ' (glTF folding animation)';
+  if (name.endsWith('.svg')) return name + ' (sheet)';
   return name;
 }
 function listDownloads(list, job, files) {
@@ -298,8 +306,10 @@ function showNetResult(s, model) {
     (m.pages ? ` ${m.pages} page(s), ${m.pieces} piece(s), ${m.faces} faces.` : '');
   const sheets = $('sheets');
   sheets.innerHTML = '';
-  const pages = s.files.filter((f) => f === `${name}.svg` || new RegExp(`^${name}-\\d+\\.svg$`).test(f))
-    .sort((a, b) => (parseInt(a.split('-').pop()) || 1) - (parseInt(b.split('-').pop()) || 1));
+  // Page 1 is NAME.svg, page N is NAME-N.svg (render_layout's names).
+  const pageOf = (f) => (f === `${name}.svg` ? 1 : Number(f.slice(name.length + 1, -4)));
+  const pages = s.files.filter((f) => f.startsWith(name) && f.endsWith('.svg') && pageOf(f) >= 1)
+    .sort((a, b) => pageOf(a) - pageOf(b));
   pages.forEach((f, i) => {
     const fig = document.createElement('figure');
     const img = document.createElement('img');
