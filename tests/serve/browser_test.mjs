@@ -6,7 +6,7 @@
 //
 // usage: node browser_test.mjs FOLDKIT_BINARY   (exit 0 pass, 1 fail, 77 skipped)
 // env: CHROMIUM (default /usr/bin/chromium), FOLDKIT_BROWSER_MODEL (default: the shared
-//      bunny-128.off when present, else examples/geometry/fish-96.off)
+//      bunny-128.off when present, else examples/geometry/fish-96.off), FOLDKIT_BROWSER_FACES (128)
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
@@ -34,6 +34,8 @@ const { chromium } = require('playwright-core');
 const shared = path.resolve(root, '../shared/models/paper/bunny-128.off');
 const model = process.env.FOLDKIT_BROWSER_MODEL || (fs.existsSync(shared) ? shared : path.join(root, 'examples/geometry/fish-96.off'));
 const stem = path.basename(model).replace(/\.[^.]*$/, '');
+// The sanitizer job's slower binary gets a smaller face count (tests/serve/CMakeLists.txt).
+const faces = process.env.FOLDKIT_BROWSER_FACES || '128';
 
 function startServer() {
   return new Promise((resolve, reject) => {
@@ -98,7 +100,7 @@ try {
   check((await page.textContent('#info')).includes('Faces'), 'the model info is shown');
   await page.screenshot({ path: path.join(shots, 'model-loaded.png') });
 
-  await page.fill('#opt-faces', '128');
+  await page.fill('#opt-faces', faces);
   await page.fill('#opt-height', '80');
   await page.click('#make');
   await page.waitForSelector('#progress-box:not([hidden])', { timeout: 10000 });
@@ -117,6 +119,8 @@ try {
   const folded = await page.evaluate(() => window.foldkit.pixelStats());
   check(folded.drawn > 200, `the folded net is drawn (${folded.drawn} pixels)`);
   await page.screenshot({ path: path.join(shots, 'net-found.png'), fullPage: true });
+  // The README's picture: the model folded and its first sheets.
+  await page.screenshot({ path: path.join(shots, 'page.png'), fullPage: true, clip: { x: 0, y: 0, width: 1280, height: 1700 } });
   await page.fill('#fold', '0.5');
   const half = await page.evaluate(() => window.foldkit.pixelStats());
   check(half.hash !== folded.hash && half.drawn > 200, `the folding slider changes the picture (t = 0.5: ${half.drawn} pixels)`);
