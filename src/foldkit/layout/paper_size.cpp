@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <vector>
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -31,11 +32,45 @@ PaperSize read_paper_template(const std::string& path) {
   return p;
 }
 
+namespace {
+
+// Millimetres per unit of a paper size ("210x297", "21x29.7cm", "8.5x11in"); 0 when unknown.
+double paper_unit_mm(std::string unit) {
+  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (unit.empty() || unit == "mm") return 1;
+  if (unit == "cm") return 10;
+  if (unit == "in") return 25.4;
+  return 0;
+}
+
+// The presets' names as their files spell them (a4.json -> A4), for the message of an unknown name.
+std::string preset_names(const std::string& templates_dir) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(templates_dir, ec)) {
+    if (entry.path().extension() != ".json") continue;
+    try {
+      names.push_back(read_paper_template(entry.path().string()).name);
+    } catch (const InputError&) {
+      // A broken preset is reported when it is asked for, not in another preset's message.
+    }
+  }
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+}  // namespace
+
 PaperSize paper_from_spec(const std::string& spec, const std::string& templates_dir) {
-  static const std::regex size_re(R"(^\s*([0-9]+(?:\.[0-9]*)?)\s*[xX]\s*([0-9]+(?:\.[0-9]*)?)\s*(mm)?\s*$)");
+  static const std::regex size_re(
+      R"(^\s*([0-9]+(?:\.[0-9]*)?)\s*[xX]\s*([0-9]+(?:\.[0-9]*)?)\s*([a-zA-Z]*)\s*$)");
   std::smatch m;
   if (std::regex_match(spec, m, size_re)) {
-    PaperSize p{spec, std::stod(m[1].str()), std::stod(m[2].str())};
+    const double unit = paper_unit_mm(m[3].str());
+    if (unit == 0) throw UsageError("--paper: unknown unit '" + m[3].str() + "' in " + spec + " (mm, cm or in)");
+    PaperSize p{spec, std::stod(m[1].str()) * unit, std::stod(m[2].str()) * unit};
     if (!(p.width_mm > 0 && p.height_mm > 0)) throw UsageError("--paper: size must be positive: " + spec);
     return p;
   }
@@ -47,8 +82,8 @@ PaperSize paper_from_spec(const std::string& spec, const std::string& templates_
   });
   const std::filesystem::path file = std::filesystem::path(templates_dir) / (lower + ".json");
   if (!plain || !std::filesystem::is_regular_file(file))
-    throw UsageError("--paper: unknown paper '" + spec + "' (presets in " + templates_dir +
-                     ", or WxH in mm)");
+    throw UsageError("--paper: unknown paper '" + spec + "' (in any case: " + preset_names(templates_dir) +
+                     "; or WxH such as 210x297, 21x29.7cm, 8.5x11in)");
   return read_paper_template(file.string());
 }
 

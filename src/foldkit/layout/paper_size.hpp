@@ -15,7 +15,8 @@ struct PaperSize {
 PaperSize read_paper_template(const std::string& path);
 
 // `spec` is a preset name (case-insensitive; looked up as <templates_dir>/<lowercase>.json) or
-// "WxH" in millimetres (e.g. "300x200"). Throws UsageError for an unknown name or a bad size.
+// "WxH" in millimetres, or with a unit after it ("300x200", "21x29.7cm", "8.5x11in"). Throws
+// UsageError for an unknown name (listing the presets) or a bad size.
 PaperSize paper_from_spec(const std::string& spec, const std::string& templates_dir);
 
 }  // namespace foldkit
