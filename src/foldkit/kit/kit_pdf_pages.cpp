@@ -4,8 +4,10 @@
 
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
+#include "foldkit/kit/write_kit_pdf.hpp"
 #include "foldkit/render/cairo_canvas.hpp"
 #include "foldkit/render/draw_layout_page.hpp"
+#include "foldkit/render/draw_storyboard.hpp"
 
 namespace foldkit {
 
@@ -48,7 +50,32 @@ void draw_sheet(cairo_t* cr, const LayoutResult& layout, const LayoutPage& page,
   cairo_restore(cr);
 }
 
-void write_sheets_pdf(const LayoutResult& layout, const std::string& path, const std::string& font) {
+std::string folding_instructions(int pieces, int seams, bool linear_path_collides) {
+  std::string text =
+      "Cut out the " + std::to_string(pieces) + " piece" + (pieces == 1 ? "" : "s") +
+      " and crease every fold line first (mountain and valley as printed), then fold all creases "
+      "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
+      "Glue the seams in label order: the glue numbers on the sheets, 1, 2, 3, ... (" +
+      std::to_string(seams) + " seams).";
+  if (linear_path_collides)
+    text += " Folding all creases together collides for this net: fold it step by step instead, closing the "
+            "seams in order.";
+  return text;
+}
+
+void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& net, const std::string& name,
+                            int pieces, const std::string& font) {
+  cairo_pdf_surface_set_size(surface, kA4WidthPt, kA4HeightPt);
+  StoryboardOptions so;
+  so.font = font;
+  const int seams = count_seams(net);
+  const auto linear = net.verdicts.find("linear");
+  const bool collides = linear != net.verdicts.end() && linear->second.status == PathVerdict::Status::Collides;
+  draw_storyboard(cr, net, name + ": how it folds", folding_instructions(pieces, seams, collides), so);
+}
+
+void write_sheets_pdf(const LayoutResult& layout, const std::string& path, const std::string& font,
+                      const Net* instructions, const std::string& model_name) {
   if (layout.pages.empty()) throw UsageError("the layout has no pages");
   produce_file_atomic(path, [&](const std::string& temp) {
     const LayoutPage& first = layout.pages.front();
@@ -58,6 +85,10 @@ void write_sheets_pdf(const LayoutResult& layout, const std::string& path, const
     for (const LayoutPage& page : layout.pages) {
       cairo_pdf_surface_set_size(s, page.width_mm * kPtPerMm, page.height_mm * kPtPerMm);
       draw_sheet(cr, layout, page, font);
+      cairo_show_page(cr);
+    }
+    if (instructions) {
+      draw_instructions_page(cr, s, *instructions, model_name.empty() ? layout.model : model_name, static_cast<int>(layout.pieces.size()), font);
       cairo_show_page(cr);
     }
     finish_pdf(cr, s, path);

@@ -160,7 +160,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     step(options, model, 0.85, "render");
     // The PDF is drawn here rather than by render_layout so that it carries no creation date.
     const std::string pdf_path = (dir / (model.name + ".pdf")).string();
-    write_sheets_pdf(layout, pdf_path, options.font);
+    write_sheets_pdf(layout, pdf_path, options.font, options.instructions_page ? &net : nullptr, model.name);
     r.files.push_back(pdf_path);
     RenderOptions ro;
     ro.font = options.font;

@@ -56,6 +56,7 @@ struct KitModelOptions {
   plotter::Material material;       // the kit's material, for the plotter jobs
   const plotter::SilhouetteModel* device = nullptr;  // GPGL jobs for this machine; nullptr: cameo3
   std::string font = "DejaVu Sans";
+  bool instructions_page = false;   // <name>.pdf ends with the storyboard page (foldkit make; the kit has its own)
   int index = 0;                    // the model's place in the kit, passed back in progress events
   const CancelToken* cancel = nullptr;
   KitProgressCallback progress;

@@ -158,19 +158,8 @@ void sheet_page(cairo_t* cr, cairo_surface_t* surface, const KitModelResult& m, 
 }
 
 void storyboard_page(cairo_t* cr, cairo_surface_t* surface, const KitModelResult& m, const KitPdfOptions& o) {
-  cairo_pdf_surface_set_size(surface, kW, kH);
-  StoryboardOptions so;
-  so.font = o.font;
-  std::string footer =
-      "Cut out the " + std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") +
-      " and crease every fold line first (mountain and valley as printed), then fold all creases "
-      "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-      "Glue the seams in label order: the glue numbers on the sheets, 1, 2, 3, ... (" +
-      std::to_string(m.seams) + " seams).";
-  if (m.linear.status == PathVerdict::Status::Collides)
-    footer += " Folding all creases together collides for this net: fold it step by step instead, closing the "
-              "seams in order.";
-  draw_storyboard(cr, *m.net, m.name + ": how it folds", footer, so);
+  // The net carries the same linear verdict as m.linear (make_kit_model records it there).
+  draw_instructions_page(cr, surface, *m.net, m.name, m.pieces, o.font);
 }
 
 std::string page_range(int first, int count) {
