@@ -34,6 +34,8 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(foldkit ${cli_sources})
 target_link_libraries(foldkit PRIVATE foldkit_kit foldkit_learn foldkit_simulate foldkit_unfold foldkit_render foldkit_plotter
   CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Its bash completion and manual pages, and the install rules (src/cli/CMakeLists.txt).
+add_subdirectory(cli)
 
 # foldkit serve: the local web app (docs/serve.md); adds cmd_serve.cpp to the foldkit executable.
 add_subdirectory(serve)

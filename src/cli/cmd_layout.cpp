@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "command_registry.hpp"
+#include "file_kind.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/layout/layout_net.hpp"
@@ -13,6 +14,7 @@
 #include "foldkit/layout/paper_size.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/render/render_layout.hpp"
+#include "length_option.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -35,19 +37,21 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<LayoutArgs>();
   auto* cmd = app.add_subcommand("layout", "Lay out a net on pages with glue tabs, labels and fold lines");
   cmd->add_option("NET", a->net, "Net file (JSON, see docs/net-format.md)")->required();
-  cmd->add_option("-o,--output", a->out, "Sheets to write: .pdf (all pages), .svg or .png (one file per page)")
-      ->required();
+  cmd->add_option("-o,--output", a->out,
+                  "Sheets to write: .pdf (all pages), .svg or .png (one file per page) (default: NET's name beside "
+                  "it, heart.net.json -> heart.pdf)");
   cmd->add_option("--layout", a->layout_path, "Layout file to write (default: OUT.layout.json beside OUT)");
-  auto* h = cmd->add_option("--height", a->height, "Height (mm) of the folded model along the up axis");
-  auto* w = cmd->add_option("--width", a->width, "Width (mm) of the folded model along x");
+  auto* h = add_length_option(cmd, "--height", a->height, "Height of the folded model along the up axis");
+  auto* w = add_length_option(cmd, "--width", a->width, "Width of the folded model along x");
   auto* s = cmd->add_option("--scale", a->scale, "Printed mm per model mm");
   h->excludes(w)->excludes(s);
   w->excludes(s);
   cmd->add_option("--up", a->up, "Model axis that --height measures: x, y, z")
       ->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
-  cmd->add_option("--paper", a->paper, "Paper: A4, Letter, A3 (templates/paper) or WxH in mm")->capture_default_str();
-  cmd->add_option("--margin", a->margin, "Margin (mm) on every side")->capture_default_str();
-  cmd->add_option("--tab-width", a->tab_width, "Glue tab width (mm at print size); 0: no tabs")->capture_default_str();
+  cmd->add_option("--paper", a->paper, "Paper: A4, Letter, A3 in any case (templates/paper) or WxH (210x297, 8.5x11in)")
+      ->capture_default_str();
+  add_length_option(cmd, "--margin", a->margin, "Margin on every side")->capture_default_str();
+  add_length_option(cmd, "--tab-width", a->tab_width, "Glue tab width at print size; 0: no tabs")->capture_default_str();
   cmd->add_option("--flat-crease-deg", a->flat_crease_deg, "Creases flatter than this are drawn lightly")
       ->capture_default_str();
   cmd->add_flag("--hide-flat-creases", a->hide_flat, "Leave flat creases out");
@@ -65,12 +69,16 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                 "Only full-length trapezoid tabs (no shorter or triangular tabs where those do not fit)");
   cmd->add_flag("--one-piece-per-page", a->one_per_page,
                 "Each piece on a page of its own (default: pieces share pages when they fit)");
-  cmd->add_option("--gap", a->gap, "Paper (mm) kept between pieces that share a page, for the blade")
+  add_length_option(cmd, "--gap", a->gap, "Paper kept between pieces that share a page, for the blade")
       ->capture_default_str();
   cmd->add_flag("--no-glue-strips", a->no_glue_strips,
                 "No separate glue strips for seams that take no tab (they are then left to tape)");
   cmd->callback([a, &ctx]() {
     const Net net = read_net_file(a->net);
+    if (a->out.empty()) {
+      a->out = output_stem(a->net) + ".pdf";
+      std::cerr << "no -o given: writing the sheets to " << a->out << "\n";
+    }
     LayoutOptions lo;
     lo.paper = paper_from_spec(a->paper, templates_dir());
     lo.margin_mm = a->margin;

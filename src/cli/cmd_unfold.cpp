@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
+#include "file_kind.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/unfold/unfold.hpp"
 #include "model_input.hpp"
@@ -42,7 +43,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<UnfoldArgs>();
   auto* cmd = app.add_subcommand("unfold", "Search for a net whose folding path is certified collision-free");
   cmd->add_option("MODEL", a->model, "Model file (OBJ, OFF, PLY, STL, glTF, GLB)")->required();
-  cmd->add_option("-o,--output", a->out, "Net file to write")->required();
+  cmd->add_option("-o,--output", a->out, "Net file to write (default: MODEL's name beside it, heart.obj -> heart.net.json)");
   cmd->add_option("--faces", a->faces, "Simplify to this many faces first when the model has more (0: never)");
   cmd->add_option("--path", a->path, "Folding path to certify: linear or uniform")
       ->check(CLI::IsMember({"linear", "uniform"}))
@@ -59,6 +60,10 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
+    if (a->out.empty()) {
+      a->out = output_stem(a->model) + ".net.json";
+      std::fprintf(stderr, "no -o given: writing the net to %s\n", a->out.c_str());
+    }
     PreparedModel prepared = load_model_for_folding(a->model, a->unit, a->prep, a->faces, ctx);
     const int input_faces = prepared.input.faces;
     TriangleMesh mesh = std::move(prepared.mesh);
