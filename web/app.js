@@ -276,6 +276,7 @@ function describeFile(name) {
   if (name.endsWith('.hpgl')) return name + ' (HPGL plotter)';
   if (name.endsWith('.fold')) return name + ' (FOLD crease pattern)';
   if (name.endsWith('.gltf')) return name + ' (glTF folding animation)';
+  if (name.endsWith('-storyboard.svg')) return name + ' (how it folds)';
   if (name.endsWith('.svg')) return name + ' (sheet)';
   return name;
 }
@@ -320,6 +321,17 @@ function showNetResult(s, model) {
     fig.append(img, cap);
     sheets.append(fig);
   });
+  const story = `${name}-storyboard.svg`;
+  if (s.files.includes(story)) {
+    const fig = document.createElement('figure');
+    const img = document.createElement('img');
+    img.src = fileUrl(s.id, story);
+    img.alt = `Storyboard: ${name} folding from flat to folded`;
+    const cap = document.createElement('figcaption');
+    cap.textContent = 'How it folds (storyboard)';
+    fig.append(img, cap);
+    sheets.append(fig);
+  }
   listDownloads($('downloads'), s.id, s.files);
   offerPlotter(s.id, m.pages || pages.length);
   $('results').hidden = false;

@@ -6,7 +6,11 @@
 #include <fstream>
 #include <random>
 
+#include <cairo-svg.h>
+#include <cairo.h>
+
 #include "foldkit/error.hpp"
+#include "foldkit/render/draw_storyboard.hpp"
 #include "foldkit/fold/export_net.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/kit/make_kit.hpp"
@@ -85,6 +89,27 @@ std::string text(const nlohmann::json& request, const char* key, const std::stri
   if (!request.contains(key) || request[key].is_null()) return fallback;
   if (!request[key].is_string()) throw UsageError(std::string("\"") + key + "\" must be a string");
   return request[key].get<std::string>();
+}
+
+// The folding storyboard (the kit's storyboard page) as an SVG of its own, for the page.
+std::string storyboard_svg(const Net& net, const std::string& title) {
+  std::string out;
+  cairo_surface_t* surface = cairo_svg_surface_create_for_stream(
+      [](void* closure, const unsigned char* data, unsigned int length) {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &out, kA4WidthPt, kA4HeightPt);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw_storyboard(cr, net, title, "Every crease turns at once, in proportion, from flat (t = 0) to folded (t = 1).");
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const bool ok = cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(surface);
+  if (!ok) throw OutputError(title, "the storyboard could not be drawn");
+  return out;
 }
 
 }  // namespace
@@ -445,6 +470,9 @@ void JobStore::run(Job& job) {
       if (!m.net) continue;
       write_file_atomic((fs::path(job.dir) / (m.name + ".gltf")).string(), net_to_gltf_animation(*m.net));
       write_file_atomic((fs::path(job.dir) / (m.name + ".fold")).string(), net_to_fold(*m.net));
+      if (m.valid_net)
+        write_file_atomic((fs::path(job.dir) / (m.name + "-storyboard.svg")).string(),
+                          storyboard_svg(*m.net, "How " + m.name + " folds"));
     }
     const nlohmann::json report =
         nlohmann::json::parse(read_file((fs::path(job.dir) / "report.json").string()));

@@ -189,7 +189,7 @@ TEST(ServeApi, NetJobGivesSheetsNetAndAnimation) {
   EXPECT_EQ(done["verdict"]["linear"]["status"], "free") << done["verdict"].dump();
   const json& files = done["files"];
   for (const char* name : {"icosahedron.pdf", "icosahedron.svg", "icosahedron.net.json", "icosahedron.gltf",
-                           "icosahedron.fold", "icosahedron-p1.gpgl", "icosahedron-p1.hpgl", "kit.pdf"})
+                           "icosahedron.fold", "icosahedron-storyboard.svg", "icosahedron-p1.gpgl", "icosahedron-p1.hpgl", "kit.pdf"})
     EXPECT_TRUE(lists(files, name)) << name << " not in " << files.dump();
   auto svg = c.Get(("/api/jobs/" + id + "/files/icosahedron.svg").c_str());
   ASSERT_TRUE(svg);
