@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "command_registry.hpp"
+#include "length_option.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/simulate/plot_hinge_angles.hpp"
@@ -38,7 +39,7 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--control", a->control, "uniform (same speed, stop at target) or linear (all finish together)")
       ->check(CLI::IsMember({"uniform", "linear"}))
       ->capture_default_str();
-  cmd->add_option("--thickness", a->o.thickness_mm, "Paper thickness (mm)")->check(CLI::PositiveNumber)->capture_default_str();
+  add_length_option(cmd, "--thickness", a->o.thickness_mm, "Paper thickness")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--density", a->o.density_g_per_cm3, "Paper density (g/cm^3)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--steps", a->o.steps, "Simulation steps")->check(CLI::Range(1, 10'000'000))->capture_default_str();
   cmd->add_option("--tolerance", a->o.angle_tolerance_deg, "Angle tolerance for 'reached' (degrees)")->capture_default_str();
@@ -49,8 +50,9 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--limit-slack", a->o.limit_slack_deg, "Joint limits this many degrees outside [0, target]")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--iterations", a->o.solver_iterations, "Iterative solver: iterations per Bullet step")->check(CLI::Range(1, 100000))->capture_default_str();
   cmd->add_option("--motor-strength", a->o.motor_strength, "Largest motor impulse per Bullet step, x (subtree inertia about the hinge) x (fastest speed)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--contact-depth", a->o.contact_depth_mm, "Overlap (mm) that counts as contact (default: thickness/2)");
-  cmd->add_option("--ignore-radius", a->o.ignore_radius_mm, "Radius (mm) round shared vertices/edges where contact is ignored (default: max(5 thickness, 1% diagonal))");
+  add_length_option(cmd, "--contact-depth", a->o.contact_depth_mm, "Overlap that counts as contact (default: thickness/2)");
+  add_length_option(cmd, "--ignore-radius", a->o.ignore_radius_mm,
+                    "Radius round shared vertices/edges where contact is ignored (default: max(5 thickness, 1% diagonal))");
   cmd->add_flag("--gravity", a->o.gravity, "Turn on gravity (-z)");
   cmd->add_flag("!--no-smooth", a->o.smooth_start_stop, "Constant hinge speed from the first step (no easing)");
   cmd->callback([a, &ctx]() {
