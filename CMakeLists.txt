@@ -14,6 +14,13 @@ option(FOLDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOLDKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOLDKIT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# ccache (when installed) makes rebuilds in a second build directory of the same tree, and CI
+# runs on a machine that keeps its cache, cheap; it never changes what is built.
+find_program(FOLDKIT_CCACHE ccache)
+if(FOLDKIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${FOLDKIT_CCACHE}")
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(TinyGLTF REQUIRED)

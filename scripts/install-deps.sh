@@ -4,7 +4,7 @@ set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
-  cmake ninja-build g++ pkg-config git ca-certificates \
+  cmake ninja-build ccache g++ pkg-config git ca-certificates \
   libopenmesh-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libstb-dev libcgal-dev libgmp-dev libmpfr-dev \
   libeigen3-dev libcli11-dev libtbb-dev libtomlplusplus-dev \
   libompl-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev \

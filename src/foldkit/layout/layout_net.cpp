@@ -543,6 +543,9 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) continue;
     const double len = res.scale * norm(mesh.vertices[me.v1] - mesh.vertices[me.v0]);
     const StripShape shape = glue_strip_shape(len, a0, b0, a1, b1, o.tab_width_mm);
+    // A strip whose halves are lower than the smallest tab worth printing would not hold
+    // either (and a net printed that small has thousands of such seams to pack).
+    if (std::min(shape.height0, shape.height1) < o.min_tab_mm) continue;
     GlueStrip strip;
     strip.seam = s.index;
     strip.edge = s.edge;

@@ -226,6 +226,14 @@ PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) 
   std::vector<PageState> pages;
   std::vector<bool> page_has_own;
   std::vector<std::vector<int>> on_page;
+  // Two bounds that keep packing thousands of small items (the glue strips of a detailed net)
+  // near-linear instead of scanning every full page for each: items come largest first, so
+  // a page where kClosingFailures items in a row found no room is closed to the rest, and the
+  // scan of a page starts a row above where its last item went (rows further up were full for
+  // an item at least as large).
+  constexpr int kClosingFailures = 16;
+  std::vector<int> failures_in_a_row;
+  std::vector<double> resume_y;
   for (int i : order) {
     const PackItem& item = items[i];
     std::vector<Shape> shapes;
@@ -239,12 +247,14 @@ PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) 
     const int first = item.own_page ? static_cast<int>(pages.size()) : 0;
     for (int p = first; p < static_cast<int>(pages.size()) && page < 0; ++p) {
       if (item.own_page && page_has_own[p]) continue;
+      if (failures_in_a_row[p] >= kClosingFailures) continue;
       double best_score = std::numeric_limits<double>::infinity(), best_x = best_score;
       for (int si = 0; si < static_cast<int>(shapes.size()); ++si) {
         const Shape& s = shapes[si];
         int hint = -1;
         bool found = false;
         for (double y : positions(o.height - s.h, o.grid_mm)) {
+          if (y < resume_y[p]) continue;
           if (y + s.h >= best_score - 1e-9) break;
           for (double x : positions(o.width - s.w, o.grid_mm))
             if (pages[p].free(s, {x, y}, hint)) {
@@ -259,18 +269,26 @@ PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) 
           if (found) break;
         }
       }
-      if (best_shape >= 0) page = p;
+      if (best_shape >= 0) {
+        page = p;
+      } else {
+        ++failures_in_a_row[p];
+      }
     }
     if (page < 0) {
       page = static_cast<int>(pages.size());
       pages.emplace_back(o.width, o.height);
       page_has_own.push_back(false);
       on_page.emplace_back();
+      failures_in_a_row.push_back(0);
+      resume_y.push_back(0);
       best_shape = 0;  // an empty page: the item as it comes, at the top left
       best_t = {0, 0};
     }
     const Shape& s = shapes[best_shape];
     pages[page].add(s, best_t);
+    failures_in_a_row[page] = 0;
+    resume_y[page] = std::max(0.0, best_t.y - s.h);
     page_has_own[page] = page_has_own[page] || item.own_page;
     on_page[page].push_back(i);
     res.placements[i] = {page, s.rotation, s.shift + best_t};
