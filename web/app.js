@@ -269,6 +269,7 @@ function follow(id, onStatus) {
 const fileUrl = (job, name, download) => `/api/jobs/${job}/files/${encodeURIComponent(name)}${download ? '?download=1' : ''}`;
 function describeFile(name) {
   if (name === 'kit.pdf') return 'kit.pdf (cover, sheets, storyboards, teacher\u2019s page)';
+  if (name === 'kit.zip') return 'kit.zip (the whole kit folder)';
   if (name.endsWith('.net.json')) return name + ' (net)';
   if (name.endsWith('.layout.json')) return name + ' (layout)';
   if (name.endsWith('.pdf')) return name + ' (sheets)';
@@ -517,7 +518,7 @@ $('kit-form').addEventListener('submit', async (e) => {
   $('kit-make').disabled = false;
   if (s.state === 'done') {
     $('kit-progress-text').textContent = s.message === 'done' ? 'Done.' : s.message;
-    const first = ['kit.pdf', 'report.json'];
+    const first = ['kit.pdf', 'kit.zip', 'report.json'];
     listDownloads($('kit-downloads'), s.id, first.filter((f) => s.files.includes(f)).concat(s.files.filter((f) => !first.includes(f))));
     $('kit-results').hidden = false;
   } else if (s.state === 'cancelled') {

@@ -19,6 +19,7 @@
 #include "foldkit/plotter/silhouette_model.hpp"
 #include "serve/model_info.hpp"
 #include "serve/send_to_plotter.hpp"
+#include "serve/zip_folder.hpp"
 
 namespace fs = std::filesystem;
 
@@ -561,6 +562,17 @@ void JobStore::finish(Job& job, JobState state, const std::string& message, cons
         entry.path().filename().string().find(".tmp") == std::string::npos)
       files.push_back(entry.path().filename().string());
   std::sort(files.begin(), files.end());
+  // A kit's whole folder in one download, for the kit tab.
+  if (job.kind == "kit" && state == JobState::Done) {
+    std::vector<std::string> paths;
+    for (const std::string& f : files) paths.push_back((fs::path(job.dir) / f).string());
+    try {
+      write_zip((fs::path(job.dir) / "kit.zip").string(), paths);
+      files.push_back("kit.zip");
+    } catch (const std::exception&) {
+      // The files are still offered one by one.
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job.state = state;

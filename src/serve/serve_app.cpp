@@ -54,7 +54,8 @@ std::string content_type_of(const std::string& name) {
   static const std::map<std::string, std::string> types = {
       {".pdf", "application/pdf"},  {".svg", "image/svg+xml"},      {".png", "image/png"},
       {".json", "application/json"}, {".gltf", "model/gltf+json"}, {".fold", "application/json"},
-      {".gpgl", "text/plain; charset=utf-8"}, {".hpgl", "text/plain; charset=utf-8"}};
+      {".gpgl", "text/plain; charset=utf-8"}, {".hpgl", "text/plain; charset=utf-8"},
+      {".zip", "application/zip"}};
   const auto it = types.find(fs::path(name).extension().string());
   return it == types.end() ? "application/octet-stream" : it->second;
 }

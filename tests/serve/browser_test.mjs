@@ -158,7 +158,8 @@ try {
   await page.fill(`#kit-models input[data-faces]`, '60');
   await page.click('#kit-make');
   await page.waitForSelector('#kit-results:not([hidden])', { timeout: 240000 });
-  check(await page.isVisible('#kit-downloads a[download="kit.pdf"]'), 'the kit tab offers kit.pdf');
+  check(await page.isVisible('#kit-downloads a[download="kit.pdf"]') && await page.isVisible('#kit-downloads a[download="kit.zip"]'),
+    'the kit tab offers kit.pdf and kit.zip');
   await page.screenshot({ path: path.join(shots, 'kit-tab.png'), fullPage: true });
 
   // Narrow (tablet) width: one column, nothing wider than the window.

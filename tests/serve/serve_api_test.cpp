@@ -347,6 +347,16 @@ TEST(ServeApi, KitJobMakesKitPdf) {
   ASSERT_EQ(done["state"], "done") << done.dump();
   EXPECT_TRUE(lists(done["files"], "kit.pdf"));
   EXPECT_TRUE(lists(done["files"], "report.json"));
+  ASSERT_TRUE(lists(done["files"], "kit.zip"));
+  auto zip = c.Get(("/api/jobs/" + id + "/files/kit.zip").c_str());
+  ASSERT_TRUE(zip);
+  EXPECT_EQ(zip->get_header_value("Content-Type"), "application/zip");
+  EXPECT_EQ(zip->body.rfind("PK\x03\x04", 0), 0u);
+  ASSERT_GT(zip->body.size(), 22u);
+  const std::string end = zip->body.substr(zip->body.size() - 22);
+  EXPECT_EQ(end.rfind("PK\x05\x06", 0), 0u);  // the end record, with every file of the kit in it
+  const int entries = static_cast<unsigned char>(end[10]) | static_cast<unsigned char>(end[11]) << 8;
+  EXPECT_EQ(entries, static_cast<int>(done["files"].size()) - 1);
   EXPECT_TRUE(lists(done["files"], "cube.pdf"));
   EXPECT_TRUE(lists(done["files"], "icosahedron.pdf"));
   EXPECT_EQ(done["models"].size(), 2u);
