@@ -186,24 +186,49 @@ void JobStore::shutdown() {
 nlohmann::json JobStore::add_model(const std::string& name, const std::string& bytes) {
   const std::string ext = lower(fs::path(name).extension().string());
   const std::string bare = ext.empty() ? "" : ext.substr(1);
-  if (std::find(kModelExtensions.begin(), kModelExtensions.end(), bare) == kModelExtensions.end())
-    throw UsageError(name + ": not a model file foldkit reads (OBJ, OFF, PLY, STL, glTF with embedded data, GLB)");
+  const bool zip = bare == "zip";
+  if (!zip && std::find(kModelExtensions.begin(), kModelExtensions.end(), bare) == kModelExtensions.end())
+    throw UsageError(name + ": not a model file foldkit reads (OBJ, OFF, PLY, STL, glTF, GLB, or a .zip of a .gltf with its files)");
   const std::string id = new_id();
   const fs::path dir = fs::path(options_.data_dir) / "models" / id;
   fs::create_directories(dir);
-  const std::string path = (dir / ("model." + bare)).string();
-  write_file_atomic(path, bytes);
-  write_file_atomic((dir / "name.txt").string(), name_from_file(name));
-  const std::string display = fs::path(name).filename().string();
+  std::string path = (dir / ("model." + bare)).string();
+  std::string display = fs::path(name).filename().string();
+  std::string model_name = name_from_file(name);
+  try {
+    if (zip) {
+      // A .gltf with its .bin and textures: unpacked under files/ with the zip's own relative
+      // names (checked: none leaves the folder), and the model is its first glTF/GLB (or other
+      // model file) entry.
+      const std::vector<std::string> entries = extract_zip(bytes, (dir / "files").string());
+      std::string chosen;
+      for (const char* wanted : {"gltf", "glb", "obj", "off", "ply", "stl"})
+        for (const std::string& e : entries)
+          if (chosen.empty() && lower(fs::path(e).extension().string()) == std::string(".") + wanted) chosen = e;
+      if (chosen.empty()) throw InputError(display, "the zip holds no model file (.gltf, .glb, .obj, .off, .ply, .stl)");
+      path = (dir / "files" / chosen).string();
+      write_file_atomic((dir / "entry.txt").string(), chosen);
+      display += "/" + chosen;
+      model_name = name_from_file(chosen);
+    } else {
+      write_file_atomic(path, bytes);
+    }
+  } catch (const std::exception&) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    throw;
+  }
+  write_file_atomic((dir / "name.txt").string(), model_name);
   try {
     nlohmann::json info = model_info_json(path, display);
     write_file_atomic((dir / "info.json").string(), info.dump());
-    return {{"id", id}, {"name", name_from_file(name)}, {"info", info}};
+    return {{"id", id}, {"name", model_name}, {"info", info}};
   } catch (const std::exception& e) {
     std::error_code ec;
     fs::remove_all(dir, ec);
     std::string message = e.what();  // the CLI's message, naming the client's file, not ours
     replace_all(message, path, display);
+    replace_all(message, (dir / "files").string() + "/", fs::path(name).filename().string() + "/");
     throw InputError("", message);
   }
 }
@@ -215,6 +240,11 @@ std::string JobStore::model_path(const std::string& id) const {
     const fs::path p = dir / ("model." + ext);
     if (fs::is_regular_file(p)) return p.string();
   }
+  // An unpacked zip: entry.txt names the model inside files/ (checked when it was unpacked).
+  std::ifstream entry(dir / "entry.txt");
+  std::string chosen;
+  if (std::getline(entry, chosen) && !chosen.empty() && fs::is_regular_file(dir / "files" / chosen))
+    return (dir / "files" / chosen).string();
   throw NotFound("no model " + id + " (it may have been cleaned up; upload it again)");
 }
 

@@ -130,6 +130,32 @@ TEST(ServeApi, UploadAnswersWithTheInfoFields) {
   EXPECT_EQ(json::parse(mesh->body)["indices"].size(), 36u);
 }
 
+TEST(ServeApi, ZipOfAGltfWithItsFilesUploads) {
+  RunningServer s(options_for(fresh_dir("zip")));
+  auto c = s.client();
+  // tests/serve/data/cube-gltf.zip: cube/cube.gltf and its cube/cube.bin, deflated.
+  const std::string zip = slurp(kSource / "tests/serve/data/cube-gltf.zip");
+  auto r = c.Post("/api/models?name=cube-gltf.zip", zip, "application/zip");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json j = json::parse(r->body);
+  EXPECT_EQ(j["info"]["faces"], 12);
+  EXPECT_EQ(j["info"]["unit"], "m");
+  EXPECT_NEAR(j["info"]["bbox_size_mm"][0].get<double>(), 50.0, 1e-3);
+  EXPECT_EQ(j["name"], "cube");
+  const json done = wait_finished(c, submit(c, small_net_job(j["id"])));
+  EXPECT_EQ(done["state"], "done") << done.dump();
+  // An entry naming a file outside the folder is refused, and nothing is kept.
+  r = c.Post("/api/models?name=escape.zip", slurp(kSource / "tests/serve/data/escape.zip"), "application/zip");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  EXPECT_NE(json::parse(r->body)["error"].get<std::string>().find("outside"), std::string::npos) << r->body;
+  EXPECT_FALSE(fs::exists(fs::path(s.data) / "models" / "escape.off"));
+  r = c.Post("/api/models?name=junk.zip", std::string("not a zip at all"), "application/zip");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+}
+
 TEST(ServeApi, MalformedModelIs400WithTheCliMessage) {
   RunningServer s(options_for(fresh_dir("bad")));
   auto c = s.client();
