@@ -18,6 +18,6 @@ void write_zip(const std::string& zip_path, const std::vector<std::string>& file
 // (InputError), as are more than `max_entries` files or more than `max_bytes` unpacked, so an
 // upload cannot write outside `dir` or fill the disk.
 std::vector<std::string> extract_zip(const std::string& zip, const std::string& dir, std::size_t max_entries = 2000,
-                                     std::size_t max_bytes = std::size_t(512) << 20);
+                                     std::size_t max_bytes = std::size_t(256) << 20);
 
 }  // namespace foldkit::serve
