@@ -92,17 +92,18 @@ double thread_cpu_seconds() {
 
 struct BenchArgs {
   int seeds = 10, jobs = 2;
-  double time_limit = 60;
+  double time_limit = 60, widen_slits = UnfoldOptions{}.slit_seconds;
   std::string models, only, path = "linear", json_out, save_nets;
   int repeats = 5;
 };
 
 void bench_unfold(const BenchArgs& a, CommandContext& ctx) {
   const auto models = unfold_models(models_dir(a.models), a.only);
-  std::printf("%-24s %6s %9s %9s %9s %11s\n", "model", "faces", "success", "median s", "worst s", "hull ratio");
+  std::printf("%-24s %6s %9s %9s %9s %11s %14s\n", "model", "faces", "success", "median s", "worst s", "hull ratio",
+              "narrow slits");
   nlohmann::json rows = nlohmann::json::array();
   for (const BenchModel& bm : models) {
-    std::vector<double> times, hull;
+    std::vector<double> times, hull, slits_found, slits_kept;
     int ok = 0;
     for (int s = 1; s <= a.seeds; ++s) {
       if (ctx.cancel->requested()) return;
@@ -110,20 +111,25 @@ void bench_unfold(const BenchArgs& a, CommandContext& ctx) {
       o.seed = static_cast<std::uint64_t>(s);
       o.jobs = a.jobs;
       o.time_limit_seconds = a.time_limit;
+      o.slit_seconds = a.widen_slits;
       o.path = fold_path_from_string(a.path);
       const UnfoldResult r = unfold_mesh(bm.mesh, o, {}, ctx.cancel);
       const bool found = r.status == UnfoldStatus::Found;
       ok += found;
       times.push_back(r.seconds);
       if (found) hull.push_back(r.net.quality.at("hull_area_ratio"));
+      if (found) slits_found.push_back(r.narrow_slits_found), slits_kept.push_back(r.narrow_slits);
     }
     const double med = percentile(times, 0.5), worst = *std::max_element(times.begin(), times.end());
     const double h = hull.empty() ? 0 : percentile(hull, 0.5);
-    std::printf("%-24s %6d %6d/%-2d %9.2f %9.2f %11.3f\n", bm.label.c_str(), bm.mesh.num_faces(), ok, a.seeds, med,
-                worst, h);
+    // Narrow slits (median over the successful runs): as the search found the net -> as kept.
+    const double sf = percentile(slits_found, 0.5), sk = percentile(slits_kept, 0.5);
+    std::printf("%-24s %6d %6d/%-2d %9.2f %9.2f %11.3f %7.1f->%-5.1f\n", bm.label.c_str(), bm.mesh.num_faces(), ok,
+                a.seeds, med, worst, h, sf, sk);
     std::fflush(stdout);
     rows.push_back({{"model", bm.label}, {"faces", bm.mesh.num_faces()}, {"successes", ok}, {"seeds", a.seeds},
-                    {"median_s", med}, {"worst_s", worst}, {"median_hull_area_ratio", h}, {"times_s", times}});
+                    {"median_s", med}, {"worst_s", worst}, {"median_hull_area_ratio", h}, {"times_s", times},
+                    {"median_narrow_slits_found", sf}, {"median_narrow_slits", sk}});
   }
   if (!a.json_out.empty()) write_file_atomic(a.json_out, nlohmann::json{{"unfold", rows}}.dump(2) + "\n");
 }
@@ -209,6 +215,8 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   u->add_option("--seeds", a->seeds, "Seeds per model")->capture_default_str();
   u->add_option("--jobs", a->jobs, "Worker threads per run")->capture_default_str();
   u->add_option("--time-limit", a->time_limit, "Seconds per run")->capture_default_str();
+  u->add_option("--widen-slits", a->widen_slits, "Seconds per run for widening narrow slits (unfold --widen-slits)")
+      ->capture_default_str();
   u->add_option("--path", a->path, "linear or uniform")->check(CLI::IsMember({"linear", "uniform"}))->capture_default_str();
   u->add_option("--only", a->only, "Only models whose label contains this");
   u->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");

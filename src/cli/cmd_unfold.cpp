@@ -35,7 +35,7 @@ struct UnfoldArgs {
   std::string model, out, path = "linear", unit = "auto";
   int faces = 0, jobs = 2, max_pieces = 1;
   std::uint64_t seed = 1;
-  double time_limit = 60, polish = UnfoldOptions{}.polish_seconds;
+  double time_limit = 60, polish = UnfoldOptions{}.polish_seconds, slits = UnfoldOptions{}.slit_seconds;
   ModelPrepArgs prep;
 };
 
@@ -57,6 +57,9 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--polish", a->polish, "Seconds spent making a found net more compact")->capture_default_str();
+  cmd->add_option("--widen-slits", a->slits,
+                  "Seconds spent re-cutting a found net so that every seam has room for a glue tab (0: off)")
+      ->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
@@ -74,6 +77,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     o.jobs = a->jobs;
     o.max_pieces = a->max_pieces;
     o.polish_seconds = a->polish;
+    o.slit_seconds = a->slits;
     UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
     if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");
     r.net.source = a->model;
@@ -89,6 +93,8 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                                {"winning_seed", r.winning_seed},
                                {"input_faces", input_faces},
                                {"pieces", r.pieces},
+                               {"narrow_slits", r.narrow_slits},
+                               {"narrow_slits_found", r.narrow_slits_found},
                                {"split_into_pieces", r.split_into_pieces}}},
                              {"prepare", prepare_json(prepared, a->prep)}};
     r.net.extras_json = extras.dump();
@@ -101,10 +107,10 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                   static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed));
     } else if (r.status == UnfoldStatus::Found) {
       std::printf("%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
-                  "hull-area ratio %.3f, cut length %.0f mm\n",
+                  "hull-area ratio %.3f, cut length %.0f mm, %d narrow slit(s)\n",
                   a->out.c_str(), a->path.c_str(), mesh.num_faces(), r.pieces, r.seconds,
                   static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed),
-                  q.at("hull_area_ratio"), q.at("cut_length_mm"));
+                  q.at("hull_area_ratio"), q.at("cut_length_mm"), r.narrow_slits);
     } else {
       std::printf("%s: no single %s-foldable net found in %.1f s (%lld nets). Best net written: %d colliding "
                   "pair(s), first faces %d and %d at t = %.3f.%s\n",

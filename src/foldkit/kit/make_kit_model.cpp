@@ -1,5 +1,6 @@
 #include "foldkit/kit/make_kit_model.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -87,6 +88,9 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       uo.max_evaluations = options.max_nets;
       uo.jobs = 1;
       uo.polish_seconds = 0;
+      // Widening slits ends by its own move counts long before this cap, so the kit's nets
+      // stay the same from run to run however loaded the machine is.
+      uo.slit_seconds = std::max(options.time_limit_seconds, 30.0);
       uo.max_pieces = options.max_pieces;
       const ProgressCallback search_progress = [&](const ProgressEvent& e) {
         step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);

@@ -60,8 +60,8 @@ std::vector<int> CreaseForest::path_edges(int a, int b) const {
   return left;
 }
 
-bool CreaseForest::swap_random(int edge, std::mt19937_64& rng) {
-  if (!crease_[edge]) return false;
+std::vector<int> CreaseForest::reconnecting_edges(int edge) const {
+  if (!crease_[edge]) return {};
   const MeshEdge& me = topo_->edges[edge];
   // The child side of the crease is the subtree that gets detached.
   const int child = parent_[me.f0] == me.f1 ? me.f0 : me.f1;
@@ -89,11 +89,20 @@ bool CreaseForest::swap_random(int edge, std::mt19937_64& rng) {
       if (e != edge && !crease_[e] && !inside[topo_->neighbor(f, k)]) candidates.push_back(e);
     }
   }
+  return candidates;
+}
+
+void CreaseForest::swap(int edge, int reconnect) {
+  crease_[edge] = 0;
+  crease_[reconnect] = 1;
+  orient();
+}
+
+bool CreaseForest::swap_random(int edge, std::mt19937_64& rng) {
+  const std::vector<int> candidates = reconnecting_edges(edge);
   if (candidates.empty()) return false;
   std::uniform_int_distribution<size_t> pick(0, candidates.size() - 1);
-  crease_[edge] = 0;
-  crease_[candidates[pick(rng)]] = 1;
-  orient();
+  swap(edge, candidates[pick(rng)]);
   return true;
 }
 

@@ -18,6 +18,7 @@ class CreaseForest {
   const std::vector<int>& parent() const { return parent_; }
   const std::vector<int>& parent_edge() const { return parent_edge_; }
   bool is_crease(int edge) const { return crease_[edge] != 0; }
+  const std::vector<char>& creases() const { return crease_; }
 
   // Crease edges on the tree path between faces a and b (empty when in different pieces).
   std::vector<int> path_edges(int a, int b) const;
@@ -25,6 +26,12 @@ class CreaseForest {
   // Removes crease `edge` and adds a random cut edge that reconnects the two halves.
   // Returns false (and changes nothing) when no such edge exists.
   bool swap_random(int edge, std::mt19937_64& rng);
+
+  // The cut edges that reconnect the two halves when crease `edge` is removed (empty when
+  // `edge` is not a crease).
+  std::vector<int> reconnecting_edges(int edge) const;
+  // Removes crease `edge` and makes `reconnect` (one of reconnecting_edges(edge)) a crease.
+  void swap(int edge, int reconnect);
 
  private:
   void orient();

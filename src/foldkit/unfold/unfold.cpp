@@ -8,6 +8,7 @@
 #include <mutex>
 #include <random>
 #include <thread>
+#include <unordered_set>
 
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/net/build_net.hpp"
@@ -43,7 +44,8 @@ struct Evaluation {
 class Search {
  public:
   Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress, const CancelToken* cancel)
-      : mesh_(mesh), topo_(build_topology(mesh)), o_(o), progress_(progress), cancel_(cancel) {
+      : mesh_(mesh), topo_(build_topology(mesh)), slits_(mesh, topo_, o.slits), o_(o), progress_(progress),
+        cancel_(cancel) {
     start_ = Clock::now();
     // With pieces allowed, keep half of the budget for splitting the best net.
     const double single = o.max_pieces > 1 ? 0.5 * o.time_limit_seconds : o.time_limit_seconds;
@@ -61,6 +63,8 @@ class Search {
     res.evaluations = evaluations_.load();
     res.restarts = restarts_.load();
     if (found_) {
+      res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
+      widen_slits();
       polish();
       res.status = UnfoldStatus::Found;
     } else {
@@ -90,6 +94,8 @@ class Search {
       res.split_into_pieces = true;
     }
     res.pieces = static_cast<int>(res.net.roots().size());
+    res.narrow_slits = slits_.count_narrow(CreaseForest(topo_, res.net.parent).creases());
+    if (!found_) res.narrow_slits_found = res.narrow_slits;
     res.seconds = elapsed();
     return res;
   }
@@ -223,7 +229,80 @@ class Search {
     }
   }
 
-  // Swaps that keep the net certified free and raise its hull-area ratio.
+  // Narrow slits made wide, one swap at a time: for a leaf of the cut tree with no room for a
+  // tab, cut one more edge at it (it becomes a path vertex) and close a cut edge on the cycle
+  // that this makes. Swaps that leave fewer narrow slits (swap_delta) come first, most first;
+  // when none of them keeps the net certified free, a swap that moves a narrow slit elsewhere
+  // (delta 0, to a cut tree not seen before) lets the next round look from there.
+  void widen_slits() {
+    if (o_.slit_seconds <= 0) return;
+    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(o_.slit_seconds)),
+                                deadline_);
+    auto out_of_time = [&] { return Clock::now() >= until || (cancel_ && cancel_->cancelled()); };
+    std::mt19937_64 rng(best_seed_ ^ 0x2545f4914f6cdd1dULL);
+    CreaseForest forest(topo_, best_parent_);
+    int best_narrow = slits_.count_narrow(forest.creases()), sideways = 0;
+    std::vector<int> best = best_parent_;
+    std::unordered_set<std::uint64_t> seen{hash_creases(forest.creases())};
+    struct Move {
+      int delta, open, close;
+      std::uint64_t order;
+    };
+    std::vector<Move> moves;
+    // Tries the moves of `slit` with delta in [lo, hi], fewest narrow slits first; true when
+    // one kept the net certified free and was taken.
+    auto try_moves = [&](const Slit& slit, int lo, int hi, int max_tries) {
+      moves.clear();
+      for (int e : slits_.edges_at(slit.vertex)) {
+        if (!forest.is_crease(e)) continue;
+        for (int c : forest.reconnecting_edges(e)) {
+          const int d = slits_.swap_delta(forest.creases(), e, c);
+          if (d >= lo && d <= hi) moves.push_back({d, e, c, rng()});
+        }
+      }
+      std::sort(moves.begin(), moves.end(),
+                [](const Move& a, const Move& b) { return a.delta != b.delta ? a.delta < b.delta : a.order < b.order; });
+      int tries = 0;
+      for (const Move& m : moves) {
+        if (tries >= max_tries || out_of_time()) break;
+        CreaseForest next = forest;
+        next.swap(m.open, m.close);
+        if (!seen.insert(hash_creases(next.creases())).second) continue;
+        ++tries;
+        if (!evaluate(next.parent()).certified_free) continue;
+        forest = std::move(next);
+        return true;
+      }
+      return false;
+    };
+    while (!out_of_time()) {
+      std::vector<Slit> narrow = slits_.narrow_slits(forest.creases());
+      if (narrow.empty()) break;
+      std::shuffle(narrow.begin(), narrow.end(), rng);
+      bool moved = false;
+      for (const Slit& slit : narrow)
+        if ((moved = try_moves(slit, std::numeric_limits<int>::min(), -1, o_.slit_tries))) break;
+      if (!moved && sideways < o_.slit_sideways_moves)
+        for (const Slit& slit : narrow)
+          if ((moved = try_moves(slit, 0, 0, 2))) {
+            ++sideways;
+            break;
+          }
+      if (!moved) break;
+      const int now = slits_.count_narrow(forest.creases());
+      if (now < best_narrow) best_narrow = now, best = forest.parent();
+    }
+    best_parent_ = best;
+  }
+
+  static std::uint64_t hash_creases(const std::vector<char>& crease) {
+    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+    for (char c : crease) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    return h;
+  }
+
+  // Swaps that keep the net certified free, add no narrow slit and raise its hull-area ratio.
   void polish() {
     if (o_.polish_seconds <= 0) return;
     const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -232,6 +311,7 @@ class Search {
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
     CreaseForest forest(topo_, best_parent_);
     double best_ratio = net_quality(build_net(mesh_, topo_, best_parent_), topo_).hull_area_ratio;
+    const int narrow = slits_.count_narrow(forest.creases());
     std::vector<int> creases;
     int since_improvement = 0;
     while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) && since_improvement++ < o_.polish_attempts) {
@@ -242,6 +322,7 @@ class Search {
       std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
       CreaseForest next = forest;
       if (!next.swap_random(creases[pick(rng)], rng)) continue;
+      if (o_.slit_seconds > 0 && slits_.count_narrow(next.creases()) > narrow) continue;
       const Net net = build_net(mesh_, topo_, next.parent());
       const double ratio = net_quality(net, topo_).hull_area_ratio;
       if (ratio <= best_ratio) continue;
@@ -334,6 +415,7 @@ class Search {
 
   const TriangleMesh& mesh_;
   MeshTopology topo_;
+  SlitCounter slits_;
   const UnfoldOptions& o_;
   ProgressCallback progress_;
   const CancelToken* cancel_;
@@ -356,6 +438,7 @@ UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options,
   UnfoldResult res = search.run();
   const MeshTopology topo = build_topology(mesh);
   res.net.quality = net_quality(res.net, topo).as_map();
+  res.net.quality["narrow_slits"] = res.narrow_slits;
   res.net.seed = options.seed;
   res.net.verdicts[to_string(options.path)] = res.verdict;
   return res;

@@ -5,7 +5,9 @@
 // then collisions on the path, counted by a cheap sampled pass), accepting moves that do not
 // make the count worse, restarting when stuck. A net with no sampled collision is certified;
 // only a certified-free net ends the search. Workers run on separate threads with seeds
-// seed, seed+1, ...; the first certified net wins and is polished for compactness.
+// seed, seed+1, ...; the first certified net wins. Its narrow slits (cut-tree leaves where a
+// glue tab has no room) are then widened by swaps that keep it certified, and last it is
+// polished for compactness.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include "foldkit/mesh/triangle_mesh.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/unfold/slit_leaves.hpp"
 
 namespace foldkit {
 
@@ -29,7 +32,14 @@ struct UnfoldOptions {
   int start_candidates = 8;        // trees tried for each (re)start
   int screening_samples = 24;      // samples of the cheap collision count used as fitness
   int stall_moves = 300;           // restart after this many moves without improvement
-  double polish_seconds = 1.0;     // after success: swaps that keep the net free and raise its hull-area ratio
+  // After success, first: swaps that keep the net certified free and turn its narrow slits
+  // (cut-tree leaves with no room for a glue tab, slit_leaves.hpp) into wide ones, for at
+  // most this long (0: keep the slits the search left, and let polishing add more).
+  double slit_seconds = 0.5;
+  int slit_tries = 12;             // ... trying at most this many swaps per slit and round
+  int slit_sideways_moves = 40;    // ... and at most this many swaps that move a narrow slit elsewhere
+  SlitOptions slits;               // the tab a slit must take
+  double polish_seconds = 1.0;     // then: swaps that keep the net free, add no narrow slit and raise its hull-area ratio
   int polish_attempts = 200;       // ... stopping after this many swaps in a row that do not
   int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
   CertifyOptions certify;          // the certified check's tolerances
@@ -48,6 +58,8 @@ struct UnfoldResult {
   std::uint64_t winning_seed = 0;  // worker seed that produced `net` (reproduce with --jobs 1)
   int best_colliding_pairs = 0;    // of `net` (0 when found)
   int pieces = 1;
+  int narrow_slits = 0;            // of `net`: cut-tree leaves too narrow for a tab (slit_leaves.hpp)
+  int narrow_slits_found = 0;      // ... of the net the search found, before the slits were widened
   bool split_into_pieces = false;  // no single net was found; `net` is the best one cut into pieces
   bool out_of_time = false;        // the time limit (not the evaluation budget) ended a search that found nothing
 };

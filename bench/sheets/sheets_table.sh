@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Issue 16's table: pages, pieces and seams without a tab on A4 at a fixed printed size (the
+# model's largest extent), per model: `foldkit unfold MODEL --seed 1 --max-pieces 8` then
+# `foldkit layout NET --paper a4 --scale S` (S = size / largest bounding-box extent).
+# Usage: bench/sheets/sheets_table.sh [OUT_DIR] [extra unfold args...]
+#   FOLDKIT: the binary (default build/src/foldkit); SHARED: the shared models folder.
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+FOLDKIT=${FOLDKIT:-$ROOT/build/src/foldkit}
+SHARED=${SHARED:-$ROOT/../shared/models}
+OUT=${1:-$(mktemp -d)}
+shift || true
+mkdir -p "$OUT"
+rows=(
+  "examples/organs/heart.obj 110" "examples/organs/kidney.obj 100" "examples/organs/stomach.obj 110"
+  "examples/organs/lung.obj 110" "examples/organs/liver.obj 60" "examples/organs/brain.obj 90"
+  "shared:paper/bunny-128.off 120" "shared:classic/sphere.off 120" "shared:classic/star.off 120"
+  "shared:paper/bunny-128.off 200"
+)
+printf '| model (size) | pages / pieces | seams without a tab | glue strips | narrow slits (found → kept) | unfold s |\n'
+printf '|---|---|---|---|---|---|\n'
+for row in "${rows[@]}"; do
+  read -r model size <<<"$row"
+  case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
+  name=$(basename "$model" | sed 's/\.[^.]*$//')-$size
+  extent=$("$FOLDKIT" info "$path" --json | python3 -c 'import json,sys; b=json.load(sys.stdin)["bbox_size_mm"]; print(max(b))')
+  scale=$(python3 -c "print($size / $extent)")
+  start=$(date +%s.%N)
+  "$FOLDKIT" unfold "$path" --seed 1 --max-pieces 8 -o "$OUT/$name.net.json" "$@" >"$OUT/$name.unfold.txt"
+  secs=$(python3 -c "print(f'{$(date +%s.%N) - $start:.1f}')")
+  "$FOLDKIT" layout "$OUT/$name.net.json" --paper a4 --scale "$scale" -o "$OUT/$name.pdf" \
+    --layout "$OUT/$name.layout.json" >/dev/null 2>"$OUT/$name.layout.err" || true
+  python3 - "$OUT/$name.layout.json" "$OUT/$name.net.json" "$(basename "$model") ($size mm)" "$secs" <<'PY'
+import json, sys
+L = json.load(open(sys.argv[1])); N = json.load(open(sys.argv[2]))
+u = json.loads(N.get("extras", "{}")) if isinstance(N.get("extras"), str) else N.get("extras", {})
+uf = u.get("unfold", {})
+seams = len(L.get("seams", []))
+print(f"| {sys.argv[3]} | {len(L['pages'])} / {len(L.get('pieces', []))} | {L['untabbed_seams']} of {seams} | "
+      f"{L.get('glue_strips', 0)} | {uf.get('narrow_slits_found', '?')} → {uf.get('narrow_slits', '?')} | {sys.argv[4]} |")
+PY
+done
+echo "outputs in $OUT" >&2
