@@ -109,7 +109,7 @@ std::string bash_completion(const CLI::App& app) {
        "  local opts=\"\" files=\"\"\n"
        "  case \"$cmd\" in\n";
   for (const CLI::App* c : visible_commands(app)) {
-    std::vector<std::string> words{"--help"};
+    std::vector<std::string> words;  // -h/--help is one of the command's options
     for (const CLI::Option* o : named_options(*c))
       for (const auto& w : option_words(*o)) words.push_back(w);
     for (const CLI::App* sub : c->get_subcommands([](const CLI::App*) { return true; })) words.push_back(sub->get_name());
