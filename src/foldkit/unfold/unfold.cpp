@@ -64,8 +64,9 @@ class Search {
     res.restarts = restarts_.load();
     if (found_) {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
+      const auto post_search = Clock::now();
       widen_slits();
-      polish();
+      polish(post_search);
       res.status = UnfoldStatus::Found;
     } else {
       const bool timed_out = Clock::now() >= deadline_;
@@ -291,7 +292,7 @@ class Search {
           }
       if (!moved) break;
       const int now = slits_.count_narrow(forest.creases());
-      if (now < best_narrow) best_narrow = now, best = forest.parent();
+      if (now < best_narrow) best_narrow = now, best = forest.parent(), sideways = 0;
     }
     best_parent_ = best;
   }
@@ -303,9 +304,11 @@ class Search {
   }
 
   // Swaps that keep the net certified free, add no narrow slit and raise its hull-area ratio.
-  void polish() {
+  // Its budget runs from `since` (the end of the search): widening slits spends from it too, so
+  // the two together take no longer than polishing alone did.
+  void polish(Clock::time_point since) {
     if (o_.polish_seconds <= 0) return;
-    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+    const auto until = std::min(since + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(o_.polish_seconds)),
                                 deadline_);
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);

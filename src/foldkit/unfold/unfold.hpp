@@ -37,9 +37,11 @@ struct UnfoldOptions {
   // most this long (0: keep the slits the search left, and let polishing add more).
   double slit_seconds = 0.5;
   int slit_tries = 12;             // ... trying at most this many swaps per slit and round
-  int slit_sideways_moves = 40;    // ... and at most this many swaps that move a narrow slit elsewhere
+  int slit_sideways_moves = 12;    // ... and at most this many swaps in a row that only move a narrow slit elsewhere
   SlitOptions slits;               // the tab a slit must take
-  double polish_seconds = 1.0;     // then: swaps that keep the net free, add no narrow slit and raise its hull-area ratio
+  // Then: swaps that keep the net free, add no narrow slit and raise its hull-area ratio, until
+  // this long after the search ended (the time widening took counts).
+  double polish_seconds = 1.0;
   int polish_attempts = 200;       // ... stopping after this many swaps in a row that do not
   int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
   CertifyOptions certify;          // the certified check's tolerances
