@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "command_registry.hpp"
+#include "length_option.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/plotter/decode_gpgl.hpp"
@@ -545,8 +546,8 @@ CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_flag("--no-score", a->no_score, "Leave out the creases");
   cmd->add_flag("--skip-flat-creases", a->skip_flat, "Leave out creases the layout marks flat");
   cmd->add_flag("--no-optimise", a->no_optimise, "Keep the layout's path order");
-  cmd->add_option("--overcut", a->overcut_mm, "Overcut on closed cuts, mm")->capture_default_str();
-  cmd->add_option("--blade-offset", a->blade_offset_mm, "HPGL drag-knife offset, mm (default: the material's)");
+  add_length_option(cmd, "--overcut", a->overcut_mm, "Overcut on closed cuts")->capture_default_str();
+  add_length_option(cmd, "--blade-offset", a->blade_offset_mm, "HPGL drag-knife offset (default: the material's)");
   cmd->add_option("--hpgl-units-per-mm", a->hpgl_units_per_mm, "HPGL resolution (40 = 1016/in; 40.1968 = 1021/in)")
       ->capture_default_str();
   cmd->add_option("--baud", a->baud, "Serial speed for tty devices")->capture_default_str();
