@@ -303,7 +303,8 @@ function showNetResult(s, model) {
   const linear = (v.linear && v.linear.status) || 'not_checked', uniform = (v.uniform && v.uniform.status) || 'not_checked';
   const m = s.models[0] || {};
   const verdict = $('verdict');
-  verdict.className = 'verdict ' + (linear === 'free' ? 'free' : 'collides');
+  const searched = $('opt-path').value === 'uniform' ? uniform : linear;  // the path the net was searched for
+  verdict.className = 'verdict ' + (searched === 'free' ? 'free' : 'collides');
   verdict.textContent = `Linear folding path: ${verdictWords[linear] || linear}; uniform path: ${verdictWords[uniform] || uniform}.` +
     (m.pages ? ` ${m.pages} page(s), ${m.pieces} piece(s), ${m.faces} faces.` : '');
   const sheets = $('sheets');

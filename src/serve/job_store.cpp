@@ -93,7 +93,7 @@ std::string text(const nlohmann::json& request, const char* key, const std::stri
 }
 
 // The folding storyboard (the kit's storyboard page) as an SVG of its own, for the page.
-std::string storyboard_svg(const Net& net, const std::string& title) {
+std::string storyboard_svg(const Net& net, const std::string& title, FoldPath path) {
   std::string out;
   cairo_surface_t* surface = cairo_svg_surface_create_for_stream(
       [](void* closure, const unsigned char* data, unsigned int length) {
@@ -104,7 +104,13 @@ std::string storyboard_svg(const Net& net, const std::string& title) {
   cairo_t* cr = cairo_create(surface);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  draw_storyboard(cr, net, title, "Every crease turns at once, in proportion, from flat (t = 0) to folded (t = 1).");
+  StoryboardOptions so;
+  so.path = path;
+  draw_storyboard(cr, net, title,
+                  path == FoldPath::Uniform
+                      ? "Every crease turns at once, all at the same speed, from flat (t = 0) to folded (t = 1)."
+                      : "Every crease turns at once, in proportion, from flat (t = 0) to folded (t = 1).",
+                  so);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   const bool ok = cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS;
@@ -267,9 +273,7 @@ std::string JobStore::submit(const nlohmann::json& in) {
   if (!plotter::find_silhouette_model(r["device"]))
     throw UsageError("\"device\" " + r["device"].get<std::string>() + " is not a known Silhouette model");
   r["path"] = text(in, "path", "linear");
-  if (r["path"] != "linear")
-    throw UsageError("\"path\": the server searches for linearly foldable nets (as foldkit kit does); "
-                     "the uniform path's verdict is certified and reported for every net");
+  if (r["path"] != "linear" && r["path"] != "uniform") throw UsageError("\"path\" must be linear or uniform");
   r["seed"] = number<std::uint64_t>(in, "seed", 1, 0, 1ull << 53);
   r["time_limit"] = number<double>(in, "time_limit", options_.job_time_limit_seconds, 1,
                                    options_.job_time_limit_seconds);
@@ -475,6 +479,7 @@ void JobStore::run(Job& job) {
   ko.max_nets = r["max_nets"];
   ko.time_limit_seconds = time_limit;
   ko.max_pieces = r["max_pieces"];
+  ko.path = fold_path_from_string(r["path"]);
   ko.cancel = &job.cancel;
   ko.progress = [&](const KitProgress& e) {
     {
@@ -499,11 +504,13 @@ void JobStore::run(Job& job) {
     // The folding animation and the crease pattern, for the page's slider and the downloads.
     for (const KitModelResult& m : result.models) {
       if (!m.net) continue;
-      write_file_atomic((fs::path(job.dir) / (m.name + ".gltf")).string(), net_to_gltf_animation(*m.net));
+      AnimationOptions animation;
+      animation.path = ko.path;
+      write_file_atomic((fs::path(job.dir) / (m.name + ".gltf")).string(), net_to_gltf_animation(*m.net, animation));
       write_file_atomic((fs::path(job.dir) / (m.name + ".fold")).string(), net_to_fold(*m.net));
       if (m.valid_net)
         write_file_atomic((fs::path(job.dir) / (m.name + "-storyboard.svg")).string(),
-                          storyboard_svg(*m.net, "How " + m.name + " folds"));
+                          storyboard_svg(*m.net, "How " + m.name + " folds", ko.path));
     }
     const nlohmann::json report =
         nlohmann::json::parse(read_file((fs::path(job.dir) / "report.json").string()));

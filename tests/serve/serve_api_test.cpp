@@ -227,6 +227,23 @@ TEST(ServeApi, NetJobGivesSheetsNetAndAnimation) {
   EXPECT_EQ(pdf->body.rfind("%PDF", 0), 0u);
 }
 
+TEST(ServeApi, UniformPathJobSearchesForAUniformlyFoldableNet) {
+  RunningServer s(options_for(fresh_dir("uniform")));
+  auto c = s.client();
+  const std::string model = upload(c, "icosahedron.off", kIcosahedron);
+  json j = small_net_job(model);
+  j["path"] = "uniform";
+  const std::string id = submit(c, j);
+  ASSERT_FALSE(id.empty());
+  const json done = wait_finished(c, id);
+  ASSERT_EQ(done["state"], "done") << done.dump();
+  EXPECT_EQ(done["verdict"]["uniform"]["status"], "free") << done["verdict"].dump();
+  EXPECT_TRUE(done["verdict"]["linear"].contains("status")) << done["verdict"].dump();  // still certified
+  auto net = c.Get(("/api/jobs/" + id + "/files/icosahedron.net.json").c_str());
+  ASSERT_TRUE(net);
+  EXPECT_NE(net->body.find("unfold_mesh, uniform path"), std::string::npos);  // the generator
+}
+
 TEST(ServeApi, CutJobSendsAPageToTheMockPlotter) {
   RunningServer s(options_for(fresh_dir("cut")));
   auto c = s.client();
@@ -279,6 +296,9 @@ TEST(ServeApi, BadJobOptionsAre400AndUnknownModel404) {
   submit(c, j, 400);
   j = small_net_job(model);
   j["time_limit"] = 10000;  // above the server's limit
+  submit(c, j, 400);
+  j = small_net_job(model);
+  j["path"] = "spiral";
   submit(c, j, 400);
   submit(c, small_net_job("0123456789abcdef"), 404);
   auto r = c.Post("/api/jobs", "{not json", "application/json");

@@ -69,8 +69,15 @@ void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& ne
   StoryboardOptions so;
   so.font = font;
   const int seams = count_seams(net);
-  const auto linear = net.verdicts.find("linear");
-  const bool collides = linear != net.verdicts.end() && linear->second.status == PathVerdict::Status::Collides;
+  auto is = [&](const char* path, PathVerdict::Status status) {
+    const auto v = net.verdicts.find(path);
+    return v != net.verdicts.end() && v->second.status == status;
+  };
+  // A net certified for the uniform path only (unfold/kit --path uniform) is shown folding
+  // along it; then it collides only when that path does too.
+  const bool uniform_only = !is("linear", PathVerdict::Status::Free) && is("uniform", PathVerdict::Status::Free);
+  if (uniform_only) so.path = FoldPath::Uniform;
+  const bool collides = !uniform_only && is("linear", PathVerdict::Status::Collides);
   draw_storyboard(cr, net, name + ": how it folds", folding_instructions(pieces, seams, collides), so);
 }
 

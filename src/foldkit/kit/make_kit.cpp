@@ -56,6 +56,7 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
       mo.max_nets = options.max_nets;
       mo.time_limit_seconds = options.time_limit_seconds;
       mo.max_pieces = options.max_pieces;
+      mo.path = options.path;
       mo.population = options.population;
       mo.generations = options.generations;
       mo.unfold_threads = jobs > 1 ? 1 : 0;

@@ -22,6 +22,7 @@ struct KitOptions {
   std::int64_t max_nets = 20000;    // search: per model, the budget (nets evaluated) when no linearly foldable net is found
   double time_limit_seconds = 120; // search: per model, a safety net only (see KitModelOptions)
   int max_pieces = 1;            // search: split a net with no linear fold into at most this many
+  FoldPath path = FoldPath::Linear;  // search: the folding path the nets are certified for
   int population = 400;          // genetic unfolder
   int generations = -1;          // -1: the unfolder's default
   const CancelToken* cancel = nullptr;

@@ -82,7 +82,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     std::string unfold_failure;
     if (options.unfolder == KitUnfolder::Search) {
       UnfoldOptions uo;
-      uo.path = FoldPath::Linear;
+      uo.path = options.path;
       uo.seed = options.seed;
       uo.time_limit_seconds = options.time_limit_seconds;
       uo.max_evaluations = options.max_nets;
@@ -100,8 +100,8 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       net = u.net;
       r.nets_evaluated = u.evaluations;
       r.search_out_of_time = u.out_of_time;
-      r.unfolder = "search (unfold/unfold_mesh, linear path)";
-      r.linear = u.verdict;
+      r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
+      (options.path == FoldPath::Uniform ? r.uniform : r.linear) = u.verdict;
       const auto overlaps = flat_overlaps(net);
       r.valid_net = overlaps.empty();
       if (!r.valid_net)
@@ -133,8 +133,11 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       step(options, model, 0.6, "certify");
       CertifyOptions co;
       co.cancel = options.cancel;
-      if (options.unfolder == KitUnfolder::Genetic) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
-      r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
+      // The search certified its own path; the other one (both for the genetic unfolder) is
+      // certified here.
+      const bool searched = options.unfolder == KitUnfolder::Search;
+      if (!searched || options.path != FoldPath::Linear) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
+      if (!searched || options.path != FoldPath::Uniform) r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
       net.verdicts["linear"] = r.linear;
       net.verdicts["uniform"] = r.uniform;
     }

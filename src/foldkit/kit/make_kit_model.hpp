@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "foldkit/fold/certify_path.hpp"
 #include "foldkit/kit/kit_spec.hpp"
 #include "foldkit/layout/layout_result.hpp"
 #include "foldkit/layout/paper_size.hpp"
@@ -50,6 +51,7 @@ struct KitModelOptions {
   std::int64_t max_nets = 20000;
   double time_limit_seconds = 120;
   int max_pieces = 1;               // > 1: split a net with no linear fold into at most this many
+  FoldPath path = FoldPath::Linear; // search: the folding path the net's certificate is for
   int population = 400;             // genetic unfolder (the paper's values)
   int generations = -1;             // -1: 200 under 50 faces, 300 otherwise
   int unfold_threads = 0;           // genetic: 0 all cores, 1 serial (when models run in parallel)
