@@ -1,26 +1,18 @@
 #include "foldkit/learn/local_overlaps.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
+#include "foldkit/mesh/triangle_angles.hpp"
 
 namespace foldkit {
 
 HyperbolicVertices find_hyperbolic_vertices(const TriangleMesh& mesh, const MeshTopology& topo,
                                             double tolerance_rad) {
   const int nv = mesh.num_vertices();
-  std::vector<double> angle_sum(nv, 0.0);
-  for (const Face& f : mesh.faces)
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 p = mesh.vertices[f[k]];
-      const Vec3 a = normalized(mesh.vertices[f[(k + 1) % 3]] - p);
-      const Vec3 b = normalized(mesh.vertices[f[(k + 2) % 3]] - p);
-      angle_sum[f[k]] += std::acos(std::clamp(dot(a, b), -1.0, 1.0));
-    }
+  // Angle sum above 2 pi + tolerance is a defect below -tolerance.
+  const std::vector<double> defect = vertex_defects(mesh);
   HyperbolicVertices hv;
   std::vector<int> slot(nv, -1);
   for (int v = 0; v < nv; ++v)
-    if (angle_sum[v] > 2 * std::numbers::pi + tolerance_rad) {
+    if (defect[v] < -tolerance_rad) {
       slot[v] = static_cast<int>(hv.vertices.size());
       hv.vertices.push_back(v);
     }

@@ -24,4 +24,15 @@ double min_angle_deg(const TriangleMesh& mesh) {
   return best;
 }
 
+std::vector<double> vertex_defects(const TriangleMesh& mesh) {
+  std::vector<double> defect(mesh.vertices.size(), 2 * M_PI);
+  for (const Face& f : mesh.faces)
+    for (int i = 0; i < 3; ++i) {
+      const Vec3 p = mesh.vertices[f[i]];
+      const Vec3 u = mesh.vertices[f[(i + 1) % 3]] - p, v = mesh.vertices[f[(i + 2) % 3]] - p;
+      defect[f[i]] -= std::atan2(norm(cross(u, v)), dot(u, v));  // the corner angle, exact near 0 and pi
+    }
+  return defect;
+}
+
 }  // namespace foldkit

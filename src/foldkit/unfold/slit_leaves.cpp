@@ -5,19 +5,6 @@
 
 namespace foldkit {
 
-std::vector<double> vertex_defects(const TriangleMesh& mesh) {
-  std::vector<double> angle_sum(mesh.vertices.size(), 0.0);
-  for (const Face& f : mesh.faces)
-    for (int i = 0; i < 3; ++i) {
-      const Vec3 p = mesh.vertices[f[i]];
-      const Vec3 u = mesh.vertices[f[(i + 1) % 3]] - p, v = mesh.vertices[f[(i + 2) % 3]] - p;
-      angle_sum[f[i]] += std::atan2(norm(cross(u, v)), dot(u, v));
-    }
-  std::vector<double> defect(angle_sum.size());
-  for (std::size_t v = 0; v < angle_sum.size(); ++v) defect[v] = 2 * M_PI - angle_sum[v];
-  return defect;
-}
-
 double slit_tab_room(double defect, double edge_length) {
   // A 45-degree trapezoid on [s0 L, L] with its top keeping 15 % of its base is at most
   // 0.425 (1 - s0) L tall; its top corner near the leaf, at (s0 L + h, h) from the leaf along

@@ -12,13 +12,10 @@
 #include <vector>
 
 #include "foldkit/mesh/mesh_topology.hpp"
+#include "foldkit/mesh/triangle_angles.hpp"  // vertex_defects
 #include "foldkit/mesh/triangle_mesh.hpp"
 
 namespace foldkit {
-
-// Angular defect of every vertex (rad): 2 pi minus the sum of its corner angles. Negative at
-// saddles.
-std::vector<double> vertex_defects(const TriangleMesh& mesh);
 
 // The tallest glue tab that fits in the wedge of a slit: on a cut edge of length `edge_length`
 // whose two copies meet at one end at angle `defect` (rad), a trapezoid with 45-degree sides on
