@@ -38,7 +38,7 @@ find_package(ompl REQUIRED)
 find_package(Boost REQUIRED COMPONENTS filesystem serialization system)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
-pkg_check_modules(BULLET IMPORTED_TARGET bullet)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)  # foldkit simulate (libbullet-dev)
 pkg_check_modules(UMOCKDEV IMPORTED_TARGET umockdev-1.0)
 
 # Warnings and sanitizers live on this interface target; every foldkit target links it.
@@ -53,27 +53,46 @@ if(FOLDKIT_SANITIZE)
   target_link_options(foldkit_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 # foldkit_area_library(NAME DIR DEPS...): a static library from every .cpp in DIR.
 function(foldkit_area_library name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(${name} PUBLIC foldkit_options ${ARGN})
+    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    # Warnings and the source-tree paths are for foldkit's own build, not for its users.
+    target_link_libraries(${name} PUBLIC $<BUILD_INTERFACE:foldkit_options> ${ARGN})
   else()  # a stage not written yet: headers only
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(${name} INTERFACE foldkit_options ${ARGN})
+    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    target_link_libraries(${name} INTERFACE $<BUILD_INTERFACE:foldkit_options> ${ARGN})
   endif()
 endfunction()
 
 add_subdirectory(src)
 add_subdirectory(plotter)
 
+# The Python module (python/, docs/python.md): skipped with a message when pybind11 is missing,
+# and in the sanitizer build (an instrumented module cannot be loaded by an uninstrumented python).
+if(NOT FOLDKIT_SANITIZE)
+  add_subdirectory(python)
+endif()
+# cmake --install: binary, templates, web page, public headers, libraries, CMake package.
+include(cmake/FoldkitInstall.cmake)
+
 if(FOLDKIT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  # The installed package, used from a clean folder (tests/install), and the Python module.
+  if(NOT FOLDKIT_SANITIZE)
+    add_subdirectory(tests/install)
+    if(TARGET foldkit_python)
+      add_subdirectory(tests/python)
+    endif()
+  endif()
 endif()
 if(FOLDKIT_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -2,8 +2,9 @@
 include(GNUInstallDirs)
 file(GLOB plotter_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(foldkit_plotter STATIC ${plotter_sources})
-target_include_directories(foldkit_plotter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(foldkit_plotter PUBLIC foldkit_options foldkit_io
+target_include_directories(foldkit_plotter PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(foldkit_plotter PUBLIC $<BUILD_INTERFACE:foldkit_options> foldkit_io
   PRIVATE PkgConfig::LIBUSB PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 # Where `make install` puts the templates; find_templates_dir() looks there last.
 target_compile_definitions(foldkit_plotter PRIVATE

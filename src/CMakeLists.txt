@@ -5,8 +5,10 @@ foldkit_area_library(foldkit_mesh ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/mesh
   draco::draco meshoptimizer::meshoptimizer)
 foldkit_area_library(foldkit_net ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/net
   foldkit_mesh nlohmann_json::nlohmann_json CGAL::CGAL)
+# Installed, OMPL is found again by foldkitConfig.cmake, which defines foldkit::ompl_deps the
+# same way (cmake/foldkitConfig.cmake.in); the build's own target stays out of the export.
 foldkit_area_library(foldkit_fold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/fold
-  foldkit_net foldkit_ompl_deps TBB::tbb nlohmann_json::nlohmann_json)
+  foldkit_net $<BUILD_INTERFACE:foldkit_ompl_deps> $<INSTALL_INTERFACE:foldkit::ompl_deps> TBB::tbb nlohmann_json::nlohmann_json)
 # OMPL has no CMake targets (see ../shared/docs/dependencies.md); its Boost deps are undeclared.
 foldkit_area_library(foldkit_ompl_deps ${CMAKE_CURRENT_SOURCE_DIR}/none
   ${OMPL_LIBRARIES} Boost::filesystem Boost::serialization Boost::system)
@@ -16,13 +18,10 @@ foldkit_area_library(foldkit_unfold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/unfold
 # The founding paper's method (genetic unfolder, net features, CMA-ES learning, planner APPT).
 foldkit_area_library(foldkit_learn ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/learn
   foldkit_fold Eigen3::Eigen TBB::tbb)
-# Hinge simulation with Bullet (optional: only when Debian's libbullet-dev is present).
-if(BULLET_FOUND)
-  foldkit_area_library(foldkit_simulate ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/simulate
-    foldkit_fold PkgConfig::BULLET PkgConfig::CAIRO nlohmann_json::nlohmann_json)
-else()
-  add_library(foldkit_simulate INTERFACE)
-endif()
+# Hinge simulation with Bullet (Debian's libbullet-dev, required: `foldkit simulate` and its
+# tests have no Bullet-less variant).
+foldkit_area_library(foldkit_simulate ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/simulate
+  foldkit_fold PkgConfig::BULLET PkgConfig::CAIRO nlohmann_json::nlohmann_json)
 foldkit_area_library(foldkit_layout ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/layout
   foldkit_net CGAL::CGAL nlohmann_json::nlohmann_json)
 foldkit_area_library(foldkit_render ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/render

@@ -24,7 +24,15 @@ struct ServeArgs {
 
 std::string default_web_dir() {
   if (const char* env = std::getenv("FOLDKIT_WEB")) return env;
-  return std::string(FOLDKIT_SOURCE_DIR) + "/web";
+  const std::string source_web = std::string(FOLDKIT_SOURCE_DIR) + "/web";
+#ifdef FOLDKIT_INSTALL_WEB
+  // An installed binary whose source tree is gone serves the page `cmake --install` put in place.
+  namespace fs = std::filesystem;
+  if (!fs::is_regular_file(fs::path(source_web) / "index.html") &&
+      fs::is_regular_file(fs::path(FOLDKIT_INSTALL_WEB) / "index.html"))
+    return FOLDKIT_INSTALL_WEB;
+#endif
+  return source_web;
 }
 
 std::string templates_root() {
