@@ -23,5 +23,7 @@ list(LENGTH headers count)
 message(STATUS "compiling ${count} installed headers alone")
 add_library(headers_alone OBJECT ${sources})
 target_link_libraries(headers_alone PRIVATE foldkit::foldkit)
-# A header that only compiles after another one, or that warns, is a header to fix.
+# A header that only compiles after another one, or that warns, is a header to fix (the
+# installed include folder would be a -isystem one, which silences warnings).
+set_target_properties(headers_alone PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
 target_compile_options(headers_alone PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)
