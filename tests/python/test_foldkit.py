@@ -224,3 +224,26 @@ def test_kit(tmp_path):
     assert result["models"][0]["linear"] == "free"
     assert Path(result["pdf"]).read_bytes()[:4] == b"%PDF"
     assert (out / "report.json").exists() and (out / "bunny.net.json").exists()
+
+
+def test_long_calls_release_the_gil():
+    import threading
+
+    big = foldkit.load(str(BIG_BUNNY), faces=600)
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(1)
+            time.sleep(0.01)
+
+    counter = threading.Thread(target=count)
+    counter.start()
+    try:
+        net = foldkit.unfold(big, time_limit=1.5, jobs=1)  # no net in 1.5 s: runs to the limit
+    finally:
+        done.set()
+        counter.join()
+    assert net.status == "not_found"
+    assert len(ticks) > 50  # the other thread ran while unfold did (~150 ticks in 1.5 s)
