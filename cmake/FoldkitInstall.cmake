@@ -4,6 +4,7 @@
 #   lib/libfoldkit_<stage>.a          one static library per stage
 #   lib/cmake/foldkit/                foldkitConfig.cmake, its version file, the exported targets
 #   share/foldkit/templates/          paper presets and kits (materials come from plotter/)
+#   share/foldkit/examples/           the example meshes the kits name
 #   share/foldkit/web/                foldkit serve's page, with the parts of three.js it loads
 # Users write find_package(foldkit CONFIG REQUIRED) and link foldkit::foldkit (docs/library.md).
 include(GNUInstallDirs)
@@ -51,9 +52,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/foldkitConfig.cmake ${CMAKE_CURRENT_BI
   DESTINATION ${FOLDKIT_CMAKE_DIR})
 
 # Templates besides the materials: the paper presets layout_net's paper names resolve to, and
-# the kits (examples of the kit format that name models by relative paths).
+# the kits, with the example meshes they name (../../examples/organs/heart.obj from a kit file
+# resolves to share/foldkit/examples/ as it does in the source tree).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/templates/paper ${PROJECT_SOURCE_DIR}/templates/kits
   DESTINATION ${CMAKE_INSTALL_DATADIR}/foldkit/templates)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/organs ${PROJECT_SOURCE_DIR}/examples/geometry
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/foldkit/examples)
 
 # foldkit serve's page. three.js comes from web/node_modules when `npm ci` has run there
 # (scripts/install-deps.sh); only the files the page imports are installed (not 18 MB).

@@ -10,7 +10,8 @@ foreach(expected bin/foldkit include/foldkit/unfold/unfold.hpp include/foldkit/m
     include/foldkit/plotter/material.hpp lib/libfoldkit_mesh.a lib/libfoldkit_kit.a
     lib/cmake/foldkit/foldkitConfig.cmake lib/cmake/foldkit/foldkitConfigVersion.cmake
     lib/cmake/foldkit/foldkitTargets.cmake share/foldkit/templates/paper/a4.json
-    share/foldkit/templates/materials share/foldkit/web/index.html)
+    share/foldkit/templates/materials share/foldkit/web/index.html
+    share/foldkit/templates/kits/human-organs.toml share/foldkit/templates/kits/../../examples/organs/heart.obj)
   if(NOT EXISTS ${PREFIX}/${expected})
     message(FATAL_ERROR "${PREFIX}/${expected}: not installed")
   endif()
