@@ -24,8 +24,11 @@ foreach(lib ${FOLDKIT_STAGE_LIBRARIES})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${stage})
   # Position-independent, so that the Python module (a shared object, python/) and users' own
   # shared libraries can link them. Not in the sanitizer build, which builds no module.
+  # -fno-semantic-interposition: nothing interposes a static library's functions, and without
+  # it -fPIC stops GCC inlining them within the library (PIE, the default before, did not).
   if(NOT FOLDKIT_SANITIZE)
     set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(${lib} PRIVATE -fno-semantic-interposition)
   endif()
 endforeach()
 

@@ -37,9 +37,6 @@ class LongCall {
   template <class Work>
   auto run(Work&& work) -> decltype(work());
 
-  // True once Ctrl-C or a failing progress callable asked the library to stop.
-  bool stopped() const { return interrupted_ || callback_error_ != nullptr; }
-
  private:
   void run_on_worker(const std::function<void()>& body);
 

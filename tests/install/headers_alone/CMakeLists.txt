@@ -26,4 +26,5 @@ target_link_libraries(headers_alone PRIVATE foldkit::foldkit)
 # A header that only compiles after another one, or that warns, is a header to fix (the
 # installed include folder would be a -isystem one, which silences warnings).
 set_target_properties(headers_alone PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
-target_compile_options(headers_alone PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter)
+# -O0: the point is that each header parses alone; optimising its inline functions only costs time.
+target_compile_options(headers_alone PRIVATE -Wall -Wextra -Werror -Wno-unused-parameter -O0)
