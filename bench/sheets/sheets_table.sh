@@ -2,7 +2,8 @@
 # Issue 16's table: pages, pieces and seams without a tab on A4 at a fixed printed size (the
 # model's largest extent), per model: `foldkit unfold MODEL --seed 1 --max-pieces 8` then
 # `foldkit layout NET --paper a4 --scale S` (S = size / largest bounding-box extent).
-# Usage: bench/sheets/sheets_table.sh [OUT_DIR] [extra unfold args...]
+# Usage: bench/sheets/sheets_table.sh [OUT_DIR] [--print-size] [extra unfold args...]
+#   --print-size: unfold is told the printed size too (--scale S --paper a4: nets that fit the page).
 #   FOLDKIT: the binary (default build/src/foldkit); SHARED: the shared models folder.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -10,6 +11,8 @@ FOLDKIT=${FOLDKIT:-$ROOT/build/src/foldkit}
 SHARED=${SHARED:-$ROOT/../shared/models}
 OUT=${1:-$(mktemp -d)}
 shift || true
+print_size=0
+if [ "${1:-}" = "--print-size" ]; then print_size=1; shift; fi
 mkdir -p "$OUT"
 rows=(
   "examples/organs/heart.obj 110" "examples/organs/kidney.obj 100" "examples/organs/stomach.obj 110"
@@ -26,7 +29,9 @@ for row in "${rows[@]}"; do
   extent=$("$FOLDKIT" info "$path" --json | python3 -c 'import json,sys; b=json.load(sys.stdin)["bbox_size_mm"]; print(max(b))')
   scale=$(python3 -c "print($size / $extent)")
   start=$(date +%s.%N)
-  "$FOLDKIT" unfold "$path" --seed 1 --max-pieces 8 -o "$OUT/$name.net.json" "$@" >"$OUT/$name.unfold.txt"
+  size_args=()
+  if ((print_size)); then size_args=(--scale "$scale" --paper a4); fi
+  "$FOLDKIT" unfold "$path" --seed 1 --max-pieces 8 "${size_args[@]}" -o "$OUT/$name.net.json" "$@" >"$OUT/$name.unfold.txt"
   secs=$(python3 -c "print(f'{$(date +%s.%N) - $start:.1f}')")
   "$FOLDKIT" layout "$OUT/$name.net.json" --paper a4 --scale "$scale" -o "$OUT/$name.pdf" \
     --layout "$OUT/$name.layout.json" >/dev/null 2>"$OUT/$name.layout.err" || true

@@ -1,6 +1,7 @@
 // foldkit layout NET.json [--height MM | --width MM | --scale S] [--paper A4] -o OUT.pdf|svg|png
 // Printable sheets of a net (glue tabs, seam labels, fold lines, glue order) and the layout
 // file (docs/layout-format.md) the plotter and kit commands read.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "foldkit/layout/layout_net.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
 #include "foldkit/layout/paper_size.hpp"
+#include "print_size_options.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/render/render_layout.hpp"
 #include "length_option.hpp"
@@ -20,18 +22,14 @@ namespace foldkit::cli {
 namespace {
 
 struct LayoutArgs {
-  std::string net, out, layout_path, paper = "A4", labels = "letters", up = "y";
-  double height = 0, width = 0, scale = 0, margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
+  std::string net, out, layout_path, labels = "letters";
+  PrintSizeArgs size;
+  double margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
          rotation_step = 5;
   bool hide_flat = false, color = false, no_color = false, marks = false, instructions = false,
        no_fallback_tabs = false, one_per_page = false, no_glue_strips = false;
   double gap = 2;
 };
-
-std::string templates_dir() {
-  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return std::string(env) + "/paper";
-  return std::string(FOLDKIT_SOURCE_DIR) + "/templates/paper";
-}
 
 CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<LayoutArgs>();
@@ -41,15 +39,7 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                   "Sheets to write: .pdf (all pages), .svg or .png (one file per page) (default: NET's name beside "
                   "it, heart.net.json -> heart.pdf)");
   cmd->add_option("--layout", a->layout_path, "Layout file to write (default: OUT.layout.json beside OUT)");
-  auto* h = add_length_option(cmd, "--height", a->height, "Height of the folded model along the up axis");
-  auto* w = add_length_option(cmd, "--width", a->width, "Width of the folded model along x");
-  auto* s = cmd->add_option("--scale", a->scale, "Printed mm per model mm");
-  h->excludes(w)->excludes(s);
-  w->excludes(s);
-  cmd->add_option("--up", a->up, "Model axis that --height measures: x, y, z")
-      ->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
-  cmd->add_option("--paper", a->paper, "Paper: A4, Letter, A3 in any case (templates/paper) or WxH (210x297, 8.5x11in)")
-      ->capture_default_str();
+  add_print_size_options(cmd, a->size, " (default: the size the net was searched for, else the largest that fits)");
   add_length_option(cmd, "--margin", a->margin, "Margin on every side")->capture_default_str();
   add_length_option(cmd, "--tab-width", a->tab_width, "Glue tab width at print size; 0: no tabs")->capture_default_str();
   cmd->add_option("--flat-crease-deg", a->flat_crease_deg, "Creases flatter than this are drawn lightly")
@@ -73,24 +63,20 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_flag("--no-glue-strips", a->no_glue_strips,
                 "No separate glue strips for seams that take no tab (they are then left to tape)");
-  cmd->callback([a, &ctx]() {
+  cmd->callback([a, cmd, &ctx]() {
     const Net net = read_net_file(a->net);
     if (a->out.empty()) {
       a->out = output_stem(a->net) + ".pdf";
       std::cerr << "no -o given: writing the sheets to " << a->out << "\n";
     }
     LayoutOptions lo;
-    lo.paper = paper_from_spec(a->paper, templates_dir());
+    if (use_searched_print_size(net.extras_json, cmd->count("--paper") > 0, a->size))
+      std::cerr << "no size given: laying the net out at the size unfold searched it for ("
+                << (a->size.height > 0 ? "height " : a->size.width > 0 ? "width " : "scale ")
+                << std::max({a->size.height, a->size.width, a->size.scale})
+                << (a->size.scale > 0 ? "" : " mm") << ", " << a->size.paper << ")\n";
+    apply_print_size(a->size, lo);
     lo.margin_mm = a->margin;
-    if (a->height > 0 || a->width > 0 || a->scale > 0) {
-      lo.size = a->height > 0 ? LayoutOptions::Size::Height
-              : a->width > 0  ? LayoutOptions::Size::Width
-                              : LayoutOptions::Size::Scale;
-      lo.size_value = a->height > 0 ? a->height : a->width > 0 ? a->width : a->scale;
-    } else if (a->height < 0 || a->width < 0 || a->scale < 0) {
-      throw UsageError("--height, --width and --scale must be > 0");
-    }
-    lo.up_axis = a->up == "x" ? 0 : a->up == "y" ? 1 : 2;
     lo.tab_width_mm = a->tab_width;
     lo.flat_crease_deg = a->flat_crease_deg;
     lo.hide_flat_creases = a->hide_flat;

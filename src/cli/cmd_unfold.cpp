@@ -1,14 +1,16 @@
 // foldkit unfold MODEL [--faces N] [--path linear|uniform] [--seed S] [--time-limit SEC] [--jobs J]
-//                      [--max-pieces K] -o NET.json
+//                      [--max-pieces K] [--height H | --width W | --scale S] [--paper P] -o NET.json
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "command_registry.hpp"
 #include "file_kind.hpp"
+#include "foldkit/layout/print_box.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/unfold/unfold.hpp"
 #include "model_input.hpp"
+#include "print_size_options.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -37,7 +39,21 @@ struct UnfoldArgs {
   std::uint64_t seed = 1;
   double time_limit = 60, polish = UnfoldOptions{}.polish_seconds, slits = UnfoldOptions{}.slit_seconds;
   ModelPrepArgs prep;
+  PrintSizeArgs size;
 };
+
+// The print size the net was searched for, for the net file's extras: `layout` uses it when it
+// is given no size of its own.
+nlohmann::json print_json(const PrintSizeArgs& a, const LayoutOptions& lo, double scale, const UnfoldResult& r) {
+  return {{"size", a.height > 0 ? "height" : a.width > 0 ? "width" : "scale"},
+          {"value", lo.size_value},
+          {"up", a.up},
+          {"paper", lo.paper.name},
+          {"paper_mm", {lo.paper.width_mm, lo.paper.height_mm}},
+          {"scale", scale},
+          {"one_piece_scale", r.one_piece_scale},
+          {"fit_pieces", r.fit_pieces}};
+}
 
 CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<UnfoldArgs>();
@@ -61,6 +77,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                   "Seconds spent re-cutting a found net so that every seam has room for a glue tab (0: off)")
       ->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  add_print_size_options(cmd, a->size, ": search for a net whose pieces fit the paper at this size");
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
     if (a->out.empty()) {
@@ -78,6 +95,15 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     o.max_pieces = a->max_pieces;
     o.polish_seconds = a->polish;
     o.slit_seconds = a->slits;
+    LayoutOptions lo;  // the layout's own margins, title band and tabs: its print box is ours
+    if (a->size.given()) {
+      apply_print_size(a->size, lo);
+      const PrintBox box = print_box(lo);
+      o.print.scale = print_scale(mesh, lo);
+      o.print.box_width_mm = box.width_mm;
+      o.print.box_height_mm = box.height_mm;
+      o.print.rotation_step_deg = lo.rotation_step_deg;
+    }
     UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
     if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");
     r.net.source = a->model;
@@ -97,6 +123,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                                {"narrow_slits_found", r.narrow_slits_found},
                                {"split_into_pieces", r.split_into_pieces}}},
                              {"prepare", prepare_json(prepared, a->prep)}};
+    if (a->size.given()) extras["unfold"]["print"] = print_json(a->size, lo, o.print.scale, r);
     r.net.extras_json = extras.dump();
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;
@@ -120,6 +147,21 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
       if (a->max_pieces <= 1)
         std::printf("or `foldkit plan %s` for a planned (step-by-step) folding sequence of this net.\n", a->out.c_str());
       ctx.exit_code = r.status == UnfoldStatus::Cancelled ? kInterrupted : kCollides;
+    }
+    if (a->size.given()) {
+      // What the size means for the sheets, and the largest size that prints in one piece, in
+      // the user's own terms (mm along the measured axis, or the scale).
+      const bool by_scale = a->size.scale > 0;
+      const double limit = by_scale ? r.one_piece_scale : lo.size_value * r.one_piece_scale / o.print.scale;
+      char one_piece[96];
+      std::snprintf(one_piece, sizeof one_piece, by_scale ? "scale %.3g" : "%.0f mm %s", limit,
+                    a->size.height > 0 ? "high" : "wide");
+      if (r.fit_pieces == 0)
+        std::printf("fits %s at this size: %d piece(s); one piece up to %s\n", lo.paper.name.c_str(), r.pieces,
+                    one_piece);
+      else
+        std::printf("split into %d pieces to fit %s at this size (%d more than the net has); one piece fits up to %s\n",
+                    r.pieces, lo.paper.name.c_str(), r.fit_pieces, one_piece);
     }
   });
 });

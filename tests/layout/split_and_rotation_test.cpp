@@ -31,6 +31,23 @@ TEST(SplitToFit, CutsAPathIntoTheFewestFittingSubtrees) {
   for (int s : size) EXPECT_LE(s, 3);
 }
 
+TEST(SplitToFit, MakesOneCutWhenItLeavesTwoFittingParts) {
+  // Faces on a line: the root at 0, a chain of four near it (0.1 .. 0.4), a chain of two far away
+  // (3, 3.1); a piece fits when it spans at most 2. Cutting the largest fitting subtree (the
+  // near chain) would leave the root with the far chain, which does not fit: three pieces.
+  const std::vector<int> parent{-1, 0, 0, 1, 3, 2, 4};
+  const std::vector<double> x{0, 0.1, 3, 0.2, 0.3, 3.1, 0.4};
+  const auto fits = [&](const std::vector<int>& faces) {
+    double lo = 1e9, hi = -1e9;
+    for (int f : faces) lo = std::min(lo, x[f]), hi = std::max(hi, x[f]);
+    return hi - lo <= 2;
+  };
+  int cuts = 0;
+  const std::vector<int> out = split_to_fit(parent, fits, &cuts);
+  EXPECT_EQ(cuts, 1);
+  EXPECT_EQ(out[2], -1);  // the far chain is the piece cut off
+}
+
 TEST(SplitToFit, LeavesFittingTreesAloneAndRefusesHugeFaces) {
   const std::vector<int> parent{-1, 0, 0, 1};
   int cuts = -1;

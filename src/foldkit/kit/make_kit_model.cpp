@@ -13,6 +13,7 @@
 #include "foldkit/kit/write_plotter_jobs.hpp"
 #include "foldkit/layout/layout_net.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
+#include "foldkit/layout/print_box.hpp"
 #include "foldkit/learn/genetic_unfolder.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
@@ -40,6 +41,17 @@ void write_net_file_without_times(const std::string& path, const Net& net) {
     for (auto& [key, v] : j["verdicts"].items())
       if (v.is_object()) v.erase("seconds");
   write_file_atomic(path, j.dump(1) + "\n");
+}
+
+// The kit's sheets for one model: its paper, the model's height along y.
+LayoutOptions kit_layout_options(const KitModelOptions& options, const KitModel& model) {
+  LayoutOptions lo;
+  lo.paper = options.paper;
+  lo.size = LayoutOptions::Size::Height;
+  lo.size_value = model.height_mm;
+  lo.up_axis = 1;
+  lo.net_name = model.name + ".net.json";
+  return lo;
 }
 
 }  // namespace
@@ -92,6 +104,15 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       // stay the same from run to run however loaded the machine is.
       uo.slit_seconds = std::max(options.time_limit_seconds, 30.0);
       uo.max_pieces = options.max_pieces;
+      // Nets whose pieces fit the kit's paper at the model's height (the layout below uses the
+      // same box); fitting too ends by its move counts, not the clock.
+      const LayoutOptions page = kit_layout_options(options, model);
+      uo.print.scale = print_scale(simplified.mesh, page);
+      const PrintBox box = print_box(page);
+      uo.print.box_width_mm = box.width_mm;
+      uo.print.box_height_mm = box.height_mm;
+      uo.print.rotation_step_deg = page.rotation_step_deg;
+      uo.print.fit_seconds = uo.slit_seconds;
       const ProgressCallback search_progress = [&](const ProgressEvent& e) {
         step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
       };
@@ -149,12 +170,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     if (!r.valid_net) throw InputError("", unfold_failure + "; not laid out");
 
     step(options, model, 0.8, "layout");
-    LayoutOptions lo;
-    lo.paper = options.paper;
-    lo.size = LayoutOptions::Size::Height;
-    lo.size_value = model.height_mm;
-    lo.up_axis = 1;
-    lo.net_name = model.name + ".net.json";
+    LayoutOptions lo = kit_layout_options(options, model);
     lo.cancel = options.cancel;
     const LayoutResult layout = layout_net(net, lo);
     r.pieces = static_cast<int>(layout.pieces.size());

@@ -17,6 +17,7 @@
 #include "foldkit/layout/net_outline.hpp"
 #include "foldkit/layout/pack_pages.hpp"
 #include "foldkit/layout/seam_label.hpp"
+#include "foldkit/layout/print_box.hpp"
 #include "foldkit/layout/split_to_fit.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 
@@ -151,15 +152,16 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
   res.warnings = mesh.warnings;  // e.g. a texture in the net file that did not decode
 
   // Where the title band and the net go: inside the margins, and inside the registration
-  // marks (clear of them) when there are marks.
-  res.content = {o.margin_mm, o.margin_mm, o.paper.width_mm - o.margin_mm, o.paper.height_mm - o.margin_mm};
+  // marks (clear of them) when there are marks; and the box each piece's faces must fit.
+  const PrintBox print = print_box(o);
+  res.content = print.content;
   std::optional<RegistrationMarks> marks;
   if (o.registration_marks) {
     RegistrationMarks m;
-    m.left_mm = o.marks_left_mm;
-    m.top_mm = o.marks_top_mm;
-    m.width_mm = o.paper.width_mm - o.marks_left_mm - o.marks_right_mm;
-    m.height_mm = o.paper.height_mm - o.marks_top_mm - o.marks_bottom_mm;
+    m.left_mm = print.marks.x0;
+    m.top_mm = print.marks.y0;
+    m.width_mm = print.marks.x1 - print.marks.x0;
+    m.height_mm = print.marks.y1 - print.marks.y0;
     m.square_mm = o.marks_square_mm;
     m.bracket_mm = o.marks_bracket_mm;
     m.line_mm = o.marks_line_mm;
@@ -172,18 +174,11 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
     m.brackets = {{{Vec2{r - k, t}, Vec2{r, t}, Vec2{r, t + k}},
                    {Vec2{l, b - k}, Vec2{l, b}, Vec2{l + k, b}},
                    {Vec2{r - k, b}, Vec2{r, b}, Vec2{r, b - k}}}};
-    const double c = o.marks_clearance_mm;
-    res.content.x0 = std::max(res.content.x0, l + c);
-    res.content.y0 = std::max(res.content.y0, t + c);
-    res.content.x1 = std::min(res.content.x1, r - c);
-    res.content.y1 = std::min(res.content.y1, b - c);
     marks = m;
   }
   // Printable box for the net's faces: tabs may stick out of the outline by their width.
-  const double box_w = res.content.x1 - res.content.x0 - 2 * o.tab_width_mm;
-  const double box_h = res.content.y1 - res.content.y0 - o.title_band_mm - 2 * o.tab_width_mm;
-  if (box_w <= 0 || box_h <= 0)
-    throw UsageError("the paper minus margins, title band and tab width leaves no room for the net");
+  const double box_w = print.width_mm;
+  const double box_h = print.height_mm;
 
   auto points_of = [&](const std::vector<int>& faces) {
     std::vector<Vec2> pts;
@@ -221,17 +216,9 @@ LayoutResult layout_net(const Net& net, const LayoutOptions& o) {
       break;
     }
     case LayoutOptions::Size::Height:
-    case LayoutOptions::Size::Width: {
-      if (!(o.size_value > 0)) throw UsageError("--height/--width must be > 0");
-      const int axis = o.size == LayoutOptions::Size::Width ? 0 : o.up_axis;
-      const double extent = model_extent(mesh, axis);
-      if (!(extent > 0)) throw InputError(o.net_name, "the model has no extent along the size axis");
-      res.scale = o.size_value / extent;
-      break;
-    }
+    case LayoutOptions::Size::Width:
     case LayoutOptions::Size::Scale:
-      if (!(o.size_value > 0)) throw UsageError("--scale must be > 0");
-      res.scale = o.size_value;
+      res.scale = print_scale(mesh, o);
       break;
   }
   check_cancel(o);

@@ -16,6 +16,30 @@ void collect(int v, const std::vector<std::vector<int>>& children, std::vector<i
     for (int c : children[f]) stack.push_back(c);
   }
 }
+// A face v of the tree rooted at r (not r) whose subtree fits and whose removal leaves a fitting
+// rest; of those, the most even split. -1 when there is none.
+int one_cut_that_fits(int r, const std::vector<int>& tree, const std::vector<std::vector<int>>& children,
+                      const std::function<bool(const std::vector<int>&)>& fits) {
+  int best = -1;
+  std::size_t best_smaller = 0;
+  std::vector<int> sub, rest;
+  std::vector<char> in_sub(children.size(), 0);
+  for (int v : tree) {
+    if (v == r) continue;
+    sub.clear();
+    collect(v, children, sub);
+    const std::size_t smaller = std::min(sub.size(), tree.size() - sub.size());
+    if (smaller <= best_smaller || !fits(sub)) continue;
+    for (int f : sub) in_sub[f] = 1;
+    rest.clear();
+    for (int f : tree)
+      if (!in_sub[f]) rest.push_back(f);
+    for (int f : sub) in_sub[f] = 0;
+    if (fits(rest)) best = v, best_smaller = smaller;
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<int> split_to_fit(const std::vector<int>& parent_in,
@@ -32,6 +56,15 @@ std::vector<int> split_to_fit(const std::vector<int>& parent_in,
       std::vector<int> faces;
       collect(r, children, faces);
       if (fits(faces)) break;
+      // One cut that leaves both parts fitting ends the split here. Cutting the largest fitting
+      // subtree (below) may leave a remainder that is small but spread out and needs more cuts.
+      if (const int one = one_cut_that_fits(r, faces, children, fits); one >= 0) {
+        auto& sib = children[parent[one]];
+        sib.erase(std::find(sib.begin(), sib.end(), one));
+        parent[one] = -1;
+        ++removed;
+        break;
+      }
       // Maximal fitting subtrees: descend only below subtrees that do not fit.
       int best = -1;
       std::size_t best_size = 0;

@@ -10,6 +10,8 @@
 #include <thread>
 #include <unordered_set>
 
+#include "foldkit/layout/best_rotation.hpp"
+#include "foldkit/layout/split_to_fit.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/flat_overlap.hpp"
@@ -32,6 +34,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// With a print size, a slit must take a tab of print.slit_tab_mm on paper.
+SlitOptions slit_options(const UnfoldOptions& o) {
+  SlitOptions so = o.slits;
+  if (so.tab_height <= 0 && o.print.scale > 0 && o.print.slit_tab_mm > 0)
+    so.tab_height = o.print.slit_tab_mm / o.print.scale;
+  return so;
+}
+
+// How far a net is from fitting the page: the pieces it needs once split to fit, then how much
+// its largest piece overshoots (printed size over the largest size at which it fits; <= 1 fits).
+struct PageFit {
+  int pieces = 1;
+  double overshoot = 0;
+  bool better_than(const PageFit& o) const {
+    return pieces != o.pieces ? pieces < o.pieces : overshoot < o.overshoot * (1 - 1e-3);
+  }
+};
+
 // Lower is better. Flat overlaps dominate; then colliding pairs along the path.
 struct Evaluation {
   double score = std::numeric_limits<double>::infinity();
@@ -44,7 +64,7 @@ struct Evaluation {
 class Search {
  public:
   Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress, const CancelToken* cancel)
-      : mesh_(mesh), topo_(build_topology(mesh)), slits_(mesh, topo_, o.slits), o_(o), progress_(progress),
+      : mesh_(mesh), topo_(build_topology(mesh)), slits_(mesh, topo_, slit_options(o)), o_(o), progress_(progress),
         cancel_(cancel) {
     start_ = Clock::now();
     // With pieces allowed, keep half of the budget for splitting the best net.
@@ -66,6 +86,7 @@ class Search {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
       const auto post_search = Clock::now();
       widen_slits();
+      fit_to_page();
       polish(post_search);
       res.status = UnfoldStatus::Found;
     } else {
@@ -80,6 +101,7 @@ class Search {
     res.net = build_net(mesh_, topo_, best_parent_);
     res.winning_seed = best_seed_;
     if (!found_ && o_.max_pieces > 1) split_best_into_pieces(res.net);
+    if (fitting()) split_to_fit_page(res);
     // The verdict written into the net is always a fresh certified check of the final net.
     CertifyOptions co = o_.certify;
     co.cancel = nullptr;
@@ -297,6 +319,106 @@ class Search {
     best_parent_ = best;
   }
 
+  bool fitting() const { return o_.print.scale > 0 && o_.print.box_width_mm > 1 && o_.print.box_height_mm > 1; }
+
+  std::vector<Vec2> flat_points(const Net& net, const std::vector<int>& faces) const {
+    std::vector<Vec2> pts;
+    pts.reserve(3 * faces.size());
+    for (int f : faces)
+      for (const Vec2& p : net.flat[f]) pts.push_back(p);
+    return pts;
+  }
+  // The box less half a millimetre each way: a piece split off to fit is as large as fits, and
+  // the layout must still find it fitting after the net file's rounding.
+  double box_w() const { return o_.print.box_width_mm - 0.5; }
+  double box_h() const { return o_.print.box_height_mm - 0.5; }
+  bool fits_page(const Net& net, const std::vector<int>& faces) const {
+    return fit_rotation(flat_points(net, faces), o_.print.scale, box_w(), box_h(), o_.print.rotation_step_deg).fits;
+  }
+  // The largest scale at which every piece of `net` fits the box.
+  double one_piece_scale(const Net& net) const {
+    double s = std::numeric_limits<double>::infinity();
+    for (const std::vector<int>& faces : faces_by_root(net.parent))
+      s = std::min(s, max_scale_rotation(flat_points(net, faces), box_w(), box_h(), o_.print.rotation_step_deg).scale);
+    return s;
+  }
+  std::vector<std::vector<int>> faces_by_root(const std::vector<int>& parent) const {
+    const int n = static_cast<int>(parent.size());
+    std::vector<int> root(n, -1), index(n, -1);
+    std::vector<std::vector<int>> pieces;
+    for (int f = 0; f < n; ++f) {
+      int g = f, steps = 0;
+      while (parent[g] >= 0 && steps++ <= n) g = parent[g];
+      root[f] = g;
+      if (parent[f] < 0) index[f] = static_cast<int>(pieces.size()), pieces.emplace_back();
+    }
+    for (int f = 0; f < n; ++f) pieces[index[root[f]]].push_back(f);
+    return pieces;
+  }
+  PageFit page_fit(const Net& net) const {
+    PageFit fit;
+    fit.overshoot = o_.print.scale / one_piece_scale(net);
+    fit.pieces = static_cast<int>(net.roots().size());
+    if (fit.overshoot > 1) {
+      int cuts = 0;
+      split_to_fit(net.parent, [&](const std::vector<int>& faces) { return fits_page(net, faces); }, &cuts);
+      fit.pieces += cuts;
+    }
+    return fit;
+  }
+
+  // Swaps that keep the net certified free, add no narrow slit and bring it closer to fitting
+  // the page (PageFit). Runs only when the net found does not fit as it is.
+  void fit_to_page() {
+    if (!fitting() || o_.print.fit_seconds <= 0) return;
+    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(o_.print.fit_seconds)),
+                                deadline_);
+    std::mt19937_64 rng(best_seed_ ^ 0xd1b54a32d192ed03ULL);
+    CreaseForest forest(topo_, best_parent_);
+    PageFit best = page_fit(build_net(mesh_, topo_, best_parent_));
+    if (best.overshoot <= 1) return;
+    const int narrow = slits_.count_narrow(forest.creases());
+    std::vector<int> creases;
+    int since_improvement = 0;
+    while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) &&
+           since_improvement++ < o_.print.fit_attempts) {
+      creases.clear();
+      for (int e = 0; e < topo_.num_edges(); ++e)
+        if (forest.is_crease(e)) creases.push_back(e);
+      if (creases.empty()) return;
+      std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
+      CreaseForest next = forest;
+      if (!next.swap_random(creases[pick(rng)], rng)) continue;
+      if (o_.slit_seconds > 0 && slits_.count_narrow(next.creases()) > narrow) continue;
+      const Net net = build_net(mesh_, topo_, next.parent());
+      const PageFit fit = page_fit(net);
+      if (!fit.better_than(best)) continue;
+      ++evaluations_;
+      if (!flat_overlaps(net).empty()) continue;
+      CertifyOptions co = o_.certify;
+      if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
+      forest = std::move(next);
+      best = fit;
+      best_parent_ = forest.parent();
+      since_improvement = 0;
+      if (best.overshoot <= 1) return;
+    }
+  }
+
+  // The final net, split into subtrees that each fit the box when it does not fit as it is.
+  // Every subtree of a net folds as it did in the net (its faces move the same way relative to
+  // one another), and the final certified check in run() confirms it.
+  void split_to_fit_page(UnfoldResult& res) const {
+    res.one_piece_scale = one_piece_scale(res.net);
+    if (res.one_piece_scale >= o_.print.scale) return;
+    int cuts = 0;
+    const std::vector<int> parent =
+        split_to_fit(res.net.parent, [&](const std::vector<int>& faces) { return fits_page(res.net, faces); }, &cuts);
+    res.fit_pieces = cuts;
+    res.net = build_net(mesh_, topo_, parent);
+  }
+
   static std::uint64_t hash_creases(const std::vector<char>& crease) {
     std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
     for (char c : crease) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
@@ -315,6 +437,7 @@ class Search {
     CreaseForest forest(topo_, best_parent_);
     double best_ratio = net_quality(build_net(mesh_, topo_, best_parent_), topo_).hull_area_ratio;
     const int narrow = slits_.count_narrow(forest.creases());
+    const PageFit fit = fitting() ? page_fit(build_net(mesh_, topo_, best_parent_)) : PageFit{};
     std::vector<int> creases;
     int since_improvement = 0;
     while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) && since_improvement++ < o_.polish_attempts) {
@@ -329,6 +452,10 @@ class Search {
       const Net net = build_net(mesh_, topo_, next.parent());
       const double ratio = net_quality(net, topo_).hull_area_ratio;
       if (ratio <= best_ratio) continue;
+      if (fitting()) {  // no more pieces, and a net that fits keeps fitting
+        const PageFit f = page_fit(net);
+        if (f.pieces > fit.pieces || (fit.overshoot <= 1 && f.overshoot > 1)) continue;
+      }
       if (!flat_overlaps(net).empty()) continue;
       CertifyOptions co = o_.certify;
       if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
@@ -442,6 +569,7 @@ UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options,
   const MeshTopology topo = build_topology(mesh);
   res.net.quality = net_quality(res.net, topo).as_map();
   res.net.quality["narrow_slits"] = res.narrow_slits;
+  if (options.print.scale > 0) res.net.quality["fit_pieces"] = res.fit_pieces;
   res.net.seed = options.seed;
   res.net.verdicts[to_string(options.path)] = res.verdict;
   return res;

@@ -21,6 +21,25 @@
 
 namespace foldkit {
 
+// The size a net will be printed at (layout's print_scale and print_box give these for a paper
+// and a height, width or scale). With a scale, the search looks for nets whose pieces each fit
+// the page's printable box, and judges slits by a tab of a given height on paper.
+struct PrintFit {
+  double scale = 0;              // printed mm per model unit; 0: the print size is not known
+  double box_width_mm = 0;       // the box the faces of each piece must fit, any rotation
+  double box_height_mm = 0;      // (layout's print_box: paper minus margins, title band and tabs)
+  double rotation_step_deg = 5;  // rotations tried, as the layout tries them
+  // A slit is narrow when a tab this tall on paper has no room in its wedge (replaces
+  // SlitOptions::tab_height when that is 0). The layout prints tabs down to 1 mm.
+  double slit_tab_mm = 2;
+  // After widening slits: swaps that keep the net certified free, add no narrow slit and bring
+  // it closer to fitting (fewer pieces once split to fit, then a smaller overshoot), for at most
+  // this long, stopping after fit_attempts swaps in a row that do not. A net that still does not
+  // fit is then split into subtrees that each fit (each folds: it folds as it did in the net).
+  double fit_seconds = 1;
+  int fit_attempts = 300;
+};
+
 struct UnfoldOptions {
   FoldPath path = FoldPath::Linear;
   std::uint64_t seed = 1;
@@ -45,6 +64,7 @@ struct UnfoldOptions {
   int polish_attempts = 200;       // ... stopping after this many swaps in a row that do not
   int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
   CertifyOptions certify;          // the certified check's tolerances
+  PrintFit print;                  // the printed size: nets whose pieces fit the page
 };
 
 enum class UnfoldStatus { Found, NotFound, Cancelled };
@@ -64,6 +84,11 @@ struct UnfoldResult {
   int narrow_slits_found = 0;      // ... of the net the search found, before the slits were widened
   bool split_into_pieces = false;  // no single net was found; `net` is the best one cut into pieces
   bool out_of_time = false;        // the time limit (not the evaluation budget) ended a search that found nothing
+  // With options.print: the largest scale (printed mm per model unit) at which every piece of
+  // the net, before it was split to fit, fits the box (the whole net, when it is one piece), and
+  // the pieces that splitting to fit added (0 when the net fits as it is).
+  double one_piece_scale = 0;
+  int fit_pieces = 0;
 };
 
 // `mesh` must be a closed 2-manifold (several components become several pieces).

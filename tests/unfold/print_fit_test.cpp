@@ -1,0 +1,111 @@
+// Nets searched for the page they will be printed on (UnfoldOptions::print): every piece fits the
+// layout's print box, the net stays certified, and searching with the page in mind needs no more
+// pieces than laying out a net found without it and splitting it afterwards.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "foldkit/layout/best_rotation.hpp"
+#include "foldkit/layout/layout_net.hpp"
+#include "foldkit/layout/print_box.hpp"
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/unfold/unfold.hpp"
+
+namespace foldkit {
+namespace {
+
+TriangleMesh bunny128() {
+  const std::string path = std::string(FOLDKIT_SHARED_MODELS) + "/paper/bunny-128.off";
+  if (!std::filesystem::exists(path)) return {};
+  return prepare_closed_mesh(load_mesh(path), path);
+}
+
+// The layout's A4 at `height_mm` tall: the scale and the box unfold is given.
+LayoutOptions a4_at(double height_mm) {
+  LayoutOptions lo;
+  lo.size = LayoutOptions::Size::Height;
+  lo.size_value = height_mm;
+  return lo;
+}
+
+UnfoldOptions fitted(const TriangleMesh& mesh, const LayoutOptions& lo, std::uint64_t seed) {
+  UnfoldOptions o;
+  o.seed = seed;
+  o.jobs = 1;
+  o.time_limit_seconds = 30;
+  o.polish_seconds = 0.3;
+  o.print.scale = print_scale(mesh, lo);
+  const PrintBox box = print_box(lo);
+  o.print.box_width_mm = box.width_mm;
+  o.print.box_height_mm = box.height_mm;
+  return o;
+}
+
+void expect_every_piece_fits(const UnfoldResult& r, const UnfoldOptions& o) {
+  const std::vector<int> piece = r.net.piece_of_face();
+  for (int p = 0; p < static_cast<int>(r.net.roots().size()); ++p) {
+    std::vector<Vec2> pts;
+    for (int f = 0; f < r.net.num_faces(); ++f)
+      if (piece[f] == p)
+        for (const Vec2& q : r.net.flat[f]) pts.push_back(q);
+    EXPECT_TRUE(fit_rotation(pts, o.print.scale, o.print.box_width_mm, o.print.box_height_mm).fits) << "piece " << p;
+  }
+}
+
+TEST(PrintFit, SlitsAreJudgedByATabOfTheGivenHeightOnPaper) {
+  const TriangleMesh mesh = bunny128();
+  if (mesh.num_faces() == 0) GTEST_SKIP() << "bunny-128 not present";
+  UnfoldOptions o = fitted(mesh, a4_at(120), 1);
+  // A tab taller than any wedge has room for makes every leaf narrow; a tiny one only the leaves
+  // whose wedge is closed (no defect).
+  o.print.slit_tab_mm = 1e6;
+  o.slit_seconds = 0;
+  const UnfoldResult tall = unfold_mesh(mesh, o);
+  ASSERT_EQ(tall.status, UnfoldStatus::Found);
+  o.print.slit_tab_mm = 1e-9;
+  const UnfoldResult tiny = unfold_mesh(mesh, o);
+  ASSERT_EQ(tiny.status, UnfoldStatus::Found);
+  EXPECT_GT(tall.narrow_slits, 0);
+  EXPECT_LT(tiny.narrow_slits, tall.narrow_slits);
+}
+
+TEST(PrintFit, EveryPieceFitsThePageAndTheNetStaysCertified) {
+  const TriangleMesh mesh = bunny128();
+  if (mesh.num_faces() == 0) GTEST_SKIP() << "bunny-128 not present";
+  for (double height : {120.0, 200.0}) {
+    const LayoutOptions lo = a4_at(height);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const UnfoldOptions o = fitted(mesh, lo, seed);
+      const UnfoldResult r = unfold_mesh(mesh, o);
+      ASSERT_EQ(r.status, UnfoldStatus::Found) << height << " mm, seed " << seed;
+      EXPECT_EQ(certify_path(r.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
+      expect_every_piece_fits(r, o);
+      EXPECT_GT(r.one_piece_scale, 0);
+      // Split only when the whole net does not fit, and then the one-piece size is below the asked one.
+      EXPECT_EQ(r.fit_pieces > 0, r.one_piece_scale < o.print.scale) << height << " mm, seed " << seed;
+      EXPECT_EQ(r.pieces, 1 + r.fit_pieces);
+      // The layout at the same size and paper has nothing left to split.
+      const LayoutResult layout = layout_net(r.net, lo);
+      EXPECT_EQ(layout.pieces_split, 0) << height << " mm, seed " << seed;
+    }
+  }
+}
+
+TEST(PrintFit, SearchingForThePageNeedsNoMorePiecesThanSplittingAfterwards) {
+  const TriangleMesh mesh = bunny128();
+  if (mesh.num_faces() == 0) GTEST_SKIP() << "bunny-128 not present";
+  const LayoutOptions lo = a4_at(200);  // too large for one A4 piece: the pieces count
+  int with_page = 0, afterwards = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const UnfoldOptions o = fitted(mesh, lo, seed);
+    with_page += unfold_mesh(mesh, o).pieces;
+    UnfoldOptions blind = o;
+    blind.print = PrintFit{};
+    afterwards += static_cast<int>(layout_net(unfold_mesh(mesh, blind).net, lo).pieces.size());
+  }
+  EXPECT_LE(with_page, afterwards);
+}
+
+}  // namespace
+}  // namespace foldkit
