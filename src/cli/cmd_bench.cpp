@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_corpus.hpp"
+#include "bench_large.hpp"
 #include "command_registry.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -95,6 +96,7 @@ struct BenchArgs {
   double time_limit = 60, widen_slits = UnfoldOptions{}.slit_seconds;
   std::string models, only, path = "linear", json_out, save_nets;
   int repeats = 5;
+  bool large = false;  // bench unfold --large
 };
 
 void bench_unfold(const BenchArgs& a, CommandContext& ctx) {
@@ -221,7 +223,29 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   u->add_option("--only", a->only, "Only models whose label contains this");
   u->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");
   u->add_option("--json", a->json_out, "Also write the figures as JSON here");
-  u->callback([a, &ctx] { bench_unfold(*a, ctx); });
+  // --large (issue 19): the detailed-model table, each run in its own process for its peak memory.
+  auto large = std::make_shared<BenchLargeArgs>();
+  u->add_flag("--large", a->large, "The detailed models (three organs, bunny-3674) at 500/1,000/2,000 faces: "
+                                            "successes, median/worst s, nets evaluated, peak MiB per run");
+  u->add_option("--sizes", large->sizes, "With --large: face counts to simplify to")->delimiter(',')->capture_default_str();
+  u->add_option("--max-evaluations", large->max_evaluations,
+                "With --large: also stop a run after this many nets (with --jobs 1, for profiling)");
+  u->add_flag("--in-process", large->in_process,
+              "With --large: run in this process, not a child per run (for profilers; peak memory is then not per run)");
+  u->callback([a, large, u, &ctx] {
+    if (!a->large) return bench_unfold(*a, ctx);
+    BenchLargeArgs l = *large;
+    // The small table's default of 10 seeds is too long at 2,000 faces: 5 unless given.
+    l.seeds = u->count("--seeds") ? a->seeds : 5;
+    l.jobs = a->jobs;
+    l.time_limit = a->time_limit;
+    l.widen_slits = a->widen_slits;
+    l.models = a->models;
+    l.only = a->only;
+    l.path = a->path;
+    l.json_out = a->json_out;
+    bench_unfold_large(l, ctx);
+  });
   auto* c = bench->add_subcommand("check", "Certified check vs dense sampling on the same nets");
   c->add_option("--repeats", a->repeats, "Timed repeats per figure")->capture_default_str();
   c->add_option("--only", a->only, "Only meshes whose label contains this");
