@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <mutex>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <unordered_set>
 
 #include "foldkit/layout/best_rotation.hpp"
@@ -367,6 +369,30 @@ class Search {
     return fit;
   }
 
+  // The two faces at the ends of the piece's longest side, relative to the box, at the rotation
+  // that fits it best (of the piece that overshoots most).
+  std::pair<int, int> farthest_faces(const Net& net) const {
+    std::pair<int, int> ends{0, 0};
+    double worst = -1;
+    for (const std::vector<int>& faces : faces_by_root(net.parent)) {
+      const RotationFit rf =
+          max_scale_rotation(flat_points(net, faces), box_w(), box_h(), o_.print.rotation_step_deg);
+      if (!(rf.scale > 0) || 1 / rf.scale <= worst) continue;
+      worst = 1 / rf.scale;
+      const double a = rf.angle_deg * M_PI / 180, c = std::cos(a), sn = std::sin(a);
+      const RotationFit box = rotated_box(flat_points(net, faces), rf.angle_deg);
+      const bool along_x = box.width / box_w() >= box.height / box_h();
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int f : faces)
+        for (const Vec2& p : net.flat[f]) {
+          const double t = along_x ? c * p.x - sn * p.y : sn * p.x + c * p.y;
+          if (t < lo) lo = t, ends.first = f;
+          if (t > hi) hi = t, ends.second = f;
+        }
+    }
+    return ends;
+  }
+
   // Swaps that keep the net certified free, add no narrow slit and bring it closer to fitting
   // the page (PageFit). Runs only when the net found does not fit as it is.
   void fit_to_page() {
@@ -379,13 +405,19 @@ class Search {
     PageFit best = page_fit(build_net(mesh_, topo_, best_parent_));
     if (best.overshoot <= 1) return;
     const int narrow = slits_.count_narrow(forest.creases());
+    auto [far_a, far_b] = farthest_faces(build_net(mesh_, topo_, best_parent_));
     std::vector<int> creases;
     int since_improvement = 0;
     while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) &&
            since_improvement++ < o_.print.fit_attempts) {
-      creases.clear();
-      for (int e = 0; e < topo_.num_edges(); ++e)
-        if (forest.is_crease(e)) creases.push_back(e);
+      // Mostly a crease on the tree path between the two faces that stick out furthest (the
+      // swap re-routes what lies between them), sometimes any crease.
+      creases = forest.path_edges(far_a, far_b);
+      if (creases.empty() || rng() % 4 == 0) {
+        creases.clear();
+        for (int e = 0; e < topo_.num_edges(); ++e)
+          if (forest.is_crease(e)) creases.push_back(e);
+      }
       if (creases.empty()) return;
       std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
       CreaseForest next = forest;
@@ -403,6 +435,7 @@ class Search {
       best_parent_ = forest.parent();
       since_improvement = 0;
       if (best.overshoot <= 1) return;
+      std::tie(far_a, far_b) = farthest_faces(net);
     }
   }
 
