@@ -1,3 +1,4 @@
+#include <algorithm>
 // The net, check, unfold and export commands as a user runs them: exit codes, messages, files.
 #include <gtest/gtest.h>
 
@@ -84,6 +85,34 @@ TEST(UnfoldCommand, StarReportsNoSingleNetAndKeepsEarlierOutputOnBadInput) {
   std::ofstream(empty).close();
   EXPECT_EQ(run("unfold " + empty + " -o " + net).code, 1);
   EXPECT_EQ(fs::last_write_time(net), before);
+}
+
+TEST(UnfoldCommand, SearchesForThePrintSizeAndLayoutPrintsAtIt) {
+  // The heart at 110 mm on A4 does not fit in one piece: unfold splits it into pieces that fit,
+  // says how large it prints in one piece, and layout (given no size) lays it out at 110 mm
+  // without splitting anything more.
+  const std::string net = tmp("heart-110.net.json");
+  const CliRun r =
+      run("unfold " + example("organs/heart.obj") + " --seed 1 --jobs 1 --height 110mm --paper a4 -o " + net);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("one piece"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(std::ifstream(net));
+  const auto& print = j["extras"]["unfold"]["print"];
+  EXPECT_EQ(print["size"], "height");
+  EXPECT_DOUBLE_EQ(print["value"].get<double>(), 110);
+  EXPECT_EQ(print["paper"], "A4");
+  const double one_piece = print["one_piece_scale"].get<double>();
+  EXPECT_GT(one_piece, 0);
+  EXPECT_EQ(print["fit_pieces"].get<int>() > 0, one_piece < print["scale"].get<double>());
+  const std::string layout = tmp("heart-110.layout.json");
+  const CliRun l = run("layout " + net + " -o " + tmp("heart-110.pdf") + " --layout " + layout);
+  ASSERT_EQ(l.code, 0) << l.err;
+  EXPECT_NE(l.err.find("at the size unfold searched it for"), std::string::npos) << l.err;
+  const auto lj = nlohmann::json::parse(std::ifstream(layout));
+  EXPECT_NEAR(lj["scale"].get<double>(), print["scale"].get<double>(), 1e-9);
+  EXPECT_EQ(lj["pieces_split"], 0);
+  EXPECT_EQ(lj["pieces"].size(), j["parent"].size() - std::count_if(j["parent"].begin(), j["parent"].end(),
+                                                                      [](const auto& p) { return p.template get<int>() >= 0; }));
 }
 
 TEST(ExportCommand, WritesFoldAndGltf) {
