@@ -2,20 +2,25 @@
 // playwright-core (web/node_modules). Starts `foldkit serve --port 0`, opens the page, uploads a
 // model, checks that the 3D canvas drew something, presses the button, waits for the net's
 // sheet (an SVG), moves the folding slider and checks the picture changes, downloads the PDF and
-// checks its page count, builds a kit on the kit tab; screenshots go to docs/images/serve/.
+// checks its page count, builds a kit on the kit tab; screenshots go to $FOLDKIT_SCREENSHOTS
+// (FOLDKIT_SCREENSHOTS=docs/images/serve refreshes the docs' pictures), else to a temporary folder,
+// so that a test run never changes the source tree.
 //
 // usage: node browser_test.mjs FOLDKIT_BINARY   (exit 0 pass, 1 fail, 77 skipped)
 // env: CHROMIUM (default /usr/bin/chromium), FOLDKIT_BROWSER_MODEL (default: the shared
 //      bunny-128.off when present, else examples/geometry/fish-96.off), FOLDKIT_BROWSER_FACES (128)
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
+import os from 'node:os';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const web = path.join(root, 'web');
-const shots = path.join(root, 'docs/images/serve');
+const shots = process.env.FOLDKIT_SCREENSHOTS
+  ? path.resolve(process.env.FOLDKIT_SCREENSHOTS)
+  : fs.mkdtempSync(path.join(os.tmpdir(), 'foldkit-serve-shots-'));
 const foldkit = process.argv[2];
 const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
 
