@@ -106,17 +106,37 @@ class Certifier {
   // Dense sampling with the same pair semantics: t = k / samples, k = 1..samples-1, plus the
   // exact flat check at t = 0. Proves nothing between samples (the baseline and the oracle's
   // cheap twin).
-  CertifyResult run_sampled(int samples) {
+  CertifyResult run_sampled(int samples, const SampleOrder& order) {
     const auto start = std::chrono::steady_clock::now();
     CertifyResult res;
-    res.flat_overlaps = flat_overlaps(net_, FlatOverlapOptions{});
+    if (!order.flat_known_free) res.flat_overlaps = flat_overlaps(net_, FlatOverlapOptions{});
     for (const auto& [a, b] : res.flat_overlaps) {
       res.collisions.push_back({a, b, 0.0});
       colliding_.push_back(key(a, b));
     }
+    if (order.group && static_cast<int>(order.group->size()) == n_) {
+      group_ = order.group->data();
+    }
     std::sort(colliding_.begin(), colliding_.end());
+    if (group_)
+      for (const Collision& c : order.known)
+        if (!already_colliding(c.face_a, c.face_b)) {  // each pair once (a flat overlap may be known too)
+          res.collisions.push_back(c);
+          colliding_.insert(std::upper_bound(colliding_.begin(), colliding_.end(), key(c.face_a, c.face_b)),
+                            key(c.face_a, c.face_b));
+        }
+    // The caller's sample indices first, then the others in time order; each once.
+    std::vector<int> ks;
+    std::vector<char> taken(static_cast<size_t>(std::max(samples, 1)), 0);
+    for (int k : order.first)
+      if (k >= 1 && k < samples && !taken[k]) taken[k] = 1, ks.push_back(k);
+    for (int k = 1; k < samples; ++k)
+      if (!taken[k]) ks.push_back(k);
+    const size_t cap = static_cast<size_t>(std::max(1, o_.max_colliding_pairs));
+    auto full = [&] { return res.collisions.size() >= cap || (!res.collisions.empty() && o_.stop_at_first_collision); };
     std::vector<int> candidates;
-    for (int k = 1; k < samples && (res.collisions.empty() || !o_.stop_at_first_collision); ++k) {
+    for (int k : ks) {
+      if (full()) break;
       const double t = static_cast<double>(k) / samples;
       prepare(t, t);
       candidates.clear();
@@ -129,7 +149,7 @@ class Certifier {
         if (test(p, 0.0, safe) == Outcome::Collides) {
           record(p, t);
           res.collisions.push_back(collisions_.back());
-          if (o_.stop_at_first_collision) break;
+          if (full()) break;
         }
       }
     }
@@ -533,6 +553,8 @@ class Certifier {
         if (B.x0 > A.x1) break;
         if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) continue;
         const int b = B.face;
+        // Incremental screening: pairs within one side are known already.
+        if (group_ && group_[a] >= 0 && group_[a] == group_[b]) continue;
         // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
         if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
         const Queued q{key(a, b) + 1, a, b};
@@ -679,6 +701,7 @@ class Certifier {
   std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
   std::int64_t intervals_ = 0, pair_tests_ = 0;
   bool stop_now_ = false;
+  const int* group_ = nullptr;  // run_sampled with SampleOrder::group (never in certify)
   std::string unknown_note_;
   std::pair<int, int> unknown_pair_{-1, -1};
   double unknown_time_ = -1;
@@ -704,12 +727,54 @@ CertifyResult certify_path(const Net& net, FoldPath path, const CertifyOptions& 
 
 CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
                           const CertifyOptions& options) {
+  return sample_path(net, an, path, samples, options, SampleOrder{});
+}
+
+CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
+                          const CertifyOptions& options, const SampleOrder& order) {
   Certifier c(net, an, path, options);
-  return c.run_sampled(samples);
+  return c.run_sampled(samples, order);
 }
 
 CertifyResult sample_path(const Net& net, FoldPath path, int samples, const CertifyOptions& options) {
   return sample_path(net, articulated_net_for(net, options), path, samples, options);
+}
+
+std::vector<int> screening_groups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertex_faces,
+                                  const std::vector<int>& before, const ArticulatedNet& an) {
+  const int nf = an.num_faces;
+  std::vector<int> root(nf);
+  for (int f = 0; f < nf; ++f) root[f] = f;
+  auto find = [&](int f) {
+    while (root[f] != f) f = root[f] = root[root[f]];
+    return f;
+  };
+  const int nb = static_cast<int>(before.size());
+  auto crease_before = [&](int f, int p) {
+    return f < nb && p < nb && (before[f] == p || before[p] == f);
+  };
+  std::vector<char> near_swap(nf, 0);
+  auto mark = [&](int f) {
+    for (int v : mesh.faces[f])
+      for (int g : vertex_faces[v]) near_swap[g] = 1;
+  };
+  for (int f = 0; f < nf; ++f) {
+    const int p = an.parent[f];
+    if (p >= 0 && crease_before(f, p)) root[find(f)] = find(p);
+    else if (p >= 0) mark(f);  // a crease only the new tree has: f is one of its faces
+    // A crease only the old tree has (the old one to f's old parent).
+    if (f < nb && before[f] >= 0 && before[f] < nf && an.parent[f] != before[f] && an.parent[before[f]] != f) mark(f);
+  }
+  std::vector<int> group(nf);
+  for (int f = 0; f < nf; ++f) group[f] = near_swap[f] ? -1 : find(f);
+  return group;
+}
+
+std::vector<std::vector<int>> faces_around_vertices(const TriangleMesh& mesh) {
+  std::vector<std::vector<int>> out(mesh.vertices.size());
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int v : mesh.faces[f]) out[v].push_back(f);
+  return out;
 }
 
 }  // namespace foldkit

@@ -59,4 +59,36 @@ CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath pat
 // Same, reusing a precomputed articulated net (its shrink must match options).
 CertifyResult certify_path(const Net& net, const ArticulatedNet& an, FoldPath path, const CertifyOptions& options);
 
+// How a screening search samples (issue 19). A search that only needs to know whether a net is
+// worse than its current one stops at options.max_colliding_pairs (which sampling honours:
+// the count it returns is then a lower bound) and tests first the sample times where the
+// current net collided, where a neighbouring net most likely collides too.
+//
+// Incremental screening: a net one swap away from a net already sampled keeps, on either side
+// of the swapped creases, the same relative poses at every t (the tree path between two faces
+// of one side is unchanged, and a hinge's angle does not depend on its direction), so a pair of
+// faces of one side collides at a sample exactly when it did before (up to rounding: the pose
+// is only computed from another root). With `group` set (per face: the side, or -1 for faces
+// round the swapped creases, whose net vertices and pair kinds may change), only pairs across
+// sides or with a -1 face are tested, and `known` (the earlier net's sampled collisions within
+// one side, which the caller vouches for) count as found. Screening only: certify_path never
+// takes this shortcut.
+struct SampleOrder {
+  std::vector<int> first;          // sample indices k (t = k / samples) to test first, in this order
+  bool flat_known_free = false;    // the caller has already found no flat overlap: skip that test
+  const std::vector<int>* group = nullptr;  // per face; null: test every pair
+  std::vector<Collision> known;    // with `group`: collisions within one side, taken as found
+};
+CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
+                          const CertifyOptions& options, const SampleOrder& order);
+
+// The sides of SampleOrder::group between the same mesh's net with tree `before` (parent per
+// face) and `an`: components of the creases the two trees share; faces round a vertex of a
+// crease in only one of them get -1. (On the uniform path the caller must also check that the
+// top hinge angle is the same: every hinge's timing depends on it.)
+std::vector<int> screening_groups(const TriangleMesh& mesh, const std::vector<std::vector<int>>& vertex_faces,
+                                  const std::vector<int>& before, const ArticulatedNet& an);
+// vertex -> the faces round it, for screening_groups.
+std::vector<std::vector<int>> faces_around_vertices(const TriangleMesh& mesh);
+
 }  // namespace foldkit

@@ -61,6 +61,18 @@ struct Evaluation {
   bool certified_free = false;
   PathVerdict verdict;
   int colliding_pairs = 0;
+  // Stopped counting once the net was known to score above the caller's bound: `score` and
+  // `colliding_pairs` are then lower bounds (still above the bound) and `conflicts` partial.
+  bool truncated = false;
+  // Screening sample indices where this net collided, most collisions first: a neighbouring
+  // net (one swap away) is screened there first, so a worse one is rejected after few poses.
+  std::vector<int> hot_samples;
+  // For incremental screening of its neighbours: the tree, and (when `sampled_exact`) every
+  // pair the screening found colliding, with the uniform path's top hinge angle it posed with.
+  std::vector<int> parent;
+  std::vector<Collision> sampled;
+  bool sampled_exact = false;
+  double max_abs_theta = 0;
 };
 
 class Search {
@@ -131,32 +143,75 @@ class Search {
   bool out_of_evaluations() const { return o_.max_evaluations > 0 && evaluations_.load() >= o_.max_evaluations; }
   bool stop() const { return found_.load() || cancelled() || out_of_evaluations(); }
 
-  Evaluation evaluate(const std::vector<int>& parent) {
+  // `bound`: the caller only needs the exact score when it is <= bound (a move is taken when it
+  // does not make the score worse; a start tree when it beats the best so far). Beyond it the
+  // flat and sampled counts stop early (issue 19: most moves of a search at 1,000 faces are
+  // rejected, and a rejection needs only bound + 1 pairs). The certified check is never cut.
+  // `near`: the evaluation of a net one swap away, whose collision times are screened first.
+  Evaluation evaluate(const std::vector<int>& parent, double bound = std::numeric_limits<double>::infinity(),
+                      const Evaluation* near = nullptr) {
     ++evaluations_;
     Evaluation ev;
+    ev.parent = parent;
     const Net net = build_net(mesh_, topo_, parent);
+    // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken.
+    constexpr int kMaxFlat = 200;
+    const double flat_room = std::floor((bound - 500) / 1000);
     FlatOverlapOptions fo;
-    fo.max_pairs = 200;
+    fo.max_pairs = flat_room + 1 < kMaxFlat ? std::max(1, static_cast<int>(flat_room) + 1) : kMaxFlat;
     const auto overlaps = flat_overlaps(net, fo);
     if (!overlaps.empty()) {
       ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
       ev.conflicts = overlaps;
       ev.colliding_pairs = static_cast<int>(overlaps.size());
+      ev.truncated = fo.max_pairs < kMaxFlat && static_cast<int>(overlaps.size()) >= fo.max_pairs;
       return ev;
     }
     CertifyOptions co = o_.certify;
     co.cancel = cancel_;
     const ArticulatedNet an = articulated_net_for(net, co);
     co.stop_at_first_collision = false;
-    co.max_colliding_pairs = 64;
-    const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co);
+    // Sampled collisions score their count: bound + 1 of them settle a rejection.
+    const bool capped = bound < 1e9;
+    co.max_colliding_pairs = capped ? static_cast<int>(std::floor(bound)) + 1 : std::numeric_limits<int>::max();
+    SampleOrder order;
+    order.flat_known_free = true;  // just tested above, with the same options
+    if (near) order.first = near->hot_samples;
+    // Incremental screening of a neighbour (certify_path.hpp SampleOrder): only pairs across
+    // the swap are posed and tested; the neighbour's collisions within one side still count.
+    std::vector<int> group;
+    if (near && near->sampled_exact && near->parent.size() == parent.size() &&
+        (o_.path == FoldPath::Linear || near->max_abs_theta == an.max_abs_theta)) {
+      group = screening_groups(mesh_, vertex_faces_, near->parent, an);
+      order.group = &group;
+      for (const Collision& c : near->sampled)
+        if (group[c.face_a] >= 0 && group[c.face_a] == group[c.face_b]) order.known.push_back(c);
+    }
+    const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co, order);
+    ev.max_abs_theta = an.max_abs_theta;
+    ev.sampled = sampled.collisions;
     if (!sampled.collisions.empty()) {
       for (const Collision& c : sampled.collisions) ev.conflicts.emplace_back(c.face_a, c.face_b);
+      // Canonical order: the sampling order must not steer the search's random picks.
+      std::sort(ev.conflicts.begin(), ev.conflicts.end());
       ev.colliding_pairs = static_cast<int>(sampled.collisions.size());
       ev.score = static_cast<double>(ev.colliding_pairs);
+      ev.truncated = capped && ev.colliding_pairs >= co.max_colliding_pairs;
+      ev.sampled_exact = !ev.truncated;
+      std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
+      for (const Collision& c : sampled.collisions) {
+        const int k = static_cast<int>(std::lround(c.time * o_.screening_samples));
+        auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
+        if (it == hits.end()) hits.emplace_back(1, k);
+        else ++it->first;
+      }
+      std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+      for (const auto& h : hits) ev.hot_samples.push_back(h.second);
       return ev;
     }
+    ev.sampled_exact = true;  // no sampled collision at all
     co.stop_at_first_collision = true;
+    co.max_colliding_pairs = std::numeric_limits<int>::max();
     const CertifyResult cert = certify_path(net, an, o_.path, co);
     ev.verdict = cert.verdict;
     if (cert.verdict.status == PathVerdict::Status::Free) {
@@ -171,7 +226,9 @@ class Search {
     return ev;
   }
 
-  std::vector<int> start_tree(std::mt19937_64& rng, std::uint64_t worker_seed) {
+  // The best of a few candidate trees, and its evaluation (exact: only candidates that beat the
+  // best so far are counted in full).
+  std::vector<int> start_tree(std::mt19937_64& rng, std::uint64_t worker_seed, Evaluation& best_ev) {
     std::vector<int> best;
     double best_score = std::numeric_limits<double>::infinity();
     for (int i = 0; i < std::max(1, o_.start_candidates) && !stop(); ++i) {
@@ -179,10 +236,11 @@ class Search {
       so.seed = rng();
       so.kind = (i % 4 == 3) ? TreeKind::Random : TreeKind::SteepestEdge;
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
-      const Evaluation ev = evaluate(parent);
+      // Taken only when strictly better: a score equal to the best needs no exact count.
+      Evaluation ev = evaluate(parent, std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
       consider(parent, ev, worker_seed);
-      if (ev.score < best_score) best_score = ev.score, best = parent;
-      if (ev.certified_free) break;
+      if (ev.score < best_score) best_score = ev.score, best = parent, best_ev = std::move(ev);
+      if (best_ev.certified_free) break;
     }
     return best;
   }
@@ -191,7 +249,7 @@ class Search {
   void consider(const std::vector<int>& parent, const Evaluation& ev, std::uint64_t seed) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (found_) return;
-    if (o_.max_pieces > 1) remember(parent, ev.score);
+    if (o_.max_pieces > 1 && !ev.truncated) remember(parent, ev.score);
     if (ev.score < best_score_) {
       best_score_ = ev.score;
       best_parent_ = parent;
@@ -217,10 +275,10 @@ class Search {
     std::mt19937_64 rng(seed);
     while (!stop()) {
       ++restarts_;
-      std::vector<int> start = start_tree(rng, seed);
+      Evaluation cur;
+      std::vector<int> start = start_tree(rng, seed, cur);
       if (start.empty() || stop()) return;
       CreaseForest forest(topo_, start);
-      Evaluation cur = evaluate(forest.parent());
       int stall = 0;
       double best_here = cur.score;
       while (!stop() && !cur.certified_free && stall < o_.stall_moves) {
@@ -238,7 +296,8 @@ class Search {
           ++stall;
           continue;
         }
-        Evaluation ev = evaluate(next.parent());
+        // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
+        Evaluation ev = evaluate(next.parent(), cur.score, &cur);
         consider(next.parent(), ev, seed);
         if (ev.score <= cur.score) {
           forest = std::move(next);
@@ -577,6 +636,8 @@ class Search {
   }
 
   const TriangleMesh& mesh_;
+  // Incremental screening (screening_groups): the faces round each mesh vertex.
+  std::vector<std::vector<int>> vertex_faces_ = faces_around_vertices(mesh_);
   MeshTopology topo_;
   SlitCounter slits_;
   const UnfoldOptions& o_;
