@@ -34,8 +34,11 @@ struct SimulateOptions {
   double time_step_s = 1.0 / 240.0;
   int substeps = 2;                 // Bullet steps per simulation step (closer tracking)
   // Largest motor impulse per Bullet step, in units of (inertia of the hinge's subtree about
-  // its axis) x (the fastest reference speed).
-  double motor_strength = 10;
+  // its axis) x (the fastest reference speed). The inertia is measured in the flat pose and the
+  // other hinges' motion loads each motor too: at 10, hinges of some certified 128-face nets
+  // fell 15-170 degrees behind their reference (bunny-128, uniform, 150 and 600 steps); 20
+  // already held them, 40 leaves room.
+  double motor_strength = 40;
   // The motors reach the targets after this fraction of the steps; the rest lets them settle.
   double fold_fraction = 0.75;
   // All hinges share one clock tau(t); with smooth_start_stop tau eases in and out (zero speed
