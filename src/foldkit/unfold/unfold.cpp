@@ -354,7 +354,8 @@ class Search {
         next.swap(m.open, m.close);
         if (!seen.insert(hash_creases(next.creases())).second) continue;
         ++tries;
-        if (!evaluate(next.parent()).certified_free) continue;
+        // Only "certified free or not" matters: counting stops at the first overlap or collision.
+        if (!evaluate(next.parent(), 0).certified_free) continue;
         forest = std::move(next);
         return true;
       }
