@@ -381,6 +381,27 @@ class Search {
     best_parent_ = best;
   }
 
+  std::vector<int> crease_edges(const CreaseForest& forest) const {
+    std::vector<int> creases;
+    for (int e = 0; e < topo_.num_edges(); ++e)
+      if (forest.is_crease(e)) creases.push_back(e);
+    return creases;
+  }
+  // A random swap of one of `creases` in `forest`; false when it made none, or (while slits are
+  // widened) it left more than `narrow` narrow slits.
+  bool swap_keeping_slits(CreaseForest& forest, const std::vector<int>& creases, int narrow,
+                          std::mt19937_64& rng) const {
+    std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
+    if (!forest.swap_random(creases[pick(rng)], rng)) return false;
+    return o_.slit_seconds <= 0 || slits_.count_narrow(forest.creases()) <= narrow;
+  }
+  // A re-cut net is kept only when it is still overlap-free and certified free on the path.
+  bool still_certified(const Net& net) const {
+    if (!flat_overlaps(net).empty()) return false;
+    CertifyOptions co = o_.certify;
+    return certify_path(net, o_.path, co).verdict.status == PathVerdict::Status::Free;
+  }
+
   bool fitting() const { return o_.print.scale > 0 && o_.print.box_width_mm > 1 && o_.print.box_height_mm > 1; }
 
   std::vector<Vec2> flat_points(const Net& net, const std::vector<int>& faces) const {
@@ -473,23 +494,15 @@ class Search {
       // Mostly a crease on the tree path between the two faces that stick out furthest (the
       // swap re-routes what lies between them), sometimes any crease.
       creases = forest.path_edges(far_a, far_b);
-      if (creases.empty() || rng() % 4 == 0) {
-        creases.clear();
-        for (int e = 0; e < topo_.num_edges(); ++e)
-          if (forest.is_crease(e)) creases.push_back(e);
-      }
+      if (creases.empty() || rng() % 4 == 0) creases = crease_edges(forest);
       if (creases.empty()) return;
-      std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
       CreaseForest next = forest;
-      if (!next.swap_random(creases[pick(rng)], rng)) continue;
-      if (o_.slit_seconds > 0 && slits_.count_narrow(next.creases()) > narrow) continue;
+      if (!swap_keeping_slits(next, creases, narrow, rng)) continue;
       const Net net = build_net(mesh_, topo_, next.parent());
       const PageFit fit = page_fit(net);
       if (!fit.better_than(best)) continue;
       ++evaluations_;
-      if (!flat_overlaps(net).empty()) continue;
-      CertifyOptions co = o_.certify;
-      if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
+      if (!still_certified(net)) continue;
       forest = std::move(next);
       best = fit;
       best_parent_ = forest.parent();
@@ -534,14 +547,10 @@ class Search {
     std::vector<int> creases;
     int since_improvement = 0;
     while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) && since_improvement++ < o_.polish_attempts) {
-      creases.clear();
-      for (int e = 0; e < topo_.num_edges(); ++e)
-        if (forest.is_crease(e)) creases.push_back(e);
+      creases = crease_edges(forest);
       if (creases.empty()) return;
-      std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
       CreaseForest next = forest;
-      if (!next.swap_random(creases[pick(rng)], rng)) continue;
-      if (o_.slit_seconds > 0 && slits_.count_narrow(next.creases()) > narrow) continue;
+      if (!swap_keeping_slits(next, creases, narrow, rng)) continue;
       const Net net = build_net(mesh_, topo_, next.parent());
       const double ratio = net_quality(net, topo_).hull_area_ratio;
       if (ratio <= best_ratio) continue;
@@ -549,9 +558,7 @@ class Search {
         const PageFit f = page_fit(net);
         if (f.pieces > fit.pieces || (fit.overshoot <= 1 && f.overshoot > 1)) continue;
       }
-      if (!flat_overlaps(net).empty()) continue;
-      CertifyOptions co = o_.certify;
-      if (certify_path(net, o_.path, co).verdict.status != PathVerdict::Status::Free) continue;
+      if (!still_certified(net)) continue;
       forest = std::move(next);
       since_improvement = 0;
       best_ratio = ratio;
