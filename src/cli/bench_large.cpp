@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "bench_stats.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
@@ -119,15 +120,6 @@ RunMeasure run_here(const TriangleMesh& mesh, const BenchLargeArgs& a, std::uint
   m.cpu_s = seconds_of(after.ru_utime) + seconds_of(after.ru_stime) - seconds_of(before.ru_utime) -
             seconds_of(before.ru_stime);
   return m;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(idx);
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (idx - lo) * (v[hi] - v[lo]);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "bench_large.hpp"
 #include "command_registry.hpp"
 #include "foldkit/fold/certify_path.hpp"
+#include "bench_stats.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
@@ -74,15 +75,6 @@ std::vector<BenchModel> unfold_models(const std::string& dir, const std::string&
     for (int f : {150, 200, 250})
       add_file(std::string(organ) + "@" + std::to_string(f), std::string("organs/") + organ + ".obj", f);
   return out;
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t lo = static_cast<size_t>(idx);
-  const size_t hi = std::min(v.size() - 1, lo + 1);
-  return v[lo] + (idx - lo) * (v[hi] - v[lo]);
 }
 
 double thread_cpu_seconds() {
