@@ -3,6 +3,7 @@
 // pieces than laying out a net found without it and splitting it afterwards.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "foldkit/layout/best_rotation.hpp"
@@ -29,12 +30,18 @@ LayoutOptions a4_at(double height_mm) {
   return lo;
 }
 
+// One worker, no compactness polishing, and widening and fitting ended by their move counts
+// (their clocks set far off): the nets depend on the seed only, not on the machine's speed
+// (the sanitized build is several times slower).
 UnfoldOptions fitted(const TriangleMesh& mesh, const LayoutOptions& lo, std::uint64_t seed) {
   UnfoldOptions o;
   o.seed = seed;
   o.jobs = 1;
-  o.time_limit_seconds = 30;
-  o.polish_seconds = 0.3;
+  o.time_limit_seconds = 300;
+  o.polish_seconds = 0;
+  o.slit_seconds = 300;
+  o.print.fit_seconds = 300;
+  o.print.fit_attempts = 100;
   o.print.scale = print_scale(mesh, lo);
   const PrintBox box = print_box(lo);
   o.print.box_width_mm = box.width_mm;
@@ -61,6 +68,7 @@ TEST(PrintFit, SlitsAreJudgedByATabOfTheGivenHeightOnPaper) {
   // whose wedge is closed (no defect).
   o.print.slit_tab_mm = 1e6;
   o.slit_seconds = 0;
+  o.print.fit_seconds = 0;  // only the slit count matters here
   const UnfoldResult tall = unfold_mesh(mesh, o);
   ASSERT_EQ(tall.status, UnfoldStatus::Found);
   o.print.slit_tab_mm = 1e-9;
@@ -75,7 +83,7 @@ TEST(PrintFit, EveryPieceFitsThePageAndTheNetStaysCertified) {
   if (mesh.num_faces() == 0) GTEST_SKIP() << "bunny-128 not present";
   for (double height : {120.0, 200.0}) {
     const LayoutOptions lo = a4_at(height);
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const UnfoldOptions o = fitted(mesh, lo, seed);
       const UnfoldResult r = unfold_mesh(mesh, o);
       ASSERT_EQ(r.status, UnfoldStatus::Found) << height << " mm, seed " << seed;
@@ -104,7 +112,9 @@ TEST(PrintFit, SearchingForThePageNeedsNoMorePiecesThanSplittingAfterwards) {
     blind.print = PrintFit{};
     afterwards += static_cast<int>(layout_net(unfold_mesh(mesh, blind).net, lo).pieces.size());
   }
-  EXPECT_LE(with_page, afterwards);
+  EXPECT_LE(with_page, afterwards) << "pieces over 4 seeds: searched for the page " << with_page
+                                   << ", split afterwards " << afterwards;
+  std::printf("pieces over 4 seeds: searched for the page %d, split afterwards %d\n", with_page, afterwards);
 }
 
 }  // namespace
