@@ -75,8 +75,9 @@ TEST(KitOutput, PdfPlotterJobsSvgsAndDeterminism) {
   int expected_pages = 2;
   for (const auto& m : report["models"]) expected_pages += m["pages"].get<int>() + 1;
   EXPECT_EQ(report["kit_pdf_pages"].get<int>(), expected_pages);
-  if (std::system("command -v pdfinfo > /dev/null 2>&1") == 0)
+  if (std::system("command -v pdfinfo > /dev/null 2>&1") == 0) {  // braces: EXPECT_EQ hides an if-else
     EXPECT_EQ(pdf_pages(out / "kit.pdf"), expected_pages);
+  }
   EXPECT_FALSE(fs::exists(out / ".kit-sheets"));  // temporary sheet images are removed
 
   for (const auto& m : report["models"]) {
