@@ -421,21 +421,15 @@ class Search {
   // The largest scale at which every piece of `net` fits the box.
   double one_piece_scale(const Net& net) const {
     double s = std::numeric_limits<double>::infinity();
-    for (const std::vector<int>& faces : faces_by_root(net.parent))
+    for (const std::vector<int>& faces : faces_by_piece(net))
       s = std::min(s, max_scale_rotation(flat_points(net, faces), box_w(), box_h(), o_.print.rotation_step_deg).scale);
     return s;
   }
-  std::vector<std::vector<int>> faces_by_root(const std::vector<int>& parent) const {
-    const int n = static_cast<int>(parent.size());
-    std::vector<int> root(n, -1), index(n, -1);
-    std::vector<std::vector<int>> pieces;
-    for (int f = 0; f < n; ++f) {
-      int g = f, steps = 0;
-      while (parent[g] >= 0 && steps++ <= n) g = parent[g];
-      root[f] = g;
-      if (parent[f] < 0) index[f] = static_cast<int>(pieces.size()), pieces.emplace_back();
-    }
-    for (int f = 0; f < n; ++f) pieces[index[root[f]]].push_back(f);
+  // The faces of each piece, in the order of net.roots().
+  static std::vector<std::vector<int>> faces_by_piece(const Net& net) {
+    std::vector<std::vector<int>> pieces(net.roots().size());
+    const std::vector<int> piece = net.piece_of_face();
+    for (int f = 0; f < net.num_faces(); ++f) pieces[piece[f]].push_back(f);
     return pieces;
   }
   PageFit page_fit(const Net& net) const {
@@ -455,13 +449,13 @@ class Search {
   std::pair<int, int> farthest_faces(const Net& net) const {
     std::pair<int, int> ends{0, 0};
     double worst = -1;
-    for (const std::vector<int>& faces : faces_by_root(net.parent)) {
-      const RotationFit rf =
-          max_scale_rotation(flat_points(net, faces), box_w(), box_h(), o_.print.rotation_step_deg);
+    for (const std::vector<int>& faces : faces_by_piece(net)) {
+      const std::vector<Vec2> pts = flat_points(net, faces);
+      const RotationFit rf = max_scale_rotation(pts, box_w(), box_h(), o_.print.rotation_step_deg);
       if (!(rf.scale > 0) || 1 / rf.scale <= worst) continue;
       worst = 1 / rf.scale;
       const double a = rf.angle_deg * M_PI / 180, c = std::cos(a), sn = std::sin(a);
-      const RotationFit box = rotated_box(flat_points(net, faces), rf.angle_deg);
+      const RotationFit box = rotated_box(pts, rf.angle_deg);
       const bool along_x = box.width / box_w() >= box.height / box_h();
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (int f : faces)
@@ -483,10 +477,11 @@ class Search {
                                 deadline_);
     std::mt19937_64 rng(best_seed_ ^ 0xd1b54a32d192ed03ULL);
     CreaseForest forest(topo_, best_parent_);
-    PageFit best = page_fit(build_net(mesh_, topo_, best_parent_));
+    const Net found = build_net(mesh_, topo_, best_parent_);
+    PageFit best = page_fit(found);
     if (best.overshoot <= 1) return;
     const int narrow = slits_.count_narrow(forest.creases());
-    auto [far_a, far_b] = farthest_faces(build_net(mesh_, topo_, best_parent_));
+    auto [far_a, far_b] = farthest_faces(found);
     std::vector<int> creases;
     int since_improvement = 0;
     while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) &&
