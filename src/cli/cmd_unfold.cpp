@@ -6,7 +6,7 @@
 
 #include "command_registry.hpp"
 #include "file_kind.hpp"
-#include "foldkit/layout/print_box.hpp"
+#include "foldkit/unfold/print_fit_for.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/unfold/unfold.hpp"
 #include "model_input.hpp"
@@ -98,11 +98,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     LayoutOptions lo;  // the layout's own margins, title band and tabs: its print box is ours
     if (a->size.given()) {
       apply_print_size(a->size, lo);
-      const PrintBox box = print_box(lo);
-      o.print.scale = print_scale(mesh, lo);
-      o.print.box_width_mm = box.width_mm;
-      o.print.box_height_mm = box.height_mm;
-      o.print.rotation_step_deg = lo.rotation_step_deg;
+      o.print = print_fit_for(mesh, lo);
     }
     UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
     if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");

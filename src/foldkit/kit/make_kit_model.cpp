@@ -13,7 +13,6 @@
 #include "foldkit/kit/write_plotter_jobs.hpp"
 #include "foldkit/layout/layout_net.hpp"
 #include "foldkit/layout/layout_to_json.hpp"
-#include "foldkit/layout/print_box.hpp"
 #include "foldkit/learn/genetic_unfolder.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/mesh_topology.hpp"
@@ -22,6 +21,7 @@
 #include "foldkit/net/flat_overlap.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/render/render_layout.hpp"
+#include "foldkit/unfold/print_fit_for.hpp"
 #include "foldkit/unfold/unfold.hpp"
 
 namespace foldkit {
@@ -106,12 +106,7 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
       uo.max_pieces = options.max_pieces;
       // Nets whose pieces fit the kit's paper at the model's height (the layout below uses the
       // same box); fitting too ends by its move counts, not the clock.
-      const LayoutOptions page = kit_layout_options(options, model);
-      uo.print.scale = print_scale(simplified.mesh, page);
-      const PrintBox box = print_box(page);
-      uo.print.box_width_mm = box.width_mm;
-      uo.print.box_height_mm = box.height_mm;
-      uo.print.rotation_step_deg = page.rotation_step_deg;
+      uo.print = print_fit_for(simplified.mesh, kit_layout_options(options, model));
       uo.print.fit_seconds = uo.slit_seconds;
       const ProgressCallback search_progress = [&](const ProgressEvent& e) {
         step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
