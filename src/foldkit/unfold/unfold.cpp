@@ -154,17 +154,19 @@ class Search {
     Evaluation ev;
     ev.parent = parent;
     const Net net = build_net(mesh_, topo_, parent);
-    // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken.
-    constexpr int kMaxFlat = 200;
+    // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken. Counted
+    // in full otherwise: a cap (it was 200) makes every start tree of a 2,000-face mesh, with
+    // more overlaps than that, score the same, and the search a random walk.
     const double flat_room = std::floor((bound - 500) / 1000);
+    const bool flat_capped = flat_room < 1e8;
     FlatOverlapOptions fo;
-    fo.max_pairs = flat_room + 1 < kMaxFlat ? std::max(1, static_cast<int>(flat_room) + 1) : kMaxFlat;
+    fo.max_pairs = flat_capped ? std::max(1, static_cast<int>(flat_room) + 1) : std::numeric_limits<int>::max();
     const auto overlaps = flat_overlaps(net, fo);
     if (!overlaps.empty()) {
       ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
       ev.conflicts = overlaps;
       ev.colliding_pairs = static_cast<int>(overlaps.size());
-      ev.truncated = fo.max_pairs < kMaxFlat && static_cast<int>(overlaps.size()) >= fo.max_pairs;
+      ev.truncated = flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs;
       return ev;
     }
     CertifyOptions co = o_.certify;
