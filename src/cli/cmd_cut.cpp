@@ -14,7 +14,6 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 
@@ -23,12 +22,13 @@
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/plotter/decode_gpgl.hpp"
-#include "foldkit/plotter/encode_gpgl.hpp"
-#include "foldkit/plotter/encode_hpgl.hpp"
+#include "foldkit/plotter/device_spec.hpp"
+#include "foldkit/plotter/encode_page.hpp"
 #include "foldkit/plotter/file_transport.hpp"
 #include "foldkit/plotter/mock_transport.hpp"
 #include "foldkit/plotter/render_cut_preview.hpp"
 #include "foldkit/plotter/resume_job.hpp"
+#include "foldkit/plotter/resume_state.hpp"
 #include "foldkit/plotter/send_job.hpp"
 #include "foldkit/plotter/usb_transport.hpp"
 
@@ -51,17 +51,6 @@ struct CutArgs {
   int baud = 9600, mat = -1;
 };
 
-// Where the job goes, from --device.
-struct Device {
-  enum Kind { Usb, Mock, JobFile, Node } kind = Usb;  // JobFile: a plain file; Node: /dev/...
-  std::string usb_model = "auto";
-  std::string path;
-  bool tty = false;
-  MockTransportOptions mock;
-  std::string mock_record;  // mock: write the bytes it received here
-  std::string text;         // as given, for messages
-};
-
 std::vector<std::string> template_candidates() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
@@ -73,69 +62,6 @@ std::string fixed(double v, int digits = 1) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
-}
-
-std::size_t to_count(const std::string& v, const std::string& what) {
-  std::size_t used = 0;
-  unsigned long n = 0;
-  try {
-    n = std::stoul(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != v.size()) throw UsageError(what + " needs a whole number, not \"" + v + "\"");
-  return n;
-}
-
-// mock[:key=value,...]: vanish-after=BYTES, status=SEQ (status answers, e.g. 332: paused twice,
-// then no media), no-media, busy=N, delay-ms=N, record=PATH.
-Device parse_mock(const std::string& spec) {
-  Device d;
-  d.kind = Device::Mock;
-  if (spec == "mock") return d;
-  std::stringstream items(spec.substr(5));
-  std::string item;
-  while (std::getline(items, item, ',')) {
-    const auto eq = item.find('=');
-    const std::string key = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
-    if (key == "vanish-after") d.mock.vanish_after_bytes = to_count(value, "mock:vanish-after=");
-    else if (key == "status" && value.find_first_not_of("01234") == std::string::npos) d.mock.device.status_script = value;
-    else if (key == "no-media" && value.empty()) d.mock.device.idle_status = '2';
-    else if (key == "busy") d.mock.device.busy_polls = static_cast<int>(to_count(value, "mock:busy="));
-    else if (key == "delay-ms") d.mock.write_delay = std::chrono::milliseconds(to_count(value, "mock:delay-ms="));
-    else if (key == "record" && !value.empty()) d.mock_record = value;
-    else
-      throw UsageError("--device mock: unknown option \"" + item +
-                       "\" (vanish-after=BYTES, status=DIGITS, no-media, busy=N, delay-ms=N, record=PATH)");
-  }
-  return d;
-}
-
-Device parse_device(const std::string& spec) {
-  Device d;
-  if (spec == "usb" || spec.rfind("usb:", 0) == 0) {
-    d.kind = Device::Usb;
-    if (spec.size() > 4) {
-      d.usb_model = spec.substr(4);
-      if (!find_silhouette_model(d.usb_model))
-        throw UsageError("--device " + spec + ": unknown model \"" + d.usb_model + "\" (see foldkit plotters --models)");
-    }
-  } else if (spec == "mock" || spec.rfind("mock:", 0) == 0) {
-    d = parse_mock(spec);
-  } else if ((spec.rfind("file:", 0) == 0 || spec.rfind("tty:", 0) == 0) && spec.find(':') + 1 < spec.size()) {
-    d.tty = spec[0] == 't';
-    d.path = spec.substr(spec.find(':') + 1);
-    std::error_code ec;
-    const auto st = fs::status(d.path, ec);
-    const bool node = !ec && fs::exists(st) && !fs::is_regular_file(st);
-    if (d.tty && !node) throw UsageError("--device " + spec + ": no such device (is the cutter plugged in?)");
-    d.kind = node ? Device::Node : Device::JobFile;
-  } else {
-    throw UsageError("--device must be usb, usb:MODEL, mock[:OPTIONS], file:PATH or tty:PATH, not \"" + spec +
-                     "\" (see foldkit plotters)");
-  }
-  d.text = spec;
-  return d;
 }
 
 std::vector<int> pages_to_cut(const std::string& page, std::size_t count) {
@@ -163,71 +89,336 @@ std::string page_output_path(const std::string& out, int page, bool several) {
   return (p.parent_path() / (p.stem().string() + "-p" + std::to_string(page + 1) + p.extension().string())).string();
 }
 
-std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 1469598103934665603ull) {
-  for (const unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  return h;
-}
-std::string hex(std::uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
+void check_cut_args(const CutArgs& a) {
+  if (a.layout.empty()) throw UsageError("cut: a LAYOUT file is required (or --list-materials)");
+  if (a.dry_run && !a.output.empty()) throw UsageError("cut: --dry-run and -o exclude each other");
+  if (a.overcut_mm < 0 || a.overcut_mm > 5) throw UsageError("--overcut must be 0..5 mm");
+  if (a.wait_media_s < 0 || a.pause_timeout_s < 0) throw UsageError("--wait-media and --pause-timeout must be >= 0");
+  if (!(a.busy_timeout_s > 0)) throw UsageError("--busy-timeout must be more than 0 seconds");
 }
 
-// Where an interrupted run got to, kept in a small JSON file beside the layout (written
-// atomically after every chunk) so `--resume` sends nothing twice.
-struct ResumeState {
-  std::string layout_hash, jobs_hash;
-  std::vector<int> pages_done;
-  int page = -1;              // page being sent (0-based), -1: none started
-  std::size_t delivered = 0;  // bytes of that page's job the plotter received whole
+// Before --device named where the job goes it named the model (and --transport the way);
+// old command lines keep working.
+void translate_old_device_options(CutArgs& a) {
+  if (a.transport.empty() && a.device != "hpgl" && a.device != "auto" && !find_silhouette_model(a.device)) return;
+  if (a.device == "hpgl") {
+    if (a.protocol.empty()) a.protocol = "hpgl";
+  } else if (a.device != "auto" && a.device != "usb") {
+    if (a.model.empty()) a.model = a.device;
+  }
+  std::string way = a.transport.empty() ? "usb" : a.transport;
+  if (way == "usb" && a.output.empty() && !a.model.empty() && find_silhouette_model(a.model)) way = "usb:" + a.model;
+  a.device = way;
+}
+
+// Where the job goes, in which protocol, for which machine.
+struct Destination {
+  DeviceSpec dev;
+  bool to_file = false;   // a job file (-o or --device file:PATH)
+  bool sending = false;   // to a device, not a dry run
+  bool hpgl = false;
+  const SilhouetteModel* model = nullptr;  // GPGL; set once known (USB: what is connected)
 };
 
-std::string resume_json(const ResumeState& s, const std::string& layout, const std::string& reached) {
-  nlohmann::json j;
-  j["format"] = "foldkit-cut-resume";
-  j["version"] = 1;
-  j["layout"] = fs::absolute(layout).string();
-  j["layout_hash"] = s.layout_hash;
-  j["jobs_hash"] = s.jobs_hash;
-  j["pages_done"] = nlohmann::json::array();
-  for (int p : s.pages_done) j["pages_done"].push_back(p + 1);
-  j["page"] = s.page + 1;
-  j["delivered_bytes"] = s.delivered;
-  j["reached"] = reached;
-  return j.dump(2) + "\n";
+Destination choose_destination(CutArgs& a) {
+  if (!a.output.empty() && a.device != "usb") throw UsageError("cut: -o and --device exclude each other (-o X is --device file:X)");
+  const bool writing_file = !a.output.empty();
+  Destination d;
+  d.dev = parse_device_spec(writing_file ? "file:" + a.output : a.device);
+  DeviceSpec& dev = d.dev;
+  if (writing_file) dev.kind = DeviceSpec::JobFile;
+  if (dev.kind == DeviceSpec::JobFile && !writing_file) a.output = dev.path;
+  d.to_file = dev.kind == DeviceSpec::JobFile;
+  d.sending = !d.to_file && !a.dry_run;
+  if (!a.preview.empty() && (dev.kind != DeviceSpec::Mock || a.dry_run))
+    throw UsageError("--preview shows what the mock plotter cut: use it with --device mock");
+  if (a.resume && !d.sending) throw UsageError("--resume continues sending to a device; it does nothing with files or --dry-run");
+
+  // Protocol: --protocol, else the job file's extension, else GPGL.
+  d.hpgl = a.protocol == "hpgl";
+  if (a.protocol.empty() && d.to_file) {
+    const std::string ext = fs::path(dev.path).extension().string();
+    d.hpgl = ext == ".hpgl" || ext == ".plt" || ext == ".hpg";
+  }
+  if (d.hpgl && dev.kind == DeviceSpec::Usb)
+    throw UsageError("HPGL cutters are not driven over libusb: use --device tty:/dev/ttyUSB0 or file:/dev/usb/lp0");
+  if (d.hpgl && dev.kind == DeviceSpec::Mock) throw UsageError("the mock plotter is a Silhouette: it speaks GPGL only");
+  if (!a.model.empty()) {
+    d.model = find_silhouette_model(a.model);
+    if (!d.model) throw UsageError("--model " + a.model + " is not known (see foldkit plotters --models)");
+    if (d.hpgl) throw UsageError("--model names a Silhouette (GPGL) machine; it does not go with HPGL");
+    if (dev.kind == DeviceSpec::Usb && dev.usb_model != "auto" && dev.usb_model != a.model)
+      throw UsageError("--device " + dev.text + " and --model " + a.model + " disagree");
+  }
+  if (dev.kind == DeviceSpec::Usb && dev.usb_model != "auto") d.model = find_silhouette_model(dev.usb_model);
+  return d;
 }
 
-ResumeState read_resume(const std::string& path) {
-  if (!fs::exists(path))
-    throw UsageError("--resume: there is no resume file " + path + " (nothing was interrupted, or it was cut already)");
-  ResumeState s;
-  try {
-    const auto j = nlohmann::json::parse(read_file(path, 1 << 20));
-    if (j.at("format") != "foldkit-cut-resume" || j.at("version") != 1) throw InputError(path, "not a foldkit resume file");
-    s.layout_hash = j.at("layout_hash").get<std::string>();
-    s.jobs_hash = j.at("jobs_hash").get<std::string>();
-    for (const auto& p : j.at("pages_done")) s.pages_done.push_back(p.get<int>() - 1);
-    s.page = j.at("page").get<int>() - 1;
-    s.delivered = j.at("delivered_bytes").get<std::size_t>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("broken resume file: ") + e.what());
+// The material preset, with the tools mounted today in place of the material's (Studio sends
+// `TF` only for an AutoBlade).
+Material cut_material(const std::string& templates, const CutArgs& a) {
+  Material material = load_material(templates, a.material);
+  for (const auto& [holder, name] : {std::pair{0, a.tool1}, std::pair{1, a.tool2}}) {
+    if (name.empty()) continue;
+    const auto tool = holder_tool_from_string(name);
+    if (!tool)
+      throw UsageError("--tool" + std::to_string(holder + 1) + " must be autoblade, ratchet, scoring-tool or pen, not \"" +
+                       name + "\"");
+    material.holder_tools[static_cast<std::size_t>(holder)] = *tool;
   }
-  return s;
+  return material;
 }
 
-// "page 2, inside path 7 (cut, #3 in cut order)" for a resume point in `job`.
-std::string reached_text(const EncodedJob& job, std::size_t delivered) {
-  std::string s = "page " + std::to_string(job.page_number + 1) + ", ";
-  if (delivered <= job.setup_end) return s + "before the first path";
-  if (delivered >= job.end_begin) return s + "after the last path";
-  for (const PathSpan& p : job.spans) {
-    if (p.end <= delivered) continue;
-    return s + (delivered > p.begin ? "inside" : "before") + " path " + std::to_string(p.source_path) + " (" +
-           to_string(p.op) + ", #" + std::to_string(p.planned_index + 1) + " of " + std::to_string(job.spans.size()) +
-           " in cut order)";
+struct Connection {
+  std::unique_ptr<Transport> transport;
+  MockTransport* mock = nullptr;
+};
+
+// Opens the device. A connected USB plotter says which model it is (d.model).
+Connection connect(Destination& d, const CutArgs& a) {
+  Connection c;
+  if (!d.sending) return c;
+  if (d.dev.kind == DeviceSpec::Usb) {
+    UsbOptions uo;
+    uo.model = d.model ? d.model->key : "auto";
+    auto usb = std::make_unique<UsbTransport>(uo);
+    d.model = &usb->model();
+    c.transport = std::move(usb);
+  } else if (d.dev.kind == DeviceSpec::Node) {
+    c.transport = std::make_unique<FileTransport>(d.dev.path, FileTransportOptions{a.baud});
+  } else {
+    if (const SilhouetteModel* m = d.model ? d.model : find_silhouette_model("cameo3")) {
+      const FakeSilhouetteOptions profile = fake_options_for(*m);
+      d.dev.mock.device.tool_holders = profile.tool_holders;
+      d.dev.mock.device.speed_max = profile.speed_max;
+      d.dev.mock.device.force_max = profile.force_max;
+      d.dev.mock.device.autoblade_in_holder1 = profile.autoblade_in_holder1;
+    }
+    auto m = std::make_unique<MockTransport>(d.dev.mock);
+    c.mock = m.get();
+    c.transport = std::move(m);
   }
-  return s + "after the last path";
+  return c;
 }
+
+PageEncoding page_encoding(const CutArgs& a, const Destination& d) {
+  PageEncoding e;
+  e.protocol = d.hpgl ? Protocol::Hpgl : Protocol::Gpgl;
+  e.model = d.model;
+  e.cut.draw = a.draw;
+  e.cut.score = !a.no_score;
+  e.cut.flat_creases = !a.skip_flat;
+  e.plan.optimise_order = !a.no_optimise;
+  e.plan.overcut_mm = a.overcut_mm;
+  e.blade_offset_mm = a.blade_offset_mm;
+  e.gpgl.end = a.feed ? JobEnd::FeedPast : JobEnd::Home;
+  e.gpgl.mat = a.mat;
+  e.hpgl.units_per_mm = a.hpgl_units_per_mm;
+  e.hpgl.swap_xy = a.hpgl_swap_xy;
+  return e;
+}
+
+// "page 1: 12 cut, 30 score, 0 draw strokes; tool-up travel ... mm planned; ... bytes".
+void print_page_summary(const EncodedPage& page, int page_number) {
+  const PlannedJob& plan = page.plan;
+  int cuts = 0, scores = 0, draws = 0;
+  for (const auto& p : plan.paths) (p.op == PathOp::Cut ? cuts : p.op == PathOp::Score ? scores : draws)++;
+  std::cout << "page " << page_number + 1 << ": " << cuts << " cut, " << scores << " score, " << draws
+            << " draw strokes" << (plan.registration_marks ? ", registration marks" : "")
+            << "; tool-up travel " << fixed(plan.travel_before_mm) << " mm in layout order -> "
+            << fixed(plan.travel_after_mm) << " mm planned";
+  if (plan.travel_before_mm > 0) {
+    // Can grow: creases go first even when the layout order was shorter.
+    const double change = 100 * (plan.travel_after_mm / plan.travel_before_mm - 1);
+    std::cout << " (" << (change >= 0 ? "+" : "") << fixed(change, 0) << "%)";
+  }
+  std::cout << "; tool down " << fixed(plan.tool_down_mm) << " mm; " << page.job.bytes.size() << " bytes\n";
+}
+
+// The jobs of every page to cut, encoded before anything is sent so that a bad page stops the
+// run up front; and whether each page has registration marks.
+struct EncodedPages {
+  std::vector<EncodedJob> jobs;
+  std::vector<bool> marks;
+};
+EncodedPages encode_pages(const LayoutDocument& layout, const std::vector<int>& pages, const Material& material,
+                          const PageEncoding& encoding) {
+  EncodedPages out;
+  double before = 0, after = 0;
+  for (int page : pages) {
+    EncodedPage encoded = encode_page(layout, page, material, encoding);
+    out.marks.push_back(encoded.plan.registration_marks);
+    before += encoded.plan.travel_before_mm;
+    after += encoded.plan.travel_after_mm;
+    print_page_summary(encoded, page);
+    out.jobs.push_back(std::move(encoded.job));
+  }
+  if (pages.size() > 1)
+    std::cout << "total tool-up travel " << fixed(before) << " mm -> " << fixed(after) << " mm\n";
+  return out;
+}
+
+// Sends the encoded jobs page by page, keeping the resume file up to date, and resumes an
+// interrupted run (--resume).
+class CutSender {
+ public:
+  CutSender(const CutArgs& a, const Destination& d, Connection& c, const LayoutDocument& layout,
+            const std::string& layout_text, const EncodedPages& pages, const PageEncoding& encoding,
+            CommandContext& ctx)
+      : a_(a), d_(d), c_(c), layout_(layout), pages_(pages), encoding_(encoding), ctx_(ctx),
+        // The mock keeps progress only when asked to (--resume-file): it is a rehearsal.
+        keep_progress_(d.dev.kind != DeviceSpec::Mock || !a.resume_file.empty()),
+        resume_path_(a.resume_file.empty() ? a.layout + ".cut-resume.json" : a.resume_file) {
+    start_state(layout_text);
+    so_.media_timeout = std::chrono::milliseconds(static_cast<long>(a.wait_media_s * 1000));
+    so_.pause_timeout = std::chrono::milliseconds(static_cast<long>(a.pause_timeout_s * 1000));
+    so_.ready_timeout = std::chrono::milliseconds(static_cast<long>(a.busy_timeout_s * 1000));
+  }
+
+  void send_all() {
+    const std::vector<EncodedJob>& jobs = pages_.jobs;
+    const bool ask = !a_.yes && d_.dev.kind != DeviceSpec::Mock && isatty(STDIN_FILENO);
+    bool first_sent = true;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const int page = jobs[i].page_number;
+      if (std::find(state_.pages_done.begin(), state_.pages_done.end(), page) != state_.pages_done.end()) {
+        std::cout << "page " << page + 1 << ": cut before the interruption, skipped\n";
+        continue;
+      }
+      if (ctx_.cancel && ctx_.cancel->cancelled()) {
+        ctx_.exit_code = kInterrupted;
+        record_mock();
+        return;
+      }
+      if (!first_sent && ask) {
+        std::cout << "Load the sheet for page " << page + 1 << " and press Enter..." << std::flush;
+        std::string line;
+        std::getline(std::cin, line);
+      }
+      first_sent = false;
+      if (!send_page(i)) return;
+      if (i + 1 < jobs.size()) {
+        state_.page = jobs[i + 1].page_number;
+        save_state(jobs[i + 1]);
+      }
+    }
+    record_mock();
+    std::error_code ec;
+    if (keep_progress_ && fs::remove(resume_path_, ec) && a_.resume)
+      std::cout << "all pages cut; removed " << resume_path_ << "\n";
+  }
+
+ private:
+  // The resume file ties progress to these exact bytes: other options, another layout -> refused.
+  void start_state(const std::string& layout_text) {
+    if (a_.resume && !keep_progress_)
+      throw UsageError("--resume with --device mock needs the --resume-file of the interrupted run");
+    state_.layout_hash = layout_fingerprint(layout_text);
+    state_.jobs_hash = jobs_fingerprint(pages_.jobs);
+    if (a_.resume) {
+      if (!fs::exists(resume_path_))
+        throw UsageError("--resume: there is no resume file " + resume_path_ +
+                         " (nothing was interrupted, or it was cut already)");
+      const ResumeState saved = read_resume_state(resume_path_);
+      if (saved.layout_hash != state_.layout_hash)
+        throw UsageError("--resume: " + a_.layout + " changed since the interrupted run (" + resume_path_ + ")");
+      if (saved.jobs_hash != state_.jobs_hash)
+        throw UsageError("--resume: these options make different jobs than the interrupted run; give the same "
+                         "--page, --material, --model/--device, --protocol and planning options as then");
+      state_.pages_done = saved.pages_done;
+      state_.page = saved.page;
+      state_.delivered = saved.delivered;
+    } else if (keep_progress_ && fs::exists(resume_path_)) {
+      throw UsageError("an interrupted run left " + resume_path_ +
+                       ": add --resume to carry on from where it stopped, or delete the file to start over");
+    }
+  }
+
+  void save_state(const EncodedJob& job) {
+    if (keep_progress_)
+      write_file_atomic(resume_path_, resume_state_json(state_, a_.layout, resume_position_text(job, state_.delivered)));
+  }
+
+  // The mock's received bytes, for tests and --device mock:record=PATH (even after a failure).
+  void record_mock() {
+    if (c_.mock && !d_.dev.mock_record.empty()) write_file_atomic(d_.dev.mock_record, c_.mock->device().job_bytes());
+  }
+
+  // Sends job i; false when the send failed (the exit code is set, progress saved).
+  bool send_page(std::size_t i) {
+    const EncodedJob& job = pages_.jobs[i];
+    const int page = job.page_number;
+    // Carry on inside the page that was interrupted, else the whole page.
+    ResumedJob resumed = resume_job(job, a_.resume && page == state_.page ? state_.delivered : 0);
+    if (resumed.from > 0)
+      std::cout << "resuming " << resume_position_text(job, resumed.from) << ": " << resumed.from << " of "
+                << job.bytes.size() << " bytes reached the plotter before; they are not sent again\n";
+    state_.page = page;
+    state_.delivered = resumed.from;
+    so_.on_delivered = [&](std::size_t d) {
+      state_.delivered = resumed.original_offset(d);
+      save_state(job);
+    };
+    Transport& transport = *c_.transport;
+    const std::size_t mock_before = c_.mock ? c_.mock->device().job_bytes().size() : 0;
+    try {
+      const SendResult r = send_job(transport, resumed.job, so_, stderr_progress(ctx_), ctx_.cancel);
+      std::cout << "sent page " << page + 1 << " to " << transport.status().description << " (" << r.bytes_sent
+                << " bytes in " << r.chunks << " chunks"
+                << (r.device_model.empty() ? "" : ", plotter says \"" + r.device_model + "\"") << ")\n";
+    } catch (const SendError& e) {
+      if (e.delivered() > 0) state_.delivered = resumed.original_offset(e.delivered());
+      save_state(job);
+      record_mock();
+      std::cerr << "foldkit cut: " << e.what() << "\n";
+      std::cerr << "foldkit cut: reached " << resume_position_text(job, state_.delivered) << " (" << state_.delivered
+                << " of " << job.bytes.size() << " bytes delivered)";
+      if (keep_progress_)
+        std::cerr << "; progress saved in " << resume_path_ << ": run the same command with --resume to carry on";
+      std::cerr << "\n";
+      ctx_.exit_code = e.cancelled() || (ctx_.cancel && ctx_.cancel->requested()) ? kInterrupted : kBadInput;
+      return false;
+    }
+    state_.pages_done.push_back(page);
+    state_.delivered = 0;
+    if (c_.mock) report_mock_page(i, mock_before);
+    return true;
+  }
+
+  // What the fake plotter made of page i's bytes: its strokes per tool (and --preview).
+  void report_mock_page(std::size_t i, std::size_t mock_before) {
+    const int page = pages_.jobs[i].page_number;
+    const DecodedGpgl d = decode_gpgl(c_.mock->device().job_bytes().substr(mock_before));
+    std::cout << "mock plotter cut " << d.strokes.size() << " strokes" << (d.ended ? ", end of job seen" : "");
+    if (!c_.mock->device().rejected().empty())
+      std::cout << ", rejected " << c_.mock->device().rejected().size() << " malformed commands";
+    std::cout << "\n";
+    if (a_.preview.empty()) return;
+    const plotter::RegistrationMarks& marks = encoding_.gpgl.marks;
+    CutPreviewOptions pv;
+    const LayoutPage& lp = layout_.pages[static_cast<std::size_t>(page)];
+    pv.width_mm = lp.width_mm;
+    pv.height_mm = lp.height_mm;
+    if (pages_.marks[i] && marks.relative_to_marks) pv.origin_mm = {marks.left_mm, marks.top_mm};
+    pv.title = fs::path(a_.layout).filename().string() + " page " + std::to_string(page + 1) + ": what the mock " +
+               d_.model->name + " cut";
+    const std::string out = page_output_path(a_.preview, page, pages_.jobs.size() > 1);
+    write_cut_preview(out, d.strokes, pv);
+    std::cout << "wrote " << out << "\n";
+  }
+
+  const CutArgs& a_;
+  const Destination& d_;
+  Connection& c_;
+  const LayoutDocument& layout_;
+  const EncodedPages& pages_;
+  const PageEncoding& encoding_;
+  CommandContext& ctx_;
+  const bool keep_progress_;
+  const std::string resume_path_;
+  ResumeState state_;
+  SendOptions so_;
+};
 
 void run_cut(CutArgs a, CommandContext& ctx) {
   if (a.list_devices) {
@@ -242,144 +433,27 @@ void run_cut(CutArgs a, CommandContext& ctx) {
     }
     return;
   }
-  if (a.layout.empty()) throw UsageError("cut: a LAYOUT file is required (or --list-materials)");
-  if (a.dry_run && !a.output.empty()) throw UsageError("cut: --dry-run and -o exclude each other");
-  if (a.overcut_mm < 0 || a.overcut_mm > 5) throw UsageError("--overcut must be 0..5 mm");
-  if (a.wait_media_s < 0 || a.pause_timeout_s < 0) throw UsageError("--wait-media and --pause-timeout must be >= 0");
-  if (!(a.busy_timeout_s > 0)) throw UsageError("--busy-timeout must be more than 0 seconds");
-
-  // Before --device named where the job goes it named the model (and --transport the way);
-  // old command lines keep working.
-  if (!a.transport.empty() || a.device == "hpgl" || a.device == "auto" || find_silhouette_model(a.device)) {
-    if (a.device == "hpgl") {
-      if (a.protocol.empty()) a.protocol = "hpgl";
-    } else if (a.device != "auto" && a.device != "usb") {
-      if (a.model.empty()) a.model = a.device;
-    }
-    std::string way = a.transport.empty() ? "usb" : a.transport;
-    if (way == "usb" && a.output.empty() && !a.model.empty() && find_silhouette_model(a.model)) way = "usb:" + a.model;
-    a.device = way;
-  }
-  if (!a.output.empty() && a.device != "usb") throw UsageError("cut: -o and --device exclude each other (-o X is --device file:X)");
-  const bool writing_file = !a.output.empty();
-  Device dev = writing_file ? parse_device("file:" + a.output) : parse_device(a.device);
-  if (writing_file) dev.kind = Device::JobFile;
-  if (dev.kind == Device::JobFile && !writing_file) a.output = dev.path;
-  const bool to_file = dev.kind == Device::JobFile;
-  const bool sending = !to_file && !a.dry_run;
-  if (!a.preview.empty() && (dev.kind != Device::Mock || a.dry_run))
-    throw UsageError("--preview shows what the mock plotter cut: use it with --device mock");
-  if (a.resume && !sending) throw UsageError("--resume continues sending to a device; it does nothing with files or --dry-run");
-
-  // Protocol: --protocol, else the job file's extension, else GPGL.
-  bool hpgl = a.protocol == "hpgl";
-  if (a.protocol.empty() && to_file) {
-    const std::string ext = fs::path(dev.path).extension().string();
-    hpgl = ext == ".hpgl" || ext == ".plt" || ext == ".hpg";
-  }
-  if (hpgl && dev.kind == Device::Usb)
-    throw UsageError("HPGL cutters are not driven over libusb: use --device tty:/dev/ttyUSB0 or file:/dev/usb/lp0");
-  if (hpgl && dev.kind == Device::Mock) throw UsageError("the mock plotter is a Silhouette: it speaks GPGL only");
-  const SilhouetteModel* model = nullptr;
-  if (!a.model.empty()) {
-    model = find_silhouette_model(a.model);
-    if (!model) throw UsageError("--model " + a.model + " is not known (see foldkit plotters --models)");
-    if (hpgl) throw UsageError("--model names a Silhouette (GPGL) machine; it does not go with HPGL");
-    if (dev.kind == Device::Usb && dev.usb_model != "auto" && dev.usb_model != a.model)
-      throw UsageError("--device " + dev.text + " and --model " + a.model + " disagree");
-  }
-  if (dev.kind == Device::Usb && dev.usb_model != "auto") model = find_silhouette_model(dev.usb_model);
+  check_cut_args(a);
+  translate_old_device_options(a);
+  Destination dest = choose_destination(a);
 
   const std::string layout_text = read_file(a.layout);
   const LayoutDocument layout = parse_layout(layout_text, a.layout);
-  Material material = load_material(templates, a.material);
-  // The tools mounted today override the material's (Studio sends `TF` only for an AutoBlade).
-  for (const auto& [holder, name] : {std::pair{0, a.tool1}, std::pair{1, a.tool2}}) {
-    if (name.empty()) continue;
-    const auto tool = holder_tool_from_string(name);
-    if (!tool)
-      throw UsageError("--tool" + std::to_string(holder + 1) + " must be autoblade, ratchet, scoring-tool or pen, not \"" +
-                       name + "\"");
-    material.holder_tools[static_cast<std::size_t>(holder)] = *tool;
-  }
+  const Material material = cut_material(templates, a);
   const std::vector<int> pages = pages_to_cut(a.page, layout.pages.size());
 
-  // A connected USB plotter says which model it is.
-  std::unique_ptr<Transport> transport;
-  MockTransport* mock = nullptr;
-  if (sending) {
-    if (dev.kind == Device::Usb) {
-      UsbOptions uo;
-      uo.model = model ? model->key : "auto";
-      auto usb = std::make_unique<UsbTransport>(uo);
-      model = &usb->model();
-      transport = std::move(usb);
-    } else if (dev.kind == Device::Node) {
-      transport = std::make_unique<FileTransport>(dev.path, FileTransportOptions{a.baud});
-    } else {
-      if (const SilhouetteModel* m = model ? model : find_silhouette_model("cameo3")) {
-        const FakeSilhouetteOptions profile = fake_options_for(*m);
-        dev.mock.device.tool_holders = profile.tool_holders;
-        dev.mock.device.speed_max = profile.speed_max;
-        dev.mock.device.force_max = profile.force_max;
-        dev.mock.device.autoblade_in_holder1 = profile.autoblade_in_holder1;
-      }
-      auto m = std::make_unique<MockTransport>(dev.mock);
-      mock = m.get();
-      transport = std::move(m);
-    }
-  }
-  if (!hpgl && !model) model = find_silhouette_model("cameo3");
-  std::cout << "material " << material.name << ", " << (hpgl ? "HPGL cutter" : model->name) << " ("
-            << (hpgl ? "HPGL" : "GPGL") << ")"
-            << (a.dry_run ? "" : to_file ? ", to " + dev.path : ", to " + transport->status().description) << "\n";
+  Connection connection = connect(dest, a);
+  if (!dest.hpgl && !dest.model) dest.model = find_silhouette_model("cameo3");
+  std::cout << "material " << material.name << ", " << (dest.hpgl ? "HPGL cutter" : dest.model->name) << " ("
+            << (dest.hpgl ? "HPGL" : "GPGL") << ")"
+            << (a.dry_run ? "" : dest.to_file ? ", to " + dest.dev.path : ", to " + connection.transport->status().description)
+            << "\n";
 
-  CutJobOptions co;
-  co.draw = a.draw;
-  co.score = !a.no_score;
-  co.flat_creases = !a.skip_flat;
-  PlanOptions po;
-  po.optimise_order = !a.no_optimise;
-  po.overcut_mm = a.overcut_mm;
-  // Silhouette firmware compensates the drag knife itself; HPGL cutters need it done here.
-  po.blade_offset_mm = hpgl ? (a.blade_offset_mm >= 0 ? a.blade_offset_mm : material.hpgl_blade_offset_mm) : 0;
-  GpglOptions go;
-  go.end = a.feed ? JobEnd::FeedPast : JobEnd::Home;
-  go.mat = a.mat;
-  HpglOptions ho;
-  ho.units_per_mm = a.hpgl_units_per_mm;
-  ho.swap_xy = a.hpgl_swap_xy;
-
-  // Encode every page before sending anything, so a bad page stops the run up front.
-  std::vector<EncodedJob> jobs;
-  std::vector<bool> marks;
-  double before = 0, after = 0;
-  for (int page : pages) {
-    const CutJob job = cut_job_from_layout(layout, page, material, co);
-    const PlannedJob plan = plan_paths(job, po);
-    jobs.push_back(hpgl ? encode_hpgl(plan, ho) : encode_gpgl(plan, *model, go));
-    marks.push_back(plan.registration_marks);
-    int cuts = 0, scores = 0, draws = 0;
-    for (const auto& p : plan.paths) (p.op == PathOp::Cut ? cuts : p.op == PathOp::Score ? scores : draws)++;
-    before += plan.travel_before_mm;
-    after += plan.travel_after_mm;
-    std::cout << "page " << page + 1 << ": " << cuts << " cut, " << scores << " score, " << draws
-              << " draw strokes" << (plan.registration_marks ? ", registration marks" : "")
-              << "; tool-up travel " << fixed(plan.travel_before_mm) << " mm in layout order -> "
-              << fixed(plan.travel_after_mm) << " mm planned";
-    if (plan.travel_before_mm > 0) {
-      // Can grow: creases go first even when the layout order was shorter.
-      const double change = 100 * (plan.travel_after_mm / plan.travel_before_mm - 1);
-      std::cout << " (" << (change >= 0 ? "+" : "") << fixed(change, 0) << "%)";
-    }
-    std::cout << "; tool down " << fixed(plan.tool_down_mm) << " mm; " << jobs.back().bytes.size() << " bytes\n";
-  }
-  if (pages.size() > 1)
-    std::cout << "total tool-up travel " << fixed(before) << " mm -> " << fixed(after) << " mm\n";
-
-  if (to_file) {
-    for (const EncodedJob& j : jobs) {
-      const std::string path = page_output_path(a.output, j.page_number, jobs.size() > 1);
+  const PageEncoding encoding = page_encoding(a, dest);
+  const EncodedPages encoded = encode_pages(layout, pages, material, encoding);
+  if (dest.to_file) {
+    for (const EncodedJob& j : encoded.jobs) {
+      const std::string path = page_output_path(a.output, j.page_number, encoded.jobs.size() > 1);
       write_file_atomic(path, j.bytes);
       std::cout << "wrote " << path << "\n";
     }
@@ -389,123 +463,7 @@ void run_cut(CutArgs a, CommandContext& ctx) {
     std::cout << "dry run: nothing written or sent\n";
     return;
   }
-
-  // The resume file ties progress to these exact bytes: other options, another layout -> refused.
-  // The mock keeps progress only when asked to (--resume-file): it is a rehearsal.
-  const bool keep_progress = dev.kind != Device::Mock || !a.resume_file.empty();
-  if (a.resume && !keep_progress) throw UsageError("--resume with --device mock needs the --resume-file of the interrupted run");
-  const std::string resume_path = a.resume_file.empty() ? a.layout + ".cut-resume.json" : a.resume_file;
-  ResumeState state;
-  state.layout_hash = hex(fnv1a(layout_text));
-  std::uint64_t h = fnv1a(std::to_string(jobs.size()));
-  for (const EncodedJob& j : jobs) h = fnv1a(j.bytes, fnv1a(std::to_string(j.page_number), h));
-  state.jobs_hash = hex(h);
-  if (a.resume) {
-    const ResumeState saved = read_resume(resume_path);
-    if (saved.layout_hash != state.layout_hash)
-      throw UsageError("--resume: " + a.layout + " changed since the interrupted run (" + resume_path + ")");
-    if (saved.jobs_hash != state.jobs_hash)
-      throw UsageError("--resume: these options make different jobs than the interrupted run; give the same "
-                       "--page, --material, --model/--device, --protocol and planning options as then");
-    state.pages_done = saved.pages_done;
-    state.page = saved.page;
-    state.delivered = saved.delivered;
-  } else if (keep_progress && fs::exists(resume_path)) {
-    throw UsageError("an interrupted run left " + resume_path +
-                     ": add --resume to carry on from where it stopped, or delete the file to start over");
-  }
-  auto save_state = [&](const EncodedJob& job) {
-    if (keep_progress) write_file_atomic(resume_path, resume_json(state, a.layout, reached_text(job, state.delivered)));
-  };
-  // The mock's received bytes, for tests and --device mock:record=PATH (even after a failure).
-  auto record_mock = [&]() {
-    if (mock && !dev.mock_record.empty()) write_file_atomic(dev.mock_record, mock->device().job_bytes());
-  };
-
-  SendOptions so;
-  so.media_timeout = std::chrono::milliseconds(static_cast<long>(a.wait_media_s * 1000));
-  so.pause_timeout = std::chrono::milliseconds(static_cast<long>(a.pause_timeout_s * 1000));
-  so.ready_timeout = std::chrono::milliseconds(static_cast<long>(a.busy_timeout_s * 1000));
-  const bool ask = !a.yes && dev.kind != Device::Mock && isatty(STDIN_FILENO);
-  bool first_sent = true;
-  for (std::size_t i = 0; i < jobs.size(); ++i) {
-    const EncodedJob& job = jobs[i];
-    const int page = job.page_number;
-    if (std::find(state.pages_done.begin(), state.pages_done.end(), page) != state.pages_done.end()) {
-      std::cout << "page " << page + 1 << ": cut before the interruption, skipped\n";
-      continue;
-    }
-    if (ctx.cancel && ctx.cancel->cancelled()) {
-      ctx.exit_code = kInterrupted;
-      record_mock();
-      return;
-    }
-    if (!first_sent && ask) {
-      std::cout << "Load the sheet for page " << page + 1 << " and press Enter..." << std::flush;
-      std::string line;
-      std::getline(std::cin, line);
-    }
-    first_sent = false;
-    // Carry on inside the page that was interrupted, else the whole page.
-    ResumedJob resumed = resume_job(job, a.resume && page == state.page ? state.delivered : 0);
-    if (resumed.from > 0)
-      std::cout << "resuming " << reached_text(job, resumed.from) << ": " << resumed.from << " of " << job.bytes.size()
-                << " bytes reached the plotter before; they are not sent again\n";
-    state.page = page;
-    state.delivered = resumed.from;
-    so.on_delivered = [&](std::size_t d) {
-      state.delivered = resumed.original_offset(d);
-      save_state(job);
-    };
-    const std::size_t mock_before = mock ? mock->device().job_bytes().size() : 0;
-    try {
-      const SendResult r = send_job(*transport, resumed.job, so, stderr_progress(ctx), ctx.cancel);
-      std::cout << "sent page " << page + 1 << " to " << transport->status().description << " (" << r.bytes_sent
-                << " bytes in " << r.chunks << " chunks"
-                << (r.device_model.empty() ? "" : ", plotter says \"" + r.device_model + "\"") << ")\n";
-    } catch (const SendError& e) {
-      if (e.delivered() > 0) state.delivered = resumed.original_offset(e.delivered());
-      save_state(job);
-      record_mock();
-      std::cerr << "foldkit cut: " << e.what() << "\n";
-      std::cerr << "foldkit cut: reached " << reached_text(job, state.delivered) << " (" << state.delivered << " of "
-                << job.bytes.size() << " bytes delivered)";
-      if (keep_progress)
-        std::cerr << "; progress saved in " << resume_path << ": run the same command with --resume to carry on";
-      std::cerr << "\n";
-      ctx.exit_code = e.cancelled() || (ctx.cancel && ctx.cancel->requested()) ? kInterrupted : kBadInput;
-      return;
-    }
-    state.pages_done.push_back(page);
-    state.delivered = 0;
-    if (mock) {
-      // What the fake plotter made of this page's bytes: its strokes per tool.
-      const DecodedGpgl d = decode_gpgl(mock->device().job_bytes().substr(mock_before));
-      std::cout << "mock plotter cut " << d.strokes.size() << " strokes" << (d.ended ? ", end of job seen" : "");
-      if (!mock->device().rejected().empty())
-        std::cout << ", rejected " << mock->device().rejected().size() << " malformed commands";
-      std::cout << "\n";
-      if (!a.preview.empty()) {
-        CutPreviewOptions pv;
-        const LayoutPage& lp = layout.pages[static_cast<std::size_t>(page)];
-        pv.width_mm = lp.width_mm;
-        pv.height_mm = lp.height_mm;
-        if (marks[i] && go.marks.relative_to_marks) pv.origin_mm = {go.marks.left_mm, go.marks.top_mm};
-        pv.title = fs::path(a.layout).filename().string() + " page " + std::to_string(page + 1) + ": what the mock " +
-                   model->name + " cut";
-        const std::string out = page_output_path(a.preview, page, jobs.size() > 1);
-        write_cut_preview(out, d.strokes, pv);
-        std::cout << "wrote " << out << "\n";
-      }
-    }
-    if (i + 1 < jobs.size()) {
-      state.page = jobs[i + 1].page_number;
-      save_state(jobs[i + 1]);
-    }
-  }
-  record_mock();
-  std::error_code ec;
-  if (keep_progress && fs::remove(resume_path, ec) && a.resume) std::cout << "all pages cut; removed " << resume_path << "\n";
+  CutSender(a, dest, connection, layout, layout_text, encoded, encoding, ctx).send_all();
 }
 
 CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
