@@ -117,5 +117,36 @@ TEST(PrintFit, SearchingForThePageNeedsNoMorePiecesThanSplittingAfterwards) {
   std::printf("pieces over 4 seeds: searched for the page %d, split afterwards %d\n", with_page, afterwards);
 }
 
+// Narrow slits weighed inside the search, then a search in one more piece (issue 16): on a smooth
+// organ printed small, where few vertices can take a leaf's tab, the nets leave fewer narrow
+// slits than widening them after the search alone, stay certified and fit the page, with at
+// most one more piece each.
+TEST(PrintFit, WeighingSlitsInTheSearchLeavesFewerNarrowSlits) {
+  const std::string path = std::string(FOLDKIT_SOURCE_DIR) + "/examples/organs/liver.obj";
+  const TriangleMesh mesh = prepare_closed_mesh(load_mesh(path), path);
+  const LayoutOptions lo = a4_at(60);
+  int weighed = 0, after_only = 0;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    UnfoldOptions o = fitted(mesh, lo, seed);
+    o.print.slit_search_nets = 600;
+    const UnfoldResult r = unfold_mesh(mesh, o);
+    ASSERT_EQ(r.status, UnfoldStatus::Found) << "seed " << seed;
+    EXPECT_EQ(certify_path(r.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
+    expect_every_piece_fits(r, o);
+    UnfoldOptions before = o;
+    before.print.slit_weight = 0;
+    before.print.slit_extra_pieces = 0;
+    const UnfoldResult b = unfold_mesh(mesh, before);
+    ASSERT_EQ(b.status, UnfoldStatus::Found) << "seed " << seed;
+    EXPECT_LE(r.pieces, b.pieces + 1) << "seed " << seed;
+    weighed += r.narrow_slits;
+    after_only += b.narrow_slits;
+  }
+  EXPECT_LT(weighed, after_only) << "narrow slits over 2 seeds: weighed in the search " << weighed
+                                 << ", widened afterwards only " << after_only;
+  std::printf("narrow slits over 2 seeds: weighed in the search %d, widened afterwards only %d\n", weighed,
+              after_only);
+}
+
 }  // namespace
 }  // namespace foldkit

@@ -73,6 +73,10 @@ struct Evaluation {
   std::vector<Collision> sampled;
   bool sampled_exact = false;
   double max_abs_theta = 0;
+  // Narrow slits of the net when the search weighs them (Search::slit_aware): included in
+  // `score`, print.slit_weight each.
+  int narrow = 0;
+  bool done() const { return certified_free && narrow == 0; }
 };
 
 class Search {
@@ -87,19 +91,13 @@ class Search {
   }
 
   UnfoldResult run() {
-    const int jobs = std::max(1, o_.jobs);
-    std::vector<std::thread> threads;
-    for (int j = 1; j < jobs; ++j) threads.emplace_back([this, j] { worker(o_.seed + j); });
-    worker(o_.seed);
-    for (auto& t : threads) t.join();
-
+    run_workers();
     UnfoldResult res;
-    res.evaluations = evaluations_.load();
-    res.restarts = restarts_.load();
     if (found_) {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
       const auto post_search = Clock::now();
       widen_slits();
+      search_in_two_pieces();
       fit_to_page();
       polish(post_search);
       res.status = UnfoldStatus::Found;
@@ -108,6 +106,8 @@ class Search {
       res.status = cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
       res.out_of_time = timed_out && !out_of_evaluations();
     }
+    res.evaluations = evaluations_.load();
+    res.restarts = restarts_.load();
     if (best_parent_.empty()) {  // nothing evaluated (cancelled at once): a plain BFS net
       best_parent_ = spanning_tree(mesh_, topo_, {});
       best_seed_ = o_.seed;
@@ -138,10 +138,85 @@ class Search {
   }
 
  private:
+  // One search: the workers on their threads, until one finds a net (certified, and with slits
+  // weighed without narrow slits) or a budget ends; then the certified net with the fewest
+  // narrow slits when none had none.
+  void run_workers() {
+    const int jobs = std::max(1, o_.jobs);
+    std::vector<std::thread> threads;
+    for (int j = 1; j < jobs; ++j) threads.emplace_back([this, j] { worker(o_.seed + j); });
+    worker(o_.seed);
+    for (auto& t : threads) t.join();
+    if (!found_ && !best_certified_parent_.empty()) {
+      found_ = true;
+      best_parent_ = best_certified_parent_;
+      best_seed_ = best_certified_seed_;
+    }
+  }
+
+  // With slits weighed and narrow slits left after widening: a second search for nets of one
+  // more piece. Two pieces let the cut edges close a cycle, so that no vertex need be a leaf of
+  // them (on a smooth surface few vertices can take a leaf's tab). Kept when it leaves fewer
+  // narrow slits and needs at most print.slit_extra_pieces more pieces once split to fit the
+  // page; the pieces fold on their own, certified like one net.
+  void search_in_two_pieces() {
+    if (!slit_aware() || o_.print.slit_extra_pieces < 1 || cancelled()) return;
+    const std::vector<int> one_piece = best_parent_;
+    const int narrow = slits_.count_narrow(CreaseForest(topo_, one_piece).creases());
+    if (narrow == 0) return;
+    const int pieces = page_fit(build_net(mesh_, topo_, one_piece)).pieces;
+    const std::uint64_t one_piece_seed = best_seed_;
+    found_ = false;
+    best_score_ = std::numeric_limits<double>::infinity();
+    best_certified_parent_.clear();
+    best_certified_narrow_ = narrow;  // only a net with fewer is of use
+    certified_at_ = -1;
+    search_start_ = evaluations_.load();
+    extra_pieces_ = 1;
+    run_workers();
+    extra_pieces_ = 0;
+    if (found_) widen_slits();
+    if (!found_ || slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) >= narrow ||
+        page_fit(build_net(mesh_, topo_, best_parent_)).pieces > pieces + o_.print.slit_extra_pieces) {
+      found_ = true;
+      best_parent_ = one_piece;
+      best_seed_ = one_piece_seed;
+    }
+  }
+
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool cancelled() const { return (cancel_ && cancel_->cancelled()) || Clock::now() >= deadline_; }
   bool out_of_evaluations() const { return o_.max_evaluations > 0 && evaluations_.load() >= o_.max_evaluations; }
-  bool stop() const { return found_.load() || cancelled() || out_of_evaluations(); }
+  bool stop() const { return found_.load() || cancelled() || out_of_evaluations() || out_of_slit_search(); }
+  // With slits weighed, a certified net was found and the search for one without narrow slits
+  // has had its nets.
+  bool out_of_slit_search() const {
+    const std::int64_t at = certified_at_.load(), n = evaluations_.load() - search_start_;
+    if (extra_pieces_ > 0 && n >= 2 * o_.print.slit_search_nets) return true;  // the two-piece search, found or not
+    return at >= 0 && n >= at + std::max(at, o_.print.slit_search_nets);
+  }
+  // Narrow slits are part of the search's score only with a print size (they are judged by a
+  // tab on paper) and while slits are to be widened at all.
+  bool slit_aware() const { return fitting() && o_.print.slit_weight > 0 && o_.slit_seconds > 0; }
+
+  // evaluate() with the net's narrow slits (crease flags `creases`) in its score when the search
+  // weighs them. A net whose slits alone exceed `bound` is not evaluated (score: a lower bound).
+  Evaluation evaluate_with_slits(const std::vector<int>& parent, const std::vector<char>& creases, double bound,
+                                 const Evaluation* near) {
+    if (!slit_aware()) return evaluate(parent, bound, near);
+    const int narrow = slits_.count_narrow(creases);
+    const double slit_score = o_.print.slit_weight * narrow;
+    Evaluation ev;
+    if (slit_score > bound) {
+      ev.score = slit_score;
+      ev.truncated = true;
+    } else {
+      ev = evaluate(parent, bound - slit_score, near);
+      ev.score += slit_score;
+    }
+    ev.narrow = narrow;
+    return ev;
+  }
 
   // `bound`: the caller only needs the exact score when it is <= bound (a move is taken when it
   // does not make the score worse; a start tree when it beats the best so far). Beyond it the
@@ -238,11 +313,13 @@ class Search {
       so.seed = rng();
       so.kind = (i % 4 == 3) ? TreeKind::Random : TreeKind::SteepestEdge;
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
+      if (extra_pieces_ > 0) cut_in_halves(parent, rng);
       // Taken only when strictly better: a score equal to the best needs no exact count.
-      Evaluation ev = evaluate(parent, std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
+      Evaluation ev = evaluate_with_slits(parent, CreaseForest(topo_, parent).creases(),
+                                          std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
       consider(parent, ev, worker_seed);
       if (ev.score < best_score) best_score = ev.score, best = parent, best_ev = std::move(ev);
-      if (best_ev.certified_free) break;
+      if (best_ev.done()) break;
     }
     return best;
   }
@@ -258,7 +335,13 @@ class Search {
       best_seed_ = seed;
       best_pairs_ = ev.colliding_pairs;
     }
-    if (ev.certified_free) found_ = true;
+    if (ev.certified_free && slit_aware() && ev.narrow < best_certified_narrow_) {
+      best_certified_narrow_ = ev.narrow;
+      best_certified_parent_ = parent;
+      best_certified_seed_ = seed;
+      if (certified_at_ < 0) certified_at_ = evaluations_.load() - search_start_;
+    }
+    if (ev.done()) found_ = true;
     const auto now = Clock::now();
     if (progress_ && (found_ || now - last_report_ > std::chrono::milliseconds(500))) {
       last_report_ = now;
@@ -283,23 +366,18 @@ class Search {
       CreaseForest forest(topo_, start);
       int stall = 0;
       double best_here = cur.score;
-      while (!stop() && !cur.certified_free && stall < o_.stall_moves) {
-        if (cur.conflicts.empty()) break;
-        std::uniform_int_distribution<size_t> pick_pair(0, cur.conflicts.size() - 1);
-        const auto [a, b] = cur.conflicts[pick_pair(rng)];
-        const std::vector<int> path = forest.path_edges(a, b);
-        if (path.empty()) {
-          ++stall;
-          continue;
-        }
-        std::uniform_int_distribution<size_t> pick_edge(0, path.size() - 1);
+      while (!stop() && !cur.done() && stall < o_.stall_moves) {
+        // A collision to re-route around, or (with slits weighed: when none is left, else one
+        // move in four) a narrow slit to widen.
+        const bool widen = cur.narrow > 0 && (cur.conflicts.empty() || rng() % 4 == 0);
+        if (cur.conflicts.empty() && !widen) break;
         CreaseForest next = forest;
-        if (!next.swap_random(path[pick_edge(rng)], rng)) {
+        if (!(widen ? swap_at_narrow_slit(next, rng) : swap_on_conflict(next, cur.conflicts, rng))) {
           ++stall;
           continue;
         }
         // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
-        Evaluation ev = evaluate(next.parent(), cur.score, &cur);
+        Evaluation ev = evaluate_with_slits(next.parent(), next.creases(), cur.score, &cur);
         consider(next.parent(), ev, seed);
         if (ev.score <= cur.score) {
           forest = std::move(next);
@@ -313,6 +391,68 @@ class Search {
         }
       }
     }
+  }
+
+  // Cuts the crease above a face whose subtree holds 40-60 % of the faces of its tree (the
+  // closest to half when none does), at random among them: two pieces of about equal size.
+  void cut_in_halves(std::vector<int>& parent, std::mt19937_64& rng) const {
+    const int n = static_cast<int>(parent.size());
+    std::vector<int> size(n, 1), order;
+    order.reserve(n);
+    std::vector<std::vector<int>> children(n);
+    for (int f = 0; f < n; ++f)
+      if (parent[f] >= 0) children[parent[f]].push_back(f);
+    for (int f = 0; f < n; ++f)
+      if (parent[f] < 0) order.push_back(f);
+    for (size_t i = 0; i < order.size(); ++i)
+      for (int c : children[order[i]]) order.push_back(c);
+    for (int i = n - 1; i >= 0; --i)
+      if (parent[order[i]] >= 0) size[parent[order[i]]] += size[order[i]];
+    std::vector<int> root_of(n);
+    for (int f : order) root_of[f] = parent[f] < 0 ? f : root_of[parent[f]];
+    std::vector<int> near_half;
+    int closest = -1;
+    double closest_gap = 1e9;
+    for (int f = 0; f < n; ++f) {
+      if (parent[f] < 0) continue;
+      const double share = static_cast<double>(size[f]) / size[root_of[f]];
+      if (share >= 0.4 && share <= 0.6) near_half.push_back(f);
+      if (std::abs(share - 0.5) < closest_gap) closest_gap = std::abs(share - 0.5), closest = f;
+    }
+    const int cut = near_half.empty() ? closest : near_half[rng() % near_half.size()];
+    if (cut >= 0) parent[cut] = -1;
+  }
+
+  // A swap on the tree path between the faces of a random pair of `conflicts`.
+  static bool swap_on_conflict(CreaseForest& forest, const std::vector<std::pair<int, int>>& conflicts,
+                               std::mt19937_64& rng) {
+    std::uniform_int_distribution<size_t> pick_pair(0, conflicts.size() - 1);
+    const auto [a, b] = conflicts[pick_pair(rng)];
+    const std::vector<int> path = forest.path_edges(a, b);
+    if (path.empty()) return false;
+    std::uniform_int_distribution<size_t> pick_edge(0, path.size() - 1);
+    return forest.swap_random(path[pick_edge(rng)], rng);
+  }
+  // A swap at a random narrow slit that cuts one more edge at its leaf vertex (so it is no leaf)
+  // and closes a cut edge on the cycle this makes, one that leaves fewer narrow slits when
+  // there is one.
+  bool swap_at_narrow_slit(CreaseForest& forest, std::mt19937_64& rng) const {
+    const std::vector<Slit> narrow = slits_.narrow_slits(forest.creases());
+    if (narrow.empty()) return false;
+    const Slit& slit = narrow[rng() % narrow.size()];
+    std::vector<std::pair<int, int>> better, any;
+    for (int e : slits_.edges_at(slit.vertex)) {
+      if (!forest.is_crease(e)) continue;
+      for (int c : forest.reconnecting_edges(e)) {
+        any.emplace_back(e, c);
+        if (slits_.swap_delta(forest.creases(), e, c) < 0) better.emplace_back(e, c);
+      }
+    }
+    const auto& moves = better.empty() ? any : better;
+    if (moves.empty()) return false;
+    const auto [open, close] = moves[rng() % moves.size()];
+    forest.swap(open, close);
+    return true;
   }
 
   // Narrow slits made wide, one swap at a time: for a leaf of the cut tree with no room for a
@@ -657,6 +797,14 @@ class Search {
   std::vector<std::pair<double, std::vector<int>>> pool_;
   std::uint64_t best_seed_ = 0;
   int best_pairs_ = 0;
+  // With slits weighed: the certified net with the fewest narrow slits, and the evaluation
+  // count when the first certified net was found (-1: none yet).
+  std::vector<int> best_certified_parent_;
+  int best_certified_narrow_ = std::numeric_limits<int>::max();
+  std::uint64_t best_certified_seed_ = 0;
+  std::atomic<std::int64_t> certified_at_{-1};
+  std::int64_t search_start_ = 0;  // evaluations before the current search began
+  int extra_pieces_ = 0;           // the current search's trees are cut into this many more pieces
 };
 
 }  // namespace

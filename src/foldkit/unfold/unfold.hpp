@@ -38,6 +38,18 @@ struct PrintFit {
   // fit is then split into subtrees that each fit (each folds: it folds as it did in the net).
   double fit_seconds = 1;
   int fit_attempts = 300;
+  // Inside the search (issue 16): each narrow slit counts this many colliding pairs, so moves
+  // that close a slit are taken like moves that remove a collision, and a certified net ends
+  // the search only when it has no narrow slit. 0: slits are widened only after the search.
+  double slit_weight = 1;
+  // ... once a certified net is found, the search goes on for one without narrow slits for at
+  // most this many more nets (or as many as the first one took, when more), then keeps the
+  // certified net with the fewest.
+  std::int64_t slit_search_nets = 1500;
+  // Narrow slits left after that: a search for nets of one more piece (two pieces let the cut
+  // edges close a cycle, so no vertex need be a leaf of them), kept when it leaves fewer narrow
+  // slits and needs at most this many more pieces once split to fit the page. 0: never.
+  int slit_extra_pieces = 1;
 };
 
 struct UnfoldOptions {
