@@ -45,8 +45,17 @@ double signed_fold_angle(const TriangleMesh& mesh, int parent, int child) {
   return std::atan2(dot(e, cross(np, nc)), dot(np, nc));
 }
 
+std::vector<double> edge_fold_angles(const TriangleMesh& mesh, const MeshTopology& topo) {
+  std::vector<double> angles(topo.num_edges(), 0.0);
+  for (int e = 0; e < topo.num_edges(); ++e) {
+    const MeshEdge& me = topo.edges[e];
+    if (me.f0 >= 0 && me.f1 >= 0) angles[e] = signed_fold_angle(mesh, me.f0, me.f1);
+  }
+  return angles;
+}
+
 Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
-              double piece_gap_mm) {
+              double piece_gap_mm, const std::vector<double>* fold_angles) {
   const int nf = mesh.num_faces();
   if (static_cast<int>(parent.size()) != nf)
     throw InputError("", "parent list has " + std::to_string(parent.size()) + " entries for " +
@@ -58,7 +67,9 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
   net.fold_angle.assign(nf, 0.0);
   net.flat.assign(nf, FlatTriangle{});
 
-  std::vector<std::vector<int>> children(nf);
+  // Children of each face in one array (child_start[p] .. child_start[p + 1]): a search builds
+  // thousands of nets, and a vector per face was most of build_net's allocations.
+  std::vector<int> child_start(nf + 1, 0), child_list;
   std::vector<int> roots;
   for (int f = 0; f < nf; ++f) {
     const int p = parent[f];
@@ -73,8 +84,15 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
       throw InputError("", "face " + std::to_string(f) + " and its parent " + std::to_string(p) +
                                " share no edge");
     net.parent_edge[f] = e;
-    net.fold_angle[f] = signed_fold_angle(mesh, p, f);
-    children[p].push_back(f);
+    net.fold_angle[f] = fold_angles ? (*fold_angles)[e] : signed_fold_angle(mesh, p, f);
+    ++child_start[p + 1];
+  }
+  for (int f = 0; f < nf; ++f) child_start[f + 1] += child_start[f];
+  child_list.resize(child_start[nf]);
+  {
+    std::vector<int> fill(child_start.begin(), child_start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      if (parent[f] >= 0) child_list[fill[parent[f]]++] = f;
   }
 
   std::vector<char> placed(nf, 0);
@@ -93,7 +111,8 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
     std::vector<int> piece{r};
     for (size_t i = 0; i < piece.size(); ++i) {
       const int p = piece[i];
-      for (int c : children[p]) {
+      for (int i_c = child_start[p]; i_c < child_start[p + 1]; ++i_c) {
+        const int c = child_list[i_c];
         if (placed[c]) throw InputError("", "parent links form a cycle at face " + std::to_string(c));
         const int e = net.parent_edge[c];
         const int kp = local_edge(topo, p, e), kc = local_edge(topo, c, e);

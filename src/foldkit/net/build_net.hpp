@@ -13,8 +13,14 @@ namespace foldkit {
 // dual-graph neighbour of f and the parent links must form a forest. Throws InputError when
 // they do not. Each piece's root lies with its own 3D shape in the plane; pieces are placed
 // side by side along +x with a gap of `piece_gap_mm` so that they never overlap.
+// `fold_angles` (edge_fold_angles of the same mesh), when given, is looked up instead of
+// computing every crease's angle again: a search builds many nets of one mesh.
 Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
-              double piece_gap_mm = 10.0);
+              double piece_gap_mm = 10.0, const std::vector<double>* fold_angles = nullptr);
+
+// signed_fold_angle across every mesh edge (MeshTopology index): the angle is the same taken
+// either way round, so one per edge serves every tree.
+std::vector<double> edge_fold_angles(const TriangleMesh& mesh, const MeshTopology& topo);
 
 // The signed fold angle (rad) that turns `child` from coplanar with `parent` to its mesh
 // position: > 0 for a convex (mountain) crease, < 0 for a concave (valley) one.

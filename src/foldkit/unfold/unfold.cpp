@@ -228,7 +228,7 @@ class Search {
     ++evaluations_;
     Evaluation ev;
     ev.parent = parent;
-    const Net net = build_net(mesh_, topo_, parent);
+    const Net net = build_net(mesh_, topo_, parent, 10.0, &fold_angles_);
     // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken. Counted
     // in full otherwise: a cap (it was 200) makes every start tree of a 2,000-face mesh, with
     // more overlaps than that, score the same, and the search a random walk.
@@ -784,6 +784,7 @@ class Search {
   // Incremental screening (screening_groups): the faces round each mesh vertex.
   std::vector<std::vector<int>> vertex_faces_ = faces_around_vertices(mesh_);
   MeshTopology topo_;
+  std::vector<double> fold_angles_ = edge_fold_angles(mesh_, topo_);  // for build_net in evaluate
   SlitCounter slits_;
   const UnfoldOptions& o_;
   ProgressCallback progress_;
