@@ -21,6 +21,14 @@ struct FlatOverlapOptions {
 // Overlapping face pairs (a < b) within each piece, sorted.
 std::vector<std::pair<int, int>> flat_overlaps(const Net& net, const FlatOverlapOptions& options = {});
 
+// The overlapping pairs (a < b, sorted) between the faces with side[f] == 0 and those with
+// side[f] == 1; faces with any other side are left out. For a search move (issue 19): an edge
+// swap moves one side of a piece rigidly in the flat layout too, so the pairs within a side
+// overlap exactly as before, and only the pairs across need a test. Same tests, same shrink
+// (from the whole layout's size) as flat_overlaps.
+std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std::vector<int>& side,
+                                                      const FlatOverlapOptions& options = {});
+
 // Exact test on two counter-clockwise triangles: do their interiors intersect?
 bool flat_triangles_overlap(const FlatTriangle& a, const FlatTriangle& b);
 

@@ -20,6 +20,7 @@
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "foldkit/unfold/net_quality.hpp"
+#include "foldkit/unfold/swap_sides.hpp"
 
 namespace foldkit {
 
@@ -73,6 +74,9 @@ struct Evaluation {
   std::vector<Collision> sampled;
   bool sampled_exact = false;
   double max_abs_theta = 0;
+  // Its flat overlaps, all of them when `flat_exact` (for the flat check of its neighbours).
+  std::vector<std::pair<int, int>> flat;
+  bool flat_exact = false;
   // Narrow slits of the net when the search weighs them (Search::slit_aware): included in
   // `score`, print.slit_weight each.
   int narrow = 0;
@@ -236,7 +240,26 @@ class Search {
     const bool flat_capped = flat_room < 1e8;
     FlatOverlapOptions fo;
     fo.max_pairs = flat_capped ? std::max(1, static_cast<int>(flat_room) + 1) : std::numeric_limits<int>::max();
-    const auto overlaps = flat_overlaps(net, fo);
+    // One swap from `near`, whose flat overlaps are known: only the pairs across the swap's two
+    // sides can have changed (swap_sides.hpp), near's pairs within a side still overlap.
+    const std::vector<int> side = near && near->flat_exact ? swap_sides(near->parent, parent) : std::vector<int>{};
+    std::vector<std::pair<int, int>> overlaps;
+    if (side.empty()) {
+      overlaps = flat_overlaps(net, fo);
+    } else {
+      for (const auto& [a, b] : near->flat)
+        if (side[a] == side[b]) overlaps.emplace_back(a, b);
+      if (static_cast<int>(overlaps.size()) < fo.max_pairs) {
+        FlatOverlapOptions across = fo;
+        across.max_pairs = fo.max_pairs - static_cast<int>(overlaps.size());
+        for (const auto& ab : flat_overlaps_across(net, side, across)) overlaps.push_back(ab);
+        std::sort(overlaps.begin(), overlaps.end());
+      } else {
+        overlaps.resize(fo.max_pairs);
+      }
+    }
+    ev.flat = overlaps;
+    ev.flat_exact = !(flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs);
     if (!overlaps.empty()) {
       ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
       ev.conflicts = overlaps;
