@@ -5,6 +5,7 @@
 #include <map>
 
 #include "foldkit/error.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 namespace foldkit::plotter {
 
@@ -46,10 +47,10 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
   std::string current;
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const char c = bytes[i];
-    if (c == '\x1b' && current.empty()) {
+    if (c == gpgl::kEsc && current.empty()) {
       if (i + 1 >= bytes.size()) throw InputError("gpgl", "escape at the end of the data");
       out.commands.push_back("ESC" + std::to_string(static_cast<unsigned char>(bytes[++i])));
-    } else if (c == '\x03') {
+    } else if (c == gpgl::kEtx) {
       out.commands.push_back(current);
       current.clear();
     } else {
@@ -92,7 +93,7 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
       if (v.size() != 2) throw InputError("gpgl", "command \"" + cmd + "\": Z takes bottom,right");
       out.area_bottom_mm = v[0] / 20.0;
       out.area_right_mm = v[1] / 20.0;
-    } else if (has("TB123") || has("TB23,")) {
+    } else if (gpgl::is_marks_search(cmd)) {
       out.registration_search = true;
     } else if (has("J")) {
       holder = static_cast<int>(first(numbers(std::string_view(cmd).substr(1), cmd), cmd));
@@ -107,7 +108,7 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
     } else if (has("FC")) {
       const auto v = numbers(std::string_view(cmd).substr(2), cmd);
       holders[v.size() > 2 ? static_cast<int>(v[2]) : holder].blade = first(v, cmd) > 0;
-    } else if (cmd == "H" || cmd == "SO0") {
+    } else if (cmd == gpgl::kHome || cmd == gpgl::kFeedOut) {
       out.ended = true;
     }
   }

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "foldkit/plotter/silhouette_model.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 namespace foldkit::plotter {
 
@@ -23,31 +24,31 @@ void FakeSilhouette::receive(std::string_view bytes) {
   for (const char c : bytes) {
     if (after_escape_) {
       after_escape_ = false;
-      if (c == '\x05') {
+      if (c == gpgl::kStatusByte) {
         ++status_polls_;
         char answer = options_.idle_status;
         if (busy_left_ > 0) {
           --busy_left_;
-          answer = '1';
+          answer = gpgl::kStatusMoving;
         } else if (script_at_ < options_.status_script.size()) {
           answer = options_.status_script[script_at_++];
         }
         replies_ += answer;
-        replies_ += '\x03';
-        moving_ = answer == '1';
-        if (status_polls_ == options_.stale_ready_after_poll) replies_ += "0\x03";
-      } else if (c == '\x04') {
+        replies_ += gpgl::kEtx;
+        moving_ = answer == gpgl::kStatusMoving;
+        if (status_polls_ == options_.stale_ready_after_poll) (replies_ += gpgl::kStatusReady) += gpgl::kEtx;
+      } else if (c == gpgl::kInitByte) {
         ++inits_;
       }
       continue;
     }
-    if (c == '\x1b' && pending_.empty()) {
+    if (c == gpgl::kEsc && pending_.empty()) {
       after_escape_ = true;
       continue;
     }
     if (moving_) ++bytes_while_moving_;
     job_ += c;
-    if (c == '\x03') {
+    if (c == gpgl::kEtx) {
       on_command(pending_);
       pending_.clear();
     } else {
@@ -68,7 +69,7 @@ bool known_command(const std::string& c) {
 
 bool parses(const std::string& command) {
   try {
-    decode_gpgl(command + '\x03');
+    decode_gpgl(command + gpgl::kEtx);
     return true;
   } catch (const std::exception&) {
     return false;
@@ -133,12 +134,12 @@ void FakeSilhouette::on_command(const std::string& command) {
     reasons_.push_back(*why);
     return;
   }
-  if (command == "FG") {
+  if (command == gpgl::kModelQuery) {
     // FG is a query, not part of the job: a real job file never contains it.
-    job_.resize(job_.size() - 3);
-    replies_ += options_.fg_reply + "\x03";
-  } else if (command.rfind("TB123", 0) == 0 || command.rfind("TB23,", 0) == 0) {
-    replies_ += options_.marks_found ? "    0\x03" : "    1\x03";
+    job_.resize(job_.size() - gpgl::kModelQuery.size() - 1);
+    replies_ += options_.fg_reply + gpgl::kEtx;
+  } else if (gpgl::is_marks_search(command)) {
+    replies_ += options_.marks_found ? gpgl::kMarksFoundAnswer : gpgl::kMarksMissingAnswer;
   }
 }
 
@@ -149,7 +150,7 @@ std::string FakeSilhouette::take_replies() {
 }
 
 std::string FakeSilhouette::take_reply() {
-  const std::size_t etx = replies_.find('\x03');
+  const std::size_t etx = replies_.find(gpgl::kEtx);
   const std::size_t n = etx == std::string::npos ? replies_.size() : etx + 1;
   std::string r = replies_.substr(0, n);
   replies_.erase(0, n);

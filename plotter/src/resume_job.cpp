@@ -3,6 +3,7 @@
 #include <string_view>
 
 #include "foldkit/error.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 namespace foldkit::plotter {
 
@@ -10,8 +11,8 @@ namespace {
 
 // The tool-up move that puts the tool where the last move/draw command in [begin, end) left it.
 std::string move_to_last_position(const EncodedJob& job, std::size_t begin, std::size_t end) {
-  const bool gpgl = job.protocol == Protocol::Gpgl;
-  const char terminator = gpgl ? '\x03' : ';';
+  const bool is_gpgl = job.protocol == Protocol::Gpgl;
+  const char terminator = is_gpgl ? gpgl::kEtx : ';';
   const std::string_view bytes(job.bytes);
   std::string_view last;
   std::size_t pos = begin;
@@ -19,7 +20,7 @@ std::string move_to_last_position(const EncodedJob& job, std::size_t begin, std:
     std::size_t stop = bytes.find(terminator, pos);
     if (stop == std::string_view::npos || stop >= end) stop = end;
     const std::string_view command = bytes.substr(pos, stop - pos);
-    const bool motion = gpgl ? command.starts_with("M") || command.starts_with("D")
+    const bool motion = is_gpgl ? command.starts_with("M") || command.starts_with("D")
                              : command.starts_with("PU") || command.starts_with("PD");
     if (motion) last = command;
     pos = stop + 1;
@@ -30,13 +31,13 @@ std::string move_to_last_position(const EncodedJob& job, std::size_t begin, std:
   if (second == std::string_view::npos) return {};
   const std::size_t first = last.substr(0, second).find_last_of(",MDU");
   const std::string_view pair = last.substr(first + 1);
-  return gpgl ? "M" + std::string(pair) + "\x03" : "PU" + std::string(pair) + ";";
+  return is_gpgl ? "M" + std::string(pair) + gpgl::kEtx : "PU" + std::string(pair) + ";";
 }
 
 }  // namespace
 
 ResumedJob resume_job(const EncodedJob& job, std::size_t delivered) {
-  const char terminator = job.protocol == Protocol::Gpgl ? '\x03' : ';';
+  const char terminator = job.protocol == Protocol::Gpgl ? gpgl::kEtx : ';';
   if (delivered > job.bytes.size())
     throw UsageError("resume point " + std::to_string(delivered) + " lies beyond the job's " +
                      std::to_string(job.bytes.size()) + " bytes");

@@ -1,4 +1,5 @@
 #include "foldkit/plotter/send_job.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 #include <cstdio>
 #include <optional>
@@ -89,7 +90,7 @@ class Session {
       if (!job_bytes) fail(e.what(), at);
       // The commands that got through whole are the plotter's: a resume starts after them.
       const std::size_t got = at + std::min(e.accepted(), bytes.size());
-      const char terminator = job_.protocol == Protocol::Gpgl ? '\x03' : ';';
+      const char terminator = job_.protocol == Protocol::Gpgl ? gpgl::kEtx : ';';
       const std::size_t last = got > at ? job_.bytes.rfind(terminator, got - 1) : std::string::npos;
       if (last != std::string::npos && last >= at) delivered_ = last + 1;
       fail_write(e, at, bytes.size());
@@ -109,7 +110,7 @@ class Session {
   std::optional<std::string> reply(milliseconds timeout, std::size_t at) {
     const auto deadline = Clock::now() + timeout;
     while (true) {
-      if (const auto etx = pending_.find('\x03'); etx != std::string::npos) {
+      if (const auto etx = pending_.find(gpgl::kEtx); etx != std::string::npos) {
         std::string r = pending_.substr(0, etx);
         pending_.erase(0, etx + 1);
         return r;
@@ -151,7 +152,7 @@ class Session {
     while (true) {
       check_cancel(at);
       if (o_.drain_stale_replies) drain_stale(at);
-      write("\x1b\x05", at);
+      write(gpgl::kStatusQuery, at);
       ++r_.status_polls;
       const auto s = reply(o_.status_timeout, at);
       if (!s) fail("the plotter did not answer a status query within " + seconds(o_.status_timeout), at);
@@ -161,30 +162,30 @@ class Session {
       if (now_state != state) {
         state = now_state;
         since = now;
-        if (state == '3')
+        if (state == gpgl::kStatusPaused)
           report(progress_, "plotter", -1, "paused on the plotter: press its pause button to go on (waiting up to " +
                                                seconds(o_.pause_timeout) + ")");
-        if (state == '2' && o_.media_timeout.count() > 0)
+        if (state == gpgl::kStatusNoMedia && o_.media_timeout.count() > 0)
           report(progress_, "plotter", -1, "no media loaded: load the sheet on its mat and press Load (waiting up to " +
                                                seconds(o_.media_timeout) + ")");
       }
       const auto waited = std::chrono::duration_cast<milliseconds>(now - since);
       switch (state) {
-        case '0': return;
-        case '4':  // after power-up or a cancel: fine before the job, a cancel during it
+        case gpgl::kStatusReady: return;
+        case gpgl::kStatusCancelled:  // after power-up or a cancel: fine before the job, a cancel during it
           if (before_job) return;
           fail("the job was cancelled on the plotter", at);
-        case '2':
+        case gpgl::kStatusNoMedia:
           if (o_.media_timeout.count() == 0)
             fail("no media loaded: load the sheet on its mat, press Load on the plotter and run again "
                  "(or wait for it with --wait-media SECONDS)",
                  at);
           if (waited >= o_.media_timeout) fail("no media loaded after waiting " + seconds(o_.media_timeout), at);
           break;
-        case '3':
+        case gpgl::kStatusPaused:
           if (waited >= o_.pause_timeout) fail("the plotter stayed paused for " + seconds(o_.pause_timeout), at);
           break;
-        case '1':
+        case gpgl::kStatusMoving:
           if (waited >= o_.ready_timeout)
             fail("the plotter stayed busy (moving) for " + seconds(o_.ready_timeout) +
                      " (raise --busy-timeout if a slow, dense job needs longer)",
@@ -208,10 +209,6 @@ class Session {
   std::string pending_;  // bytes read past the last reply's ETX
 };
 
-bool is_marks_search(std::string_view command) {
-  return command.rfind("TB123", 0) == 0 || command.rfind("TB23,", 0) == 0;
-}
-
 // Chunks of at most max_bytes that end on a command terminator; a command longer than that
 // goes alone. A registration-mark search ends its chunk so the answer can be awaited.
 struct Chunk {
@@ -224,7 +221,7 @@ std::vector<Chunk> chunks_of(const std::string& bytes, char terminator, std::siz
   while (pos < bytes.size()) {
     std::size_t end = bytes.find(terminator, pos);
     end = end == std::string::npos ? bytes.size() : end + 1;
-    const bool marks = terminator == '\x03' && is_marks_search(std::string_view(bytes).substr(pos, end - pos));
+    const bool marks = terminator == gpgl::kEtx && gpgl::is_marks_search(std::string_view(bytes).substr(pos, end - pos));
     if (end - begin > max_bytes && last_end > begin) {
       out.push_back({begin, last_end, false});
       begin = last_end;
@@ -259,15 +256,15 @@ SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptio
   SendResult result;
   const TransportStatus status = transport.status();
   Session s(transport, job, options, result, progress, cancel, status.plain_file);
-  const bool gpgl = job.protocol == Protocol::Gpgl;
+  const bool is_gpgl = job.protocol == Protocol::Gpgl;
   const bool readable = status.can_read;
   const std::string stage = "send page " + std::to_string(job.page_number + 1);
 
-  if (gpgl && options.init && !status.plain_file) s.write("\x1b\x04", 0);
-  if (gpgl && readable) {
+  if (is_gpgl && options.init && !status.plain_file) s.write(gpgl::kInitialize, 0);
+  if (is_gpgl && readable) {
     s.wait_ready(true, 0);
     if (options.query_model) {
-      s.write("FG\x03", 0);
+      s.write(std::string(gpgl::kModelQuery) + gpgl::kEtx, 0);
       const auto fg = s.reply(options.fg_timeout, 0);
       if (!fg) s.fail("the plotter did not answer FG (model query) within " + seconds(options.fg_timeout), 0);
       std::string m = *fg;
@@ -275,9 +272,9 @@ SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptio
       result.device_model = m;
     }
   }
-  for (const Chunk& c : chunks_of(job.bytes, gpgl ? '\x03' : ';', options.chunk_bytes)) {
+  for (const Chunk& c : chunks_of(job.bytes, is_gpgl ? gpgl::kEtx : ';', options.chunk_bytes)) {
     s.check_cancel(c.begin);
-    if (gpgl && readable && result.chunks > 0) s.wait_ready(false, c.begin);
+    if (is_gpgl && readable && result.chunks > 0) s.wait_ready(false, c.begin);
     s.write(std::string_view(job.bytes).substr(c.begin, c.end - c.begin), c.begin, true);
     result.bytes_sent = c.end;
     ++result.chunks;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "foldkit/plotter/decode_gpgl.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 namespace foldkit::plotter {
 
@@ -28,7 +29,7 @@ struct FakeSilhouetteOptions {
   // Answers to the status polls after the busy ones, one character each ("3" paused, "2" no
   // media, "1" moving, "0" ready), then idle_status for good.
   std::string status_script;
-  char idle_status = '0';    // '2' simulates "no media loaded"
+  char idle_status = gpgl::kStatusReady;  // gpgl::kStatusNoMedia simulates "no media loaded"
   bool marks_found = true;   // registration search answers "    0" (found) or "    1"
   // The machine (defaults: a Cameo 3 with an AutoBlade in holder 1).
   int tool_holders = 2;
