@@ -5,13 +5,14 @@
 #include <cstdio>
 
 #include "foldkit/error.hpp"
+#include "foldkit/plotter/silhouette_protocol.hpp"
 
 namespace foldkit::plotter {
 
 namespace {
 
 constexpr double kUnitsPerMm = 20;
-constexpr char kEtx = '\x03';
+using gpgl::kEtx;
 
 std::string path_name(const PlannedJob& job, const PlannedPath& p) {
   return "page " + std::to_string(job.page_number + 1) + " path " + std::to_string(p.source_path) +
@@ -118,17 +119,9 @@ void tool_commands(Writer& w, const ToolSetting& t, const SilhouetteModel& model
   if (depth) w.cmd("TF", std::to_string(t.depth), ",", h);
 }
 
-}  // namespace
-
-EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& o) {
-  const bool marks = job.registration_marks;
-  const Vec2 origin = marks && o.marks.relative_to_marks ? Vec2{o.marks.left_mm, o.marks.top_mm}
-                                                         : Vec2{0, 0};
-  // Sheet and machine limits, in mm along the carriage (x) and the feed (y).
-  const double max_x = std::min(job.width_mm, model.cut_width_mm);
-  const double max_y = std::min(job.height_mm, model.cut_length_mm);
-
-  // Validate everything before producing a byte: a job that cannot be sent whole is not sent.
+// Validates everything before producing a byte: a job that cannot be sent whole is not sent.
+void check_job(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& o, Vec2 origin, double max_x,
+               double max_y) {
   if (o.max_points_per_draw < 1) throw UsageError("max_points_per_draw must be at least 1");
   for (const PlannedPath& p : job.paths) {
     const ToolSetting& t = p.tool;
@@ -157,117 +150,152 @@ EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, cons
                              " and the sheet");
     }
   }
-  int mat = o.mat;
-  if (mat < 0) mat = job.height_mm <= model.mat_small_length_mm + 1e-9 || model.mat_long == 0
-                         ? model.mat_small
-                         : model.mat_long;
+}
 
-  EncodedJob out;
-  out.protocol = Protocol::Gpgl;
-  out.page_number = job.page_number;
-  out.page_index = job.page_index;
-  Writer w(out.bytes);
-  auto units = [](double v) { return std::to_string(std::lround(v * kUnitsPerMm)); };
-  const std::string bottom = units(job.height_mm), right = units(job.width_mm);
-  const bool legacy = model.dialect == GpglDialect::Legacy;
-  const PlannedPath* first_drawn = nullptr;
-  for (const PlannedPath& p : job.paths)
-    if (p.points.size() >= 2) {
-      first_drawn = &p;
-      break;
-    }
-  auto mark_commands = [&] {
-    if (!marks) return;
-    for (const char* c : {"TB50,0", "TB99", "TB52,2", "TB51,400", "TB53,10", "TB55,1"}) w.cmd(c);
-    const std::string size = units(o.marks.height_mm) + "," + units(o.marks.width_mm);
-    if (o.marks.automatic_search)
-      w.cmd("TB123,", size, ",", units(std::max(o.marks.top_mm - o.marks.search_margin_mm, 0.0)), ",",
-            units(std::max(o.marks.left_mm - o.marks.search_margin_mm, 0.0)));
-    else
-      w.cmd("TB23,", size);
-  };
+std::string units(double v) { return std::to_string(std::lround(v * kUnitsPerMm)); }
 
-  const ToolSetting* current = nullptr;
-  std::size_t tool_begin = 0, tool_end = 0;
-  if (legacy) {
-    // Graphtec.py setup()/plot() for models before the Cameo 3 (robocut's Cut() likewise): the
-    // media preset (300 = "Custom" in both drivers' tables; the `!`/`FX` that follow set the
-    // values), the first tool, track enhancing off, portrait, no lift; marks; then the cut
-    // area, `L0`, `FE0,0`, `FF0,0,0`.
-    w.cmd("FW300");
-    if (first_drawn) {
-      tool_begin = out.bytes.size();
-      tool_commands(w, first_drawn->tool, model);
-      tool_end = out.bytes.size();
-      current = &first_drawn->tool;
-    }
-    for (const char* c : {"FY1", "FN0", "TB50,0", "FE0,0"}) w.cmd(c);
-    mark_commands();
-    w.cmd("\\0,0");
-    w.cmd("Z", bottom, ",", right);
-    for (const char* c : {"L0", "FE0,0", "FF0,0,0"}) w.cmd(c);
-  } else {
-    // Studio's captures: `TG1|FN0|TB50,0|\0,0|Z6096,6096|`, then the tool (the Portrait 3 log
-    // puts the mark search before the tool, as here).
-    w.cmd("TG", std::to_string(mat));
-    w.cmd("FN0");
-    w.cmd("TB50,0");
-    w.cmd("\\0,0");
-    w.cmd("Z", bottom, ",", right);
-    mark_commands();
+// Writes one validated job: set-up, then each path with the tool commands it needs, then the
+// end of job, recording which bytes belong to which path.
+class GpglWriter {
+ public:
+  GpglWriter(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& o, Vec2 origin)
+      : job_(job), model_(model), o_(o), origin_(origin), w_(out_.bytes), bottom_(units(job.height_mm)),
+        right_(units(job.width_mm)), legacy_(model.dialect == GpglDialect::Legacy) {
+    out_.protocol = Protocol::Gpgl;
+    out_.page_number = job.page_number;
+    out_.page_index = job.page_index;
   }
-  // The legacy set-up carries the first tool: a resume sends it again with the set-up.
-  out.setup_end = out.bytes.size();
 
-  for (std::size_t i = 0; i < job.paths.size(); ++i) {
-    const PlannedPath& p = job.paths[i];
-    if (p.points.size() < 2) continue;
-    const ToolSetting& t = p.tool;
-    if (!current || !(*current == t)) {
-      tool_begin = out.bytes.size();
-      tool_commands(w, t, model);
-      current = &t;
-      tool_end = out.bytes.size();
+  EncodedJob write() {
+    write_setup();
+    // The legacy set-up carries the first tool: a resume sends it again with the set-up.
+    out_.setup_end = out_.bytes.size();
+    for (std::size_t i = 0; i < job_.paths.size(); ++i) write_path(i);
+    out_.end_begin = out_.bytes.size();
+    write_end();
+    return std::move(out_);
+  }
+
+ private:
+  void mark_commands() {
+    if (!job_.registration_marks) return;
+    for (const char* c : {"TB50,0", "TB99", "TB52,2", "TB51,400", "TB53,10", "TB55,1"}) w_.cmd(c);
+    const RegistrationMarks& m = o_.marks;
+    const std::string size = units(m.height_mm) + "," + units(m.width_mm);
+    if (m.automatic_search)
+      w_.cmd(gpgl::kMarksAutoSearch, ",", size, ",", units(std::max(m.top_mm - m.search_margin_mm, 0.0)), ",",
+             units(std::max(m.left_mm - m.search_margin_mm, 0.0)));
+    else
+      w_.cmd(gpgl::kMarksManualSearch, size);
+  }
+
+  void write_tool(const ToolSetting& t) {
+    tool_begin_ = out_.bytes.size();
+    tool_commands(w_, t, model_);
+    tool_end_ = out_.bytes.size();
+    current_ = &t;
+  }
+
+  void write_setup() {
+    if (legacy_) {
+      // Graphtec.py setup()/plot() for models before the Cameo 3 (robocut's Cut() likewise): the
+      // media preset (300 = "Custom" in both drivers' tables; the `!`/`FX` that follow set the
+      // values), the first tool, track enhancing off, portrait, no lift; marks; then the cut
+      // area, `L0`, `FE0,0`, `FF0,0,0`.
+      w_.cmd("FW300");
+      for (const PlannedPath& p : job_.paths)
+        if (p.points.size() >= 2) {
+          write_tool(p.tool);
+          break;
+        }
+      for (const char* c : {"FY1", "FN0", "TB50,0", "FE0,0"}) w_.cmd(c);
+      mark_commands();
+      w_.cmd("\\0,0");
+      w_.cmd("Z", bottom_, ",", right_);
+      for (const char* c : {"L0", "FE0,0", "FF0,0,0"}) w_.cmd(c);
+    } else {
+      // Studio's captures: `TG1|FN0|TB50,0|\0,0|Z6096,6096|`, then the tool (the Portrait 3 log
+      // puts the mark search before the tool, as here).
+      int mat = o_.mat;
+      if (mat < 0) mat = job_.height_mm <= model_.mat_small_length_mm + 1e-9 || model_.mat_long == 0
+                             ? model_.mat_small
+                             : model_.mat_long;
+      w_.cmd("TG", std::to_string(mat));
+      w_.cmd("FN0");
+      w_.cmd("TB50,0");
+      w_.cmd("\\0,0");
+      w_.cmd("Z", bottom_, ",", right_);
+      mark_commands();
     }
+  }
+
+  void write_path(std::size_t i) {
+    const PlannedPath& p = job_.paths[i];
+    if (p.points.size() < 2) return;
+    const ToolSetting& t = p.tool;
+    if (!current_ || !(*current_ == t)) write_tool(t);
     PathSpan span;
-    span.tool_commands = out.bytes.substr(tool_begin, tool_end - tool_begin);
-    span.begin = out.bytes.size();
+    span.tool_commands = out_.bytes.substr(tool_begin_, tool_end_ - tool_begin_);
+    span.begin = out_.bytes.size();
     span.planned_index = static_cast<int>(i);
     span.source_path = p.source_path;
     span.op = p.op;
     // Device units, without repeats that rounding creates.
     std::vector<std::pair<long, long>> pts;  // (feed, carriage)
     for (const Vec2& q : p.points) {
-      const std::pair<long, long> u{std::lround((q.y - origin.y) * kUnitsPerMm),
-                                    std::lround((q.x - origin.x) * kUnitsPerMm)};
+      const std::pair<long, long> u{std::lround((q.y - origin_.y) * kUnitsPerMm),
+                                    std::lround((q.x - origin_.x) * kUnitsPerMm)};
       if (pts.empty() || pts.back() != u) pts.push_back(u);
     }
-    if (pts.size() < 2) continue;
+    if (pts.size() < 2) return;
     for (int pass = 0; pass < p.passes; ++pass) {
-      w.cmd("M", std::to_string(pts[0].first), ",", std::to_string(pts[0].second));
+      w_.cmd("M", std::to_string(pts[0].first), ",", std::to_string(pts[0].second));
       for (std::size_t k = 1; k < pts.size();) {
         std::string d = "D";
-        for (int c = 0; c < o.max_points_per_draw && k < pts.size(); ++c, ++k) {
+        for (int c = 0; c < o_.max_points_per_draw && k < pts.size(); ++c, ++k) {
           if (c) d += ',';
           d += std::to_string(pts[k].first) + "," + std::to_string(pts[k].second);
         }
-        w.cmd(d);
+        w_.cmd(d);
       }
     }
-    span.end = out.bytes.size();
-    out.spans.push_back(span);
+    span.end = out_.bytes.size();
+    out_.spans.push_back(span);
   }
 
-  out.end_begin = out.bytes.size();
-  if (o.end == JobEnd::FeedPast) {
-    w.cmd("M", bottom, ",0");
-    w.cmd("SO0");
-  } else if (!legacy) {
-    for (const char* c : {"L0", "\\0,0", "M0,0", "J0", "FN0", "TB50,0"}) w.cmd(c);
-  } else {
-    w.cmd("H");
+  void write_end() {
+    if (o_.end == JobEnd::FeedPast) {
+      w_.cmd("M", bottom_, ",0");
+      w_.cmd(gpgl::kFeedOut);
+    } else if (!legacy_) {
+      for (const char* c : {"L0", "\\0,0", "M0,0", "J0", "FN0", "TB50,0"}) w_.cmd(c);
+    } else {
+      w_.cmd(gpgl::kHome);
+    }
   }
-  return out;
+
+  const PlannedJob& job_;
+  const SilhouetteModel& model_;
+  const GpglOptions& o_;
+  const Vec2 origin_;
+  EncodedJob out_;
+  Writer w_;
+  const std::string bottom_, right_;
+  const bool legacy_;
+  const ToolSetting* current_ = nullptr;  // the tool the commands so far set up
+  std::size_t tool_begin_ = 0, tool_end_ = 0;
+};
+
+}  // namespace
+
+EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& o) {
+  const Vec2 origin = job.registration_marks && o.marks.relative_to_marks ? Vec2{o.marks.left_mm, o.marks.top_mm}
+                                                                          : Vec2{0, 0};
+  // Sheet and machine limits, in mm along the carriage (x) and the feed (y).
+  const double max_x = std::min(job.width_mm, model.cut_width_mm);
+  const double max_y = std::min(job.height_mm, model.cut_length_mm);
+  check_job(job, model, o, origin, max_x, max_y);
+  return GpglWriter(job, model, o, origin).write();
 }
 
 }  // namespace foldkit::plotter
