@@ -176,8 +176,10 @@ void bounding_box(const TriangleMesh& m, Vec3& lo, Vec3& hi) {
     }
 }
 
-MeshReport analyze_mesh(const TriangleMesh& mesh) {
-  MeshReport r;
+namespace {
+
+// Vertices in use, degenerate faces, bounding box, area and volume.
+void measure(const TriangleMesh& mesh, MeshReport& r) {
   r.faces = mesh.num_faces();
   std::vector<bool> used(mesh.vertices.size(), false);
   for (const Face& f : mesh.faces) {
@@ -192,15 +194,20 @@ MeshReport analyze_mesh(const TriangleMesh& mesh) {
     vol6 += signed_volume6(mesh, f);
   }
   r.volume_mm3 = vol6 / 6.0;
+}
 
-  const EdgeUses uses = collect_edges(mesh);
-  r.edges = static_cast<int>(uses.size());
-  // Deterministic "first problem": scan edges in face order.
-  std::string boundary_msg, nonman_msg, incons_msg, vertex_msg, degen_msg;
+// The first problem of each kind, in words (empty when there is none).
+struct FirstProblems {
+  std::string degenerate, boundary, non_manifold_edge, inconsistent, non_manifold_vertex;
+};
+
+// Counts boundary, non-manifold and inconsistently wound edges. Deterministic "first problem":
+// edges are scanned in face order.
+void scan_edges(const TriangleMesh& mesh, const EdgeUses& uses, MeshReport& r, FirstProblems& first) {
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const Face& t = mesh.faces[f];
-    if (degen_msg.empty() && (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]))
-      degen_msg = "face " + std::to_string(f) + " repeats a vertex";
+    if (first.degenerate.empty() && (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]))
+      first.degenerate = "face " + std::to_string(f) + " repeats a vertex";
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
       if (a == b) continue;
@@ -208,49 +215,55 @@ MeshReport analyze_mesh(const TriangleMesh& mesh) {
       if (list[0].face != f || list[0].local != k) continue;  // count each edge once
       if (list.size() == 1) {
         if (r.boundary_edges++ == 0)
-          boundary_msg = "boundary edge " + edge_name(a, b) + " at face " + std::to_string(f) + " (a hole)";
+          first.boundary = "boundary edge " + edge_name(a, b) + " at face " + std::to_string(f) + " (a hole)";
       } else if (list.size() > 2) {
         if (r.non_manifold_edges++ == 0)
-          nonman_msg = "non-manifold edge " + edge_name(a, b) + " shared by " + std::to_string(list.size()) +
-                       " faces (first face " + std::to_string(f) + ")";
+          first.non_manifold_edge = "non-manifold edge " + edge_name(a, b) + " shared by " +
+                                    std::to_string(list.size()) + " faces (first face " + std::to_string(f) + ")";
       } else if (list[0].forward == list[1].forward) {
         if (r.inconsistent_edges++ == 0)
-          incons_msg = "edge " + edge_name(a, b) + ": faces " + std::to_string(list[0].face) + " and " +
-                       std::to_string(list[1].face) + " wind the same way (inconsistent orientation)";
+          first.inconsistent = "edge " + edge_name(a, b) + ": faces " + std::to_string(list[0].face) + " and " +
+                               std::to_string(list[1].face) + " wind the same way (inconsistent orientation)";
       }
     }
   }
-  // Non-manifold vertices: the faces around a vertex must form one fan through manifold edges.
-  {
-    const int nc = mesh.num_faces() * 3;
-    DisjointSets corners(static_cast<std::size_t>(nc));
-    for (const auto& [key, list] : uses) {
-      if (list.size() != 2) continue;
-      for (int end = 0; end < 2; ++end) {
-        const int v = end == 0 ? static_cast<int>(key >> 32) : static_cast<int>(key & 0xffffffffu);
-        int c[2];
-        for (int i = 0; i < 2; ++i) {
-          const Face& t = mesh.faces[list[i].face];
-          const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
-          c[i] = list[i].face * 3 + k;
-        }
-        corners.unite(c[0], c[1]);
-      }
-    }
-    std::unordered_map<int, std::set<int>> fans;
-    for (int f = 0; f < mesh.num_faces(); ++f)
-      for (int k = 0; k < 3; ++k) fans[mesh.faces[f][k]].insert(corners.find(f * 3 + k));
-    int first_v = -1;
-    for (const auto& [v, roots] : fans)
-      if (roots.size() > 1) {
-        ++r.non_manifold_vertices;
-        if (first_v < 0 || v < first_v) first_v = v;
-      }
-    // Open fans at boundary vertices are one fan each; only a vertex where fans meet counts.
-    if (first_v >= 0)
-      vertex_msg = "vertex " + std::to_string(first_v) + " joins separate surface sheets (non-manifold vertex)";
-  }
+}
 
+// Non-manifold vertices: the faces around a vertex must form one fan through manifold edges.
+void scan_vertices(const TriangleMesh& mesh, const EdgeUses& uses, MeshReport& r, FirstProblems& first) {
+  const int nc = mesh.num_faces() * 3;
+  DisjointSets corners(static_cast<std::size_t>(nc));
+  for (const auto& [key, list] : uses) {
+    if (list.size() != 2) continue;
+    for (int end = 0; end < 2; ++end) {
+      const int v = end == 0 ? static_cast<int>(key >> 32) : static_cast<int>(key & 0xffffffffu);
+      int c[2];
+      for (int i = 0; i < 2; ++i) {
+        const Face& t = mesh.faces[list[i].face];
+        const int k = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+        c[i] = list[i].face * 3 + k;
+      }
+      corners.unite(c[0], c[1]);
+    }
+  }
+  std::unordered_map<int, std::set<int>> fans;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) fans[mesh.faces[f][k]].insert(corners.find(f * 3 + k));
+  int first_v = -1;
+  for (const auto& [v, roots] : fans)
+    if (roots.size() > 1) {
+      ++r.non_manifold_vertices;
+      if (first_v < 0 || v < first_v) first_v = v;
+    }
+  // Open fans at boundary vertices are one fan each; only a vertex where fans meet counts.
+  if (first_v >= 0)
+    first.non_manifold_vertex =
+        "vertex " + std::to_string(first_v) + " joins separate surface sheets (non-manifold vertex)";
+}
+
+// Components, their face counts and genus (after the edge and vertex scans: genus needs to
+// know whether the whole mesh is a closed manifold).
+void count_components(const TriangleMesh& mesh, const EdgeUses& uses, MeshReport& r) {
   int ncomp = 0;
   const std::vector<int> label = face_components(mesh, uses, ncomp);
   r.components = ncomp;
@@ -276,81 +289,72 @@ MeshReport analyze_mesh(const TriangleMesh& mesh) {
     r.component_genus.push_back(g);
     if (r.closed_manifold) r.genus += g;
   }
-  for (const std::string* m : {&degen_msg, &boundary_msg, &nonman_msg, &incons_msg, &vertex_msg})
-    if (!m->empty()) {
-      r.first_problem = *m;
-      break;
-    }
-  return r;
 }
 
-TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options, MeshReport* report) {
+// Weld: hash vertices into cells of size tol and merge with any earlier vertex within tol in
+// the 27 neighbouring cells. Vertices keep the position of the first one seen. Returns each
+// used vertex's representative (-1 for unused vertices).
+std::vector<int> weld_vertices(const TriangleMesh& mesh, Vec3 lo, double tol, int& welded) {
   const int nv = mesh.num_vertices();
-  Vec3 lo, hi;
-  bounding_box(mesh, lo, hi);
-  const double diag = norm(hi - lo);
-  const double tol = options.weld_tolerance_relative * diag;
-
-  // Weld: hash vertices into cells of size tol and merge with any earlier vertex within tol in
-  // the 27 neighbouring cells. Vertices keep the position of the first one seen.
   std::vector<bool> used(nv, false);
   for (const Face& f : mesh.faces)
     for (int v : f) used[v] = true;
   std::vector<int> rep(nv, -1);
-  int welded = 0;
-  {
-    const double cell = tol > 0 ? tol : 1.0;
-    struct CellKey {
-      long long x, y, z;
-      bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
-    };
-    struct CellHash {
-      std::size_t operator()(const CellKey& k) const {
-        return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
-      }
-    };
-    std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
-    grid.reserve(static_cast<std::size_t>(nv));
-    auto cell_of = [&](const Vec3& p) {
-      return CellKey{static_cast<long long>(std::floor((p.x - lo.x) / cell)),
-                     static_cast<long long>(std::floor((p.y - lo.y) / cell)),
-                     static_cast<long long>(std::floor((p.z - lo.z) / cell))};
-    };
-    for (int v = 0; v < nv; ++v) {
-      if (!used[v]) continue;
-      const Vec3 p = mesh.vertices[v];
-      const CellKey c = cell_of(p);
-      int found = -1;
-      for (long long dx = -1; dx <= 1 && found < 0; ++dx)
-        for (long long dy = -1; dy <= 1 && found < 0; ++dy)
-          for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
-            auto it = grid.find(CellKey{c.x + dx, c.y + dy, c.z + dz});
-            if (it == grid.end()) continue;
-            for (int w : it->second)
-              if (squared_norm(mesh.vertices[w] - p) <= tol * tol) {
-                found = w;
-                break;
-              }
-          }
-      if (found >= 0) {
-        rep[v] = found;
-        ++welded;
-      } else {
-        rep[v] = v;
-        grid[c].push_back(v);
-      }
+  welded = 0;
+  const double cell = tol > 0 ? tol : 1.0;
+  struct CellKey {
+    long long x, y, z;
+    bool operator==(const CellKey& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct CellHash {
+    std::size_t operator()(const CellKey& k) const {
+      return std::hash<long long>()(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
+    }
+  };
+  std::unordered_map<CellKey, std::vector<int>, CellHash> grid;
+  grid.reserve(static_cast<std::size_t>(nv));
+  auto cell_of = [&](const Vec3& p) {
+    return CellKey{static_cast<long long>(std::floor((p.x - lo.x) / cell)),
+                   static_cast<long long>(std::floor((p.y - lo.y) / cell)),
+                   static_cast<long long>(std::floor((p.z - lo.z) / cell))};
+  };
+  for (int v = 0; v < nv; ++v) {
+    if (!used[v]) continue;
+    const Vec3 p = mesh.vertices[v];
+    const CellKey c = cell_of(p);
+    int found = -1;
+    for (long long dx = -1; dx <= 1 && found < 0; ++dx)
+      for (long long dy = -1; dy <= 1 && found < 0; ++dy)
+        for (long long dz = -1; dz <= 1 && found < 0; ++dz) {
+          auto it = grid.find(CellKey{c.x + dx, c.y + dy, c.z + dz});
+          if (it == grid.end()) continue;
+          for (int w : it->second)
+            if (squared_norm(mesh.vertices[w] - p) <= tol * tol) {
+              found = w;
+              break;
+            }
+        }
+    if (found >= 0) {
+      rep[v] = found;
+      ++welded;
+    } else {
+      rep[v] = v;
+      grid[c].push_back(v);
     }
   }
+  return rep;
+}
 
-  // Faces: remap, drop repeated-vertex, zero-area and duplicate (same cyclic order) faces.
-  const double min_area = options.min_area_relative * diag * diag;
+// Faces remapped to the welded vertices, without repeated-vertex, zero-area and duplicate (same
+// cyclic order) faces; vertices renumbered in order of first use, per-face data kept.
+TriangleMesh rebuild_faces(const TriangleMesh& mesh, const std::vector<int>& rep, double min_area, int& dropped) {
   TriangleMesh out;
   copy_mesh_attributes(mesh, out);
   const bool has_groups = mesh.face_group.size() == mesh.faces.size();
   if (has_groups) out.group_names = mesh.group_names;
-  std::vector<int> new_index(nv, -1);
+  std::vector<int> new_index(mesh.num_vertices(), -1);
   std::set<std::array<int, 3>> seen;
-  int dropped = 0;
+  dropped = 0;
   const bool has_source = mesh.source_face.size() == mesh.faces.size();
   for (int f = 0; f < mesh.num_faces(); ++f) {
     Face t{rep[mesh.faces[f][0]], rep[mesh.faces[f][1]], rep[mesh.faces[f][2]]};
@@ -382,25 +386,58 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
     if (has_groups) out.face_group.push_back(mesh.face_group[f]);
     out.source_face.push_back(has_source ? mesh.source_face[f] : f);
   }
-  const int reoriented = orient_consistently(out);
+  return out;
+}
 
-  // Closed, consistently oriented components with negative volume are inside out.
+// Closed, consistently oriented components with negative volume are inside out: turns them.
+// Returns how many were turned.
+int turn_shells_outward(TriangleMesh& out) {
   int flipped_components = 0;
-  {
-    const EdgeUses uses = collect_edges(out);
-    int ncomp = 0;
-    const std::vector<int> label = face_components(out, uses, ncomp);
-    std::vector<bool> closed(ncomp, true);
-    for (const auto& [key, list] : uses)
-      if (list.size() != 2 || list[0].forward == list[1].forward) closed[label[list[0].face]] = false;
-    std::vector<double> vol(ncomp, 0.0);
-    for (int f = 0; f < out.num_faces(); ++f) vol[label[f]] += signed_volume6(out, out.faces[f]);
-    for (int c = 0; c < ncomp; ++c)
-      if (closed[c] && vol[c] < 0) ++flipped_components;
-    if (flipped_components > 0)
-      for (int f = 0; f < out.num_faces(); ++f)
-        if (closed[label[f]] && vol[label[f]] < 0) flip_face(out, f);
-  }
+  const EdgeUses uses = collect_edges(out);
+  int ncomp = 0;
+  const std::vector<int> label = face_components(out, uses, ncomp);
+  std::vector<bool> closed(ncomp, true);
+  for (const auto& [key, list] : uses)
+    if (list.size() != 2 || list[0].forward == list[1].forward) closed[label[list[0].face]] = false;
+  std::vector<double> vol(ncomp, 0.0);
+  for (int f = 0; f < out.num_faces(); ++f) vol[label[f]] += signed_volume6(out, out.faces[f]);
+  for (int c = 0; c < ncomp; ++c)
+    if (closed[c] && vol[c] < 0) ++flipped_components;
+  if (flipped_components > 0)
+    for (int f = 0; f < out.num_faces(); ++f)
+      if (closed[label[f]] && vol[label[f]] < 0) flip_face(out, f);
+  return flipped_components;
+}
+
+}  // namespace
+
+MeshReport analyze_mesh(const TriangleMesh& mesh) {
+  MeshReport r;
+  measure(mesh, r);
+  const EdgeUses uses = collect_edges(mesh);
+  r.edges = static_cast<int>(uses.size());
+  FirstProblems first;
+  scan_edges(mesh, uses, r, first);
+  scan_vertices(mesh, uses, r, first);
+  count_components(mesh, uses, r);
+  for (const std::string* m : {&first.degenerate, &first.boundary, &first.non_manifold_edge, &first.inconsistent,
+                               &first.non_manifold_vertex})
+    if (!m->empty()) {
+      r.first_problem = *m;
+      break;
+    }
+  return r;
+}
+
+TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options, MeshReport* report) {
+  Vec3 lo, hi;
+  bounding_box(mesh, lo, hi);
+  const double diag = norm(hi - lo);
+  int welded = 0, dropped = 0;
+  const std::vector<int> rep = weld_vertices(mesh, lo, options.weld_tolerance_relative * diag, welded);
+  TriangleMesh out = rebuild_faces(mesh, rep, options.min_area_relative * diag * diag, dropped);
+  const int reoriented = orient_consistently(out);
+  const int flipped_components = turn_shells_outward(out);
   if (report) {
     *report = analyze_mesh(out);
     report->welded_vertices = welded;
