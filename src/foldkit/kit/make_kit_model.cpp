@@ -54,6 +54,135 @@ LayoutOptions kit_layout_options(const KitModelOptions& options, const KitModel&
   return lo;
 }
 
+// Loads, repairs and simplifies the model; records what that did in r.
+PreparedModel load_and_prepare(const KitModel& model, const KitModelOptions& options, KitModelResult& r) {
+  step(options, model, 0.0, "load");
+  LoadOptions load;
+  load.unit_mm = unit_to_mm(model.unit);
+  TriangleMesh raw = load_mesh(model.mesh_path, load);
+  raw.name = model.name;
+
+  step(options, model, 0.1, "prepare");
+  PrepareOptions prep;
+  prep.repair = repair_mode_from_string(model.repair);
+  prep.part = model.part;
+  prep.target_faces = model.faces;
+  PreparedModel simplified = prepare_model(raw, model.mesh_path, prep);
+  simplified.mesh.name = model.name;
+  r.input_faces = simplified.input.faces;
+  r.faces = simplified.mesh.num_faces();
+  r.min_angle_deg = simplified.min_angle_deg;
+  r.wrapped = simplified.wrapped;
+  r.hausdorff = simplified.shape_error.symmetric;
+  r.prepare_notes = simplified.notes;
+  return simplified;
+}
+
+// The certified search for a net whose folding along options.path is collision-free and whose
+// pieces fit the kit's paper. Sets *failure when the net it found overlaps itself.
+Net unfold_by_search(const TriangleMesh& mesh, const KitModel& model, const KitModelOptions& options,
+                     KitModelResult& r, std::string* failure) {
+  UnfoldOptions uo;
+  uo.path = options.path;
+  uo.seed = options.seed;
+  uo.time_limit_seconds = options.time_limit_seconds;
+  uo.max_evaluations = options.max_nets;
+  uo.jobs = 1;
+  uo.polish_seconds = 0;
+  // Widening slits ends by its own move counts long before this cap, so the kit's nets
+  // stay the same from run to run however loaded the machine is.
+  uo.slit_seconds = std::max(options.time_limit_seconds, 30.0);
+  uo.max_pieces = options.max_pieces;
+  // Nets whose pieces fit the kit's paper at the model's height (the layout below uses the
+  // same box); fitting too ends by its move counts, not the clock.
+  uo.print = print_fit_for(mesh, kit_layout_options(options, model));
+  uo.print.fit_seconds = uo.slit_seconds;
+  const ProgressCallback search_progress = [&](const ProgressEvent& e) {
+    step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
+  };
+  const UnfoldResult u = unfold_mesh(mesh, uo, search_progress, options.cancel);
+  if (u.status == UnfoldStatus::Cancelled) throw InputError(model.name, "cancelled");
+  r.nets_evaluated = u.evaluations;
+  r.search_out_of_time = u.out_of_time;
+  r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
+  (options.path == FoldPath::Uniform ? r.uniform : r.linear) = u.verdict;
+  const auto overlaps = flat_overlaps(u.net);
+  r.valid_net = overlaps.empty();
+  if (!r.valid_net)
+    *failure = "no overlap-free net found in " + std::to_string(u.evaluations) + " nets (" +
+               std::to_string(overlaps.size()) + " overlapping face pairs)";
+  return u.net;
+}
+
+// The genetic unfolder: any overlap-free net (it does not target foldability). Sets *failure
+// when it found none.
+Net unfold_genetic(const TriangleMesh& mesh, const MeshTopology& topo, const KitModel& model,
+                   const KitModelOptions& options, KitModelResult& r, std::string* failure) {
+  GeneticOptions go;
+  go.population = options.population;
+  go.generations = options.generations;
+  go.stop_when_valid = true;
+  go.seed = options.seed;
+  go.threads = options.unfold_threads;
+  go.cancel = options.cancel;
+  GeneticResult g = genetic_unfold(mesh, topo, go);
+  if (g.cancelled) throw InputError(model.name, "cancelled");
+  r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
+  r.valid_net = g.valid;
+  if (!r.valid_net)
+    *failure = "no overlap-free net found (" + std::to_string(g.overlaps) + " overlapping face pairs in the best net after " +
+               std::to_string(g.generations_run) + " generations)";
+  return std::move(g.net);
+}
+
+// The search certified its own path; the other one (both for the genetic unfolder) is
+// certified here.
+void certify_paths(Net& net, const KitModel& model, const KitModelOptions& options, KitModelResult& r) {
+  step(options, model, 0.6, "certify");
+  CertifyOptions co;
+  co.cancel = options.cancel;
+  const bool searched = options.unfolder == KitUnfolder::Search;
+  if (!searched || options.path != FoldPath::Linear) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
+  if (!searched || options.path != FoldPath::Uniform) r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
+  net.verdicts["linear"] = r.linear;
+  net.verdicts["uniform"] = r.uniform;
+}
+
+// Lays the net out on the kit's paper and writes the layout, the sheets (PDF, SVG) and the
+// plotter jobs.
+void lay_out_and_write(const Net& net, const KitModel& model, const KitModelOptions& options, KitModelResult& r) {
+  const std::filesystem::path dir(options.output_dir);
+  step(options, model, 0.8, "layout");
+  LayoutOptions lo = kit_layout_options(options, model);
+  lo.cancel = options.cancel;
+  const LayoutResult layout = layout_net(net, lo);
+  r.pieces = static_cast<int>(layout.pieces.size());
+  r.pages = static_cast<int>(layout.pages.size());
+  r.scale = layout.scale;
+  const std::string layout_path = (dir / (model.name + ".layout.json")).string();
+  const std::string layout_json = layout_to_json(layout);
+  write_file_atomic(layout_path, layout_json);
+  r.files.push_back(layout_path);
+  step(options, model, 0.85, "render");
+  // The PDF is drawn here rather than by render_layout so that it carries no creation date.
+  const std::string pdf_path = (dir / (model.name + ".pdf")).string();
+  write_sheets_pdf(layout, pdf_path, options.font, options.instructions_page ? &net : nullptr, model.name);
+  r.files.push_back(pdf_path);
+  RenderOptions ro;
+  ro.font = options.font;
+  for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".svg")).string()))
+    r.files.push_back(f);
+  step(options, model, 0.95, "plotter jobs");
+  PlotterJobOptions po;
+  po.material = options.material;
+  po.device = options.device;
+  for (const std::string& f : write_plotter_jobs(layout_json, (dir / model.name).string(), po)) {
+    r.files.push_back(f);
+    r.plotter_jobs.push_back(f);
+  }
+  r.layout = std::make_shared<const LayoutResult>(layout);
+}
+
 }  // namespace
 
 KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
@@ -63,142 +192,33 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
   r.name = model.name;
   r.seed = options.seed;
   r.copies = kit.copies * model.copies;
-  const std::filesystem::path dir(options.output_dir);
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
   try {
-    step(options, model, 0.0, "load");
-    LoadOptions load;
-    load.unit_mm = unit_to_mm(model.unit);
-    TriangleMesh raw = load_mesh(model.mesh_path, load);
-    raw.name = model.name;
-
-    step(options, model, 0.1, "prepare");
-    PrepareOptions prep;
-    prep.repair = repair_mode_from_string(model.repair);
-    prep.part = model.part;
-    prep.target_faces = model.faces;
-    PreparedModel simplified = prepare_model(raw, model.mesh_path, prep);
-    simplified.mesh.name = model.name;
-    r.input_faces = simplified.input.faces;
-    r.faces = simplified.mesh.num_faces();
-    r.min_angle_deg = simplified.min_angle_deg;
-    r.wrapped = simplified.wrapped;
-    r.hausdorff = simplified.shape_error.symmetric;
-    r.prepare_notes = simplified.notes;
+    const PreparedModel simplified = load_and_prepare(model, options, r);
     const MeshTopology topo = build_topology(simplified.mesh, model.mesh_path);
 
     step(options, model, 0.2, "unfold");
-    Net net;
     std::string unfold_failure;
-    if (options.unfolder == KitUnfolder::Search) {
-      UnfoldOptions uo;
-      uo.path = options.path;
-      uo.seed = options.seed;
-      uo.time_limit_seconds = options.time_limit_seconds;
-      uo.max_evaluations = options.max_nets;
-      uo.jobs = 1;
-      uo.polish_seconds = 0;
-      // Widening slits ends by its own move counts long before this cap, so the kit's nets
-      // stay the same from run to run however loaded the machine is.
-      uo.slit_seconds = std::max(options.time_limit_seconds, 30.0);
-      uo.max_pieces = options.max_pieces;
-      // Nets whose pieces fit the kit's paper at the model's height (the layout below uses the
-      // same box); fitting too ends by its move counts, not the clock.
-      uo.print = print_fit_for(simplified.mesh, kit_layout_options(options, model));
-      uo.print.fit_seconds = uo.slit_seconds;
-      const ProgressCallback search_progress = [&](const ProgressEvent& e) {
-        step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
-      };
-      const UnfoldResult u = unfold_mesh(simplified.mesh, uo, search_progress, options.cancel);
-      if (u.status == UnfoldStatus::Cancelled) throw InputError(model.name, "cancelled");
-      net = u.net;
-      r.nets_evaluated = u.evaluations;
-      r.search_out_of_time = u.out_of_time;
-      r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
-      (options.path == FoldPath::Uniform ? r.uniform : r.linear) = u.verdict;
-      const auto overlaps = flat_overlaps(net);
-      r.valid_net = overlaps.empty();
-      if (!r.valid_net)
-        unfold_failure = "no overlap-free net found in " + std::to_string(u.evaluations) + " nets (" +
-                         std::to_string(overlaps.size()) + " overlapping face pairs)";
-    } else {
-      GeneticOptions go;
-      go.population = options.population;
-      go.generations = options.generations;
-      go.stop_when_valid = true;  // any overlap-free net; this unfolder does not target foldability
-      go.seed = options.seed;
-      go.threads = options.unfold_threads;
-      go.cancel = options.cancel;
-      GeneticResult g = genetic_unfold(simplified.mesh, topo, go);
-      if (g.cancelled) throw InputError(model.name, "cancelled");
-      net = std::move(g.net);
-      r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
-      r.valid_net = g.valid;
-      if (!r.valid_net)
-        unfold_failure = "no overlap-free net found (" + std::to_string(g.overlaps) +
-                         " overlapping face pairs in the best net after " +
-                         std::to_string(g.generations_run) + " generations)";
-    }
+    Net net = options.unfolder == KitUnfolder::Search
+                  ? unfold_by_search(simplified.mesh, model, options, r, &unfold_failure)
+                  : unfold_genetic(simplified.mesh, topo, model, options, r, &unfold_failure);
     net.source = model.mesh_path;
     net.generator = "kit: " + r.unfolder;
     net.seed = options.seed;
+    if (r.valid_net) certify_paths(net, model, options, r);
 
-    if (r.valid_net) {
-      step(options, model, 0.6, "certify");
-      CertifyOptions co;
-      co.cancel = options.cancel;
-      // The search certified its own path; the other one (both for the genetic unfolder) is
-      // certified here.
-      const bool searched = options.unfolder == KitUnfolder::Search;
-      if (!searched || options.path != FoldPath::Linear) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
-      if (!searched || options.path != FoldPath::Uniform) r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
-      net.verdicts["linear"] = r.linear;
-      net.verdicts["uniform"] = r.uniform;
-    }
-    const std::string net_path = (dir / (model.name + ".net.json")).string();
+    const std::string net_path = (std::filesystem::path(options.output_dir) / (model.name + ".net.json")).string();
     r.seams = count_seams(net);
     write_net_file_without_times(net_path, net);
     r.files.push_back(net_path);
     r.net = std::make_shared<const Net>(net);
     if (!r.valid_net) throw InputError("", unfold_failure + "; not laid out");
-
-    step(options, model, 0.8, "layout");
-    LayoutOptions lo = kit_layout_options(options, model);
-    lo.cancel = options.cancel;
-    const LayoutResult layout = layout_net(net, lo);
-    r.pieces = static_cast<int>(layout.pieces.size());
-    r.pages = static_cast<int>(layout.pages.size());
-    r.scale = layout.scale;
-    const std::string layout_path = (dir / (model.name + ".layout.json")).string();
-    const std::string layout_json = layout_to_json(layout);
-    write_file_atomic(layout_path, layout_json);
-    r.files.push_back(layout_path);
-    step(options, model, 0.85, "render");
-    // The PDF is drawn here rather than by render_layout so that it carries no creation date.
-    const std::string pdf_path = (dir / (model.name + ".pdf")).string();
-    write_sheets_pdf(layout, pdf_path, options.font, options.instructions_page ? &net : nullptr, model.name);
-    r.files.push_back(pdf_path);
-    RenderOptions ro;
-    ro.font = options.font;
-    for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".svg")).string()))
-      r.files.push_back(f);
-    step(options, model, 0.95, "plotter jobs");
-    PlotterJobOptions po;
-    po.material = options.material;
-    po.device = options.device;
-    for (const std::string& f : write_plotter_jobs(layout_json, (dir / model.name).string(), po)) {
-      r.files.push_back(f);
-      r.plotter_jobs.push_back(f);
-    }
-    r.layout = std::make_shared<const LayoutResult>(layout);
+    lay_out_and_write(net, model, options, r);
   } catch (const InputError& e) {
     r.error = e.what();
   } catch (const UsageError& e) {  // e.g. a face larger than the page at this height
     r.error = e.what();
   }
-  r.seconds = elapsed();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.error.empty())
     step(options, model, 1.0, "done");
   else
