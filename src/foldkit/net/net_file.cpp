@@ -238,22 +238,17 @@ std::string net_to_json(const Net& net) {
   return j.dump(1) + "\n";
 }
 
-Net net_from_json(const std::string& text, const std::string& where) {
-  const Reader r{where};
-  check_json_nesting(text, where);
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded()) r.fail("not valid JSON");
-  if (!j.is_object()) r.fail("expected a JSON object at the top level");
-  if (j.contains("format") && j["format"] != kFormat) r.fail("not a foldkit net file (format field)");
+namespace {
 
-  Net net;
+// The mesh of a net file: vertices and faces, validated.
+void read_mesh(const json& j, const Reader& r, TriangleMesh& mesh) {
   const json& verts = r.array(r.field(j, "vertices"), "\"vertices\"");
   const json& faces = r.array(r.field(j, "faces"), "\"faces\"");
   if (verts.size() > 50'000'000 || faces.size() > 10'000'000) r.fail("absurd vertex or face count");
   for (size_t i = 0; i < verts.size(); ++i) {
     const std::string what = "vertices[" + std::to_string(i) + "]";
     const json& v = r.array(verts[i], what, 3);
-    net.mesh.vertices.push_back({r.number(v[0], what), r.number(v[1], what), r.number(v[2], what)});
+    mesh.vertices.push_back({r.number(v[0], what), r.number(v[1], what), r.number(v[2], what)});
   }
   const long long nv = static_cast<long long>(verts.size());
   for (size_t i = 0; i < faces.size(); ++i) {
@@ -265,9 +260,11 @@ Net net_from_json(const std::string& text, const std::string& where) {
       if (idx < 0 || idx >= nv) r.fail(what + " refers to vertex " + std::to_string(idx) + " of " + std::to_string(nv));
       face[k] = static_cast<int>(idx);
     }
-    net.mesh.faces.push_back(face);
+    mesh.faces.push_back(face);
   }
-  const int nf = net.mesh.num_faces();
+}
+
+std::vector<int> read_parents(const json& j, const Reader& r, int nf) {
   const json& parent = r.array(r.field(j, "parent"), "\"parent\"", 0);
   if (static_cast<int>(parent.size()) != nf) r.fail("\"parent\" must have one entry per face");
   std::vector<int> par(nf);
@@ -276,36 +273,34 @@ Net net_from_json(const std::string& text, const std::string& where) {
     if (p < -1 || p >= nf) r.fail("parent[" + std::to_string(f) + "] out of range");
     par[f] = static_cast<int>(p);
   }
-  if (j.contains("name") && j["name"].is_string()) net.mesh.name = j["name"];
+  return par;
+}
+
+// The model's name, face colours and source faces (all optional).
+void read_face_data(const json& j, const Reader& r, TriangleMesh& mesh) {
+  const int nf = mesh.num_faces();
+  if (j.contains("name") && j["name"].is_string()) mesh.name = j["name"];
   if (j.contains("face_colors")) {
     const json& cs = r.array(j["face_colors"], "\"face_colors\"");
     if (static_cast<int>(cs.size()) != nf) r.fail("\"face_colors\" must have one entry per face");
     for (size_t i = 0; i < cs.size(); ++i) {
       const json& c = r.array(cs[i], "face_colors[" + std::to_string(i) + "]", 4);
-      net.mesh.face_colors.push_back(Color{static_cast<float>(r.number(c[0], "colour")), static_cast<float>(r.number(c[1], "colour")),
-                                           static_cast<float>(r.number(c[2], "colour")), static_cast<float>(r.number(c[3], "colour"))});
+      mesh.face_colors.push_back(Color{static_cast<float>(r.number(c[0], "colour")), static_cast<float>(r.number(c[1], "colour")),
+                                       static_cast<float>(r.number(c[2], "colour")), static_cast<float>(r.number(c[3], "colour"))});
     }
   }
   if (j.contains("source_face")) {
     const json& sf = r.array(j["source_face"], "\"source_face\"");
     if (static_cast<int>(sf.size()) != nf) r.fail("\"source_face\" must have one entry per face");
-    for (const json& s : sf) net.mesh.source_face.push_back(static_cast<int>(r.integer(s, "source_face entry")));
+    for (const json& s : sf) mesh.source_face.push_back(static_cast<int>(r.integer(s, "source_face entry")));
   }
+}
 
-  read_textures(j, r, net.mesh);
-
-  // Rebuild the net from the tree (validates the tree against the mesh), then take the file's
-  // flat layout after checking it is an exact unfolding: congruent, counter-clockwise, creases shared.
-  MeshTopology topo;
-  Net built;
-  try {
-    topo = build_topology(net.mesh, where);
-    built = build_net(net.mesh, topo, par);
-  } catch (const InputError& e) {
-    throw InputError(where, e.what());
-  }
-  built.mesh = std::move(net.mesh);
-  net = std::move(built);
+// The file's flat layout, after checking it is an exact unfolding of the net built from the
+// tree: each triangle congruent with its face and counter-clockwise, every crease shared with
+// the parent face.
+void read_flat(const json& j, const Reader& r, const MeshTopology& topo, Net& net) {
+  const int nf = net.mesh.num_faces();
   const json& flat = r.array(r.field(j, "flat"), "\"flat\"");
   if (static_cast<int>(flat.size()) != nf) r.fail("\"flat\" must have one entry per face");
   double scale = 0;
@@ -338,39 +333,75 @@ Net net_from_json(const std::string& text, const std::string& where) {
         norm(net.flat[p][(kp + 1) % 3] - net.flat[f][kc]) > tol)
       r.fail("flat[" + std::to_string(f) + "] does not share its crease with its parent face " + std::to_string(p));
   }
+}
 
+PathVerdict read_verdict(const std::string& path, const json& v, const Reader& r) {
+  PathVerdict pv;
+  if (!v.is_object() || !v.contains("status") || !v["status"].is_string()) r.fail("verdict \"" + path + "\" malformed");
+  try {
+    pv.status = path_status_from_string(v["status"]);
+  } catch (const std::exception&) {
+    r.fail("verdict \"" + path + "\" has an unknown status");
+  }
+  if (v.contains("colliding_pairs") && v["colliding_pairs"].is_number_integer()) pv.colliding_pairs = v["colliding_pairs"];
+  if (v.contains("seconds") && v["seconds"].is_number()) pv.seconds = v["seconds"];
+  if (v.contains("intervals") && v["intervals"].is_number_integer()) pv.intervals = v["intervals"];
+  if (v.contains("note") && v["note"].is_string()) pv.note = v["note"];
+  if (v.contains("first_collision") && v["first_collision"].is_object()) {
+    const json& fc = v["first_collision"];
+    if (fc.contains("faces") && fc["faces"].is_array() && fc["faces"].size() == 2 && fc["faces"][0].is_number_integer() &&
+        fc["faces"][1].is_number_integer()) {
+      pv.face_a = fc["faces"][0];
+      pv.face_b = fc["faces"][1];
+    }
+    if (fc.contains("time") && fc["time"].is_number()) pv.time = fc["time"];
+  }
+  return pv;
+}
+
+// Where the net came from, its verdicts, quality measures and extras (all optional).
+void read_metadata(const json& j, const Reader& r, Net& net) {
   if (j.contains("source") && j["source"].is_string()) net.source = j["source"];
   if (j.contains("generator") && j["generator"].is_string()) net.generator = j["generator"];
   if (j.contains("seed") && j["seed"].is_number_unsigned()) net.seed = j["seed"].get<std::uint64_t>();
-  if (j.contains("verdicts") && j["verdicts"].is_object()) {
-    for (const auto& [path, v] : j["verdicts"].items()) {
-      PathVerdict pv;
-      if (!v.is_object() || !v.contains("status") || !v["status"].is_string()) r.fail("verdict \"" + path + "\" malformed");
-      try {
-        pv.status = path_status_from_string(v["status"]);
-      } catch (const std::exception&) {
-        r.fail("verdict \"" + path + "\" has an unknown status");
-      }
-      if (v.contains("colliding_pairs") && v["colliding_pairs"].is_number_integer()) pv.colliding_pairs = v["colliding_pairs"];
-      if (v.contains("seconds") && v["seconds"].is_number()) pv.seconds = v["seconds"];
-      if (v.contains("intervals") && v["intervals"].is_number_integer()) pv.intervals = v["intervals"];
-      if (v.contains("note") && v["note"].is_string()) pv.note = v["note"];
-      if (v.contains("first_collision") && v["first_collision"].is_object()) {
-        const json& fc = v["first_collision"];
-        if (fc.contains("faces") && fc["faces"].is_array() && fc["faces"].size() == 2 && fc["faces"][0].is_number_integer() &&
-            fc["faces"][1].is_number_integer()) {
-          pv.face_a = fc["faces"][0];
-          pv.face_b = fc["faces"][1];
-        }
-        if (fc.contains("time") && fc["time"].is_number()) pv.time = fc["time"];
-      }
-      net.verdicts[path] = pv;
-    }
-  }
+  if (j.contains("verdicts") && j["verdicts"].is_object())
+    for (const auto& [path, v] : j["verdicts"].items()) net.verdicts[path] = read_verdict(path, v, r);
   if (j.contains("quality") && j["quality"].is_object())
     for (const auto& [k, v] : j["quality"].items())
       if (v.is_number()) net.quality[k] = v.get<double>();
   if (j.contains("extras") && j["extras"].is_object()) net.extras_json = j["extras"].dump();
+}
+
+}  // namespace
+
+Net net_from_json(const std::string& text, const std::string& where) {
+  const Reader r{where};
+  check_json_nesting(text, where);
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded()) r.fail("not valid JSON");
+  if (!j.is_object()) r.fail("expected a JSON object at the top level");
+  if (j.contains("format") && j["format"] != kFormat) r.fail("not a foldkit net file (format field)");
+
+  Net net;
+  read_mesh(j, r, net.mesh);
+  const std::vector<int> par = read_parents(j, r, net.mesh.num_faces());
+  read_face_data(j, r, net.mesh);
+  read_textures(j, r, net.mesh);
+
+  // Rebuild the net from the tree (validates the tree against the mesh), then take the file's
+  // flat layout.
+  MeshTopology topo;
+  Net built;
+  try {
+    topo = build_topology(net.mesh, where);
+    built = build_net(net.mesh, topo, par);
+  } catch (const InputError& e) {
+    throw InputError(where, e.what());
+  }
+  built.mesh = std::move(net.mesh);
+  net = std::move(built);
+  read_flat(j, r, topo, net);
+  read_metadata(j, r, net);
   return net;
 }
 
