@@ -101,7 +101,7 @@ class Search {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
       const auto post_search = Clock::now();
       widen_slits();
-      search_in_two_pieces();
+      search_in_one_more_piece();
       fit_to_page();
       polish(post_search);
       res.status = UnfoldStatus::Found;
@@ -163,13 +163,13 @@ class Search {
   // them (on a smooth surface few vertices can take a leaf's tab). Kept when it leaves fewer
   // narrow slits and needs at most print.slit_extra_pieces more pieces once split to fit the
   // page; the pieces fold on their own, certified like one net.
-  void search_in_two_pieces() {
+  void search_in_one_more_piece() {
     if (!slit_aware() || o_.print.slit_extra_pieces < 1 || cancelled()) return;
-    const std::vector<int> one_piece = best_parent_;
-    const int narrow = slits_.count_narrow(CreaseForest(topo_, one_piece).creases());
+    const std::vector<int> before = best_parent_;
+    const int narrow = slits_.count_narrow(CreaseForest(topo_, before).creases());
     if (narrow == 0) return;
-    const int pieces = page_fit(build_net(mesh_, topo_, one_piece)).pieces;
-    const std::uint64_t one_piece_seed = best_seed_;
+    const int pieces = page_fit(build_net(mesh_, topo_, before)).pieces;
+    const std::uint64_t before_seed = best_seed_;
     found_ = false;
     best_score_ = std::numeric_limits<double>::infinity();
     best_certified_parent_.clear();
@@ -183,8 +183,8 @@ class Search {
     if (!found_ || slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) >= narrow ||
         page_fit(build_net(mesh_, topo_, best_parent_)).pieces > pieces + o_.print.slit_extra_pieces) {
       found_ = true;
-      best_parent_ = one_piece;
-      best_seed_ = one_piece_seed;
+      best_parent_ = before;
+      best_seed_ = before_seed;
     }
   }
 
