@@ -101,7 +101,7 @@ class Search {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
       const auto post_search = Clock::now();
       widen_slits();
-      search_in_one_more_piece();
+      search_in_more_pieces();
       fit_to_page();
       polish(post_search);
       res.status = UnfoldStatus::Found;
@@ -158,33 +158,36 @@ class Search {
     }
   }
 
-  // With slits weighed and narrow slits left after widening: a second search for nets of one
-  // more piece. Two pieces let the cut edges close a cycle, so that no vertex need be a leaf of
-  // them (on a smooth surface few vertices can take a leaf's tab). Kept when it leaves fewer
-  // narrow slits and needs at most print.slit_extra_pieces more pieces once split to fit the
-  // page; the pieces fold on their own, certified like one net.
-  void search_in_one_more_piece() {
-    if (!slit_aware() || o_.print.slit_extra_pieces < 1 || cancelled()) return;
-    const std::vector<int> before = best_parent_;
-    const int narrow = slits_.count_narrow(CreaseForest(topo_, before).creases());
-    if (narrow == 0) return;
-    const int pieces = page_fit(build_net(mesh_, topo_, before)).pieces;
-    const std::uint64_t before_seed = best_seed_;
-    found_ = false;
-    best_score_ = std::numeric_limits<double>::infinity();
-    best_certified_parent_.clear();
-    best_certified_narrow_ = narrow;  // only a net with fewer is of use
-    certified_at_ = -1;
-    search_start_ = evaluations_.load();
-    extra_pieces_ = 1;
-    run_workers();
-    extra_pieces_ = 0;
-    if (found_) widen_slits();
-    if (!found_ || slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) >= narrow ||
-        page_fit(build_net(mesh_, topo_, best_parent_)).pieces > pieces + o_.print.slit_extra_pieces) {
-      found_ = true;
-      best_parent_ = before;
-      best_seed_ = before_seed;
+  // With slits weighed and narrow slits left after widening: searches for nets of one more
+  // piece, then two more, up to print.slit_extra_pieces. More pieces let the cut edges close
+  // cycles, so that no vertex need be a leaf of them (on a smooth surface few vertices can take
+  // a leaf's tab). A search's net is kept when it leaves fewer narrow slits and needs at most k
+  // more pieces, once split to fit the page, than the net found first; the pieces fold on their
+  // own, certified like one net.
+  void search_in_more_pieces() {
+    if (!slit_aware() || cancelled()) return;
+    const int base_pieces = page_fit(build_net(mesh_, topo_, best_parent_)).pieces;
+    for (int k = 1; k <= o_.print.slit_extra_pieces && !cancelled(); ++k) {
+      const std::vector<int> before = best_parent_;
+      const std::uint64_t before_seed = best_seed_;
+      const int narrow = slits_.count_narrow(CreaseForest(topo_, before).creases());
+      if (narrow == 0) return;
+      found_ = false;
+      best_score_ = std::numeric_limits<double>::infinity();
+      best_certified_parent_.clear();
+      best_certified_narrow_ = narrow;  // only a net with fewer is of use
+      certified_at_ = -1;
+      search_start_ = evaluations_.load();
+      extra_pieces_ = k;
+      run_workers();
+      extra_pieces_ = 0;
+      if (found_) widen_slits();
+      if (!found_ || slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) >= narrow ||
+          page_fit(build_net(mesh_, topo_, best_parent_)).pieces > base_pieces + k) {
+        found_ = true;
+        best_parent_ = before;
+        best_seed_ = before_seed;
+      }
     }
   }
 
@@ -196,7 +199,7 @@ class Search {
   // has had its nets.
   bool out_of_slit_search() const {
     const std::int64_t at = certified_at_.load(), n = evaluations_.load() - search_start_;
-    if (extra_pieces_ > 0 && n >= 2 * o_.print.slit_search_nets) return true;  // the two-piece search, found or not
+    if (extra_pieces_ > 0 && n >= 2 * o_.print.slit_search_nets) return true;  // a search in more pieces, found or not
     return at >= 0 && n >= at + std::max(at, o_.print.slit_search_nets);
   }
   // Narrow slits are part of the search's score only with a print size (they are judged by a
@@ -336,7 +339,7 @@ class Search {
       so.seed = rng();
       so.kind = (i % 4 == 3) ? TreeKind::Random : TreeKind::SteepestEdge;
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
-      if (extra_pieces_ > 0) cut_in_halves(parent, rng);
+      for (int k = 0; k < extra_pieces_; ++k) cut_in_halves(parent, rng);
       // Taken only when strictly better: a score equal to the best needs no exact count.
       Evaluation ev = evaluate_with_slits(parent, CreaseForest(topo_, parent).creases(),
                                           std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);

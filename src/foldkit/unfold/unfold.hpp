@@ -46,9 +46,11 @@ struct PrintFit {
   // most this many more nets (or as many as the first one took, when more), then keeps the
   // certified net with the fewest.
   std::int64_t slit_search_nets = 1500;
-  // Narrow slits left after that: a search for nets of one more piece (two pieces let the cut
-  // edges close a cycle, so no vertex need be a leaf of them), kept when it leaves fewer narrow
-  // slits and needs at most this many more pieces once split to fit the page. 0: never.
+  // Narrow slits left after that: searches for nets of one more piece, then two more, up to
+  // this many (more pieces let the cut edges close cycles, so no vertex need be a leaf of them),
+  // each kept when it leaves fewer narrow slits and needs at most k more pieces once split to
+  // fit the page. 0: never. (2 made the stomach slit-free in 3 pieces, but left the heart,
+  // liver and sphere as they were at twice the time.)
   int slit_extra_pieces = 1;
 };
 
