@@ -35,7 +35,7 @@ nlohmann::json prepare_json(const PreparedModel& p, const ModelPrepArgs& args) {
 
 struct UnfoldArgs {
   std::string model, out, path = "linear", unit = "auto";
-  int faces = 0, jobs = 2, max_pieces = 1;
+  int faces = 0, jobs = 2, max_pieces = 1, slit_pieces = PrintFit{}.slit_extra_pieces;
   std::uint64_t seed = 1;
   double time_limit = 60, polish = UnfoldOptions{}.polish_seconds, slits = UnfoldOptions{}.slit_seconds;
   ModelPrepArgs prep;
@@ -44,13 +44,14 @@ struct UnfoldArgs {
 
 // The print size the net was searched for, for the net file's extras: `layout` uses it when it
 // is given no size of its own.
-nlohmann::json print_json(const PrintSizeArgs& a, const LayoutOptions& lo, double scale, const UnfoldResult& r) {
+nlohmann::json print_json(const PrintSizeArgs& a, const LayoutOptions& lo, const PrintFit& fit, const UnfoldResult& r) {
   return {{"size", a.height > 0 ? "height" : a.width > 0 ? "width" : "scale"},
           {"value", lo.size_value},
           {"up", a.up},
           {"paper", lo.paper.name},
           {"paper_mm", {lo.paper.width_mm, lo.paper.height_mm}},
-          {"scale", scale},
+          {"scale", fit.scale},
+          {"slit_extra_pieces", fit.slit_extra_pieces},
           {"one_piece_scale", r.one_piece_scale},
           {"fit_pieces", r.fit_pieces}};
 }
@@ -78,6 +79,10 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
   add_print_size_options(cmd, a->size, ": search for a net whose pieces fit the paper at this size");
+  cmd->add_option("--slit-pieces", a->slit_pieces,
+                  "With a print size: pieces the search may add so that every seam has room for a glue tab (0: none)")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
     if (a->out.empty()) {
@@ -99,6 +104,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     if (a->size.given()) {
       apply_print_size(a->size, lo);
       o.print = print_fit_for(mesh, lo);
+      o.print.slit_extra_pieces = a->slit_pieces;
     }
     UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
     if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");
@@ -119,7 +125,7 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                                {"narrow_slits_found", r.narrow_slits_found},
                                {"split_into_pieces", r.split_into_pieces}}},
                              {"prepare", prepare_json(prepared, a->prep)}};
-    if (a->size.given()) extras["unfold"]["print"] = print_json(a->size, lo, o.print.scale, r);
+    if (a->size.given()) extras["unfold"]["print"] = print_json(a->size, lo, o.print, r);
     r.net.extras_json = extras.dump();
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "foldkit/net/net_file.hpp"
+#include "foldkit/unfold/unfold.hpp"
 #include "run_cli.hpp"
 
 namespace {
@@ -101,6 +102,7 @@ TEST(UnfoldCommand, SearchesForThePrintSizeAndLayoutPrintsAtIt) {
   EXPECT_EQ(print["size"], "height");
   EXPECT_DOUBLE_EQ(print["value"].get<double>(), 110);
   EXPECT_EQ(print["paper"], "A4");
+  EXPECT_EQ(print["slit_extra_pieces"], foldkit::PrintFit{}.slit_extra_pieces);  // --slit-pieces' default
   const double one_piece = print["one_piece_scale"].get<double>();
   EXPECT_GT(one_piece, 0);
   EXPECT_EQ(print["fit_pieces"].get<int>() > 0, one_piece < print["scale"].get<double>());
