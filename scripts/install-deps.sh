@@ -13,7 +13,7 @@ apt-get install -y -qq --no-install-recommends \
   libbullet-dev \
   googletest libgtest-dev libgmock-dev libbenchmark-dev \
   pybind11-dev python3-dev python3-numpy python3-pytest \
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format-14
 # foldkit serve (docs/serve.md): cpp-httplib; Node for the page's npm packages (three.js) and
 # for its browser test (playwright-core driving Debian's chromium headless).
 apt-get install -y -qq --no-install-recommends libcpp-httplib-dev chromium nodejs
