@@ -13,6 +13,10 @@ set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 option(FOLDKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOLDKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOLDKIT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# CI builds with FOLDKIT_WERROR=ON (scripts/build.sh reads $FOLDKIT_WERROR, .ci/run sets it) so
+# that a new warning fails the job; off by default, since another compiler's new warnings should
+# not stop someone building foldkit.
+option(FOLDKIT_WERROR "Treat compiler warnings in foldkit's own code as errors (CI)" OFF)
 
 # ccache (when installed) makes rebuilds in a second build directory of the same tree, and CI
 # runs on a machine that keeps its cache, cheap; it never changes what is built.
@@ -48,6 +52,9 @@ target_compile_definitions(foldkit_options INTERFACE
   FOLDKIT_VERSION="${PROJECT_VERSION}"
   FOLDKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FOLDKIT_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models")
+if(FOLDKIT_WERROR)
+  target_compile_options(foldkit_options INTERFACE -Werror)
+endif()
 if(FOLDKIT_SANITIZE)
   target_compile_options(foldkit_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(foldkit_options INTERFACE -fsanitize=address,undefined)

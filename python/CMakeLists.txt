@@ -16,6 +16,12 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 message(STATUS "foldkit: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
 
+# No link-time optimisation: pybind11 would add plain -flto, which optimises only the module's two
+# files (the libraries are not LTO objects) and makes GCC warn that it links them serially. A
+# defined CMAKE_INTERPROCEDURAL_OPTIMIZATION is pybind11's sign to leave that to the project.
+if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+endif()
 pybind11_add_module(foldkit_python MODULE foldkit_python.cpp python_calls.cpp)
 set_target_properties(foldkit_python PROPERTIES OUTPUT_NAME foldkit
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/package)

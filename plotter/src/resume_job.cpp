@@ -31,7 +31,11 @@ std::string move_to_last_position(const EncodedJob& job, std::size_t begin, std:
   if (second == std::string_view::npos) return {};
   const std::size_t first = last.substr(0, second).find_last_of(",MDU");
   const std::string_view pair = last.substr(first + 1);
-  return is_gpgl ? "M" + std::string(pair) + gpgl::kEtx : "PU" + std::string(pair) + ";";
+  // Appended part by part: GCC 12 warns falsely (-Wrestrict) on `"M" + std::string`.
+  std::string move = is_gpgl ? "M" : "PU";
+  move += pair;
+  move += is_gpgl ? gpgl::kEtx : ';';
+  return move;
 }
 
 }  // namespace

@@ -1,7 +1,13 @@
 // `foldkit simplify MODEL --faces N -o OUT`: decimate to a papercraft-sized face count and
 // write the result (OBJ, OFF, PLY or STL by extension) atomically.
+// OpenMesh's colour properties value-initialise VectorT<unsigned char, 3>, whose default
+// constructor leaves it uninitialised; GCC 12 reports that (-Wmaybe-uninitialized) from inside
+// the library's headers. Harmless here: every colour is written before it is read.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#pragma GCC diagnostic pop
 
 #include <algorithm>
 #include <chrono>

@@ -244,7 +244,7 @@ TEST(ManPages, OnePagePerCommandFromTheOptionDefinitions) {
   EXPECT_TRUE(contains(make, ".SH EXIT STATUS")) << make;
   // The build makes and installs the same pages beside the binary's build tree.
   const fs::path built = fs::path(FOLDKIT_BINARY).parent_path().parent_path() / "share/man/man1/foldkit-make.1";
-  if (fs::exists(built)) EXPECT_EQ(read(built), make);
+  if (fs::exists(built)) { EXPECT_EQ(read(built), make); }
 }
 
 }  // namespace

@@ -705,7 +705,7 @@ TEST(LayoutNet, PackingSharesPagesAndNeverNeedsMore) {
     expect_well_formed(single, net);
     ASSERT_GT(packed.pieces.size(), 2u);
     EXPECT_LE(packed.pages.size(), single.pages.size());
-    if (must_share) EXPECT_LT(packed.pages.size(), packed.pieces.size());
+    if (must_share) { EXPECT_LT(packed.pages.size(), packed.pieces.size()); }
     EXPECT_GE(static_cast<int>(packed.pages.size()), packed.pages_lower_bound);
     for (const PlacedPiece& p : single.pieces) EXPECT_EQ(p.page, p.index);
     for (const LayoutPage& p : single.pages) EXPECT_LE(p.pieces.size(), 1u);

@@ -137,7 +137,7 @@ TEST(MeasureAppt, CountsPlansAndRatio) {
   EXPECT_EQ(r.arbitrary.plans, 2 * r.arbitrary.nets);
   EXPECT_EQ(r.optimised.plans, 2 * r.optimised.nets);
   EXPECT_GT(r.arbitrary.appt_s, 0.0);
-  if (r.optimised.appt_s > 0) EXPECT_NEAR(r.speedup, r.arbitrary.appt_s / r.optimised.appt_s, 1e-12);
+  if (r.optimised.appt_s > 0) { EXPECT_NEAR(r.speedup, r.arbitrary.appt_s / r.optimised.appt_s, 1e-12); }
 }
 
 }  // namespace

@@ -155,7 +155,7 @@ TEST(CliSimplify, ColouredModelReadsBack) {
     ASSERT_EQ(r.code, 0) << r.err;
     const TriangleMesh back = load_mesh(out);
     EXPECT_EQ(back.num_faces(), 300) << ext;
-    if (std::string(ext) == ".ply") EXPECT_EQ(back.face_colors.size(), back.faces.size());
+    if (std::string(ext) == ".ply") { EXPECT_EQ(back.face_colors.size(), back.faces.size()); }
   }
   std::filesystem::remove_all(dir);
 }

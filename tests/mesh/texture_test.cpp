@@ -39,8 +39,13 @@ std::uint32_t be32(const std::string& b, std::size_t at) {
 std::string checker_png() { return test::encode_png(16, 16, test::checker_rgba(8, test::checker_colours())); }
 
 // The tetrahedron files are written in mm (glTF's own unit, the default, is the metre).
+LoadOptions in_mm() {
+  LoadOptions o;
+  o.unit_mm = 1;
+  return o;
+}
 TriangleMesh load_tetra(const std::string& gltf, const std::string& image_name, const std::string& image_bytes,
-                        const LoadOptions& o = LoadOptions{.unit_mm = 1}) {
+                        const LoadOptions& o = in_mm()) {
   const fs::path dir = test::temp_dir("texture");
   if (!image_name.empty()) test::write_text(dir / image_name, image_bytes);
   test::write_text(dir / "tetra.gltf", gltf);

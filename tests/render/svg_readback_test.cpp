@@ -316,9 +316,9 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
       EXPECT_FALSE(interiors_overlap(strips[k], {tri.begin(), tri.end()})) << name << ": strip " << k << " on face " << f;
     }
     for (std::size_t t = 0; t < tabs.size(); ++t)
-      if (tab_page[t] == strip_page[k]) EXPECT_FALSE(interiors_overlap(strips[k], tabs[t])) << name << ": strip on tab";
+      if (tab_page[t] == strip_page[k]) { EXPECT_FALSE(interiors_overlap(strips[k], tabs[t])) << name << ": strip on tab"; }
     for (std::size_t u = k + 1; u < strips.size(); ++u)
-      if (strip_page[u] == strip_page[k]) EXPECT_FALSE(interiors_overlap(strips[k], strips[u])) << name << ": strips";
+      if (strip_page[u] == strip_page[k]) { EXPECT_FALSE(interiors_overlap(strips[k], strips[u])) << name << ": strips"; }
   }
   fs::remove_all(dir);
   return r;

@@ -48,7 +48,7 @@ SegmentCertifier::SegmentCertifier(const Net& net, const SegmentCertifyOptions& 
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
       if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
-      Pair p{a, b, an_.lca(a, b)};
+      Pair p{a, b, an_.lca(a, b), -1, 0, 0, {}, {}, {}, {}};  // every member named: -Wmissing-field-initializers
       for (int i = 0; i < 3 && p.shared_vertex < 0; ++i)
         for (int j = 0; j < 3; ++j)
           if (an_.net_vertex[a][i] == an_.net_vertex[b][j]) {

@@ -19,10 +19,14 @@ namespace {
 std::string temp_name_for(const std::string& path) {
   std::random_device rd;
   const fs::path p(path);
-  // Keep the extension last so that libraries choosing a format by suffix still work.
-  return (p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(rd() % 1000000) +
-                             p.extension().string()))
-      .string();
+  // Keep the extension last so that libraries choosing a format by suffix still work. Appended
+  // part by part: GCC 12 at -O3 warns falsely (-Wrestrict) on `"." + std::string`.
+  std::string name = ".";
+  name += p.stem().string();
+  name += ".tmp";
+  name += std::to_string(rd() % 1000000);
+  name += p.extension().string();
+  return (p.parent_path() / name).string();
 }
 }  // namespace
 

@@ -241,7 +241,10 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
       }
     } else if (tok[0] == "o" || tok[0] == "g") {
       std::string name;
-      for (size_t i = 1; i < tok.size(); ++i) name += (i > 1 ? " " : "") + std::string(tok[i]);
+      for (size_t i = 1; i < tok.size(); ++i) {
+        if (i > 1) name += ' ';
+        name += tok[i];
+      }
       if (name.size() > 200) name = name.substr(0, 200);
       if (tok[0] == "o") object = name, group.clear();
       else group = name;

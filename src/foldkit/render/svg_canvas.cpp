@@ -133,7 +133,10 @@ void SvgCanvas::stroke_polyline(CanvasLayer l, const std::vector<Vec2>& pts, boo
                   "\" stroke-width=\"" + svg_number(s.width_mm) + "\" stroke-linejoin=\"round\"";
   if (!s.dash_mm.empty()) {
     e += " stroke-dasharray=\"";
-    for (std::size_t i = 0; i < s.dash_mm.size(); ++i) e += (i ? " " : "") + svg_number(s.dash_mm[i]);
+    for (std::size_t i = 0; i < s.dash_mm.size(); ++i) {
+      if (i) e += ' ';  // appended apart: GCC 12 warns falsely (-Wrestrict) on `" " + std::string`
+      e += svg_number(s.dash_mm[i]);
+    }
     e += "\"";
   }
   layer(l) += e + attrs(tags) + "/>\n";
