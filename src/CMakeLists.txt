@@ -33,6 +33,8 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(foldkit ${cli_sources})
 target_link_libraries(foldkit PRIVATE foldkit_kit foldkit_learn foldkit_simulate foldkit_unfold foldkit_render foldkit_plotter
   CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The templates' install folder, the CLI's last place to look (src/cli/templates_root.hpp).
+target_compile_definitions(foldkit PRIVATE FOLDKIT_INSTALL_TEMPLATES="${CMAKE_INSTALL_FULL_DATADIR}/foldkit/templates")
 # Its bash completion and manual pages, and the install rules (src/cli/CMakeLists.txt).
 add_subdirectory(cli)
 

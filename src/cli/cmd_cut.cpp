@@ -19,6 +19,7 @@
 
 #include "command_registry.hpp"
 #include "length_option.hpp"
+#include "templates_root.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/plotter/decode_gpgl.hpp"
@@ -50,13 +51,6 @@ struct CutArgs {
   double wait_media_s = 0, pause_timeout_s = 300, busy_timeout_s = 1800;
   int baud = 9600, mat = -1;
 };
-
-std::vector<std::string> template_candidates() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) return {};
-  return {(exe.parent_path().parent_path() / "share/foldkit/templates").string()};
-}
 
 std::string fixed(double v, int digits = 1) {
   std::ostringstream s;
@@ -425,7 +419,7 @@ void run_cut(CutArgs a, CommandContext& ctx) {
     print_plotter_models(std::cout);
     return;
   }
-  const std::string templates = find_templates_dir(a.templates, template_candidates());
+  const std::string templates = find_templates_dir(a.templates, {installed_templates_beside_executable()});
   if (a.list_materials) {
     for (const auto& name : list_materials(templates)) {
       const Material m = load_material(templates, name);

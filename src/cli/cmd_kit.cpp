@@ -16,6 +16,7 @@
 #include "foldkit/error.hpp"
 #include "foldkit/kit/make_kit.hpp"
 #include "foldkit/kit/read_kit_spec.hpp"
+#include "templates_root.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -133,11 +134,6 @@ class KitProgressView {
   int drawn_ = 0;
   Clock::time_point start_, last_draw_{};
 };
-
-std::string templates_root() {
-  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return env;
-  return std::string(FOLDKIT_SOURCE_DIR) + "/templates";
-}
 
 void run_kit(const KitArgs& a, CommandContext& ctx) {
   const KitSpec kit = read_kit_spec(a.kit);

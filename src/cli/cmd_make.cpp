@@ -21,6 +21,7 @@
 #include "foldkit/plotter/material.hpp"
 #include "foldkit/plotter/silhouette_model.hpp"
 #include "length_option.hpp"
+#include "templates_root.hpp"
 
 namespace foldkit::cli {
 namespace {
@@ -37,11 +38,6 @@ struct MakeArgs {
   std::int64_t max_nets = 20000;
   double time_limit = 120;
 };
-
-std::string templates_root() {
-  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return env;
-  return std::string(FOLDKIT_SOURCE_DIR) + "/templates";
-}
 
 // OUT.pdf: -o as given (a folder gets MODEL's name in it), or MODEL's name beside MODEL.
 fs::path pdf_path_for(const MakeArgs& a) {

@@ -6,13 +6,11 @@
 #include "foldkit/error.hpp"
 #include "foldkit/layout/paper_size.hpp"
 #include "length_option.hpp"
+#include "templates_root.hpp"
 
 namespace foldkit::cli {
 
-std::string paper_templates_dir() {
-  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return std::string(env) + "/paper";
-  return std::string(FOLDKIT_SOURCE_DIR) + "/templates/paper";
-}
+std::string paper_templates_dir() { return templates_root() + "/paper"; }
 
 void add_print_size_options(CLI::App* cmd, PrintSizeArgs& a, const std::string& size_purpose) {
   auto* h = add_length_option(cmd, "--height", a.height, "Height of the folded model along the up axis" + size_purpose);

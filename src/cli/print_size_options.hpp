@@ -17,7 +17,7 @@ struct PrintSizeArgs {
   bool given() const { return height > 0 || width > 0 || scale > 0; }
 };
 
-// templates/paper (or $FOLDKIT_TEMPLATES/paper): the paper presets.
+// The paper presets: templates_root()/paper (templates_root.hpp).
 std::string paper_templates_dir();
 
 void add_print_size_options(CLI::App* cmd, PrintSizeArgs& args, const std::string& size_purpose);

@@ -11,6 +11,7 @@
 
 #include "cli/command_registry.hpp"
 #include "foldkit/error.hpp"
+#include "cli/templates_root.hpp"
 #include "serve/serve_app.hpp"
 
 namespace foldkit::cli {
@@ -33,11 +34,6 @@ std::string default_web_dir() {
     return FOLDKIT_INSTALL_WEB;
 #endif
   return source_web;
-}
-
-std::string templates_root() {
-  if (const char* env = std::getenv("FOLDKIT_TEMPLATES")) return env;
-  return std::string(FOLDKIT_SOURCE_DIR) + "/templates";
 }
 
 CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
