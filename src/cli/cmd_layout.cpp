@@ -91,17 +91,8 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     lo.net_name = std::filesystem::path(a->net).filename().string();
     lo.cancel = ctx.cancel;
     lo.progress = stderr_progress(ctx);
-    LayoutResult layout;
-    try {
-      layout = layout_net(net, lo);
-    } catch (const UsageError&) {
-      // layout_net reports Ctrl-C as an error (there is no partial layout worth writing).
-      if (ctx.cancel && ctx.cancel->requested()) {
-        ctx.exit_code = kInterrupted;
-        return;
-      }
-      throw;
-    }
+    // Ctrl-C: layout_net throws Cancelled (there is no partial layout worth writing), exit 130.
+    const LayoutResult layout = layout_net(net, lo);
 
     RenderOptions ro;
     ro.dpi = a->dpi;

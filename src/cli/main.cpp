@@ -13,6 +13,7 @@
 
 #include "command_registry.hpp"
 #include "file_kind.hpp"
+#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 
 namespace foldkit::cli {
@@ -203,6 +204,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return kBadUsage;
+  } catch (const Cancelled&) {  // a stage stopped by Ctrl-C: said below, as for every command
+    ctx.exit_code = kInterrupted;
   } catch (const UsageError& e) {
     std::cerr << "foldkit: " << e.what() << "\n";
     return kBadUsage;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -101,7 +102,7 @@ Net unfold_by_search(const TriangleMesh& mesh, const KitModel& model, const KitM
     step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
   };
   const UnfoldResult u = unfold_mesh(mesh, uo, search_progress, options.cancel);
-  if (u.status == UnfoldStatus::Cancelled) throw InputError(model.name, "cancelled");
+  if (u.status == UnfoldStatus::Cancelled) throw Cancelled(model.name);
   r.nets_evaluated = u.evaluations;
   r.search_out_of_time = u.out_of_time;
   r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
@@ -126,7 +127,7 @@ Net unfold_genetic(const TriangleMesh& mesh, const MeshTopology& topo, const Kit
   go.threads = options.unfold_threads;
   go.cancel = options.cancel;
   GeneticResult g = genetic_unfold(mesh, topo, go);
-  if (g.cancelled) throw InputError(model.name, "cancelled");
+  if (g.cancelled) throw Cancelled(model.name);
   r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
   r.valid_net = g.valid;
   if (!r.valid_net)
@@ -216,6 +217,8 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
   } catch (const InputError& e) {
     r.error = e.what();
   } catch (const UsageError& e) {  // e.g. a face larger than the page at this height
+    r.error = e.what();
+  } catch (const Cancelled& e) {  // the model is left out; the kit's own run decides what follows
     r.error = e.what();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

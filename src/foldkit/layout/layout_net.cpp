@@ -8,6 +8,7 @@
 #include <tuple>
 #include <utility>
 
+#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/layout/assemble_pages.hpp"
 #include "foldkit/layout/best_rotation.hpp"
@@ -42,8 +43,9 @@ double model_extent(const TriangleMesh& mesh, int axis) {
 
 namespace {
 
+// Ctrl-C (options.cancel) ends the layout with Cancelled: there is no partial layout worth returning.
 void check_cancel(const LayoutOptions& o) {
-  if (o.cancel && o.cancel->cancelled()) throw UsageError("layout cancelled");
+  if (o.cancel && o.cancel->cancelled()) throw Cancelled("layout");
 }
 
 void check_input(const Net& net, const LayoutOptions& o) {
@@ -52,8 +54,8 @@ void check_input(const Net& net, const LayoutOptions& o) {
   if (static_cast<int>(net.parent.size()) != nf || static_cast<int>(net.flat.size()) != nf ||
       static_cast<int>(net.parent_edge.size()) != nf)
     throw InputError(o.net_name, "net arrays do not match the face count");
-  if (!(o.margin_mm >= 0)) throw UsageError("--margin must be >= 0");
-  if (!(o.tab_width_mm >= 0)) throw UsageError("--tab-width must be >= 0");
+  if (!(o.margin_mm >= 0)) throw UsageError("margin must be >= 0");
+  if (!(o.tab_width_mm >= 0)) throw UsageError("tab width must be >= 0");
   if (!(o.rotation_step_deg > 0 && o.rotation_step_deg <= 180)) throw UsageError("rotation step must be in (0, 180]");
 }
 
