@@ -133,8 +133,7 @@ void check_job(const PlannedJob& job, const SilhouetteModel& model, const GpglOp
                                                 : " holders"));
     if (p.tool.kind == ToolKind::Blade && !is_blade(t.tool))
       throw UsageError(path_name(job, p) + " needs a blade but holder " + std::to_string(t.holder) + " holds a " +
-                       to_string(t.tool) + " (set the holder's tool: --tool" + std::to_string(t.holder) +
-                       " autoblade|ratchet, or the material's \"tools\")");
+                       to_string(t.tool) + " (set the holder's tool to autoblade or ratchet, or the material's \"tools\")");
     check_range("speed", t.speed, 1, model.speed_max, model, job.material);
     check_range("force", t.force, 1, model.force_max, model, job.material);
     for (const Vec2& q : p.points) {

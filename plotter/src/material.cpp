@@ -167,7 +167,7 @@ std::string find_templates_dir(const std::string& explicit_dir,
     tried += (tried.empty() ? "" : ", ") + c;
   }
   throw InputError("templates", "no templates folder with materials/ found (tried " + tried +
-                                    "); pass --templates DIR");
+                                    "); name the templates folder");
 }
 
 std::vector<std::string> list_materials(const std::string& templates_dir) {

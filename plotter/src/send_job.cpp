@@ -178,7 +178,7 @@ class Session {
         case gpgl::kStatusNoMedia:
           if (o_.media_timeout.count() == 0)
             fail("no media loaded: load the sheet on its mat, press Load on the plotter and run again "
-                 "(or wait for it with --wait-media SECONDS)",
+                 "(or give a media timeout to wait for it)",
                  at);
           if (waited >= o_.media_timeout) fail("no media loaded after waiting " + seconds(o_.media_timeout), at);
           break;
@@ -188,7 +188,7 @@ class Session {
         case gpgl::kStatusMoving:
           if (waited >= o_.ready_timeout)
             fail("the plotter stayed busy (moving) for " + seconds(o_.ready_timeout) +
-                     " (raise --busy-timeout if a slow, dense job needs longer)",
+                     " (raise the busy timeout if a slow, dense job needs longer)",
                  at);
           break;
         default: fail("unexpected status \"" + *s + "\"", at);

@@ -121,7 +121,7 @@ UsbTransport::UsbTransport(UsbOptions options) : impl_(std::make_unique<Impl>())
     } else {
       what += "; found:";
       for (const UsbDeviceInfo& o : others)
-        what += " " + o.model->name + " at " + bus_address(o) + " (--device usb:" + o.model->key + ")";
+        what += " " + o.model->name + " at " + bus_address(o) + " (device usb:" + o.model->key + ")";
     }
     throw DeviceError(what);
   }

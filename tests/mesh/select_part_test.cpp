@@ -145,7 +145,7 @@ TEST(SelectPart, Selectors) {
   PartSelection d = select_part(m, "");
   EXPECT_EQ(d.chosen, (std::vector<int>{1}));
   EXPECT_EQ(d.mesh.num_faces(), 12);
-  EXPECT_EQ(d.note, "3 parts; folding the largest, 'cortex' (12 faces); --part all folds them together, --part NAME|INDEX picks one");
+  EXPECT_EQ(d.note, "3 parts; folding the largest, 'cortex' (12 faces); part all folds them together, a part's name or index picks one");
   EXPECT_EQ(select_part(m, "default").chosen, d.chosen);
   EXPECT_EQ(select_part(m, "largest").chosen, (std::vector<int>{1}));
   EXPECT_TRUE(select_part(m, "largest").note.empty());

@@ -418,7 +418,7 @@ TEST(SendJobBusy, KeepsWaitingWhileMovingUpToTheLimit) {
     FAIL();
   } catch (const SendError& e) {
     EXPECT_THAT(e.what(), HasSubstr("stayed busy (moving) for 0.1 s"));
-    EXPECT_THAT(e.what(), HasSubstr("--busy-timeout"));
+    EXPECT_THAT(e.what(), HasSubstr("raise the busy timeout"));
   }
   EXPECT_EQ(SendOptions{}.ready_timeout, std::chrono::minutes(30));  // much longer than the old 120 s
 }

@@ -17,13 +17,13 @@
 namespace foldkit {
 
 KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
-  if (options.jobs < 1) throw UsageError("--jobs must be at least 1");
+  if (options.jobs < 1) throw UsageError("jobs must be at least 1");
   const auto start = std::chrono::steady_clock::now();
   const PaperSize paper = paper_from_spec(kit.paper, options.paper_templates_dir);
   const plotter::Material material = plotter::load_material(plotter::find_templates_dir(options.templates_dir),
                                                             kit.material);
   const plotter::SilhouetteModel* device = plotter::find_silhouette_model(options.device);
-  if (!device) throw UsageError("--device " + options.device + " is not a known Silhouette model");
+  if (!device) throw UsageError("device " + options.device + " is not a known Silhouette model");
   std::error_code ec;
   std::filesystem::create_directories(options.output_dir, ec);
   if (ec || !std::filesystem::is_directory(options.output_dir))

@@ -69,9 +69,9 @@ PaperSize paper_from_spec(const std::string& spec, const std::string& templates_
   std::smatch m;
   if (std::regex_match(spec, m, size_re)) {
     const double unit = paper_unit_mm(m[3].str());
-    if (unit == 0) throw UsageError("--paper: unknown unit '" + m[3].str() + "' in " + spec + " (mm, cm or in)");
+    if (unit == 0) throw UsageError("paper: unknown unit '" + m[3].str() + "' in " + spec + " (mm, cm or in)");
     PaperSize p{spec, std::stod(m[1].str()) * unit, std::stod(m[2].str()) * unit};
-    if (!(p.width_mm > 0 && p.height_mm > 0)) throw UsageError("--paper: size must be positive: " + spec);
+    if (!(p.width_mm > 0 && p.height_mm > 0)) throw UsageError("paper: size must be positive: " + spec);
     return p;
   }
   std::string lower = spec;
@@ -82,7 +82,7 @@ PaperSize paper_from_spec(const std::string& spec, const std::string& templates_
   });
   const std::filesystem::path file = std::filesystem::path(templates_dir) / (lower + ".json");
   if (!plain || !std::filesystem::is_regular_file(file))
-    throw UsageError("--paper: unknown paper '" + spec + "' (in any case: " + preset_names(templates_dir) +
+    throw UsageError("paper: unknown paper '" + spec + "' (in any case: " + preset_names(templates_dir) +
                      "; or WxH such as 210x297, 21x29.7cm, 8.5x11in)");
   return read_paper_template(file.string());
 }

@@ -30,14 +30,14 @@ double print_scale(const TriangleMesh& mesh, const LayoutOptions& o) {
     case LayoutOptions::Size::FitPage: return 0;
     case LayoutOptions::Size::Height:
     case LayoutOptions::Size::Width: {
-      if (!(o.size_value > 0)) throw UsageError("--height/--width must be > 0");
+      if (!(o.size_value > 0)) throw UsageError("the print height or width must be > 0");
       const int axis = o.size == LayoutOptions::Size::Width ? 0 : o.up_axis;
       const double extent = model_extent(mesh, axis);
       if (!(extent > 0)) throw InputError(o.net_name, "the model has no extent along the size axis");
       return o.size_value / extent;
     }
     case LayoutOptions::Size::Scale:
-      if (!(o.size_value > 0)) throw UsageError("--scale must be > 0");
+      if (!(o.size_value > 0)) throw UsageError("the print scale must be > 0");
       return o.size_value;
   }
   return 0;

@@ -165,7 +165,7 @@ LearnResult learn_unfolder(const TriangleMesh& mesh, const LearnOptions& o, cons
   HypothesisParams init = o.init.value_or(HypothesisParams{});
   if (o.transfer_from_faces > 0) {
     if (o.transfer_from_faces >= mesh.num_faces())
-      throw UsageError("learn: --transfer-from-faces must be below the model's face count (" +
+      throw UsageError("learn: the transfer source's face count must be below the model's face count (" +
                        std::to_string(mesh.num_faces()) + ")");
     SimplifyOptions so;
     so.target_faces = o.transfer_from_faces;

@@ -6,7 +6,7 @@
 namespace foldkit {
 
 ApptResult measure_appt(const TriangleMesh& mesh, const ApptOptions& o, const ProgressCallback& progress) {
-  if (o.nets < 1 || o.plans < 1) throw UsageError("appt: --nets and --plans must be at least 1");
+  if (o.nets < 1 || o.plans < 1) throw UsageError("appt: nets and plans must be at least 1");
   const MeshTopology topo = build_topology(mesh, mesh.name);
   ApptResult res;
   res.dof = mesh.num_faces() - 1;

@@ -39,7 +39,7 @@ RepairMode repair_mode_from_string(const std::string& s) {
   if (s == "auto") return RepairMode::Auto;
   if (s == "wrap") return RepairMode::Wrap;
   if (s == "none") return RepairMode::None;
-  throw UsageError("--repair must be auto, wrap or none (got '" + s + "')");
+  throw UsageError("repair must be auto, wrap or none (got '" + s + "')");
 }
 
 std::string to_string(RepairMode mode) {
@@ -70,7 +70,7 @@ std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<
     *note = std::to_string(parts.size()) + " parts; " +
             (envelops ? "folding the largest, '" + big->name + "', which encloses the others"
                       : std::string("folding them all together (none encloses the others)")) +
-            "; --part NAME|INDEX|largest|all chooses";
+            "; the part option (a name, an index, largest or all) chooses";
   return envelops ? "largest" : "all";
 }
 
@@ -78,7 +78,7 @@ void require_no_self_intersections(const TriangleMesh& mesh, const std::string& 
   const SelfIntersections si = find_self_intersections(mesh);
   if (si.pairs > 0)
     throw InputError(where, "the mesh intersects itself: " + describe_self_intersections(si) +
-                                "; no net can fold into a mesh that intersects itself (--repair wrap makes a clean "
+                                "; no net can fold into a mesh that intersects itself (repair mode wrap makes a clean "
                                 "closed shell of it)");
 }
 
@@ -121,7 +121,7 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
     out.wrap.mesh = TriangleMesh{};
     if (!shell_report.closed_manifold)
       throw InputError(where, "wrapping did not give a closed 2-manifold (" + shell_report.first_problem +
-                                  "); try --wrap-alpha larger");
+                                  "); try a larger wrap alpha");
     out.wrapped = true;
   } else {
     mesh = part;

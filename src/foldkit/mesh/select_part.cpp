@@ -190,7 +190,7 @@ PartSelection select_part(const TriangleMesh& repaired, const std::string& selec
       const int b = largest(p.info);
       chosen = {b};
       out.note = std::to_string(n) + " parts; folding the largest, '" + p.info[b].name + "' (" +
-                 with_commas(p.info[b].faces) + " faces); --part all folds them together, --part NAME|INDEX picks one";
+                 with_commas(p.info[b].faces) + " faces); part all folds them together, a part's name or index picks one";
     }
   } else if (key == "all") {
     chosen.resize(n);

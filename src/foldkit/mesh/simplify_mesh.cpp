@@ -145,7 +145,7 @@ SimplifyResult simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& op
   // Every collapse keeps the mesh embedded only if it starts embedded.
   if (const SelfIntersections si = find_self_intersections(mesh); si.pairs > 0)
     throw InputError(mesh.name, "cannot simplify: the mesh intersects itself, " + describe_self_intersections(si) +
-                                    "; wrap it first (--repair wrap)");
+                                    "; wrap it first (repair mode wrap)");
   const double a = std::max(0.0, std::min(options.min_angle_deg, 59.0));
   // From strict to permissive; the last keeps only the flip veto.
   const std::vector<Limits> schedule = {

@@ -112,7 +112,7 @@ std::pair<int, int> png_pixels(double width_mm, double height_mm, const RenderOp
     char msg[256];
     std::snprintf(msg, sizeof msg,
                   "a %.0f x %.0f mm page at %.0f dpi would be %.0f x %.0f pixels, more than the limit of %.0f "
-                  "pixels (32767 a side): lower --dpi",
+                  "pixels (32767 a side): lower the dpi",
                   width_mm, height_mm, o.dpi, w, h, o.max_png_pixels);
     throw UsageError(msg);
   }
@@ -170,7 +170,7 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       continue;
     }
     produce_file_atomic(out, [&](const std::string& tmp) {
-      if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("--dpi must be in (0, 2400]");
+      if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("dpi must be in (0, 2400]");
       const double unit = o.dpi / 25.4;  // device units per mm
       const auto [w, h] = png_pixels(page.width_mm, page.height_mm, o);
       cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
