@@ -110,7 +110,7 @@ class Search {
       res.status = cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
       res.out_of_time = timed_out && !out_of_evaluations();
     }
-    res.evaluations = evaluations_.load();
+    res.evaluations = searched_;  // the searches' nets, not the re-cuts after them
     res.restarts = restarts_.load();
     if (best_parent_.empty()) {  // nothing evaluated (cancelled at once): a plain BFS net
       best_parent_ = spanning_tree(mesh_, topo_, {});
@@ -147,10 +147,12 @@ class Search {
   // narrow slits when none had none.
   void run_workers() {
     const int jobs = std::max(1, o_.jobs);
+    const std::int64_t before = evaluations_.load();
     std::vector<std::thread> threads;
     for (int j = 1; j < jobs; ++j) threads.emplace_back([this, j] { worker(o_.seed + j); });
     worker(o_.seed);
     for (auto& t : threads) t.join();
+    searched_ += evaluations_.load() - before;
     if (!found_ && !best_certified_parent_.empty()) {
       found_ = true;
       best_parent_ = best_certified_parent_;
@@ -831,6 +833,7 @@ class Search {
   std::uint64_t best_certified_seed_ = 0;
   std::atomic<std::int64_t> certified_at_{-1};
   std::int64_t search_start_ = 0;  // evaluations before the current search began
+  std::int64_t searched_ = 0;      // nets evaluated by the searches (run_workers), all workers
   int extra_pieces_ = 0;           // the current search's trees are cut into this many more pieces
 };
 
