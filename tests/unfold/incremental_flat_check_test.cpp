@@ -13,6 +13,7 @@
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "foldkit/unfold/swap_sides.hpp"
+#include "search_swap.hpp"
 
 namespace foldkit {
 namespace {
@@ -44,16 +45,8 @@ Tally compare_over_swaps(const TriangleMesh& mesh, std::uint64_t seed, int trial
   while (t.trials < trials) {
     const Net before = build_net(mesh, topo, forest.parent());
     const Pairs overlaps = flat_overlaps(before);
-    std::vector<int> edges;
-    if (!overlaps.empty()) {
-      const auto& [a, b] = overlaps[rng() % overlaps.size()];
-      edges = forest.path_edges(a, b);
-    }
-    if (edges.empty())
-      for (int e = 0; e < topo.num_edges(); ++e)
-        if (forest.is_crease(e)) edges.push_back(e);
     CreaseForest next = forest;
-    if (!next.swap_random(edges[rng() % edges.size()], rng)) continue;
+    if (!test::search_swap(forest, topo, overlaps, rng, next)) continue;
     const Net after = build_net(mesh, topo, next.parent());
     const std::vector<int> side = swap_sides(before.parent, after.parent);
     EXPECT_EQ(side.size(), static_cast<size_t>(mesh.num_faces()));

@@ -13,6 +13,7 @@
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
+#include "search_swap.hpp"
 
 namespace foldkit {
 namespace {
@@ -44,16 +45,10 @@ Tally compare_over_swaps(const TriangleMesh& mesh, FoldPath path, std::uint64_t 
     const ArticulatedNet an0 = articulated_net_for(before, co);
     const CertifyResult s0 = sample_path(before, an0, path, 24, co);
     // A random swap on the tree path of a colliding pair (as the search moves), else anywhere.
-    std::vector<int> edges;
-    if (!s0.collisions.empty()) {
-      const Collision& c = s0.collisions[rng() % s0.collisions.size()];
-      edges = forest.path_edges(c.face_a, c.face_b);
-    }
-    if (edges.empty())
-      for (int e = 0; e < topo.num_edges(); ++e)
-        if (forest.is_crease(e)) edges.push_back(e);
+    std::vector<std::pair<int, int>> colliding;
+    for (const Collision& c : s0.collisions) colliding.emplace_back(c.face_a, c.face_b);
     CreaseForest next = forest;
-    if (!next.swap_random(edges[rng() % edges.size()], rng)) continue;
+    if (!test::search_swap(forest, topo, colliding, rng, next)) continue;
     const Net after = build_net(mesh, topo, next.parent());
     const ArticulatedNet an1 = articulated_net_for(after, co);
     if (path == FoldPath::Uniform && an1.max_abs_theta != an0.max_abs_theta) {
