@@ -1,6 +1,7 @@
 #include "foldkit/unfold/unfold.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -208,12 +209,14 @@ class Search {
   // tab on paper) and while slits are to be widened at all.
   bool slit_aware() const { return fitting() && o_.print.slit_weight > 0 && o_.slit_seconds > 0; }
 
-  // evaluate() with the net's narrow slits (crease flags `creases`) in its score when the search
-  // weighs them. A net whose slits alone exceed `bound` is not evaluated (score: a lower bound).
-  Evaluation evaluate_with_slits(const std::vector<int>& parent, const std::vector<char>& creases, double bound,
-                                 const Evaluation* near) {
+  // evaluate() with the net's narrow slits in its score when the search weighs them (`creases`:
+  // the net's crease flags when the caller has them). A net whose slits alone exceed `bound` is
+  // not evaluated (score: a lower bound).
+  Evaluation evaluate_with_slits(const std::vector<int>& parent, double bound, const Evaluation* near,
+                                 const std::vector<char>* creases = nullptr) {
     if (!slit_aware()) return evaluate(parent, bound, near);
-    const int narrow = slits_.count_narrow(creases);
+    const int narrow =
+        creases ? slits_.count_narrow(*creases) : slits_.count_narrow(CreaseForest(topo_, parent).creases());
     const double slit_score = o_.print.slit_weight * narrow;
     Evaluation ev;
     if (slit_score > bound) {
@@ -343,8 +346,7 @@ class Search {
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
       for (int k = 0; k < extra_pieces_; ++k) cut_in_halves(parent, rng);
       // Taken only when strictly better: a score equal to the best needs no exact count.
-      Evaluation ev = evaluate_with_slits(parent, CreaseForest(topo_, parent).creases(),
-                                          std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
+      Evaluation ev = evaluate_with_slits(parent, std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
       consider(parent, ev, worker_seed);
       if (ev.score < best_score) best_score = ev.score, best = parent, best_ev = std::move(ev);
       if (best_ev.done()) break;
@@ -405,7 +407,7 @@ class Search {
           continue;
         }
         // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
-        Evaluation ev = evaluate_with_slits(next.parent(), next.creases(), cur.score, &cur);
+        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next.creases());
         consider(next.parent(), ev, seed);
         if (ev.score <= cur.score) {
           forest = std::move(next);
@@ -461,25 +463,32 @@ class Search {
     std::uniform_int_distribution<size_t> pick_edge(0, path.size() - 1);
     return forest.swap_random(path[pick_edge(rng)], rng);
   }
-  // A swap at a random narrow slit that cuts one more edge at its leaf vertex (so it is no leaf)
-  // and closes a cut edge on the cycle this makes, one that leaves fewer narrow slits when
-  // there is one.
+  // The swaps that widen `slit`: cut one more edge at its leaf vertex (a crease there, so the
+  // vertex is no leaf) and close a cut edge on the cycle this makes; `delta` is the change of
+  // the narrow-slit count (SlitCounter::swap_delta).
+  struct SlitMove {
+    int delta, open, close;
+  };
+  std::vector<SlitMove> slit_moves(const CreaseForest& forest, const Slit& slit) const {
+    std::vector<SlitMove> moves;
+    for (int e : slits_.edges_at(slit.vertex)) {
+      if (!forest.is_crease(e)) continue;
+      for (int c : forest.reconnecting_edges(e)) moves.push_back({slits_.swap_delta(forest.creases(), e, c), e, c});
+    }
+    return moves;
+  }
+  // One of slit_moves at a random narrow slit, at random among those that leave fewer narrow
+  // slits when there are any.
   bool swap_at_narrow_slit(CreaseForest& forest, std::mt19937_64& rng) const {
     const std::vector<Slit> narrow = slits_.narrow_slits(forest.creases());
     if (narrow.empty()) return false;
-    const Slit& slit = narrow[rng() % narrow.size()];
-    std::vector<std::pair<int, int>> better, any;
-    for (int e : slits_.edges_at(slit.vertex)) {
-      if (!forest.is_crease(e)) continue;
-      for (int c : forest.reconnecting_edges(e)) {
-        any.emplace_back(e, c);
-        if (slits_.swap_delta(forest.creases(), e, c) < 0) better.emplace_back(e, c);
-      }
-    }
-    const auto& moves = better.empty() ? any : better;
+    std::vector<SlitMove> moves = slit_moves(forest, narrow[rng() % narrow.size()]);
+    std::vector<SlitMove> better;
+    std::copy_if(moves.begin(), moves.end(), std::back_inserter(better), [](const SlitMove& m) { return m.delta < 0; });
+    if (!better.empty()) moves = std::move(better);
     if (moves.empty()) return false;
-    const auto [open, close] = moves[rng() % moves.size()];
-    forest.swap(open, close);
+    const SlitMove& m = moves[rng() % moves.size()];
+    forest.swap(m.open, m.close);
     return true;
   }
 
@@ -508,13 +517,8 @@ class Search {
     // one kept the net certified free and was taken.
     auto try_moves = [&](const Slit& slit, int lo, int hi, int max_tries) {
       moves.clear();
-      for (int e : slits_.edges_at(slit.vertex)) {
-        if (!forest.is_crease(e)) continue;
-        for (int c : forest.reconnecting_edges(e)) {
-          const int d = slits_.swap_delta(forest.creases(), e, c);
-          if (d >= lo && d <= hi) moves.push_back({d, e, c, rng()});
-        }
-      }
+      for (const SlitMove& m : slit_moves(forest, slit))
+        if (m.delta >= lo && m.delta <= hi) moves.push_back({m.delta, m.open, m.close, rng()});
       std::sort(moves.begin(), moves.end(),
                 [](const Move& a, const Move& b) { return a.delta != b.delta ? a.delta < b.delta : a.order < b.order; });
       int tries = 0;
