@@ -89,12 +89,12 @@ std::string templates_dir() { return plotter::find_templates_dir(""); }
 // A closed, oriented, intersection-free mesh in mm, ready to unfold, with what preparing it did.
 struct PyMesh {
   TriangleMesh mesh;
-  std::string source;               // the file it came from ("" for arrays)
-  MeshReport input;                 // the file after welding
-  std::vector<int> parts;           // parts chosen (1-based)
+  std::string source;      // the file it came from ("" for arrays)
+  MeshReport input;        // the file after welding
+  std::vector<int> parts;  // parts chosen (1-based)
   int part_count = 0;
   bool wrapped = false;
-  double hausdorff = 0;             // of the last simplification or preparation (x diagonal)
+  double hausdorff = 0;  // of the last simplification or preparation (x diagonal)
   std::vector<std::string> notes;
 
   static PyMesh from_prepared(PreparedModel&& p, const std::string& source) {
@@ -123,8 +123,8 @@ struct PyMesh {
     d["genus"] = r.genus;
     d["area_mm2"] = r.area_mm2;
     d["volume_mm3"] = r.volume_mm3;
-    d["size_mm"] = py::make_tuple(r.bbox_max.x - r.bbox_min.x, r.bbox_max.y - r.bbox_min.y,
-                                  r.bbox_max.z - r.bbox_min.z);
+    d["size_mm"] =
+        py::make_tuple(r.bbox_max.x - r.bbox_min.x, r.bbox_max.y - r.bbox_min.y, r.bbox_max.z - r.bbox_min.z);
     d["input_faces"] = input.faces;
     d["parts"] = parts;
     d["part_count"] = part_count;
@@ -180,12 +180,14 @@ struct PyVerdict {
     s << "<Verdict " << path << ": " << status();
     if (verdicts.size() > 1) {
       s << " (";
-      for (std::size_t i = 0; i < verdicts.size(); ++i) s << (i ? ", " : "") << verdicts[i].first << " " << to_string(verdicts[i].second.status);
+      for (std::size_t i = 0; i < verdicts.size(); ++i)
+        s << (i ? ", " : "") << verdicts[i].first << " " << to_string(verdicts[i].second.status);
       s << ")";
     }
     for (const auto& [name, v] : verdicts)
       if (v.status == PathVerdict::Status::Collides) {
-        s << ", faces " << v.face_a << " and " << v.face_b << " collide at t=" << v.time << " on the " << name << " path";
+        s << ", faces " << v.face_a << " and " << v.face_b << " collide at t=" << v.time << " on the " << name
+          << " path";
         break;
       }
     return s.str() + ">";
@@ -194,7 +196,7 @@ struct PyVerdict {
 
 struct PyNet {
   Net net;
-  std::string status = "read";   // unfold's: found / not_found; "read" for a net file
+  std::string status = "read";  // unfold's: found / not_found; "read" for a net file
   std::string searched_path = "linear";
   std::int64_t evaluations = 0;
   double seconds = 0;
@@ -424,8 +426,10 @@ PYBIND11_MODULE(foldkit, m) {
       .def(py::init(&mesh_from_numpy), py::arg("vertices"), py::arg("faces"), py::arg("repair") = "auto",
            py::arg("name") = "mesh",
            "From an (n, 3) array of vertices (mm) and an (m, 3) array of vertex indices, repaired like a file")
-      .def_property_readonly("vertices", [](const PyMesh& m) { return vertices_array(m.mesh); }, "(n, 3) float64, mm")
-      .def_property_readonly("faces", [](const PyMesh& m) { return faces_array(m.mesh); }, "(m, 3) int32, counter-clockwise")
+      .def_property_readonly(
+          "vertices", [](const PyMesh& m) { return vertices_array(m.mesh); }, "(n, 3) float64, mm")
+      .def_property_readonly(
+          "faces", [](const PyMesh& m) { return faces_array(m.mesh); }, "(m, 3) int32, counter-clockwise")
       .def_property_readonly("num_faces", [](const PyMesh& m) { return m.mesh.num_faces(); })
       .def_property_readonly("name", [](const PyMesh& m) { return m.mesh.name; })
       .def("info", &PyMesh::info, "Counts, size, genus and what loading and repair did")
@@ -441,52 +445,67 @@ PYBIND11_MODULE(foldkit, m) {
       .def_property_readonly("status", &PyVerdict::status, "free, collides, unknown or not_checked")
       .def_property_readonly("collision", &PyVerdict::collision, "The first collision (Collision) or None")
       .def_property_readonly("paths", &PyVerdict::paths, "{path: Verdict} for each path checked")
-      .def_property_readonly("seconds", [](const PyVerdict& v) {
-        double s = 0;
-        for (const auto& [name, pv] : v.verdicts) s += pv.seconds;
-        return s;
-      })
-      .def_property_readonly("intervals", [](const PyVerdict& v) {
-        std::int64_t n = 0;
-        for (const auto& [name, pv] : v.verdicts) n += pv.intervals;
-        return n;
-      }, "Size of the certificate: time intervals the proofs used")
+      .def_property_readonly("seconds",
+                             [](const PyVerdict& v) {
+                               double s = 0;
+                               for (const auto& [name, pv] : v.verdicts) s += pv.seconds;
+                               return s;
+                             })
+      .def_property_readonly(
+          "intervals",
+          [](const PyVerdict& v) {
+            std::int64_t n = 0;
+            for (const auto& [name, pv] : v.verdicts) n += pv.intervals;
+            return n;
+          },
+          "Size of the certificate: time intervals the proofs used")
       .def("__bool__", &PyVerdict::free)
       .def("__repr__", &PyVerdict::repr);
 
   py::class_<PyNet>(m, "Net", "A net: the cut tree, fold angles and flat layout of a mesh")
-      .def_property_readonly("faces", [](const PyNet& n) { return faces_array(n.net.mesh); }, "(m, 3) int32: the 3D faces")
-      .def_property_readonly("vertices", [](const PyNet& n) { return vertices_array(n.net.mesh); }, "(n, 3) float64, mm")
-      .def_property_readonly("parent", [](const PyNet& n) { return py::array_t<int>(n.net.parent.size(), n.net.parent.data()); },
-                             "(m,) int32: parent face in the cut tree, -1 at each piece's root")
-      .def_property_readonly("fold_angles", [](const PyNet& n) {
-        return py::array_t<double>(n.net.fold_angle.size(), n.net.fold_angle.data());
-      }, "(m,) float64: signed crease angle to the parent (rad), > 0 mountain")
-      .def_property_readonly("flat", [](const PyNet& n) {
-        py::array_t<double> a({n.net.num_faces(), 3, 2});
-        auto f = a.mutable_unchecked<3>();
-        for (int i = 0; i < n.net.num_faces(); ++i)
-          for (int c = 0; c < 3; ++c) {
-            f(i, c, 0) = n.net.flat[i][c].x;
-            f(i, c, 1) = n.net.flat[i][c].y;
-          }
-        return a;
-      }, "(m, 3, 2) float64: each face's corners in the flat net, mm")
+      .def_property_readonly(
+          "faces", [](const PyNet& n) { return faces_array(n.net.mesh); }, "(m, 3) int32: the 3D faces")
+      .def_property_readonly(
+          "vertices", [](const PyNet& n) { return vertices_array(n.net.mesh); }, "(n, 3) float64, mm")
+      .def_property_readonly(
+          "parent", [](const PyNet& n) { return py::array_t<int>(n.net.parent.size(), n.net.parent.data()); },
+          "(m,) int32: parent face in the cut tree, -1 at each piece's root")
+      .def_property_readonly(
+          "fold_angles",
+          [](const PyNet& n) { return py::array_t<double>(n.net.fold_angle.size(), n.net.fold_angle.data()); },
+          "(m,) float64: signed crease angle to the parent (rad), > 0 mountain")
+      .def_property_readonly(
+          "flat",
+          [](const PyNet& n) {
+            py::array_t<double> a({n.net.num_faces(), 3, 2});
+            auto f = a.mutable_unchecked<3>();
+            for (int i = 0; i < n.net.num_faces(); ++i)
+              for (int c = 0; c < 3; ++c) {
+                f(i, c, 0) = n.net.flat[i][c].x;
+                f(i, c, 1) = n.net.flat[i][c].y;
+              }
+            return a;
+          },
+          "(m, 3, 2) float64: each face's corners in the flat net, mm")
       .def_property_readonly("pieces", [](const PyNet& n) { return static_cast<int>(n.net.roots().size()); })
       .def_property_readonly("num_faces", [](const PyNet& n) { return n.net.num_faces(); })
       .def_readonly("status", &PyNet::status, "unfold's outcome: found or not_found (read for a net file)")
       .def_readonly("evaluations", &PyNet::evaluations, "nets the search evaluated")
       .def_readonly("seconds", &PyNet::seconds, "the search's wall time")
       .def_property_readonly("verdict", &PyNet::verdict, "the verdict on the path the search certified")
-      .def_property_readonly("verdicts", [](const PyNet& n) {
-        py::dict d;
-        for (const auto& [name, v] : n.net.verdicts) d[py::str(name)] = PyVerdict{name, {{name, v}}};
-        return d;
-      }, "{path: Verdict} as recorded in the net (by unfold, check or the net file)")
+      .def_property_readonly(
+          "verdicts",
+          [](const PyNet& n) {
+            py::dict d;
+            for (const auto& [name, v] : n.net.verdicts) d[py::str(name)] = PyVerdict{name, {{name, v}}};
+            return d;
+          },
+          "{path: Verdict} as recorded in the net (by unfold, check or the net file)")
       .def("check", &check, py::arg("path") = "both", py::arg("progress") = py::none(),
            "Certify the folding path(s): linear, uniform or both; records the verdicts in the net")
-      .def("save", [](const PyNet& n, const std::string& path) { write_net_file(path, n.net); }, py::arg("path"),
-           "Write the net file (docs/net-format.md)")
+      .def(
+          "save", [](const PyNet& n, const std::string& path) { write_net_file(path, n.net); }, py::arg("path"),
+          "Write the net file (docs/net-format.md)")
       .def("to_json", [](const PyNet& n) { return net_to_json(n.net); })
       .def("__repr__", [](const PyNet& n) {
         return "<foldkit.Net " + n.net.mesh.name + ": " + std::to_string(n.net.num_faces()) + " faces, " +
@@ -496,10 +515,13 @@ PYBIND11_MODULE(foldkit, m) {
   py::class_<PyLayout>(m, "Layout", "Printable sheets of a net (foldkit.layout)")
       .def_property_readonly("pages", [](const PyLayout& l) { return static_cast<int>(l.layout.pages.size()); })
       .def_property_readonly("pieces", [](const PyLayout& l) { return static_cast<int>(l.layout.pieces.size()); })
-      .def_property_readonly("scale", [](const PyLayout& l) { return l.layout.scale; }, "printed mm per model mm")
-      .def_property_readonly("paper", [](const PyLayout& l) {
-        return py::make_tuple(l.layout.paper.name, l.layout.paper.width_mm, l.layout.paper.height_mm);
-      })
+      .def_property_readonly(
+          "scale", [](const PyLayout& l) { return l.layout.scale; }, "printed mm per model mm")
+      .def_property_readonly("paper",
+                             [](const PyLayout& l) {
+                               return py::make_tuple(l.layout.paper.name, l.layout.paper.width_mm,
+                                                     l.layout.paper.height_mm);
+                             })
       .def("save", &PyLayout::save, py::arg("path"), py::arg("instructions") = false,
            "Write .pdf (all pages), .svg/.png (a file per page) or .json (the layout file); returns the files. "
            "instructions=True ends a PDF with the how-it-folds page.")
@@ -508,9 +530,10 @@ PYBIND11_MODULE(foldkit, m) {
         return "<foldkit.Layout " + std::to_string(l.layout.pages.size()) + " page(s) of " + l.layout.paper.name + ">";
       });
 
-  m.def("load", &load, py::arg("path"), py::kw_only(), py::arg("unit") = "auto", py::arg("part") = "",
-        py::arg("repair") = "auto", py::arg("faces") = 0, py::arg("progress") = py::none(),
-        "Load a model (glTF/GLB, OBJ, OFF, PLY, STL) in mm, repaired into one closed shell (faces > 0: simplified too)");
+  m.def(
+      "load", &load, py::arg("path"), py::kw_only(), py::arg("unit") = "auto", py::arg("part") = "",
+      py::arg("repair") = "auto", py::arg("faces") = 0, py::arg("progress") = py::none(),
+      "Load a model (glTF/GLB, OBJ, OFF, PLY, STL) in mm, repaired into one closed shell (faces > 0: simplified too)");
   m.def("unfold", &unfold, py::arg("mesh"), py::kw_only(), py::arg("path") = "linear", py::arg("seed") = 1,
         py::arg("time_limit") = 60.0, py::arg("jobs") = 2, py::arg("max_pieces") = 1, py::arg("max_evaluations") = 0,
         py::arg("progress") = py::none(), "Search for a net whose folding path is certified collision-free");

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Checks that every C++ file of the tree is formatted by .clang-format (clang-format 14, Debian
 # package clang-format-14); exits 1 naming the files that are not. --fix formats them in place.
-# To be run by ctest as `format.check` once the tree is formatted (issue 18 item 5).
+# ctest runs it as `format.check` (issue 18 item 5); without clang-format it exits 77 (skipped).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CLANG_FORMAT=${CLANG_FORMAT:-$(command -v clang-format-14 || command -v clang-format || true)}
 if [ -z "$CLANG_FORMAT" ]; then
-  echo "check-format: clang-format-14 not found (apt install clang-format-14)" >&2
-  exit 1
+  echo "check-format: clang-format-14 not found (apt install clang-format-14); skipped" >&2
+  exit 77
 fi
 # The tree's C++ files: tracked ones when this is a git checkout, else every one under the sources.
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then

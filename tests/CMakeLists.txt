@@ -33,6 +33,10 @@ target_link_libraries(test_corpus PRIVATE foldkit_options nlohmann_json::nlohman
 target_compile_definitions(test_corpus PRIVATE FOLDKIT_BINARY="$<TARGET_FILE:foldkit>")
 target_include_directories(test_corpus PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 gtest_discover_tests(test_corpus DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS corpus)
+# The tree's C++ style (issue 18 item 5): every tracked C++ file as .clang-format formats it
+# (clang-format 14; fix with scripts/check-format.sh --fix). Skipped only when clang-format is absent.
+add_test(NAME format.check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+set_tests_properties(format.check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS format)
 foreach(t test_cli test_reliability test_corpus)
   if(TARGET ${t})
     add_dependencies(${t} foldkit)

@@ -15,7 +15,7 @@
 int main(int argc, char** argv) try {
   if (argc < 3) return std::fprintf(stderr, "usage: %s MODEL OUT.pdf [FACES]\n", argv[0]), 2;
   const foldkit::TriangleMesh raw = foldkit::load_mesh(argv[1]);  // mm; glTF in metres
-  foldkit::PrepareOptions prepare;  // repair, choose the part, simplify to FACES
+  foldkit::PrepareOptions prepare;                                // repair, choose the part, simplify to FACES
   prepare.target_faces = argc > 3 ? std::atoi(argv[3]) : 100;
   const foldkit::PreparedModel model = foldkit::prepare_model(raw, argv[1], prepare);
   std::printf("loaded %d faces, folding %d\n", model.input.faces, model.mesh.num_faces());

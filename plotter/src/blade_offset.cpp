@@ -5,8 +5,7 @@
 
 namespace foldkit::plotter {
 
-std::vector<Vec2> compensate_blade_offset(const std::vector<Vec2>& stroke,
-                                          const BladeOffsetOptions& options) {
+std::vector<Vec2> compensate_blade_offset(const std::vector<Vec2>& stroke, const BladeOffsetOptions& options) {
   // Distinct consecutive points and the unit direction of each segment between them.
   std::vector<Vec2> pts;
   for (const Vec2& p : stroke)

@@ -67,7 +67,8 @@ DecodedGpgl decode_gpgl(std::string_view bytes) {
   auto point = [](long feed, long carriage) { return Vec2{carriage / 20.0, feed / 20.0}; };
   for (const std::string& cmd : out.commands) {
     auto has = [&](std::string_view prefix) { return cmd.rfind(prefix, 0) == 0; };
-    const bool is_draw = has("D") && cmd.size() > 1 && (std::isdigit(static_cast<unsigned char>(cmd[1])) || cmd[1] == '-');
+    const bool is_draw =
+        has("D") && cmd.size() > 1 && (std::isdigit(static_cast<unsigned char>(cmd[1])) || cmd[1] == '-');
     if (!is_draw) in_stroke = false;
     if (has("ESC")) continue;
     if (has("M") && cmd.size() > 1) {

@@ -35,7 +35,8 @@ DeviceSpec parse_mock(const std::string& spec) {
     const auto eq = item.find('=');
     const std::string key = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
     if (key == "vanish-after") d.mock.vanish_after_bytes = to_count(value, "mock:vanish-after=");
-    else if (key == "status" && value.find_first_not_of("01234") == std::string::npos) d.mock.device.status_script = value;
+    else if (key == "status" && value.find_first_not_of("01234") == std::string::npos)
+      d.mock.device.status_script = value;
     else if (key == "no-media" && value.empty()) d.mock.device.idle_status = gpgl::kStatusNoMedia;
     else if (key == "busy") d.mock.device.busy_polls = static_cast<int>(to_count(value, "mock:busy="));
     else if (key == "delay-ms") d.mock.write_delay = std::chrono::milliseconds(to_count(value, "mock:delay-ms="));

@@ -15,8 +15,8 @@ constexpr double kUnitsPerMm = 20;
 using gpgl::kEtx;
 
 std::string path_name(const PlannedJob& job, const PlannedPath& p) {
-  return "page " + std::to_string(job.page_number + 1) + " path " + std::to_string(p.source_path) +
-         " (" + to_string(p.op) + ")";
+  return "page " + std::to_string(job.page_number + 1) + " path " + std::to_string(p.source_path) + " (" +
+         to_string(p.op) + ")";
 }
 
 std::string mm(double v) {
@@ -39,12 +39,10 @@ class Writer {
   std::string& out_;
 };
 
-void check_range(const char* what, int v, int lo, int hi, const SilhouetteModel& model,
-                 const std::string& material) {
+void check_range(const char* what, int v, int lo, int hi, const SilhouetteModel& model, const std::string& material) {
   if (v < lo || v > hi)
-    throw UsageError(std::string(what) + " " + std::to_string(v) + " of material " + material +
-                     " is outside " + std::to_string(lo) + ".." + std::to_string(hi) + " for the " +
-                     model.name);
+    throw UsageError(std::string(what) + " " + std::to_string(v) + " of material " + material + " is outside " +
+                     std::to_string(lo) + ".." + std::to_string(hi) + " for the " + model.name);
 }
 
 // The commands that set up one tool, per dialect. Sources (docs/plotters.md quotes them):
@@ -126,27 +124,26 @@ void check_job(const PlannedJob& job, const SilhouetteModel& model, const GpglOp
   for (const PlannedPath& p : job.paths) {
     const ToolSetting& t = p.tool;
     if (t.holder < 1 || t.holder > model.tool_holders)
-      throw UsageError(path_name(job, p) + " needs tool holder " + std::to_string(t.holder) +
-                       " (" + to_string(t.kind) + ") but the " + model.name + " has " +
-                       std::to_string(model.tool_holders) +
-                       (model.tool_holders == 1 ? " holder; choose a material that scores with the blade"
-                                                : " holders"));
+      throw UsageError(
+          path_name(job, p) + " needs tool holder " + std::to_string(t.holder) + " (" + to_string(t.kind) +
+          ") but the " + model.name + " has " + std::to_string(model.tool_holders) +
+          (model.tool_holders == 1 ? " holder; choose a material that scores with the blade" : " holders"));
     if (p.tool.kind == ToolKind::Blade && !is_blade(t.tool))
       throw UsageError(path_name(job, p) + " needs a blade but holder " + std::to_string(t.holder) + " holds a " +
-                       to_string(t.tool) + " (set the holder's tool to autoblade or ratchet, or the material's \"tools\")");
+                       to_string(t.tool) +
+                       " (set the holder's tool to autoblade or ratchet, or the material's \"tools\")");
     check_range("speed", t.speed, 1, model.speed_max, model, job.material);
     check_range("force", t.force, 1, model.force_max, model, job.material);
     for (const Vec2& q : p.points) {
       const double eps = 1e-9;
-      if (q.x < -eps || q.y < -eps || q.x > max_x + eps || q.y > max_y + eps ||
-          q.x - origin.x < -eps || q.y - origin.y < -eps)
+      if (q.x < -eps || q.y < -eps || q.x > max_x + eps || q.y > max_y + eps || q.x - origin.x < -eps ||
+          q.y - origin.y < -eps)
         throw InputError(path_name(job, p),
                          "point (" + mm(q.x) + ", " + mm(q.y) + ") mm lies outside the cut area " +
                              (origin.x > 0 || origin.y > 0
                                   ? "inside the registration marks (from " + mm(origin.x) + ", " + mm(origin.y) + ") "
                                   : std::string()) +
-                             "0.." + mm(max_x) + " x 0.." + mm(max_y) + " mm of the " + model.name +
-                             " and the sheet");
+                             "0.." + mm(max_x) + " x 0.." + mm(max_y) + " mm of the " + model.name + " and the sheet");
     }
   }
 }
@@ -184,8 +181,7 @@ class GpglWriter {
     if (m.automatic_search)
       w_.cmd(gpgl::kMarksAutoSearch, ",", size, ",", units(std::max(m.top_mm - m.search_margin_mm, 0.0)), ",",
              units(std::max(m.left_mm - m.search_margin_mm, 0.0)));
-    else
-      w_.cmd(gpgl::kMarksManualSearch, size);
+    else w_.cmd(gpgl::kMarksManualSearch, size);
   }
 
   void write_tool(const ToolSetting& t) {
@@ -216,9 +212,9 @@ class GpglWriter {
       // Studio's captures: `TG1|FN0|TB50,0|\0,0|Z6096,6096|`, then the tool (the Portrait 3 log
       // puts the mark search before the tool, as here).
       int mat = o_.mat;
-      if (mat < 0) mat = job_.height_mm <= model_.mat_small_length_mm + 1e-9 || model_.mat_long == 0
-                             ? model_.mat_small
-                             : model_.mat_long;
+      if (mat < 0)
+        mat = job_.height_mm <= model_.mat_small_length_mm + 1e-9 || model_.mat_long == 0 ? model_.mat_small
+                                                                                          : model_.mat_long;
       w_.cmd("TG", std::to_string(mat));
       w_.cmd("FN0");
       w_.cmd("TB50,0");
@@ -288,8 +284,8 @@ class GpglWriter {
 }  // namespace
 
 EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& o) {
-  const Vec2 origin = job.registration_marks && o.marks.relative_to_marks ? Vec2{o.marks.left_mm, o.marks.top_mm}
-                                                                          : Vec2{0, 0};
+  const Vec2 origin =
+      job.registration_marks && o.marks.relative_to_marks ? Vec2{o.marks.left_mm, o.marks.top_mm} : Vec2{0, 0};
   // Sheet and machine limits, in mm along the carriage (x) and the feed (y).
   const double max_x = std::min(job.width_mm, model.cut_width_mm);
   const double max_y = std::min(job.height_mm, model.cut_length_mm);

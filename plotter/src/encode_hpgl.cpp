@@ -11,10 +11,8 @@ namespace {
 
 std::string num(double v) {
   char buf[32];
-  if (std::abs(v - std::round(v)) < 1e-9)
-    std::snprintf(buf, sizeof buf, "%ld", std::lround(v));
-  else
-    std::snprintf(buf, sizeof buf, "%.1f", v);
+  if (std::abs(v - std::round(v)) < 1e-9) std::snprintf(buf, sizeof buf, "%ld", std::lround(v));
+  else std::snprintf(buf, sizeof buf, "%.1f", v);
   return buf;
 }
 
@@ -33,10 +31,10 @@ EncodedJob encode_hpgl(const PlannedJob& job, const HpglOptions& o) {
   for (const PlannedPath& p : job.paths)
     for (const Vec2& q : p.points)
       if (q.x < -1e-9 || q.y < -1e-9 || q.x > max_x + 1e-9 || q.y > max_y + 1e-9)
-        throw InputError("page " + std::to_string(job.page_number + 1) + " path " +
-                             std::to_string(p.source_path) + " (" + to_string(p.op) + ")",
-                         "point (" + mm(q.x) + ", " + mm(q.y) + ") mm lies outside the cut area 0.." +
-                             mm(max_x) + " x 0.." + mm(max_y) + " mm (blade offset included)");
+        throw InputError("page " + std::to_string(job.page_number + 1) + " path " + std::to_string(p.source_path) +
+                             " (" + to_string(p.op) + ")",
+                         "point (" + mm(q.x) + ", " + mm(q.y) + ") mm lies outside the cut area 0.." + mm(max_x) +
+                             " x 0.." + mm(max_y) + " mm (blade offset included)");
 
   EncodedJob out;
   out.protocol = Protocol::Hpgl;
@@ -67,9 +65,13 @@ EncodedJob encode_hpgl(const PlannedJob& job, const HpglOptions& o) {
     if (!current || current->hpgl_velocity_cm_s != t.hpgl_velocity_cm_s) b += "VS" + num(t.hpgl_velocity_cm_s) + ";";
     if (!current || current->hpgl_force_g != t.hpgl_force_g) b += "FS" + num(t.hpgl_force_g) + ";";
     current = &t;
-    PathSpan span{b.size(), 0, static_cast<int>(i), p.source_path, p.op,
-                  "SP" + std::to_string(t.holder) + ";VS" + num(t.hpgl_velocity_cm_s) + ";FS" +
-                      num(t.hpgl_force_g) + ";"};
+    PathSpan span{
+        b.size(),
+        0,
+        static_cast<int>(i),
+        p.source_path,
+        p.op,
+        "SP" + std::to_string(t.holder) + ";VS" + num(t.hpgl_velocity_cm_s) + ";FS" + num(t.hpgl_force_g) + ";"};
     for (int pass = 0; pass < p.passes; ++pass) {
       b += "PU" + std::to_string(pts[0].first) + "," + std::to_string(pts[0].second) + ";PD";
       for (std::size_t k = 1; k < pts.size(); ++k) {

@@ -7,7 +7,8 @@ EncodedPage encode_page(const LayoutDocument& layout, int page, const Material& 
   const bool hpgl = encoding.protocol == Protocol::Hpgl;
   const CutJob job = cut_job_from_layout(layout, page, material, encoding.cut);
   PlanOptions plan = encoding.plan;
-  plan.blade_offset_mm = hpgl ? (encoding.blade_offset_mm >= 0 ? encoding.blade_offset_mm : material.hpgl_blade_offset_mm) : 0;
+  plan.blade_offset_mm =
+      hpgl ? (encoding.blade_offset_mm >= 0 ? encoding.blade_offset_mm : material.hpgl_blade_offset_mm) : 0;
   EncodedPage out;
   out.plan = plan_paths(job, plan);
   if (hpgl) {

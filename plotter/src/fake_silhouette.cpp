@@ -61,8 +61,8 @@ namespace {
 
 // The commands of the GPGL dialects we send, longest prefixes first.
 bool known_command(const std::string& c) {
-  for (const char* prefix : {"FG", "FW", "FY", "TG", "FN", "TB", "TF", "TJ", "FX", "FE", "FF", "FC", "SO", "L", "\\",
-                             "Z", "J", "!", "M", "D", "H"})
+  for (const char* prefix : {"FG", "FW", "FY", "TG", "FN", "TB", "TF", "TJ", "FX", "FE", "FF",
+                             "FC", "SO", "L",  "\\", "Z",  "J",  "!",  "M",  "D",  "H"})
     if (c.rfind(prefix, 0) == 0) return true;
   return false;
 }

@@ -71,7 +71,8 @@ void FileTransport::write(std::string_view bytes) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n < 0) {
       if (errno == EINTR || errno == EAGAIN) continue;
-      throw WriteError(path_ + ": write failed after " + std::to_string(done) + " bytes: " + std::strerror(errno), done);
+      throw WriteError(path_ + ": write failed after " + std::to_string(done) + " bytes: " + std::strerror(errno),
+                       done);
     }
     done += static_cast<std::size_t>(n);
   }
@@ -94,8 +95,7 @@ std::string FileTransport::read(std::chrono::milliseconds timeout) {
 TransportStatus FileTransport::status() const {
   // A usblp node answers reads only if the printer sends something; we treat ttys and lp
   // nodes opened read-write as readable and let the sender's timeouts decide.
-  return TransportStatus{true, fd_ >= 0 && readable_, fd_ < 0,
-                         (fd_ < 0 ? "file " : tty_ ? "tty " : "device ") + path_};
+  return TransportStatus{true, fd_ >= 0 && readable_, fd_ < 0, (fd_ < 0 ? "file " : tty_ ? "tty " : "device ") + path_};
 }
 
 void FileTransport::finish() {

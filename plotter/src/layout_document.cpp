@@ -34,8 +34,7 @@ namespace {
 // Points may sit on the page edge; allow for rounding in the writer.
 constexpr double kEdgeTolerance = 1e-6;
 
-double finite_number(const json& parent, const char* key, const std::string& where,
-                     const std::string& ctx) {
+double finite_number(const json& parent, const char* key, const std::string& where, const std::string& ctx) {
   auto it = parent.find(key);
   if (it == parent.end()) throw InputError(where, ctx + ": missing \"" + key + "\"");
   if (!it->is_number()) throw InputError(where, ctx + ": \"" + key + "\" must be a number");
@@ -44,8 +43,7 @@ double finite_number(const json& parent, const char* key, const std::string& whe
   return v;
 }
 
-LayoutPath parse_path(const json& jp, const LayoutPage& page, const std::string& where,
-                      const std::string& ctx) {
+LayoutPath parse_path(const json& jp, const LayoutPage& page, const std::string& where, const std::string& ctx) {
   if (!jp.is_object()) throw InputError(where, ctx + ": must be an object");
   LayoutPath path;
   auto op = jp.find("op");
@@ -89,8 +87,8 @@ LayoutPath parse_path(const json& jp, const LayoutPage& page, const std::string&
     if (!std::isfinite(v.x) || !std::isfinite(v.y)) throw InputError(where, pctx + ": not finite");
     if (v.x < -kEdgeTolerance || v.y < -kEdgeTolerance || v.x > page.width_mm + kEdgeTolerance ||
         v.y > page.height_mm + kEdgeTolerance)
-      throw InputError(where, pctx + ": (" + std::to_string(v.x) + ", " + std::to_string(v.y) +
-                                  ") mm lies off the page");
+      throw InputError(where,
+                       pctx + ": (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ") mm lies off the page");
     path.points.push_back(v);
   }
   const std::size_t min_points = path.closed ? 3 : 2;
@@ -114,8 +112,7 @@ LayoutDocument parse_layout(std::string_view json_text, const std::string& where
   if (format == doc.end() || !format->is_string() || format->get<std::string>() != "foldkit-layout")
     throw InputError(where, "not a foldkit layout file (\"format\" is not \"foldkit-layout\")");
   auto version = doc.find("version");
-  if (version == doc.end() || !version->is_number_integer())
-    throw InputError(where, "missing integer \"version\"");
+  if (version == doc.end() || !version->is_number_integer()) throw InputError(where, "missing integer \"version\"");
   if (version->get<int>() != 1)
     throw InputError(where, "layout version " + std::to_string(version->get<int>()) +
                                 " is not supported (this foldkit reads version 1)");

@@ -52,15 +52,14 @@ const json& section(const json& doc, const char* key, const std::string& where) 
   return *it;
 }
 
-int get_int(const json& obj, const char* key, int lo, int hi, const std::string& where,
-            const std::string& ctx) {
+int get_int(const json& obj, const char* key, int lo, int hi, const std::string& where, const std::string& ctx) {
   auto it = obj.find(key);
   if (it == obj.end() || !it->is_number_integer())
     throw InputError(where, ctx + "." + key + ": missing or not an integer");
   const int v = it->get<int>();
   if (v < lo || v > hi)
-    throw InputError(where, ctx + "." + key + " = " + std::to_string(v) + " is outside " +
-                                std::to_string(lo) + ".." + std::to_string(hi));
+    throw InputError(where, ctx + "." + key + " = " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                                std::to_string(hi));
   return v;
 }
 
@@ -70,8 +69,8 @@ double get_double(const json& obj, const char* key, double lo, double hi, const 
   if (it == obj.end() || !it->is_number()) throw InputError(where, ctx + "." + key + ": missing or not a number");
   const double v = it->get<double>();
   if (!(v >= lo && v <= hi))
-    throw InputError(where, ctx + "." + key + " = " + std::to_string(v) + " is outside " +
-                                std::to_string(lo) + ".." + std::to_string(hi));
+    throw InputError(where, ctx + "." + key + " = " + std::to_string(v) + " is outside " + std::to_string(lo) + ".." +
+                                std::to_string(hi));
   return v;
 }
 
@@ -149,8 +148,7 @@ Material parse_material(const std::string& json_text, const std::string& where) 
   return m;
 }
 
-std::string find_templates_dir(const std::string& explicit_dir,
-                               const std::vector<std::string>& extra_candidates) {
+std::string find_templates_dir(const std::string& explicit_dir, const std::vector<std::string>& extra_candidates) {
   std::error_code ec;
   if (!explicit_dir.empty()) {
     if (!fs::is_directory(explicit_dir, ec)) throw UsageError("templates folder " + explicit_dir + " does not exist");
@@ -166,8 +164,8 @@ std::string find_templates_dir(const std::string& explicit_dir,
     if (fs::is_directory(fs::path(c) / "materials", ec)) return c;
     tried += (tried.empty() ? "" : ", ") + c;
   }
-  throw InputError("templates", "no templates folder with materials/ found (tried " + tried +
-                                    "); name the templates folder");
+  throw InputError("templates",
+                   "no templates folder with materials/ found (tried " + tried + "); name the templates folder");
 }
 
 std::vector<std::string> list_materials(const std::string& templates_dir) {

@@ -4,8 +4,7 @@
 
 namespace foldkit::plotter {
 
-MockTransport::MockTransport(MockTransportOptions options)
-    : options_(std::move(options)), device_(options_.device) {}
+MockTransport::MockTransport(MockTransportOptions options) : options_(std::move(options)), device_(options_.device) {}
 
 void MockTransport::write(std::string_view bytes) {
   if (vanished_) throw WriteError("mock plotter: device disconnected", 0);

@@ -25,8 +25,7 @@ bool point_in_polygon(Vec2 p, const std::vector<Vec2>& poly) {
   bool inside = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     const Vec2 a = poly[i], b = poly[j];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x)
-      inside = !inside;
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
   }
   return inside;
 }
@@ -50,8 +49,7 @@ bool encloses(const CutPath& outer, const CutPath& inner) {
   if (!outer.closed || &outer == &inner) return false;
   const Box bo = bounds(outer.points), bi = bounds(inner.points);
   if (bi.x0 < bo.x0 || bi.y0 < bo.y0 || bi.x1 > bo.x1 || bi.y1 > bo.y1) return false;
-  if (inner.closed && std::abs(signed_area(inner.points)) >= std::abs(signed_area(outer.points)))
-    return false;
+  if (inner.closed && std::abs(signed_area(inner.points)) >= std::abs(signed_area(outer.points))) return false;
   const std::size_t n = inner.points.size();
   const std::size_t samples = std::min<std::size_t>(n, 16);
   for (std::size_t k = 0; k < samples; ++k)
@@ -110,8 +108,7 @@ PlannedPath make_stroke(const CutPath& p, const Entry& entry, const PlanOptions&
     if (entry.reversed) std::reverse(s.points.begin(), s.points.end());
   }
   if (o.blade_offset_mm > 0 && p.tool.kind == ToolKind::Blade)
-    s.points = compensate_blade_offset(
-        s.points, {o.blade_offset_mm, o.corner_threshold_deg, o.arc_step_deg});
+    s.points = compensate_blade_offset(s.points, {o.blade_offset_mm, o.corner_threshold_deg, o.arc_step_deg});
   return s;
 }
 

@@ -83,8 +83,7 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
 
 }  // namespace
 
-void write_cut_preview(const std::string& path, const std::vector<DecodedStroke>& strokes,
-                       const CutPreviewOptions& o) {
+void write_cut_preview(const std::string& path, const std::vector<DecodedStroke>& strokes, const CutPreviewOptions& o) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext != ".svg" && ext != ".png") throw UsageError("preview " + path + ": must end in .svg or .png");
   if (!(o.width_mm > 0 && o.height_mm > 0 && o.px_per_mm > 0)) throw UsageError("preview: empty sheet");

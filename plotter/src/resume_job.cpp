@@ -21,7 +21,7 @@ std::string move_to_last_position(const EncodedJob& job, std::size_t begin, std:
     if (stop == std::string_view::npos || stop >= end) stop = end;
     const std::string_view command = bytes.substr(pos, stop - pos);
     const bool motion = is_gpgl ? command.starts_with("M") || command.starts_with("D")
-                             : command.starts_with("PU") || command.starts_with("PD");
+                                : command.starts_with("PU") || command.starts_with("PD");
     if (motion) last = command;
     pos = stop + 1;
   }

@@ -53,7 +53,8 @@ ResumeState read_resume_state(const std::string& path) {
   ResumeState s;
   try {
     const auto j = nlohmann::json::parse(read_file(path, 1 << 20));
-    if (j.at("format") != "foldkit-cut-resume" || j.at("version") != 1) throw InputError(path, "not a foldkit resume file");
+    if (j.at("format") != "foldkit-cut-resume" || j.at("version") != 1)
+      throw InputError(path, "not a foldkit resume file");
     s.layout_hash = j.at("layout_hash").get<std::string>();
     s.jobs_hash = j.at("jobs_hash").get<std::string>();
     for (const auto& p : j.at("pages_done")) s.pages_done.push_back(p.get<int>() - 1);

@@ -26,8 +26,8 @@ std::string describe(const PathSpan& s) {
 
 class Session {
  public:
-  Session(Transport& t, const EncodedJob& job, const SendOptions& o, SendResult& r,
-          const ProgressCallback& progress, const CancelToken* cancel, bool plain_file)
+  Session(Transport& t, const EncodedJob& job, const SendOptions& o, SendResult& r, const ProgressCallback& progress,
+          const CancelToken* cancel, bool plain_file)
       : t_(t), job_(job), o_(o), r_(r), progress_(progress), cancel_(cancel), plain_file_(plain_file) {}
 
   std::size_t delivered() const { return delivered_; }
@@ -37,8 +37,7 @@ class Session {
   }
 
   // `begin`..`end`: the job bytes being sent when it failed (end == begin: between chunks).
-  [[noreturn]] void fail(const std::string& what, std::size_t begin, std::size_t end,
-                         bool cancelled = false) const {
+  [[noreturn]] void fail(const std::string& what, std::size_t begin, std::size_t end, bool cancelled = false) const {
     std::optional<PathSpan> span;
     const std::size_t last = std::max(end, begin + 1);
     for (const PathSpan& s : job_.spans)
@@ -55,12 +54,9 @@ class Session {
           span = s;
           break;
         }
-      if (span && span->planned_index == job_.spans.front().planned_index)
-        where += ", before the first path";
-      else if (span)
-        where += ", before " + describe(*span);
-      else
-        where += ", after the last path";
+      if (span && span->planned_index == job_.spans.front().planned_index) where += ", before the first path";
+      else if (span) where += ", before " + describe(*span);
+      else where += ", after the last path";
     }
     throw SendError(where + ": " + what + " (" + std::to_string(r_.bytes_sent) + " of " +
                         std::to_string(job_.bytes.size()) + " job bytes sent)",
@@ -163,11 +159,13 @@ class Session {
         state = now_state;
         since = now;
         if (state == gpgl::kStatusPaused)
-          report(progress_, "plotter", -1, "paused on the plotter: press its pause button to go on (waiting up to " +
-                                               seconds(o_.pause_timeout) + ")");
+          report(progress_, "plotter", -1,
+                 "paused on the plotter: press its pause button to go on (waiting up to " + seconds(o_.pause_timeout) +
+                     ")");
         if (state == gpgl::kStatusNoMedia && o_.media_timeout.count() > 0)
-          report(progress_, "plotter", -1, "no media loaded: load the sheet on its mat and press Load (waiting up to " +
-                                               seconds(o_.media_timeout) + ")");
+          report(progress_, "plotter", -1,
+                 "no media loaded: load the sheet on its mat and press Load (waiting up to " +
+                     seconds(o_.media_timeout) + ")");
       }
       const auto waited = std::chrono::duration_cast<milliseconds>(now - since);
       switch (state) {
@@ -177,9 +175,10 @@ class Session {
           fail("the job was cancelled on the plotter", at);
         case gpgl::kStatusNoMedia:
           if (o_.media_timeout.count() == 0)
-            fail("no media loaded: load the sheet on its mat, press Load on the plotter and run again "
-                 "(or give a media timeout to wait for it)",
-                 at);
+            fail(
+                "no media loaded: load the sheet on its mat, press Load on the plotter and run again "
+                "(or give a media timeout to wait for it)",
+                at);
           if (waited >= o_.media_timeout) fail("no media loaded after waiting " + seconds(o_.media_timeout), at);
           break;
         case gpgl::kStatusPaused:
@@ -221,7 +220,8 @@ std::vector<Chunk> chunks_of(const std::string& bytes, char terminator, std::siz
   while (pos < bytes.size()) {
     std::size_t end = bytes.find(terminator, pos);
     end = end == std::string::npos ? bytes.size() : end + 1;
-    const bool marks = terminator == gpgl::kEtx && gpgl::is_marks_search(std::string_view(bytes).substr(pos, end - pos));
+    const bool marks =
+        terminator == gpgl::kEtx && gpgl::is_marks_search(std::string_view(bytes).substr(pos, end - pos));
     if (end - begin > max_bytes && last_end > begin) {
       out.push_back({begin, last_end, false});
       begin = last_end;

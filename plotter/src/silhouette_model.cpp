@@ -28,10 +28,9 @@ namespace {
 //        Portrait 8.5", Portrait 2 8").
 //  [IDS] ../shared/docs/plotters.md: USB ids (Curio 0x112c from one source only).
 // Rows marked unconfirmed have a value no capture or reference driver we read gives.
-SilhouetteModel row(std::string key, std::string name, std::uint16_t vid, std::uint16_t pid,
-                    std::string fg, int holders, bool autoblade, int speed_max, int mat_small,
-                    double mat_small_length_mm, int mat_long, double width_mm, GpglDialect dialect,
-                    bool confirmed = true) {
+SilhouetteModel row(std::string key, std::string name, std::uint16_t vid, std::uint16_t pid, std::string fg,
+                    int holders, bool autoblade, int speed_max, int mat_small, double mat_small_length_mm, int mat_long,
+                    double width_mm, GpglDialect dialect, bool confirmed = true) {
   SilhouetteModel m;
   m.key = std::move(key);
   m.name = std::move(name);
@@ -64,19 +63,24 @@ std::vector<SilhouetteModel> make_table() {
       // [G] 304.8 mm, [PY] 12"; speed 1..30.
       row("cameo4", "Silhouette Cameo 4", G, 0x1137, "CAMEO 4", 2, true, 30, 1, in12, 2, 304.8, D::Cameo4),
       // [G] 372 mm ("a bit of a guess" in [G] itself), mat TG8 cameo_plus_15x15.
-      row("cameo4plus", "Silhouette Cameo 4 Plus", G, 0x1138, "CAMEO 4 PLUS", 2, true, 30, 8, in15, 2, 372.0, D::Cameo4),
+      row("cameo4plus", "Silhouette Cameo 4 Plus", G, 0x1138, "CAMEO 4 PLUS", 2, true, 30, 8, in15, 2, 372.0,
+          D::Cameo4),
       // [G] 600 mm (24" less the margin Studio shows), mat TG9 cameo_pro_24x24.
       row("cameo4pro", "Silhouette Cameo 4 Pro", G, 0x1139, "CAMEO 4 PRO", 2, true, 30, 9, in24, 0, 600.0, D::Cameo4),
       // [D] 330.2 mm, in PRODUCT_LINE_CAMEO4 ("given the similarities between Cameo 4 and 5").
       row("cameo5", "Silhouette Cameo 5", G, 0x1140, "CAMEO 5", 2, true, 30, 1, in12, 2, 330.2, D::Cameo4),
       // [D] 372 mm, mat TG8 as the Cameo 4 Plus.
-      row("cameo5plus", "Silhouette Cameo 5 Plus", G, 0x1141, "CAMEO 5 PLUS", 2, true, 30, 8, in15, 2, 372.0, D::Cameo4),
+      row("cameo5plus", "Silhouette Cameo 5 Plus", G, 0x1141, "CAMEO 5 PLUS", 2, true, 30, 8, in15, 2, 372.0,
+          D::Cameo4),
       // Unconfirmed: ids from [IDS]; width, mats and dialect taken over from the Cameo 5 row.
-      row("cameo5alpha", "Silhouette Cameo 5 Alpha", 0x3844, 0x0001, "CAMEO 5", 2, true, 30, 1, in12, 2, 330.2, D::Cameo4, false),
-      row("cameo5alpha-2", "Silhouette Cameo 5 Alpha (product 0002)", 0x3844, 0x0002, "CAMEO 5", 2, true, 30, 1, in12, 2, 330.2, D::Cameo4, false),
+      row("cameo5alpha", "Silhouette Cameo 5 Alpha", 0x3844, 0x0001, "CAMEO 5", 2, true, 30, 1, in12, 2, 330.2,
+          D::Cameo4, false),
+      row("cameo5alpha-2", "Silhouette Cameo 5 Alpha (product 0002)", 0x3844, 0x0002, "CAMEO 5", 2, true, 30, 1, in12,
+          2, 330.2, D::Cameo4, false),
       // Unconfirmed: id 0b4d:1146 from the issue (not in the references we could read); width
       // 600 mm and TG9 taken over from the Cameo 4 Pro, the 24" machine the references know.
-      row("cameopromk2", "Silhouette Cameo Pro MK II", G, 0x1146, "CAMEO PRO", 2, true, 30, 9, in24, 0, 600.0, D::Cameo4, false),
+      row("cameopromk2", "Silhouette Cameo Pro MK II", G, 0x1146, "CAMEO PRO", 2, true, 30, 9, in24, 0, 600.0,
+          D::Cameo4, false),
       // [G] 206 mm ([PY] 8.5"), Legacy.
       row("portrait", "Silhouette Portrait", G, 0x1123, "PORTRAIT", 1, false, 10, 0, 304.8, 0, 206.0, D::Legacy),
       // [G] 203 mm ([PY] 8"), Legacy.
@@ -84,7 +88,8 @@ std::vector<SilhouetteModel> make_table() {
       // [G] 203 mm, one holder, PRODUCT_LINE_CAMEO4; [P3] TG3 (8x12 mat), no J.
       row("portrait3", "Silhouette Portrait 3", G, 0x113a, "PORTRAIT 3", 1, true, 30, 3, 304.8, 0, 203.0, D::Cameo4),
       // Unconfirmed: not in [G]/[D]/[PY]; the Portrait 3's row (203 mm, TG3, one holder).
-      row("portrait4", "Silhouette Portrait 4", G, 0x113f, "PORTRAIT 4", 1, true, 30, 3, 304.8, 0, 203.0, D::Cameo4, false),
+      row("portrait4", "Silhouette Portrait 4", G, 0x113f, "PORTRAIT 4", 1, true, 30, 3, 304.8, 0, 203.0, D::Cameo4,
+          false),
       // Unconfirmed: only [IDS]; 8.5" nominal width, Legacy like the machines of its time.
       row("curio", "Silhouette Curio", G, 0x112c, "CURIO", 1, false, 10, 0, 304.8, 0, 215.9, D::Legacy, false),
   };

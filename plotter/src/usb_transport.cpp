@@ -15,8 +15,7 @@ constexpr int kInterface = 0;
 
 std::string usb_error(const char* what, int rc) {
   std::string s = std::string(what) + ": " + libusb_error_name(rc);
-  if (rc == LIBUSB_ERROR_ACCESS)
-    s += " (no permission: install the udev rule from docs/plotters.md, or run as root)";
+  if (rc == LIBUSB_ERROR_ACCESS) s += " (no permission: install the udev rule from docs/plotters.md, or run as root)";
   if (rc == LIBUSB_ERROR_BUSY) s += " (another program is using the plotter)";
   return s;
 }
@@ -44,8 +43,7 @@ void for_each_plotter(libusb_context* ctx, F&& f) {
     if (libusb_get_device_descriptor(list[i], &d) != 0) continue;
     const SilhouetteModel* m = find_silhouette_model(d.idVendor, d.idProduct);
     if (!m) continue;
-    UsbDeviceInfo info{libusb_get_bus_number(list[i]), libusb_get_device_address(list[i]),
-                       d.idVendor, d.idProduct, m};
+    UsbDeviceInfo info{libusb_get_bus_number(list[i]), libusb_get_device_address(list[i]), d.idVendor, d.idProduct, m};
     if (f(list[i], info)) break;
   }
   libusb_free_device_list(list, 1);
@@ -112,8 +110,8 @@ UsbTransport::UsbTransport(UsbOptions options) : impl_(std::make_unique<Impl>())
     return true;
   });
   if (!found) {
-    std::string what = options.model == "auto" ? "no Silhouette plotter found on USB"
-                                               : "no " + options.model + " found on USB";
+    std::string what =
+        options.model == "auto" ? "no Silhouette plotter found on USB" : "no " + options.model + " found on USB";
     if (others.empty()) {
       what += " (" + std::to_string(count_usb_devices(s.context.ctx)) +
               " USB devices seen, none of them a known plotter; is it switched on and plugged in? "
@@ -157,18 +155,16 @@ void UsbTransport::write(std::string_view bytes) {
   while (done < bytes.size()) {
     int transferred = 0;
     const int rc = libusb_bulk_transfer(
-        s.handle, kEndpointOut,
-        reinterpret_cast<unsigned char*>(const_cast<char*>(bytes.data() + done)),
-        static_cast<int>(bytes.size() - done), &transferred,
-        static_cast<unsigned>(s.options.write_timeout.count()));
+        s.handle, kEndpointOut, reinterpret_cast<unsigned char*>(const_cast<char*>(bytes.data() + done)),
+        static_cast<int>(bytes.size() - done), &transferred, static_cast<unsigned>(s.options.write_timeout.count()));
     done += static_cast<std::size_t>(std::max(0, transferred));
     if (rc == 0) continue;
     if (rc == LIBUSB_ERROR_TIMEOUT) {
       // The plotter is busy (moving): keep waiting unless it accepts nothing several times.
       if (transferred > 0) timeouts = 0;
       else if (++timeouts > s.options.write_retries)
-        throw WriteError("USB write timed out " + std::to_string(timeouts) + " times after " +
-                             std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes",
+        throw WriteError("USB write timed out " + std::to_string(timeouts) + " times after " + std::to_string(done) +
+                             " of " + std::to_string(bytes.size()) + " bytes",
                          done);
       continue;
     }
@@ -178,10 +174,11 @@ void UsbTransport::write(std::string_view bytes) {
       continue;
     }
     if (rc == LIBUSB_ERROR_NO_DEVICE) s.disconnected = true;
-    throw WriteError(usb_error(("USB write failed after " + std::to_string(done) + " of " +
-                                std::to_string(bytes.size()) + " bytes").c_str(),
-                               rc),
-                     done);
+    throw WriteError(
+        usb_error(("USB write failed after " + std::to_string(done) + " of " + std::to_string(bytes.size()) + " bytes")
+                      .c_str(),
+                  rc),
+        done);
   }
 }
 

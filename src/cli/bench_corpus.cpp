@@ -47,7 +47,8 @@ std::vector<CorpusModel> corpus_models(const std::string& dir) {
       // ATTRIBUTION.md: this one file was written in millimetres, not the glTF metre.
       out.push_back({f, f == "organs/stomach_unindexed.glb" ? "mm" : ""});
   }
-  if (fs::exists(fs::path(dir) / "gltf/Duck/glTF-Binary/Duck.glb")) out.push_back({"gltf/Duck/glTF-Binary/Duck.glb", ""});
+  if (fs::exists(fs::path(dir) / "gltf/Duck/glTF-Binary/Duck.glb"))
+    out.push_back({"gltf/Duck/glTF-Binary/Duck.glb", ""});
   return out;
 }
 

@@ -26,11 +26,11 @@ namespace fs = std::filesystem;
 
 // What a child sends back through its pipe (plain bytes: same binary on both ends).
 struct RunOutcome {
-  int found = 0;           // status Found and the fresh certified verdict Free
-  double seconds = 0;      // UnfoldResult::seconds (the search's own wall clock)
+  int found = 0;       // status Found and the fresh certified verdict Free
+  double seconds = 0;  // UnfoldResult::seconds (the search's own wall clock)
   std::int64_t evaluations = 0;
   std::int64_t restarts = 0;
-  int ok = 0;              // the child ran to the end and wrote this
+  int ok = 0;  // the child ran to the end and wrote this
 };
 
 struct RunMeasure {
@@ -134,8 +134,8 @@ void bench_unfold_large(const BenchLargeArgs& a, CommandContext& ctx) {
                             {"kidney_left", "organs/kidney_left.obj"},
                             {"heart_left_ventricle", "organs/heart_left_ventricle.obj"},
                             {"bunny-3674", "classic/bunny-3674.obj"}};
-  std::printf("%-28s %6s %9s %9s %9s %12s %9s %9s\n", "model", "faces", "success", "median s", "worst s",
-              "nets", "peak MiB", "cpu s");
+  std::printf("%-28s %6s %9s %9s %9s %12s %9s %9s\n", "model", "faces", "success", "median s", "worst s", "nets",
+              "peak MiB", "cpu s");
   nlohmann::json rows = nlohmann::json::array();
   for (const Source& src : sources) {
     const std::string path = dir + "/" + src.rel;
@@ -180,16 +180,28 @@ void bench_unfold_large(const BenchLargeArgs& a, CommandContext& ctx) {
       std::printf("%-28s %6d %6d/%-2d %9.2f %9.2f %12.0f %9.1f %9.2f\n", label.c_str(), mesh.num_faces(), ok, a.seeds,
                   med, worst, med_nets, peak, med_cpu);
       std::fflush(stdout);
-      rows.push_back({{"model", label}, {"faces", mesh.num_faces()}, {"successes", ok}, {"seeds", a.seeds},
-                      {"median_s", med}, {"worst_s", worst}, {"median_nets", med_nets}, {"peak_mib", peak},
-                      {"median_cpu_s", med_cpu}, {"times_s", times}, {"nets", nets}, {"peaks_mib", peaks},
-                      {"cpu_s", cpus}, {"time_limit_s", a.time_limit}, {"jobs", a.jobs},
+      rows.push_back({{"model", label},
+                      {"faces", mesh.num_faces()},
+                      {"successes", ok},
+                      {"seeds", a.seeds},
+                      {"median_s", med},
+                      {"worst_s", worst},
+                      {"median_nets", med_nets},
+                      {"peak_mib", peak},
+                      {"median_cpu_s", med_cpu},
+                      {"times_s", times},
+                      {"nets", nets},
+                      {"peaks_mib", peaks},
+                      {"cpu_s", cpus},
+                      {"time_limit_s", a.time_limit},
+                      {"jobs", a.jobs},
                       {"per_run_peak", !a.in_process}});
     }
   }
-  std::printf("nets: median nets evaluated; peak MiB: the largest per-run peak resident set%s; cpu s: median CPU "
-              "time of a run\n",
-              a.in_process ? " (in-process: the process's peak so far, not per run)" : " (each run in its own process)");
+  std::printf(
+      "nets: median nets evaluated; peak MiB: the largest per-run peak resident set%s; cpu s: median CPU "
+      "time of a run\n",
+      a.in_process ? " (in-process: the process's peak so far, not per run)" : " (each run in its own process)");
   if (!a.json_out.empty()) write_file_atomic(a.json_out, nlohmann::json{{"unfold_large", rows}}.dump(2) + "\n");
 }
 

@@ -26,32 +26,50 @@ struct ApptArgs {
 };
 
 nlohmann::json row_json(const ApptRow& r) {
-  return {{"kind", r.kind}, {"nets", r.nets}, {"unfold_failures", r.unfold_failures}, {"plans", r.plans},
-          {"timeouts", r.timeouts}, {"straight_line", r.straight_line}, {"appt_s", r.appt_s},
-          {"mean_foldability", r.mean_foldability}, {"unfold_seconds", r.unfold_seconds}};
+  return {{"kind", r.kind},
+          {"nets", r.nets},
+          {"unfold_failures", r.unfold_failures},
+          {"plans", r.plans},
+          {"timeouts", r.timeouts},
+          {"straight_line", r.straight_line},
+          {"appt_s", r.appt_s},
+          {"mean_foldability", r.mean_foldability},
+          {"unfold_seconds", r.unfold_seconds}};
 }
 
 CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<ApptArgs>();
-  auto* cmd = app.add_subcommand("appt", "Average path planning time: arbitrary vs optimised nets (the paper's Table 2)");
+  auto* cmd =
+      app.add_subcommand("appt", "Average path planning time: arbitrary vs optimised nets (the paper's Table 2)");
   cmd->add_option("MODEL", a->model, "Model file")->required();
   cmd->add_option("--nets", a->nets, "Nets per kind")->capture_default_str();
   cmd->add_option("--plans", a->plans, "Plans per net")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed")->capture_default_str();
   cmd->add_option("--params", a->params, "Learned fitness parameters for the optimised nets (learn --params-out)");
   cmd->add_option("--path", a->path, "Path the learning optimises when --params is not given")
-      ->check(CLI::IsMember({"linear", "uniform"}))->capture_default_str();
-  cmd->add_option("--learn-unfolders", a->learn_unfolders, "Without --params: unfolders per learning iteration")->capture_default_str();
-  cmd->add_option("--learn-iterations", a->learn_iterations, "Without --params: learning iterations")->capture_default_str();
-  cmd->add_option("--learn-time-limit", a->learn_time, "Without --params: learning time limit (s)")->capture_default_str();
+      ->check(CLI::IsMember({"linear", "uniform"}))
+      ->capture_default_str();
+  cmd->add_option("--learn-unfolders", a->learn_unfolders, "Without --params: unfolders per learning iteration")
+      ->capture_default_str();
+  cmd->add_option("--learn-iterations", a->learn_iterations, "Without --params: learning iterations")
+      ->capture_default_str();
+  cmd->add_option("--learn-time-limit", a->learn_time, "Without --params: learning time limit (s)")
+      ->capture_default_str();
   cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
-  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")->capture_default_str();
-  cmd->add_option("--plan-time-limit", a->plan_time, "Time limit per plan (s); timeouts count at the limit")->capture_default_str();
-  cmd->add_option("--motion-check", a->motion_check, "Planner motion validator: certified (every segment proven free) or sampled")
-      ->check(CLI::IsMember({"certified", "sampled"}))->capture_default_str();
+  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
+      ->capture_default_str();
+  cmd->add_option("--plan-time-limit", a->plan_time, "Time limit per plan (s); timeouts count at the limit")
+      ->capture_default_str();
+  cmd->add_option("--motion-check", a->motion_check,
+                  "Planner motion validator: certified (every segment proven free) or sampled")
+      ->check(CLI::IsMember({"certified", "sampled"}))
+      ->capture_default_str();
   cmd->add_option("--resolution", a->resolution, "Sampled motion check: step (rad)")->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")
+      ->capture_default_str();
+  cmd->add_option("--unit", a->unit,
+                  "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
@@ -88,19 +106,28 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
     const ApptResult r = measure_appt(mesh, o, stderr_progress(ctx));
     nlohmann::json target = nlohmann::json::array();
     for (double t : o.optimised.target) target.push_back(t);
-    nlohmann::json j = {{"model", a->model}, {"faces", mesh.num_faces()}, {"dof", r.dof}, {"seed", a->seed},
-                        {"nets", a->nets}, {"plans", a->plans}, {"plan_time_limit_s", a->plan_time},
+    nlohmann::json j = {{"model", a->model},
+                        {"faces", mesh.num_faces()},
+                        {"dof", r.dof},
+                        {"seed", a->seed},
+                        {"nets", a->nets},
+                        {"plans", a->plans},
+                        {"plan_time_limit_s", a->plan_time},
                         {"motion_check", a->motion_check},
-                        {"params", params_source}, {"target", target}, {"arbitrary", row_json(r.arbitrary)},
-                        {"optimised", row_json(r.optimised)}, {"speedup", r.speedup}};
+                        {"params", params_source},
+                        {"target", target},
+                        {"arbitrary", row_json(r.arbitrary)},
+                        {"optimised", row_json(r.optimised)},
+                        {"speedup", r.speedup}};
     if (a->json) {
       std::cout << j.dump(2) << "\n";
     } else {
-      std::printf("APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect (%s motion check), limit %.1f s per plan\n",
-                  mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->motion_check.c_str(), a->plan_time);
+      std::printf(
+          "APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect (%s motion check), limit %.1f s per plan\n",
+          mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->motion_check.c_str(), a->plan_time);
       std::printf("| model | DoF | arbitrary APPT (s) | optimised APPT (s) | speed-up |\n|---|---|---|---|---|\n");
-      std::printf("| %s | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), r.dof,
-                  r.arbitrary.appt_s, r.optimised.appt_s, r.speedup);
+      std::printf("| %s | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), r.dof, r.arbitrary.appt_s,
+                  r.optimised.appt_s, r.speedup);
       for (const ApptRow* row : {&r.arbitrary, &r.optimised})
         std::printf("  %-9s: %d nets (%d unfolder failures), %d plans, %d straight-line, %d timeouts, mean f* %.3f\n",
                     row->kind.c_str(), row->nets, row->unfold_failures, row->plans, row->straight_line, row->timeouts,

@@ -121,9 +121,16 @@ void bench_unfold(const BenchArgs& a, CommandContext& ctx) {
     std::printf("%-24s %6d %6d/%-2d %9.2f %9.2f %11.3f %7.1f->%-5.1f\n", bm.label.c_str(), bm.mesh.num_faces(), ok,
                 a.seeds, med, worst, h, sf, sk);
     std::fflush(stdout);
-    rows.push_back({{"model", bm.label}, {"faces", bm.mesh.num_faces()}, {"successes", ok}, {"seeds", a.seeds},
-                    {"median_s", med}, {"worst_s", worst}, {"median_hull_area_ratio", h}, {"times_s", times},
-                    {"median_narrow_slits_found", sf}, {"median_narrow_slits", sk}});
+    rows.push_back({{"model", bm.label},
+                    {"faces", bm.mesh.num_faces()},
+                    {"successes", ok},
+                    {"seeds", a.seeds},
+                    {"median_s", med},
+                    {"worst_s", worst},
+                    {"median_hull_area_ratio", h},
+                    {"times_s", times},
+                    {"median_narrow_slits_found", sf},
+                    {"median_narrow_slits", sk}});
   }
   if (!a.json_out.empty()) write_file_atomic(a.json_out, nlohmann::json{{"unfold", rows}}.dump(2) + "\n");
 }
@@ -168,7 +175,8 @@ void bench_check(const BenchArgs& a, CommandContext& ctx) {
     const Net net = bench_net(bm.mesh, ctx);
     if (!a.save_nets.empty()) {
       fs::create_directories(a.save_nets);
-      write_net_file((fs::path(a.save_nets) / (bm.label + "-" + std::to_string(net.num_faces()) + ".json")).string(), net);
+      write_net_file((fs::path(a.save_nets) / (bm.label + "-" + std::to_string(net.num_faces()) + ".json")).string(),
+                     net);
     }
     const CertifyOptions co;
     const ArticulatedNet an = articulated_net_for(net, co);
@@ -192,9 +200,14 @@ void bench_check(const BenchArgs& a, CommandContext& ctx) {
     std::printf("%-26s %6d %10s %11.2f %12.2f %12.2f %10.2f %10.2f %10.2f\n", bm.label.c_str(), net.num_faces(),
                 to_string(v.status), cert, s100, s1000, cert / s100, cert_min, cert_min / s100_min);
     std::fflush(stdout);
-    rows.push_back({{"mesh", bm.label}, {"faces", net.num_faces()}, {"verdict", to_string(v.status)},
-                    {"certified_ms", cert}, {"sampled_100_ms", s100}, {"sampled_1000_ms", s1000},
-                    {"certified_fastest_ms", cert_min}, {"sampled_100_fastest_ms", s100_min},
+    rows.push_back({{"mesh", bm.label},
+                    {"faces", net.num_faces()},
+                    {"verdict", to_string(v.status)},
+                    {"certified_ms", cert},
+                    {"sampled_100_ms", s100},
+                    {"sampled_1000_ms", s1000},
+                    {"certified_fastest_ms", cert_min},
+                    {"sampled_100_fastest_ms", s100_min},
                     {"sampled_1000_fastest_ms", s1000_min},
                     {"intervals", v.intervals}});
   }
@@ -211,19 +224,25 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   u->add_option("--time-limit", a->time_limit, "Seconds per run")->capture_default_str();
   u->add_option("--widen-slits", a->widen_slits, "Seconds per run for widening narrow slits (unfold --widen-slits)")
       ->capture_default_str();
-  u->add_option("--path", a->path, "linear or uniform")->check(CLI::IsMember({"linear", "uniform"}))->capture_default_str();
+  u->add_option("--path", a->path, "linear or uniform")
+      ->check(CLI::IsMember({"linear", "uniform"}))
+      ->capture_default_str();
   u->add_option("--only", a->only, "Only models whose label contains this");
   u->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");
   u->add_option("--json", a->json_out, "Also write the figures as JSON here");
   // --large (issue 19): the detailed-model table, each run in its own process for its peak memory.
   auto large = std::make_shared<BenchLargeArgs>();
-  u->add_flag("--large", a->large, "The detailed models (three organs, bunny-3674) at 500/1,000/2,000 faces: "
-                                            "successes, median/worst s, nets evaluated, peak MiB per run");
-  u->add_option("--sizes", large->sizes, "With --large: face counts to simplify to")->delimiter(',')->capture_default_str();
+  u->add_flag("--large", a->large,
+              "The detailed models (three organs, bunny-3674) at 500/1,000/2,000 faces: "
+              "successes, median/worst s, nets evaluated, peak MiB per run");
+  u->add_option("--sizes", large->sizes, "With --large: face counts to simplify to")
+      ->delimiter(',')
+      ->capture_default_str();
   u->add_option("--max-evaluations", large->max_evaluations,
                 "With --large: also stop a run after this many nets (with --jobs 1, for profiling)");
-  u->add_flag("--in-process", large->in_process,
-              "With --large: run in this process, not a child per run (for profilers; peak memory is then not per run)");
+  u->add_flag(
+      "--in-process", large->in_process,
+      "With --large: run in this process, not a child per run (for profilers; peak memory is then not per run)");
   u->callback([a, large, u, &ctx] {
     if (!a->large) return bench_unfold(*a, ctx);
     BenchLargeArgs l = *large;
@@ -241,7 +260,8 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   auto* c = bench->add_subcommand("check", "Certified check vs dense sampling on the same nets");
   c->add_option("--repeats", a->repeats, "Timed repeats per figure")->capture_default_str();
   c->add_option("--only", a->only, "Only meshes whose label contains this");
-  c->add_option("--save-nets", a->save_nets, "Also write the measured nets into this folder (re-check them with foldkit check)");
+  c->add_option("--save-nets", a->save_nets,
+                "Also write the measured nets into this folder (re-check them with foldkit check)");
   c->add_option("--models", a->models, "Folder of the shared test models (default: ../shared/models)");
   c->add_option("--json", a->json_out, "Also write the figures as JSON here");
   c->callback([a, &ctx] { bench_check(*a, ctx); });

@@ -49,14 +49,18 @@ CommandRegistrar reg(40, [](CLI::App& app, CommandContext& ctx) {
       const CertifyResult r = certify_path(net, p, o);
       const PathVerdict& v = r.verdict;
       all_free = all_free && v.status == PathVerdict::Status::Free;
-      nlohmann::json j = {{"status", to_string(v.status)}, {"seconds", v.seconds}, {"intervals", v.intervals},
-                          {"pair_tests", r.pair_tests}, {"colliding_pairs", v.colliding_pairs}};
+      nlohmann::json j = {{"status", to_string(v.status)},
+                          {"seconds", v.seconds},
+                          {"intervals", v.intervals},
+                          {"pair_tests", r.pair_tests},
+                          {"colliding_pairs", v.colliding_pairs}};
       if (v.status != PathVerdict::Status::Free && v.face_a >= 0)
         j["first_collision"] = {{"faces", {v.face_a, v.face_b}}, {"time", v.time}};
       if (!v.note.empty()) j["note"] = v.note;
       if (a->samples > 0) {
         const CertifyResult s = sample_path(net, p, a->samples, o);
-        j["sampled"] = {{"samples", a->samples}, {"status", to_string(s.verdict.status)}, {"seconds", s.verdict.seconds}};
+        j["sampled"] = {
+            {"samples", a->samples}, {"status", to_string(s.verdict.status)}, {"seconds", s.verdict.seconds}};
       }
       out["verdicts"][to_string(p)] = j;
       if (!a->json) {
@@ -70,7 +74,8 @@ CommandRegistrar reg(40, [](CLI::App& app, CommandContext& ctx) {
         if (a->all_pairs) std::printf(", %d colliding pairs", v.colliding_pairs);
         std::printf("]\n");
         if (a->samples > 0)
-          std::printf("  sampled x%d: %s [%.2f ms]\n", a->samples, out["verdicts"][to_string(p)]["sampled"]["status"].get<std::string>().c_str(),
+          std::printf("  sampled x%d: %s [%.2f ms]\n", a->samples,
+                      out["verdicts"][to_string(p)]["sampled"]["status"].get<std::string>().c_str(),
                       out["verdicts"][to_string(p)]["sampled"]["seconds"].get<double>() * 1e3);
       }
     }

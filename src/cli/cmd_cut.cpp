@@ -71,7 +71,8 @@ std::vector<int> pages_to_cut(const std::string& page, std::size_t count) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != page.size() || n < 1) throw UsageError("--page must be a page number from 1 or \"all\", not \"" + page + "\"");
+  if (used != page.size() || n < 1)
+    throw UsageError("--page must be a page number from 1 or \"all\", not \"" + page + "\"");
   if (static_cast<std::size_t>(n) > count)
     throw UsageError("--page " + page + ": the layout has " + std::to_string(count) + " page(s)");
   return {n - 1};
@@ -108,14 +109,15 @@ void translate_old_device_options(CutArgs& a) {
 // Where the job goes, in which protocol, for which machine.
 struct Destination {
   DeviceSpec dev;
-  bool to_file = false;   // a job file (-o or --device file:PATH)
-  bool sending = false;   // to a device, not a dry run
+  bool to_file = false;  // a job file (-o or --device file:PATH)
+  bool sending = false;  // to a device, not a dry run
   bool hpgl = false;
   const SilhouetteModel* model = nullptr;  // GPGL; set once known (USB: what is connected)
 };
 
 Destination choose_destination(CutArgs& a) {
-  if (!a.output.empty() && a.device != "usb") throw UsageError("cut: -o and --device exclude each other (-o X is --device file:X)");
+  if (!a.output.empty() && a.device != "usb")
+    throw UsageError("cut: -o and --device exclude each other (-o X is --device file:X)");
   const bool writing_file = !a.output.empty();
   Destination d;
   d.dev = parse_device_spec(writing_file ? "file:" + a.output : a.device);
@@ -126,7 +128,8 @@ Destination choose_destination(CutArgs& a) {
   d.sending = !d.to_file && !a.dry_run;
   if (!a.preview.empty() && (dev.kind != DeviceSpec::Mock || a.dry_run))
     throw UsageError("--preview shows what the mock plotter cut: use it with --device mock");
-  if (a.resume && !d.sending) throw UsageError("--resume continues sending to a device; it does nothing with files or --dry-run");
+  if (a.resume && !d.sending)
+    throw UsageError("--resume continues sending to a device; it does nothing with files or --dry-run");
 
   // Protocol: --protocol, else the job file's extension, else GPGL.
   d.hpgl = a.protocol == "hpgl";
@@ -156,8 +159,8 @@ Material cut_material(const std::string& templates, const CutArgs& a) {
     if (name.empty()) continue;
     const auto tool = holder_tool_from_string(name);
     if (!tool)
-      throw UsageError("--tool" + std::to_string(holder + 1) + " must be autoblade, ratchet, scoring-tool or pen, not \"" +
-                       name + "\"");
+      throw UsageError("--tool" + std::to_string(holder + 1) +
+                       " must be autoblade, ratchet, scoring-tool or pen, not \"" + name + "\"");
     material.holder_tools[static_cast<std::size_t>(holder)] = *tool;
   }
   return material;
@@ -218,9 +221,9 @@ void print_page_summary(const EncodedPage& page, int page_number) {
   int cuts = 0, scores = 0, draws = 0;
   for (const auto& p : plan.paths) (p.op == PathOp::Cut ? cuts : p.op == PathOp::Score ? scores : draws)++;
   std::cout << "page " << page_number + 1 << ": " << cuts << " cut, " << scores << " score, " << draws
-            << " draw strokes" << (plan.registration_marks ? ", registration marks" : "")
-            << "; tool-up travel " << fixed(plan.travel_before_mm) << " mm in layout order -> "
-            << fixed(plan.travel_after_mm) << " mm planned";
+            << " draw strokes" << (plan.registration_marks ? ", registration marks" : "") << "; tool-up travel "
+            << fixed(plan.travel_before_mm) << " mm in layout order -> " << fixed(plan.travel_after_mm)
+            << " mm planned";
   if (plan.travel_before_mm > 0) {
     // Can grow: creases go first even when the layout order was shorter.
     const double change = 100 * (plan.travel_after_mm / plan.travel_before_mm - 1);
@@ -247,8 +250,7 @@ EncodedPages encode_pages(const LayoutDocument& layout, const std::vector<int>& 
     print_page_summary(encoded, page);
     out.jobs.push_back(std::move(encoded.job));
   }
-  if (pages.size() > 1)
-    std::cout << "total tool-up travel " << fixed(before) << " mm -> " << fixed(after) << " mm\n";
+  if (pages.size() > 1) std::cout << "total tool-up travel " << fixed(before) << " mm -> " << fixed(after) << " mm\n";
   return out;
 }
 
@@ -317,8 +319,9 @@ class CutSender {
       if (saved.layout_hash != state_.layout_hash)
         throw UsageError("--resume: " + a_.layout + " changed since the interrupted run (" + resume_path_ + ")");
       if (saved.jobs_hash != state_.jobs_hash)
-        throw UsageError("--resume: these options make different jobs than the interrupted run; give the same "
-                         "--page, --material, --model/--device, --protocol and planning options as then");
+        throw UsageError(
+            "--resume: these options make different jobs than the interrupted run; give the same "
+            "--page, --material, --model/--device, --protocol and planning options as then");
       state_.pages_done = saved.pages_done;
       state_.page = saved.page;
       state_.delivered = saved.delivered;
@@ -330,7 +333,8 @@ class CutSender {
 
   void save_state(const EncodedJob& job) {
     if (keep_progress_)
-      write_file_atomic(resume_path_, resume_state_json(state_, a_.layout, resume_position_text(job, state_.delivered)));
+      write_file_atomic(resume_path_,
+                        resume_state_json(state_, a_.layout, resume_position_text(job, state_.delivered)));
   }
 
   // The mock's received bytes, for tests and --device mock:record=PATH (even after a failure).
@@ -440,7 +444,9 @@ void run_cut(CutArgs a, CommandContext& ctx) {
   if (!dest.hpgl && !dest.model) dest.model = find_silhouette_model("cameo3");
   std::cout << "material " << material.name << ", " << (dest.hpgl ? "HPGL cutter" : dest.model->name) << " ("
             << (dest.hpgl ? "HPGL" : "GPGL") << ")"
-            << (a.dry_run ? "" : dest.to_file ? ", to " + dest.dev.path : ", to " + connection.transport->status().description)
+            << (a.dry_run      ? ""
+                : dest.to_file ? ", to " + dest.dev.path
+                               : ", to " + connection.transport->status().description)
             << "\n";
 
   const PageEncoding encoding = page_encoding(a, dest);
@@ -468,15 +474,18 @@ CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
                   "Where the job goes: usb (the first plotter found), usb:MODEL, mock[:OPTIONS] (in-process fake "
                   "Cameo 3), file:PATH (a job file, or /dev/usb/lp0), tty:PATH (/dev/ttyUSB0)")
       ->capture_default_str();
-  cmd->add_option("--protocol", a->protocol, "gpgl or hpgl (default: from the job file's extension .gpgl/.hpgl/.plt, else gpgl)")
+  cmd->add_option("--protocol", a->protocol,
+                  "gpgl or hpgl (default: from the job file's extension .gpgl/.hpgl/.plt, else gpgl)")
       ->check(CLI::IsMember({"gpgl", "hpgl"}));
   cmd->add_option("--model", a->model, "Silhouette model the GPGL is for (default: what USB finds, else cameo3)");
   cmd->add_option("--page", a->page, "Page number (from 1) or all")->capture_default_str();
   cmd->add_option("--material", a->material, "Material preset from templates/materials")->capture_default_str();
-  cmd->add_option("--templates", a->templates, "Templates folder (default: $FOLDKIT_TEMPLATES, installed, source tree)");
+  cmd->add_option("--templates", a->templates,
+                  "Templates folder (default: $FOLDKIT_TEMPLATES, installed, source tree)");
   cmd->add_flag("--dry-run", a->dry_run, "Plan and encode, print the summary, send nothing");
   cmd->add_option("-o,--output", a->output, "Write the job to this file instead of sending (-pN added per page)");
-  cmd->add_option("--preview", a->preview, "With --device mock: draw what it cut, per tool (.svg or .png; -pN per page)");
+  cmd->add_option("--preview", a->preview,
+                  "With --device mock: draw what it cut, per tool (.svg or .png; -pN per page)");
   cmd->add_flag("--resume", a->resume, "Carry on an interrupted run from where the plotter stopped");
   cmd->add_option("--resume-file", a->resume_file, "Progress file (default: LAYOUT.cut-resume.json)");
   cmd->add_option("--wait-media", a->wait_media_s, "Seconds to wait for a sheet when the plotter has none (0: stop)")
@@ -486,12 +495,15 @@ CommandRegistrar reg(70, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--busy-timeout", a->busy_timeout_s,
                   "Seconds the plotter may stay busy (moving) before a chunk; dense slow jobs need long")
       ->capture_default_str();
-  cmd->add_option("--tool1", a->tool1, "What holder 1 holds: autoblade, ratchet, scoring-tool or pen (default: the material's)");
+  cmd->add_option("--tool1", a->tool1,
+                  "What holder 1 holds: autoblade, ratchet, scoring-tool or pen (default: the material's)");
   cmd->add_option("--tool2", a->tool2, "What holder 2 holds (default: the material's, scoring-tool)");
-  cmd->add_option("--mat", a->mat, "GPGL mat code TG: 0 none, 1 12x12, 2 12x24, 3 Portrait 8x12, 8 15x15, 9 24x24 "
-                                   "(default: the model's standard mat, or its long mat for long sheets)")
+  cmd->add_option("--mat", a->mat,
+                  "GPGL mat code TG: 0 none, 1 12x12, 2 12x24, 3 Portrait 8x12, 8 15x15, 9 24x24 "
+                  "(default: the model's standard mat, or its long mat for long sheets)")
       ->check(CLI::IsMember(std::vector<int>{0, 1, 2, 3, 8, 9}));
-  cmd->add_flag("--hpgl-swap-xy", a->hpgl_swap_xy, "HPGL: send x along the feed (cutters that take the sheet sideways)");
+  cmd->add_flag("--hpgl-swap-xy", a->hpgl_swap_xy,
+                "HPGL: send x along the feed (cutters that take the sheet sideways)");
   cmd->add_flag("--list-devices", a->list_devices, "List known plotter models (as `foldkit plotters --models`)");
   cmd->add_flag("--list-materials", a->list_materials, "List material presets");
   cmd->add_flag("--draw", a->draw, "Also draw the layout's draw paths with the pen (material's pen holder)");

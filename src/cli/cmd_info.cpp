@@ -55,13 +55,13 @@ void run_info(const InfoArgs& args) {
   if (d.unit_auto)
     std::printf("unit:        %s (the format's unit%s; --unit to change)\n", unit_name(unit_mm).c_str(),
                 unit_mm == 1000 ? ": glTF is in metres" : "");
-  else
-    std::printf("unit:        %s (--unit)\n", unit_name(unit_mm).c_str());
+  else std::printf("unit:        %s (--unit)\n", unit_name(unit_mm).c_str());
   std::printf("read:        %d vertices, %d triangles%s\n", d.file_vertices, d.file_faces,
               d.has_colors ? " (with colours)" : "");
-  std::printf("repair:      welded %d vertices, dropped %d faces, reoriented %d faces, turned %d "
-              "components outward\n",
-              r.welded_vertices, r.dropped_faces, r.reoriented_faces, r.flipped_components);
+  std::printf(
+      "repair:      welded %d vertices, dropped %d faces, reoriented %d faces, turned %d "
+      "components outward\n",
+      r.welded_vertices, r.dropped_faces, r.reoriented_faces, r.flipped_components);
   std::printf("mesh:        %d vertices, %d faces, %d edges\n", r.vertices, r.faces, r.edges);
   std::printf("components:  %d\n", r.components);
   std::printf("closed:      %s\n", r.closed_manifold ? "yes (oriented 2-manifold)" : "no");
@@ -79,7 +79,8 @@ void run_info(const InfoArgs& args) {
   if (r.inconsistent_edges) std::printf("inconsistent edges:  %d\n", r.inconsistent_edges);
   if (r.non_manifold_vertices) std::printf("non-manifold vertices: %d\n", r.non_manifold_vertices);
   if (!r.first_problem.empty()) std::printf("first problem: %s\n", r.first_problem.c_str());
-  std::printf("self-intersections:  %s\n", crossings.pairs == 0 ? "none" : describe_self_intersections(crossings).c_str());
+  std::printf("self-intersections:  %s\n",
+              crossings.pairs == 0 ? "none" : describe_self_intersections(crossings).c_str());
   std::printf("size:        %.3f x %.3f x %.3f mm\n", size.x, size.y, size.z);
   std::printf("area:        %.3f mm^2\n", r.area_mm2);
   if (r.closed_manifold) std::printf("volume:      %.3f mm^3\n", r.volume_mm3);
@@ -90,10 +91,12 @@ void run_info(const InfoArgs& args) {
 
 const CommandRegistrar registrar(10, [](CLI::App& app, CommandContext&) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a model: counts, parts, genus, holes, self-intersections, size, what repair will do");
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Describe a model: counts, parts, genus, holes, self-intersections, size, what repair will do");
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_flag("--json", args->json, "print the report as JSON");
-  cmd->add_option("--unit", args->unit, "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
+  cmd->add_option("--unit", args->unit,
+                  "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
       ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}));
   cmd->callback([args] { run_info(*args); });
 });

@@ -171,16 +171,13 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
     out_of_time = out_of_time || m.search_out_of_time;
     if (!m.error.empty()) std::printf("  %s FAILED: %s\n", m.name.c_str(), m.error.c_str());
   }
-  if (out_of_time)
-    std::printf("* the time limit ended the search before --max-nets: a rerun may give another net\n");
-  std::printf("%s (%d pages; print %d sheets in all, see its last page)\n", r.kit_pdf_path.c_str(),
-              r.kit_pdf_pages, r.sheets_to_print);
+  if (out_of_time) std::printf("* the time limit ended the search before --max-nets: a rerun may give another net\n");
+  std::printf("%s (%d pages; print %d sheets in all, see its last page)\n", r.kit_pdf_path.c_str(), r.kit_pdf_pages,
+              r.sheets_to_print);
   std::printf("%s (%.1f s)\n", r.report_path.c_str(), r.seconds);
   // Ctrl-C: the models not finished are reported as cancelled, the kit as interrupted.
-  if (ctx.cancel && ctx.cancel->requested())
-    ctx.exit_code = kInterrupted;
-  else if (!r.all_made)
-    ctx.exit_code = kBadInput;
+  if (ctx.cancel && ctx.cancel->requested()) ctx.exit_code = kInterrupted;
+  else if (!r.all_made) ctx.exit_code = kBadInput;
 }
 
 CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
@@ -193,21 +190,27 @@ CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--unfolder", a->unfolder,
                   "search: foldkit's linear-foldability search; genetic: the paper's plain genetic unfolder")
-      ->check(CLI::IsMember({"search", "genetic"}))->capture_default_str();
+      ->check(CLI::IsMember({"search", "genetic"}))
+      ->capture_default_str();
   cmd->add_option("--max-nets", a->max_nets,
                   "Search budget per model, in nets tried, when no linearly foldable net is found (the same "
                   "seed then gives the same net on any machine)")
-      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))->capture_default_str();
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
+      ->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit,
                   "Safety limit in seconds per model search; when it ends a search first the result can differ "
                   "between runs")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--max-pieces", a->max_pieces, "Search: split a net that does not fold linearly into at most N pieces")
-      ->check(CLI::Range(1, 100))->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-pieces", a->max_pieces,
+                  "Search: split a net that does not fold linearly into at most N pieces")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_option("--device", a->device, "Silhouette model for the per-page GPGL jobs (see foldkit cut --list-devices)")
       ->capture_default_str();
   cmd->add_option("--population", a->population, "Genetic unfolder population")
-      ->check(CLI::Range(2, 100000))->capture_default_str();
+      ->check(CLI::Range(2, 100000))
+      ->capture_default_str();
   cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: its default)")
       ->capture_default_str();
   CommandContext* c = &ctx;

@@ -24,8 +24,7 @@ namespace {
 struct LayoutArgs {
   std::string net, out, layout_path, labels = "letters";
   PrintSizeArgs size;
-  double margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150,
-         rotation_step = 5;
+  double margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150, rotation_step = 5;
   bool hide_flat = false, color = false, no_color = false, marks = false, instructions = false,
        no_fallback_tabs = false, one_per_page = false, no_glue_strips = false;
   double gap = 2;
@@ -41,20 +40,23 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--layout", a->layout_path, "Layout file to write (default: OUT.layout.json beside OUT)");
   add_print_size_options(cmd, a->size, " (default: the size the net was searched for, else the largest that fits)");
   add_length_option(cmd, "--margin", a->margin, "Margin on every side")->capture_default_str();
-  add_length_option(cmd, "--tab-width", a->tab_width, "Glue tab width at print size; 0: no tabs")->capture_default_str();
+  add_length_option(cmd, "--tab-width", a->tab_width, "Glue tab width at print size; 0: no tabs")
+      ->capture_default_str();
   cmd->add_option("--flat-crease-deg", a->flat_crease_deg, "Creases flatter than this are drawn lightly")
       ->capture_default_str();
   cmd->add_flag("--hide-flat-creases", a->hide_flat, "Leave flat creases out");
   cmd->add_option("--labels", a->labels, "Seam labels: letters (A, B, .. with the glue order number) or numbers")
-      ->check(CLI::IsMember({"letters", "numbers"}))->capture_default_str();
+      ->check(CLI::IsMember({"letters", "numbers"}))
+      ->capture_default_str();
   cmd->add_option("--rotation-step", a->rotation_step, "Rotations (deg) tried for the best fit")->capture_default_str();
   cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
   auto* col = cmd->add_flag("--color", a->color, "Fill faces with the model's colours (the default when it has them)");
   cmd->add_flag("--no-color", a->no_color, "Line art only: no face colours")->excludes(col);
   cmd->add_flag("--registration-marks", a->marks,
                 "Print Silhouette-style print-and-cut marks (recorded in the layout file); the net stays inside them");
-  cmd->add_flag("--instructions", a->instructions,
-                "Add the folding storyboard with the glue order and a legend: a last PDF page, or OUT-instructions.png/.svg");
+  cmd->add_flag(
+      "--instructions", a->instructions,
+      "Add the folding storyboard with the glue order and a legend: a last PDF page, or OUT-instructions.png/.svg");
   cmd->add_flag("--no-fallback-tabs", a->no_fallback_tabs,
                 "Only full-length trapezoid tabs (no shorter or triangular tabs where those do not fit)");
   cmd->add_flag("--one-piece-per-page", a->one_per_page,
@@ -72,9 +74,11 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
     LayoutOptions lo;
     if (use_searched_print_size(net.extras_json, cmd->count("--paper") > 0, a->size))
       std::cerr << "no size given: laying the net out at the size unfold searched it for ("
-                << (a->size.height > 0 ? "height " : a->size.width > 0 ? "width " : "scale ")
-                << std::max({a->size.height, a->size.width, a->size.scale})
-                << (a->size.scale > 0 ? "" : " mm") << ", " << a->size.paper << ")\n";
+                << (a->size.height > 0  ? "height "
+                    : a->size.width > 0 ? "width "
+                                        : "scale ")
+                << std::max({a->size.height, a->size.width, a->size.scale}) << (a->size.scale > 0 ? "" : " mm") << ", "
+                << a->size.paper << ")\n";
     apply_print_size(a->size, lo);
     lo.margin_mm = a->margin;
     lo.tab_width_mm = a->tab_width;
@@ -110,11 +114,10 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
               << layout.pieces.size() << " piece(s)";
     if (layout.pieces_split > 0)
       std::cout << " (net split into " << layout.pieces.size() << " pieces to fit the paper)";
-    std::cout << ", scale " << layout.scale << " mm/mm, " << layout.seams.size() << " seams, "
-              << layout.tabs.size() << " tabs (" << layout.tabs_moved << " moved to the other side, "
-              << layout.tabs_reduced << " reduced), " << layout.untabbed_seams << " untabbed ("
-              << layout.glue_strips << " with a glue strip), pages >= " << layout.pages_lower_bound
-              << " by area\n";
+    std::cout << ", scale " << layout.scale << " mm/mm, " << layout.seams.size() << " seams, " << layout.tabs.size()
+              << " tabs (" << layout.tabs_moved << " moved to the other side, " << layout.tabs_reduced << " reduced), "
+              << layout.untabbed_seams << " untabbed (" << layout.glue_strips
+              << " with a glue strip), pages >= " << layout.pages_lower_bound << " by area\n";
     for (const auto& wmsg : layout.warnings) std::cout << "warning: " << wmsg << "\n";
     for (const auto& f : files) std::cout << f << "\n";
     std::cout << layout_path << "\n";

@@ -28,36 +28,57 @@ struct LearnArgs {
 nlohmann::json stage_json(const LearnStage& s) {
   nlohmann::json h = nlohmann::json::array();
   for (const auto& r : s.history)
-    h.push_back({{"iteration", r.iteration}, {"best_score", r.best_score}, {"mean_score", r.mean_score},
-                 {"valid_nets", r.valid_nets}, {"foldable_nets", r.foldable_nets}, {"seconds", r.seconds},
+    h.push_back({{"iteration", r.iteration},
+                 {"best_score", r.best_score},
+                 {"mean_score", r.mean_score},
+                 {"valid_nets", r.valid_nets},
+                 {"foldable_nets", r.foldable_nets},
+                 {"seconds", r.seconds},
                  {"sigma", r.sigma}});
   nlohmann::json bp = nlohmann::json::array(), mp = nlohmann::json::array();
-  for (int k = 0; k < kNumFitnessFeatures; ++k) bp.push_back(s.best_params.target[k]), mp.push_back(s.mean_params.target[k]);
-  return {{"mesh", s.mesh_label}, {"faces", s.faces}, {"status", to_string(s.status)}, {"best_score", s.best_score},
-          {"best_iteration", s.best_iteration}, {"best_unfolder", s.best_unfolder}, {"best_unfolder_seed", s.best_seed},
-          {"best_target", bp}, {"mean_target", mp}, {"evaluator_calls", s.evaluator_calls},
-          {"evaluator_seconds", s.evaluator_seconds}, {"seconds", s.seconds}, {"history", h}};
+  for (int k = 0; k < kNumFitnessFeatures; ++k)
+    bp.push_back(s.best_params.target[k]), mp.push_back(s.mean_params.target[k]);
+  return {{"mesh", s.mesh_label},
+          {"faces", s.faces},
+          {"status", to_string(s.status)},
+          {"best_score", s.best_score},
+          {"best_iteration", s.best_iteration},
+          {"best_unfolder", s.best_unfolder},
+          {"best_unfolder_seed", s.best_seed},
+          {"best_target", bp},
+          {"mean_target", mp},
+          {"evaluator_calls", s.evaluator_calls},
+          {"evaluator_seconds", s.evaluator_seconds},
+          {"seconds", s.seconds},
+          {"history", h}};
 }
 
 CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<LearnArgs>();
-  auto* cmd = app.add_subcommand("learn", "Learn a hypothesis fitness with CMA-ES until a net folds linearly/uniformly (Hao, Kim & Lien 2018)");
+  auto* cmd = app.add_subcommand(
+      "learn", "Learn a hypothesis fitness with CMA-ES until a net folds linearly/uniformly (Hao, Kim & Lien 2018)");
   cmd->add_option("MODEL", a->model, "Model file (OBJ, OFF, PLY, STL, glTF, GLB)")->required();
   cmd->add_option("-o,--output", a->out, "Net file to write (the best net found)")->required();
   cmd->add_option("--params-out", a->params_out, "Write the learned fitness parameters (JSON)");
   cmd->add_option("--init", a->init, "Start from these parameters (a --params-out file)");
   cmd->add_option("--path", a->path, "Folding path the evaluator checks: linear or uniform")
-      ->check(CLI::IsMember({"linear", "uniform"}))->capture_default_str();
-  cmd->add_option("--unfolders", a->unfolders, "Enhanced unfolders per iteration (CMA-ES population)")->capture_default_str();
+      ->check(CLI::IsMember({"linear", "uniform"}))
+      ->capture_default_str();
+  cmd->add_option("--unfolders", a->unfolders, "Enhanced unfolders per iteration (CMA-ES population)")
+      ->capture_default_str();
   cmd->add_option("--iterations", a->iterations, "CMA-ES iterations per stage")->capture_default_str();
   cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
-  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")->capture_default_str();
+  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
+      ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of every random choice")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "Stop after this many seconds (0: no limit)")->capture_default_str();
   cmd->add_option("--jobs", a->jobs, "Unfolders run in parallel (0: all cores)")->capture_default_str();
-  cmd->add_option("--transfer-from-faces", a->transfer, "Learn on the model simplified to N faces first (transfer learning)");
+  cmd->add_option("--transfer-from-faces", a->transfer,
+                  "Learn on the model simplified to N faces first (transfer learning)");
   cmd->add_option("--sigma", a->sigma, "Initial CMA-ES step size")->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", a->unit,
+                  "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
+      ->capture_default_str();
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
     TriangleMesh mesh = load_closed_model(a->model, a->unit, a->prep);
@@ -83,16 +104,22 @@ CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
     }
     Net net = s.best_net;
     net.source = a->model;
-    net.generator = "learn --path " + a->path + (a->transfer > 0 ? " --transfer-from-faces " + std::to_string(a->transfer) : "");
+    net.generator =
+        "learn --path " + a->path + (a->transfer > 0 ? " --transfer-from-faces " + std::to_string(a->transfer) : "");
     net.seed = a->seed;
     const MeshTopology topo = build_topology(net.mesh, a->model);
     const NetFeatures f = compute_net_features(net, topo);
     for (int k = 0; k < kNumFitnessFeatures; ++k) net.quality[fitness_feature_name(k)] = f.fitness[k];
     net.quality["cut_length_mm"] = f.cut_length_mm;
     net.quality["learn_seconds"] = r.seconds;
-    nlohmann::json learn = {{"seed", a->seed}, {"path", a->path}, {"unfolders", a->unfolders},
-                            {"iterations", a->iterations}, {"population", a->population},
-                            {"generations", a->generations}, {"seconds", r.seconds}, {"full", stage_json(s)}};
+    nlohmann::json learn = {{"seed", a->seed},
+                            {"path", a->path},
+                            {"unfolders", a->unfolders},
+                            {"iterations", a->iterations},
+                            {"population", a->population},
+                            {"generations", a->generations},
+                            {"seconds", r.seconds},
+                            {"full", stage_json(s)}};
     if (r.transfer) learn["transfer"] = stage_json(*r.transfer);
     nlohmann::json extras = nlohmann::json::parse(net.extras_json.empty() ? "{}" : net.extras_json);
     extras["learn"] = learn;
@@ -105,10 +132,12 @@ CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
     const PathVerdict& v = net.verdicts.at(a->path);
     if (r.transfer)
       std::printf("transfer stage (%d faces): %s, best score %.3f after %zu iterations, %.1f s\n", r.transfer->faces,
-                  to_string(r.transfer->status), r.transfer->best_score, r.transfer->history.size(), r.transfer->seconds);
-    std::printf("%s: %s path %s, score %.3f, %d colliding pairs; %s after %zu iterations (%lld evaluator calls), %.1f s\n",
-                a->out.c_str(), a->path.c_str(), to_string(v.status), s.best_score, v.colliding_pairs, to_string(s.status),
-                s.history.size(), static_cast<long long>(s.evaluator_calls), r.seconds);
+                  to_string(r.transfer->status), r.transfer->best_score, r.transfer->history.size(),
+                  r.transfer->seconds);
+    std::printf(
+        "%s: %s path %s, score %.3f, %d colliding pairs; %s after %zu iterations (%lld evaluator calls), %.1f s\n",
+        a->out.c_str(), a->path.c_str(), to_string(v.status), s.best_score, v.colliding_pairs, to_string(s.status),
+        s.history.size(), static_cast<long long>(s.evaluator_calls), r.seconds);
     if (v.status != PathVerdict::Status::Free) ctx.exit_code = kCollides;
     if (ctx.cancel && ctx.cancel->requested()) ctx.exit_code = kInterrupted;
   });

@@ -43,9 +43,11 @@ struct MakeArgs {
 fs::path pdf_path_for(const MakeArgs& a) {
   if (a.out.empty()) return fs::path(output_stem(a.model) + ".pdf");
   fs::path out(a.out);
-  if (fs::is_directory(out) || a.out.back() == '/') return out / (fs::path(output_stem(a.model)).filename().string() + ".pdf");
+  if (fs::is_directory(out) || a.out.back() == '/')
+    return out / (fs::path(output_stem(a.model)).filename().string() + ".pdf");
   if (out.extension() != ".pdf")
-    throw UsageError("-o " + a.out + ": make writes a PDF (OUT.pdf, or a folder); the net, layout, SVGs and "
+    throw UsageError("-o " + a.out +
+                     ": make writes a PDF (OUT.pdf, or a folder); the net, layout, SVGs and "
                      "plotter jobs go beside it");
   return out;
 }
@@ -106,7 +108,8 @@ void run_make(const MakeArgs& a, CommandContext& ctx) {
   o.max_pieces = a.max_pieces;
   o.material = plotter::load_material(plotter::find_templates_dir(root), a.material);
   o.device = plotter::find_silhouette_model(a.device);
-  if (!o.device) throw UsageError("--device " + a.device + " is not a known Silhouette model (foldkit cut --list-devices)");
+  if (!o.device)
+    throw UsageError("--device " + a.device + " is not a known Silhouette model (foldkit cut --list-devices)");
   o.instructions_page = true;
   o.cancel = ctx.cancel;
   o.progress = one_bar(ctx);
@@ -140,22 +143,25 @@ void run_make(const MakeArgs& a, CommandContext& ctx) {
     else if (f.ends_with(".net.json")) what = "  the net (foldkit check / export / simulate)";
     else if (f.ends_with(".layout.json")) what = "  the layout (foldkit cut)";
     else if (f.ends_with(".svg")) what = "  a sheet as SVG";
-    else if (f.ends_with(".gpgl") || f.ends_with(".hpgl")) what = "  plotter job of a sheet (foldkit cut, or any plotter tool)";
+    else if (f.ends_with(".gpgl") || f.ends_with(".hpgl"))
+      what = "  plotter job of a sheet (foldkit cut, or any plotter tool)";
     std::printf("  %-*s%s\n", static_cast<int>(width), f.c_str(), what);
   }
   if (r.search_out_of_time)
     std::printf("note: the time limit ended the search before --max-nets: a rerun may give another net\n");
   if (r.linear.status != PathVerdict::Status::Free) {
-    std::printf("no linearly foldable net in %d piece%s: try a larger --max-pieces, fewer --faces, or "
-                "`foldkit plan %s` for a step-by-step folding\n",
-                a.max_pieces, a.max_pieces == 1 ? "" : "s", r.files.front().c_str());
+    std::printf(
+        "no linearly foldable net in %d piece%s: try a larger --max-pieces, fewer --faces, or "
+        "`foldkit plan %s` for a step-by-step folding\n",
+        a.max_pieces, a.max_pieces == 1 ? "" : "s", r.files.front().c_str());
     ctx.exit_code = kCollides;
   }
 }
 
 CommandRegistrar reg(5, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<MakeArgs>();
-  auto* cmd = app.add_subcommand("make", "A model to a printable PDF with instructions, in one step (`foldkit MODEL` for short)");
+  auto* cmd = app.add_subcommand(
+      "make", "A model to a printable PDF with instructions, in one step (`foldkit MODEL` for short)");
   cmd->add_option("MODEL", a->model, "Model file (OBJ, OFF, PLY, STL, glTF, GLB)")->required();
   cmd->add_option("-o,--output", a->out,
                   "The PDF to write (or a folder); the net, layout, SVGs and plotter jobs go beside it "
@@ -173,7 +179,8 @@ CommandRegistrar reg(5, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the search: the same seed gives the same files")->capture_default_str();
-  cmd->add_option("--max-nets", a->max_nets, "Search budget in nets tried (keeps the result independent of the machine)")
+  cmd->add_option("--max-nets", a->max_nets,
+                  "Search budget in nets tried (keeps the result independent of the machine)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "Safety limit of the search in seconds")
@@ -186,7 +193,8 @@ CommandRegistrar reg(5, [](CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"auto", "wrap", "none"}))
       ->capture_default_str();
   cmd->add_option("--part", a->part, "What to fold: all, largest, or a part's index or name (foldkit info lists them)");
-  cmd->add_option("--material", a->material, "Material of the plotter jobs (templates/materials)")->capture_default_str();
+  cmd->add_option("--material", a->material, "Material of the plotter jobs (templates/materials)")
+      ->capture_default_str();
   cmd->add_option("--device", a->device, "Silhouette model of the GPGL jobs (foldkit cut --list-devices)")
       ->capture_default_str();
   CommandContext* c = &ctx;

@@ -30,7 +30,9 @@ CommandRegistrar reg(30, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed for random and steepest-edge trees")->capture_default_str();
   cmd->add_option("--root", args->root, "Root face (default: the face nearest the centroid)");
-  cmd->add_option("--unit", args->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", args->unit,
+                  "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
+      ->capture_default_str();
   add_model_prep_options(cmd, args->prep);
   cmd->callback([args, &ctx]() {
     TriangleMesh mesh = load_model_for_folding(args->model, args->unit, args->prep, 0, ctx).mesh;

@@ -21,13 +21,17 @@ struct PlanArgs {
 
 CommandRegistrar reg(47, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<PlanArgs>();
-  auto* cmd = app.add_subcommand("plan", "Plan a collision-free folding motion (OMPL RRTConnect) and the foldability f* = T_check/T_plan");
+  auto* cmd = app.add_subcommand(
+      "plan", "Plan a collision-free folding motion (OMPL RRTConnect) and the foldability f* = T_check/T_plan");
   cmd->add_option("NET", a->net, "Net file (JSON)")->required();
   cmd->add_option("-o,--output", a->out, "Net file to write (default: update NET in place)");
   cmd->add_option("--time-limit", a->o.time_limit_s, "Planner time limit (s)")->capture_default_str();
-  cmd->add_option("--motion-check", a->motion_check, "Motion validator: certified (every segment proven free) or sampled")
-      ->check(CLI::IsMember({"certified", "sampled"}))->capture_default_str();
-  cmd->add_option("--resolution", a->o.resolution_rad, "Sampled motion check: step (rad, L2 over hinge angles)")->capture_default_str();
+  cmd->add_option("--motion-check", a->motion_check,
+                  "Motion validator: certified (every segment proven free) or sampled")
+      ->check(CLI::IsMember({"certified", "sampled"}))
+      ->capture_default_str();
+  cmd->add_option("--resolution", a->o.resolution_rad, "Sampled motion check: step (rad, L2 over hinge angles)")
+      ->capture_default_str();
   cmd->add_option("--seed", a->o.seed, "OMPL random seed")->capture_default_str();
   cmd->add_flag("!--no-straight-line", a->o.try_straight_line, "Do not try the straight (linear) path first");
   cmd->callback([a, &ctx]() {
@@ -37,20 +41,26 @@ CommandRegistrar reg(47, [](CLI::App& app, CommandContext& ctx) {
     o.cancel = ctx.cancel;
     const PlanResult r = plan_folding(net, o);
     nlohmann::json extras = nlohmann::json::parse(net.extras_json.empty() ? "{}" : net.extras_json);
-    extras["plan"] = {{"status", to_string(r.status)}, {"planner", "RRTConnect"}, {"seed", o.seed},
+    extras["plan"] = {{"status", to_string(r.status)},
+                      {"planner", "RRTConnect"},
+                      {"seed", o.seed},
                       {"validation", a->motion_check},
-                      {"plan_seconds", r.plan_seconds}, {"check_seconds", r.check_seconds},
-                      {"foldability", r.foldability}, {"validity_checks", r.validity_checks},
-                      {"segments_checked", r.segments_checked}, {"segments_unknown", r.segments_unknown},
-                      {"hinge_faces", r.hinge_faces}, {"keyframes", r.keyframes}};
+                      {"plan_seconds", r.plan_seconds},
+                      {"check_seconds", r.check_seconds},
+                      {"foldability", r.foldability},
+                      {"validity_checks", r.validity_checks},
+                      {"segments_checked", r.segments_checked},
+                      {"segments_unknown", r.segments_unknown},
+                      {"hinge_faces", r.hinge_faces},
+                      {"keyframes", r.keyframes}};
     if (o.motion_check == PlanOptions::MotionCheck::Sampled) extras["plan"]["resolution_rad"] = o.resolution_rad;
     if (!r.note.empty()) extras["plan"]["note"] = r.note;
     net.extras_json = extras.dump();
     const std::string out = a->out.empty() ? a->net : a->out;
     write_net_file(out, net);
-    std::printf("%s: %s, %zu keyframes, T_plan %.4f s, T_check %.4f s, f* = %.4f%s%s\n", out.c_str(), to_string(r.status),
-                r.keyframes.size(), r.plan_seconds, r.check_seconds, r.foldability, r.note.empty() ? "" : " — ",
-                r.note.c_str());
+    std::printf("%s: %s, %zu keyframes, T_plan %.4f s, T_check %.4f s, f* = %.4f%s%s\n", out.c_str(),
+                to_string(r.status), r.keyframes.size(), r.plan_seconds, r.check_seconds, r.foldability,
+                r.note.empty() ? "" : " — ", r.note.c_str());
     if (!r.solved()) ctx.exit_code = kCollides;
   });
 });

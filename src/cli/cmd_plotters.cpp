@@ -22,8 +22,8 @@ void print_plotter_models(std::ostream& out) {
     char id[16];
     std::snprintf(id, sizeof id, "%04x:%04x", m.vendor_id, m.product_id);
     out << "  " << std::left << std::setw(14) << m.key << id << "  " << std::setw(40) << m.name << m.tool_holders
-        << (m.tool_holders == 1 ? " holder, " : " holders, ") << "speed 1-" << m.speed_max << ", width "
-        << std::fixed << std::setprecision(1) << m.cut_width_mm << " mm"
+        << (m.tool_holders == 1 ? " holder, " : " holders, ") << "speed 1-" << m.speed_max << ", width " << std::fixed
+        << std::setprecision(1) << m.cut_width_mm << " mm"
         << ", " << to_string(m.dialect) << " commands"
         << (m.confirmed ? "" : " (width/mats/identity not confirmed by a capture or reference driver)") << "\n";
   }
@@ -38,7 +38,7 @@ std::vector<std::string> serial_and_printer_nodes() {
   std::vector<std::string> out;
   std::error_code ec;
   const std::pair<const char*, std::vector<const char*>> places[] = {{"/dev", {"ttyUSB", "ttyACM"}},
-                                                                      {"/dev/usb", {"lp"}}};
+                                                                     {"/dev/usb", {"lp"}}};
   for (const auto& [dir, prefixes] : places)
     for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
       const std::string name = e.path().filename().string();
@@ -87,10 +87,8 @@ CommandRegistrar reg(71, [](CLI::App& app, CommandContext& ctx) {
   auto* cmd = app.add_subcommand("plotters", "List the cutting plotters connected over USB");
   cmd->add_flag("--models", *models, "List the plotter models foldkit knows instead");
   cmd->callback([models, &ctx]() {
-    if (*models)
-      print_plotter_models(std::cout);
-    else
-      list_connected(ctx);
+    if (*models) print_plotter_models(std::cout);
+    else list_connected(ctx);
   });
 });
 

@@ -104,32 +104,32 @@ void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {
   const MeshReport r = analyze_mesh(res.mesh);
   const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (args.json) {
-    const nlohmann::json j = {
-        {"model", args.model},
-        {"output", args.output},
-        {"input_faces", raw.num_faces()},
-        {"faces_after_repair", res.input.faces},
-        {"parts_in_file", res.part_count},
-        {"parts_folded", res.parts},
-        {"repair", args.prep.repair},
-        {"wrapped", res.wrapped},
-        {"wrap_alpha_mm", res.wrap.alpha_mm},
-        {"wrap_offset_mm", res.wrap.offset_mm},
-        {"faces", res.mesh.num_faces()},
-        {"vertices", res.mesh.num_vertices()},
-        {"target_faces", args.faces},
-        {"reached_target", res.reached_target},
-        {"closed_manifold", r.closed_manifold},
-        {"genus", r.genus},
-        {"components", r.components},
-        {"self_intersections", 0},  // prepare_model refuses a result with any
-        {"min_angle_deg", res.min_angle_deg},
-        {"hausdorff", {{"to_input", res.shape_error.to_reference},
-                       {"from_input", res.shape_error.from_reference},
-                       {"symmetric", res.shape_error.symmetric},
-                       {"diagonal_mm", res.shape_error.diagonal_mm}}},
-        {"notes", res.notes},
-        {"milliseconds", ms}};
+    const nlohmann::json j = {{"model", args.model},
+                              {"output", args.output},
+                              {"input_faces", raw.num_faces()},
+                              {"faces_after_repair", res.input.faces},
+                              {"parts_in_file", res.part_count},
+                              {"parts_folded", res.parts},
+                              {"repair", args.prep.repair},
+                              {"wrapped", res.wrapped},
+                              {"wrap_alpha_mm", res.wrap.alpha_mm},
+                              {"wrap_offset_mm", res.wrap.offset_mm},
+                              {"faces", res.mesh.num_faces()},
+                              {"vertices", res.mesh.num_vertices()},
+                              {"target_faces", args.faces},
+                              {"reached_target", res.reached_target},
+                              {"closed_manifold", r.closed_manifold},
+                              {"genus", r.genus},
+                              {"components", r.components},
+                              {"self_intersections", 0},  // prepare_model refuses a result with any
+                              {"min_angle_deg", res.min_angle_deg},
+                              {"hausdorff",
+                               {{"to_input", res.shape_error.to_reference},
+                                {"from_input", res.shape_error.from_reference},
+                                {"symmetric", res.shape_error.symmetric},
+                                {"diagonal_mm", res.shape_error.diagonal_mm}}},
+                              {"notes", res.notes},
+                              {"milliseconds", ms}};
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
@@ -140,21 +140,24 @@ void run_simplify(const SimplifyArgs& args, const CommandContext& ctx) {
   std::printf("closed:    %s, genus %d, %d components, no self-intersection\n", r.closed_manifold ? "yes" : "no",
               r.genus, r.components);
   std::printf("min angle: %.2f deg\n", res.min_angle_deg);
-  std::printf("shape:     Hausdorff distance %.3f %% of the diagonal (%.3f %% to the input, %.3f %% from it; "
-              "diagonal %.1f mm)\n",
-              100 * res.shape_error.symmetric, 100 * res.shape_error.to_reference,
-              100 * res.shape_error.from_reference, res.shape_error.diagonal_mm);
+  std::printf(
+      "shape:     Hausdorff distance %.3f %% of the diagonal (%.3f %% to the input, %.3f %% from it; "
+      "diagonal %.1f mm)\n",
+      100 * res.shape_error.symmetric, 100 * res.shape_error.to_reference, 100 * res.shape_error.from_reference,
+      res.shape_error.diagonal_mm);
   std::printf("time:      %.1f ms\n", ms);
 }
 
 const CommandRegistrar registrar(20, [](CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<SimplifyArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "simplify", "Decimate a model to a target face count (closed, 2-manifold, never self-intersecting; wraps broken models first)");
+  CLI::App* cmd = app.add_subcommand("simplify",
+                                     "Decimate a model to a target face count (closed, 2-manifold, never "
+                                     "self-intersecting; wraps broken models first)");
   cmd->add_option("MODEL", args->model, "mesh file (.obj .off .ply .stl .gltf .glb)")->required();
   cmd->add_option("--faces", args->faces, "target number of triangles")->required();
   cmd->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .stl)")->required();
-  cmd->add_option("--unit", args->unit, "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
+  cmd->add_option("--unit", args->unit,
+                  "model unit: auto, mm, cm, m or in (default auto: m for glTF/GLB, mm otherwise)")
       ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}));
   cmd->add_option("--min-angle", args->min_angle, "avoid triangle angles below this, in degrees (default 10)")
       ->check(CLI::Range(0.0, 59.0));

@@ -27,9 +27,10 @@ nlohmann::json prepare_json(const PreparedModel& p, const ModelPrepArgs& args) {
           {"simplified", p.simplified},
           {"reached_target", p.reached_target},
           {"min_angle_deg", p.min_angle_deg},
-          {"hausdorff", {{"to_input", p.shape_error.to_reference},
-                         {"from_input", p.shape_error.from_reference},
-                         {"symmetric", p.shape_error.symmetric}}},
+          {"hausdorff",
+           {{"to_input", p.shape_error.to_reference},
+            {"from_input", p.shape_error.from_reference},
+            {"symmetric", p.shape_error.symmetric}}},
           {"notes", p.notes}};
 }
 
@@ -45,7 +46,9 @@ struct UnfoldArgs {
 // The print size the net was searched for, for the net file's extras: `layout` uses it when it
 // is given no size of its own.
 nlohmann::json print_json(const PrintSizeArgs& a, const LayoutOptions& lo, const PrintFit& fit, const UnfoldResult& r) {
-  return {{"size", a.height > 0 ? "height" : a.width > 0 ? "width" : "scale"},
+  return {{"size", a.height > 0  ? "height"
+                   : a.width > 0 ? "width"
+                                 : "scale"},
           {"value", lo.size_value},
           {"up", a.up},
           {"paper", lo.paper.name},
@@ -60,7 +63,8 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<UnfoldArgs>();
   auto* cmd = app.add_subcommand("unfold", "Search for a net whose folding path is certified collision-free");
   cmd->add_option("MODEL", a->model, "Model file (OBJ, OFF, PLY, STL, glTF, GLB)")->required();
-  cmd->add_option("-o,--output", a->out, "Net file to write (default: MODEL's name beside it, heart.obj -> heart.net.json)");
+  cmd->add_option("-o,--output", a->out,
+                  "Net file to write (default: MODEL's name beside it, heart.obj -> heart.net.json)");
   cmd->add_option("--faces", a->faces, "Simplify to this many faces first when the model has more (0: never)");
   cmd->add_option("--path", a->path, "Folding path to certify: linear or uniform")
       ->check(CLI::IsMember({"linear", "uniform"}))
@@ -77,7 +81,9 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--widen-slits", a->slits,
                   "Seconds spent re-cutting a found net so that every seam has room for a glue tab (0: off)")
       ->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")->capture_default_str();
+  cmd->add_option("--unit", a->unit,
+                  "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
+      ->capture_default_str();
   add_print_size_options(cmd, a->size, ": search for a net whose pieces fit the paper at this size");
   cmd->add_option("--slit-pieces", a->slit_pieces,
                   "With a print size: pieces the search may add so that every seam has room for a glue tab (0: none)")
@@ -130,24 +136,28 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;
     if (r.status == UnfoldStatus::Found && r.split_into_pieces) {
-      std::printf("%s: no single %s-foldable net found in %.1f s; the best net is split into %d pieces that each "
-                  "fold %sly (%lld nets, seed %llu)\n",
-                  a->out.c_str(), a->path.c_str(), r.seconds, r.pieces, a->path.c_str(),
-                  static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed));
+      std::printf(
+          "%s: no single %s-foldable net found in %.1f s; the best net is split into %d pieces that each "
+          "fold %sly (%lld nets, seed %llu)\n",
+          a->out.c_str(), a->path.c_str(), r.seconds, r.pieces, a->path.c_str(), static_cast<long long>(r.evaluations),
+          static_cast<unsigned long long>(r.winning_seed));
     } else if (r.status == UnfoldStatus::Found) {
-      std::printf("%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
-                  "hull-area ratio %.3f, cut length %.0f mm, %d narrow slit(s)\n",
-                  a->out.c_str(), a->path.c_str(), mesh.num_faces(), r.pieces, r.seconds,
-                  static_cast<long long>(r.evaluations), static_cast<unsigned long long>(r.winning_seed),
-                  q.at("hull_area_ratio"), q.at("cut_length_mm"), r.narrow_slits);
+      std::printf(
+          "%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
+          "hull-area ratio %.3f, cut length %.0f mm, %d narrow slit(s)\n",
+          a->out.c_str(), a->path.c_str(), mesh.num_faces(), r.pieces, r.seconds, static_cast<long long>(r.evaluations),
+          static_cast<unsigned long long>(r.winning_seed), q.at("hull_area_ratio"), q.at("cut_length_mm"),
+          r.narrow_slits);
     } else {
-      std::printf("%s: no single %s-foldable net found in %.1f s (%lld nets). Best net written: %d colliding "
-                  "pair(s), first faces %d and %d at t = %.3f.%s\n",
-                  a->out.c_str(), a->path.c_str(), r.seconds, static_cast<long long>(r.evaluations),
-                  r.best_colliding_pairs, r.verdict.face_a, r.verdict.face_b, r.verdict.time,
-                  a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold,");
+      std::printf(
+          "%s: no single %s-foldable net found in %.1f s (%lld nets). Best net written: %d colliding "
+          "pair(s), first faces %d and %d at t = %.3f.%s\n",
+          a->out.c_str(), a->path.c_str(), r.seconds, static_cast<long long>(r.evaluations), r.best_colliding_pairs,
+          r.verdict.face_a, r.verdict.face_b, r.verdict.time,
+          a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold,");
       if (a->max_pieces <= 1)
-        std::printf("or `foldkit plan %s` for a planned (step-by-step) folding sequence of this net.\n", a->out.c_str());
+        std::printf("or `foldkit plan %s` for a planned (step-by-step) folding sequence of this net.\n",
+                    a->out.c_str());
       ctx.exit_code = r.status == UnfoldStatus::Cancelled ? kInterrupted : kCollides;
     }
     if (a->size.given()) {

@@ -63,25 +63,28 @@ std::string wanted_name(FileKind k) {
 std::string how_to_make(FileKind have, FileKind want, const std::string& path) {
   const std::string stem = output_stem(path);
   if (have == FileKind::Model && want == FileKind::Net)
-    return "make its net with `foldkit unfold " + path + "` (writes " + stem + ".net.json), or go straight to a "
-           "PDF with `foldkit make " + path + "`";
+    return "make its net with `foldkit unfold " + path + "` (writes " + stem +
+           ".net.json), or go straight to a "
+           "PDF with `foldkit make " +
+           path + "`";
   if (have == FileKind::Model && want == FileKind::Layout)
     return "`foldkit make " + path + "` writes " + stem + ".layout.json (and the PDF) for it";
   if (have == FileKind::Model && want == FileKind::Kit)
     return "for one model use `foldkit make " + path + "`; a kit file lists several (docs/kits.md)";
   if (have == FileKind::Net && want == FileKind::Layout)
-    return "lay it out first with `foldkit layout " + path + "` (writes " + stem + ".pdf and " + stem +
-           ".layout.json)";
+    return "lay it out first with `foldkit layout " + path + "` (writes " + stem + ".pdf and " + stem + ".layout.json)";
   if (have == FileKind::Net && want == FileKind::Model)
-    return "it was made from a model already: print it with `foldkit layout " + path + "`, check it with "
-           "`foldkit check " + path + "`";
+    return "it was made from a model already: print it with `foldkit layout " + path +
+           "`, check it with "
+           "`foldkit check " +
+           path + "`";
   if (have == FileKind::Layout && want == FileKind::Net)
-    return "it is already laid out: cut it with `foldkit cut " + path + "`; the net it came from is the "
+    return "it is already laid out: cut it with `foldkit cut " + path +
+           "`; the net it came from is the "
            "NAME.net.json it names";
   if (have == FileKind::Layout && want == FileKind::Model)
     return "it is already laid out: cut it with `foldkit cut " + path + "`";
-  if (have == FileKind::Kit)
-    return "make the kit with `foldkit kit " + path + " -o DIR`";
+  if (have == FileKind::Kit) return "make the kit with `foldkit kit " + path + " -o DIR`";
   return "see `foldkit --help`";
 }
 
@@ -104,11 +107,11 @@ FileKind sniff_file_kind(const std::string& path) {
 
 FileKind expected_input_kind(const std::string& command) {
   static const std::pair<const char*, FileKind> kInputs[] = {
-      {"info", FileKind::Model},    {"simplify", FileKind::Model}, {"net", FileKind::Model},
-      {"unfold", FileKind::Model},  {"make", FileKind::Model},     {"learn", FileKind::Model},
-      {"appt", FileKind::Model},    {"check", FileKind::Net},      {"features", FileKind::Net},
-      {"plan", FileKind::Net},      {"export", FileKind::Net},     {"layout", FileKind::Net},
-      {"simulate", FileKind::Net},  {"cut", FileKind::Layout},     {"kit", FileKind::Kit}};
+      {"info", FileKind::Model},   {"simplify", FileKind::Model}, {"net", FileKind::Model},
+      {"unfold", FileKind::Model}, {"make", FileKind::Model},     {"learn", FileKind::Model},
+      {"appt", FileKind::Model},   {"check", FileKind::Net},      {"features", FileKind::Net},
+      {"plan", FileKind::Net},     {"export", FileKind::Net},     {"layout", FileKind::Net},
+      {"simulate", FileKind::Net}, {"cut", FileKind::Layout},     {"kit", FileKind::Kit}};
   for (const auto& [name, kind] : kInputs)
     if (command == name) return kind;
   return FileKind::Unknown;

@@ -27,9 +27,7 @@ CancelToken g_cancel;
 extern "C" void on_signal(int) { g_cancel.request(); }
 }  // namespace
 
-CommandRegistrar::CommandRegistrar(int order, CommandSetup setup) {
-  registry().emplace_back(order, std::move(setup));
-}
+CommandRegistrar::CommandRegistrar(int order, CommandSetup setup) { registry().emplace_back(order, std::move(setup)); }
 
 ProgressCallback stderr_progress(const CommandContext& ctx) {
   const bool tty = ctx.stderr_is_terminal;
@@ -54,10 +52,8 @@ ProgressCallback stderr_progress(const CommandContext& ctx) {
       line += " [" + std::string(filled, '#') + std::string(width - filled, '.') + "]";
     }
     if (!e.message.empty()) line += " " + e.message;
-    if (tty)
-      std::fprintf(stderr, "\r\033[K%s", line.c_str());
-    else
-      std::fprintf(stderr, "%s\n", line.c_str());
+    if (tty) std::fprintf(stderr, "\r\033[K%s", line.c_str());
+    else std::fprintf(stderr, "%s\n", line.c_str());
     if (tty && last) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   };
@@ -100,8 +96,13 @@ constexpr const char* kQuickStart =
     "  foldkit heart.obj --height 6cm -o out/heart.pdf --paper letter\n"
     "  foldkit COMMAND --help                every option of a command (man foldkit-COMMAND)";
 
-constexpr const char* kGroupOrder[] = {"Make (model to printable PDF)", "Inspect", "Fold", "Print", "Cut",
-                                       "Learn (the founding paper's method) and measure", "More"};
+constexpr const char* kGroupOrder[] = {"Make (model to printable PDF)",
+                                       "Inspect",
+                                       "Fold",
+                                       "Print",
+                                       "Cut",
+                                       "Learn (the founding paper's method) and measure",
+                                       "More"};
 
 void group_commands(CLI::App& app) {
   for (CLI::App* c : app.get_subcommands([](CLI::App*) { return true; })) c->group(task_group(c->get_name()));
@@ -169,8 +170,7 @@ int main(int argc, char** argv) {
   ctx.cancel = &g_cancel;
   ctx.stderr_is_terminal = isatty(fileno(stderr));
   auto& reg = registry();
-  std::stable_sort(reg.begin(), reg.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [order, setup] : reg) setup(app, ctx);
   group_commands(app);
 
@@ -183,8 +183,7 @@ int main(int argc, char** argv) {
   if (is_model_shorthand(app, args.front())) {
     args.insert(args.begin(), "make");
   } else if (args.front()[0] != '-' && !is_command(app, args.front())) {
-    if (auto hint = wrong_kind_message("make", args.front()))
-      std::cerr << "foldkit: " << *hint << "\n";
+    if (auto hint = wrong_kind_message("make", args.front())) std::cerr << "foldkit: " << *hint << "\n";
     else
       std::cerr << "foldkit: '" << args.front() << "' is neither a command nor a model file (OBJ, OFF, PLY, STL, "
                 << "glTF, GLB); `foldkit` alone lists the commands\n";

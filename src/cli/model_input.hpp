@@ -16,9 +16,9 @@ namespace foldkit::cli {
 // The options every command that folds a model shares.
 struct ModelPrepArgs {
   std::string repair = "auto";
-  std::string part;          // "" = default (all for one closed part, otherwise largest)
-  double wrap_alpha = 0;     // fraction of the bounding-box diagonal; 0 = automatic
-  double wrap_offset = 0;    // fraction of the diagonal; 0 = alpha / 20
+  std::string part;        // "" = default (all for one closed part, otherwise largest)
+  double wrap_alpha = 0;   // fraction of the bounding-box diagonal; 0 = automatic
+  double wrap_offset = 0;  // fraction of the diagonal; 0 = alpha / 20
 };
 
 // Adds --repair, --part, --wrap-alpha, --wrap-offset to `cmd`.

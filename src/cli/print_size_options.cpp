@@ -28,9 +28,9 @@ void add_print_size_options(CLI::App* cmd, PrintSizeArgs& a, const std::string& 
 void apply_print_size(const PrintSizeArgs& a, LayoutOptions& o) {
   o.paper = paper_from_spec(a.paper, paper_templates_dir());
   if (a.given()) {
-    o.size = a.height > 0 ? LayoutOptions::Size::Height
-           : a.width > 0  ? LayoutOptions::Size::Width
-                          : LayoutOptions::Size::Scale;
+    o.size = a.height > 0  ? LayoutOptions::Size::Height
+             : a.width > 0 ? LayoutOptions::Size::Width
+                           : LayoutOptions::Size::Scale;
     o.size_value = a.height > 0 ? a.height : a.width > 0 ? a.width : a.scale;
   } else if (a.height < 0 || a.width < 0 || a.scale < 0) {
     throw UsageError("--height, --width and --scale must be > 0");

@@ -24,8 +24,7 @@ class UsageError : public std::runtime_error {
 // Writing an output failed (unwritable path, full disk). Earlier outputs stay intact.
 class OutputError : public std::runtime_error {
  public:
-  OutputError(const std::string& where, const std::string& what)
-      : std::runtime_error(where + ": " + what) {}
+  OutputError(const std::string& where, const std::string& what) : std::runtime_error(where + ": " + what) {}
 };
 
 }  // namespace foldkit

@@ -22,7 +22,10 @@ class CancelToken {
  public:
   CancelToken() = default;
   void request() { requested_.store(true, std::memory_order_relaxed); }
-  void set_deadline(std::chrono::steady_clock::time_point d) { deadline_ = d; has_deadline_ = true; }
+  void set_deadline(std::chrono::steady_clock::time_point d) {
+    deadline_ = d;
+    has_deadline_ = true;
+  }
   bool cancelled() const {
     if (requested_.load(std::memory_order_relaxed)) return true;
     return has_deadline_ && std::chrono::steady_clock::now() >= deadline_;
@@ -35,8 +38,7 @@ class CancelToken {
   std::chrono::steady_clock::time_point deadline_{};
 };
 
-inline void report(const ProgressCallback& cb, const std::string& stage, double fraction,
-                   const std::string& message) {
+inline void report(const ProgressCallback& cb, const std::string& stage, double fraction, const std::string& message) {
   if (cb) cb(ProgressEvent{stage, fraction, message});
 }
 

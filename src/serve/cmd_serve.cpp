@@ -40,18 +40,28 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   auto a = std::make_shared<ServeArgs>();
   auto* cmd = app.add_subcommand("serve", "The local web app: open a model, see it in 3D, get its net, sheets and kit");
   cmd->add_option("--host", a->host, "Address to listen on (127.0.0.1: only this computer)")->capture_default_str();
-  cmd->add_option("--port", a->port, "Port (0: any free port, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
+  cmd->add_option("--port", a->port, "Port (0: any free port, printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
   cmd->add_option("--data", a->data,
                   "Folder for uploads and jobs, kept across restarts (default: a temporary folder removed on exit)");
   cmd->add_option("--jobs", a->jobs, "Jobs run at once")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--max-queue", a->max_queued, "Jobs that may wait; more are refused with 429")
-      ->check(CLI::Range(0, 10000))->capture_default_str();
-  cmd->add_option("--job-time-limit", a->job_time_limit, "Seconds a job may run (also the largest time_limit a job may ask)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--max-upload-mb", a->max_upload_mb, "Largest model upload, MiB")->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--job-time-limit", a->job_time_limit,
+                  "Seconds a job may run (also the largest time_limit a job may ask)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-upload-mb", a->max_upload_mb, "Largest model upload, MiB")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--max-age-hours", a->max_age_hours, "Jobs and uploads older than this are deleted")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--http-threads", a->http_threads, "Connections served at once")->check(CLI::Range(2, 256))->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--http-threads", a->http_threads, "Connections served at once")
+      ->check(CLI::Range(2, 256))
+      ->capture_default_str();
   cmd->add_option("--web", a->web, "Folder of the page (default: the source tree's web/, or $FOLDKIT_WEB)");
   cmd->callback([a, &ctx]() {
     namespace fs = std::filesystem;
@@ -62,8 +72,8 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
     o.max_upload_bytes = static_cast<std::size_t>(a->max_upload_mb * 1024 * 1024);
     o.http_threads = a->http_threads;
     const bool temporary = a->data.empty();
-    o.store.data_dir = temporary ? (fs::temp_directory_path() / ("foldkit-serve-" + std::to_string(getpid()))).string()
-                                 : a->data;
+    o.store.data_dir =
+        temporary ? (fs::temp_directory_path() / ("foldkit-serve-" + std::to_string(getpid()))).string() : a->data;
     o.store.templates_dir = templates_root();
     o.store.workers = a->jobs;
     o.store.max_queued = a->max_queued;
@@ -72,8 +82,9 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
     if (!fs::is_regular_file(fs::path(o.web_dir) / "index.html"))
       throw UsageError("--web " + o.web_dir + ": no index.html there");
     if (!fs::is_directory(fs::path(o.web_dir) / "node_modules" / "three"))
-      std::fprintf(stderr, "foldkit serve: %s/node_modules/three is missing, so the 3D view will not load; "
-                           "run `npm ci --prefix %s` (scripts/install-deps.sh does)\n",
+      std::fprintf(stderr,
+                   "foldkit serve: %s/node_modules/three is missing, so the 3D view will not load; "
+                   "run `npm ci --prefix %s` (scripts/install-deps.sh does)\n",
                    o.web_dir.c_str(), o.web_dir.c_str());
     {
       serve::ServeApp server(o);

@@ -46,9 +46,7 @@ JobState state_from_string(const std::string& s) {
 
 bool finished(JobState s) { return s == JobState::Done || s == JobState::Failed || s == JobState::Cancelled; }
 
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double unix_now() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 // The model readers foldkit has, by extension (the upload keeps it so load_mesh picks the reader).
 const std::vector<std::string> kModelExtensions = {"obj", "off", "ply", "stl", "gltf", "glb"};
@@ -133,14 +131,13 @@ std::string new_id() {
 }
 
 bool is_valid_id(const std::string& id) {
-  return id.size() == 16 && std::all_of(id.begin(), id.end(), [](char c) {
-           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
-         });
+  return id.size() == 16 &&
+         std::all_of(id.begin(), id.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
 struct JobStore::Job {
   std::string id, kind, dir;
-  nlohmann::json request;   // normalised: every option filled in
+  nlohmann::json request;  // normalised: every option filled in
   JobState state = JobState::Queued;
   double progress = 0;
   std::string stage, message, error;
@@ -194,7 +191,8 @@ nlohmann::json JobStore::add_model(const std::string& name, const std::string& b
   const std::string bare = ext.empty() ? "" : ext.substr(1);
   const bool zip = bare == "zip";
   if (!zip && std::find(kModelExtensions.begin(), kModelExtensions.end(), bare) == kModelExtensions.end())
-    throw UsageError(name + ": not a model file foldkit reads (OBJ, OFF, PLY, STL, glTF, GLB, or a .zip of a .gltf with its files)");
+    throw UsageError(
+        name + ": not a model file foldkit reads (OBJ, OFF, PLY, STL, glTF, GLB, or a .zip of a .gltf with its files)");
   const std::string id = new_id();
   const fs::path dir = fs::path(options_.data_dir) / "models" / id;
   fs::create_directories(dir);
@@ -211,7 +209,8 @@ nlohmann::json JobStore::add_model(const std::string& name, const std::string& b
       for (const char* wanted : {"gltf", "glb", "obj", "off", "ply", "stl"})
         for (const std::string& e : entries)
           if (chosen.empty() && lower(fs::path(e).extension().string()) == std::string(".") + wanted) chosen = e;
-      if (chosen.empty()) throw InputError(display, "the zip holds no model file (.gltf, .glb, .obj, .off, .ply, .stl)");
+      if (chosen.empty())
+        throw InputError(display, "the zip holds no model file (.gltf, .glb, .obj, .off, .ply, .stl)");
       path = (dir / "files" / chosen).string();
       write_file_atomic((dir / "entry.txt").string(), chosen);
       display += "/" + chosen;
@@ -264,9 +263,8 @@ std::string JobStore::submit(const nlohmann::json& in) {
   paper_from_spec(r["paper"], (fs::path(options_.templates_dir) / "paper").string());  // throws UsageError
   r["material"] = text(in, "material", "card-160gsm");
   const std::string material = r["material"];
-  if (material.empty() || !std::all_of(material.begin(), material.end(), [](unsigned char c) {
-        return std::isalnum(c) || c == '-' || c == '_';
-      }))
+  if (material.empty() || !std::all_of(material.begin(), material.end(),
+                                       [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; }))
     throw UsageError("\"material\" must be a name from templates/materials");
   plotter::load_material(options_.templates_dir, material);  // throws InputError for an unknown one
   r["device"] = text(in, "device", "cameo3");
@@ -275,8 +273,8 @@ std::string JobStore::submit(const nlohmann::json& in) {
   r["path"] = text(in, "path", "linear");
   if (r["path"] != "linear" && r["path"] != "uniform") throw UsageError("\"path\" must be linear or uniform");
   r["seed"] = number<std::uint64_t>(in, "seed", 1, 0, 1ull << 53);
-  r["time_limit"] = number<double>(in, "time_limit", options_.job_time_limit_seconds, 1,
-                                   options_.job_time_limit_seconds);
+  r["time_limit"] =
+      number<double>(in, "time_limit", options_.job_time_limit_seconds, 1, options_.job_time_limit_seconds);
   r["max_nets"] = number<std::int64_t>(in, "max_nets", 20000, 1, 1000000);
   r["max_pieces"] = number<int>(in, "max_pieces", 1, 1, 50);
   r["copies"] = number<int>(in, "copies", 1, 1, 100);
@@ -307,8 +305,8 @@ std::string JobStore::submit(const nlohmann::json& in) {
     if (r["plotter"] != "mock" && r["plotter"] != "usb") throw UsageError("\"plotter\" must be mock or usb");
     std::lock_guard<std::mutex> lock(mutex_);
     const auto source = find(r["job"]);
-    if (source->state != JobState::Done) throw UsageError("job " + source->id + " has no sheets yet (it is " +
-                                                         to_string(source->state) + ")");
+    if (source->state != JobState::Done)
+      throw UsageError("job " + source->id + " has no sheets yet (it is " + to_string(source->state) + ")");
     std::string layout = text(in, "layout", "");
     for (const std::string& f : source->files)
       if (layout.empty() && f.size() > 12 && f.ends_with(".layout.json")) layout = f;
@@ -512,8 +510,7 @@ void JobStore::run(Job& job) {
         write_file_atomic((fs::path(job.dir) / (m.name + "-storyboard.svg")).string(),
                           storyboard_svg(*m.net, "How " + m.name + " folds", ko.path));
     }
-    const nlohmann::json report =
-        nlohmann::json::parse(read_file((fs::path(job.dir) / "report.json").string()));
+    const nlohmann::json report = nlohmann::json::parse(read_file((fs::path(job.dir) / "report.json").string()));
     models = report.value("models", nlohmann::json::array());
     if (!models.empty() && models[0].contains("verdicts")) verdict = models[0]["verdicts"];
     int failed = 0;
@@ -550,9 +547,9 @@ void JobStore::run(Job& job) {
 void JobStore::run_cut(Job& job) {
   const nlohmann::json& r = job.request;
   const double time_limit = r["time_limit"];
-  job.cancel.set_deadline(std::chrono::steady_clock::now() +
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(time_limit)));
+  job.cancel.set_deadline(
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(time_limit)));
   std::string layout_path;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -573,8 +570,8 @@ void JobStore::run_cut(Job& job) {
       }
       changed_.notify_all();
     };
-    const CutOutcome outcome = send_page_to_plotter(read_file(layout_path), page - 1, r["plotter"], material,
-                                                    progress, &job.cancel);
+    const CutOutcome outcome =
+        send_page_to_plotter(read_file(layout_path), page - 1, r["plotter"], material, progress, &job.cancel);
     message = "page " + std::to_string(page) + " cut on the " + outcome.device + ": " +
               std::to_string(outcome.bytes_sent) + " bytes in " + std::to_string(outcome.chunks) + " chunks";
   } catch (const std::exception& e) {
@@ -691,9 +688,9 @@ void JobStore::clean_old() {
     }
   }
   std::error_code ec;
-  const auto file_cutoff = fs::file_time_type::clock::now() -
-                           std::chrono::duration_cast<fs::file_time_type::duration>(
-                               std::chrono::duration<double>(options_.max_age_hours * 3600));
+  const auto file_cutoff =
+      fs::file_time_type::clock::now() - std::chrono::duration_cast<fs::file_time_type::duration>(
+                                             std::chrono::duration<double>(options_.max_age_hours * 3600));
   for (const auto& entry : fs::directory_iterator(fs::path(options_.data_dir) / "models", ec)) {
     const std::string id = entry.path().filename().string();
     if (!is_valid_id(id)) continue;

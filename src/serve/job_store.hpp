@@ -26,12 +26,12 @@
 namespace foldkit::serve {
 
 struct StoreOptions {
-  std::string data_dir;             // models/ and jobs/ are made inside
-  std::string templates_dir;        // templates root (paper/, materials/)
-  int workers = 1;                  // jobs run at once
-  int max_queued = 16;              // jobs waiting beyond that are refused (QueueFull)
+  std::string data_dir;                 // models/ and jobs/ are made inside
+  std::string templates_dir;            // templates root (paper/, materials/)
+  int workers = 1;                      // jobs run at once
+  int max_queued = 16;                  // jobs waiting beyond that are refused (QueueFull)
   double job_time_limit_seconds = 300;  // a job running longer fails ("ran out of time")
-  double max_age_hours = 24 * 7;    // jobs and models older than this are deleted
+  double max_age_hours = 24 * 7;        // jobs and models older than this are deleted
 };
 
 // The queue is full: the HTTP layer answers 429.
@@ -52,7 +52,7 @@ const char* to_string(JobState s);
 class JobStore {
  public:
   explicit JobStore(StoreOptions options);  // loads jobs kept in data_dir, starts the workers
-  ~JobStore();                             // shutdown()
+  ~JobStore();                              // shutdown()
   JobStore(const JobStore&) = delete;
   JobStore& operator=(const JobStore&) = delete;
 

@@ -22,10 +22,11 @@ nlohmann::json list_plotters() {
   nlohmann::json j;
   try {
     for (const UsbDeviceInfo& d : list_usb_plotters())
-      devices.push_back({{"id", "usb"},
-                         {"model", d.model ? d.model->key : ""},
-                         {"name", (d.model ? d.model->name : std::string("USB plotter")) + " (USB " + bus_address(d) + ")"},
-                         {"bus", bus_address(d)}});
+      devices.push_back(
+          {{"id", "usb"},
+           {"model", d.model ? d.model->key : ""},
+           {"name", (d.model ? d.model->name : std::string("USB plotter")) + " (USB " + bus_address(d) + ")"},
+           {"bus", bus_address(d)}});
   } catch (const std::exception& e) {
     j["usb_error"] = e.what();
   }
@@ -34,8 +35,7 @@ nlohmann::json list_plotters() {
 }
 
 CutOutcome send_page_to_plotter(const std::string& layout_json, int page, const std::string& device,
-                                const Material& material, const ProgressCallback& progress,
-                                const CancelToken* cancel) {
+                                const Material& material, const ProgressCallback& progress, const CancelToken* cancel) {
   const LayoutDocument layout = parse_layout(layout_json, "layout");
   if (page < 0 || page >= static_cast<int>(layout.pages.size()))
     throw UsageError("the layout has " + std::to_string(layout.pages.size()) + " page(s), not page " +

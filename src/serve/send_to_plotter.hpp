@@ -20,7 +20,7 @@ nlohmann::json list_plotters();
 struct CutOutcome {
   std::size_t bytes_sent = 0;
   int chunks = 0;
-  std::string device;        // what was cut on, in words
+  std::string device;  // what was cut on, in words
 };
 
 // Cuts page `page` (0-based) of the layout file text `layout_json` on `device` ("mock" or

@@ -51,11 +51,15 @@ void guarded(httplib::Response& res, const std::function<void()>& handler) {
 }
 
 std::string content_type_of(const std::string& name) {
-  static const std::map<std::string, std::string> types = {
-      {".pdf", "application/pdf"},  {".svg", "image/svg+xml"},      {".png", "image/png"},
-      {".json", "application/json"}, {".gltf", "model/gltf+json"}, {".fold", "application/json"},
-      {".gpgl", "text/plain; charset=utf-8"}, {".hpgl", "text/plain; charset=utf-8"},
-      {".zip", "application/zip"}};
+  static const std::map<std::string, std::string> types = {{".pdf", "application/pdf"},
+                                                           {".svg", "image/svg+xml"},
+                                                           {".png", "image/png"},
+                                                           {".json", "application/json"},
+                                                           {".gltf", "model/gltf+json"},
+                                                           {".fold", "application/json"},
+                                                           {".gpgl", "text/plain; charset=utf-8"},
+                                                           {".hpgl", "text/plain; charset=utf-8"},
+                                                           {".zip", "application/zip"}};
   const auto it = types.find(fs::path(name).extension().string());
   return it == types.end() ? "application/octet-stream" : it->second;
 }
@@ -103,16 +107,16 @@ void ServeApp::Impl::routes() {
     return httplib::Server::HandlerResponse::Handled;
   });
   const std::size_t limit = options.max_upload_bytes;
-  http.set_error_handler(httplib::Server::HandlerWithResponse([limit](const httplib::Request& req, httplib::Response& res) {
-    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    std::string message = "HTTP status " + std::to_string(res.status);
-    if (res.status == 413)
-      message = "the upload is larger than the limit of " + std::to_string(limit >> 20) + " MiB";
-    else if (res.status == 404)
-      message = "nothing at " + req.path;
-    send_error(res, res.status, message);
-    return httplib::Server::HandlerResponse::Handled;
-  }));
+  http.set_error_handler(
+      httplib::Server::HandlerWithResponse([limit](const httplib::Request& req, httplib::Response& res) {
+        if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+        std::string message = "HTTP status " + std::to_string(res.status);
+        if (res.status == 413)
+          message = "the upload is larger than the limit of " + std::to_string(limit >> 20) + " MiB";
+        else if (res.status == 404) message = "nothing at " + req.path;
+        send_error(res, res.status, message);
+        return httplib::Server::HandlerResponse::Handled;
+      }));
 
   http.Post("/api/models", [this](const httplib::Request& req, httplib::Response& res) {
     guarded(res, [&] {
@@ -220,7 +224,8 @@ int ServeApp::bind() {
     return port;
   }
   if (!impl_->http.bind_to_port(o.host, o.port))
-    throw OutputError(o.host + ":" + std::to_string(o.port), "cannot listen there (in use, or not this machine's address)");
+    throw OutputError(o.host + ":" + std::to_string(o.port),
+                      "cannot listen there (in use, or not this machine's address)");
   return o.port;
 }
 

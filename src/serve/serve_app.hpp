@@ -12,11 +12,11 @@
 namespace foldkit::serve {
 
 struct ServeOptions {
-  std::string host = "127.0.0.1";   // only this machine unless told otherwise
-  int port = 8080;                  // 0: any free port (tests)
-  std::string web_dir;              // the page: index.html, app.js, node_modules/three, ...
+  std::string host = "127.0.0.1";  // only this machine unless told otherwise
+  int port = 8080;                 // 0: any free port (tests)
+  std::string web_dir;             // the page: index.html, app.js, node_modules/three, ...
   std::size_t max_upload_bytes = std::size_t(64) << 20;
-  int http_threads = 24;            // connections served at once (event streams hold one each)
+  int http_threads = 24;  // connections served at once (event streams hold one each)
   StoreOptions store;
 };
 

@@ -47,7 +47,8 @@ std::string inflate_raw(const std::string& in, std::size_t expected) {
   const int rc = inflate(&z, Z_FINISH);
   const std::size_t produced = z.total_out;
   inflateEnd(&z);
-  if (rc != Z_STREAM_END || produced != expected) throw InputError("", "a zip entry does not unpack to its stated size");
+  if (rc != Z_STREAM_END || produced != expected)
+    throw InputError("", "a zip entry does not unpack to its stated size");
   return out;
 }
 
@@ -84,9 +85,11 @@ std::vector<std::string> extract_zip(const std::string& zip, const std::string& 
     if (!name.empty() && name.back() == '/') continue;  // a folder
     if (!safe_entry_name(name)) throw InputError("", "the zip entry \"" + name + "\" points outside its folder");
     if (flags & 1) throw InputError("", "the zip entry " + name + " is encrypted");
-    if (method != 0 && method != 8) throw InputError("", "the zip entry " + name + " uses a compression foldkit does not read");
+    if (method != 0 && method != 8)
+      throw InputError("", "the zip entry " + name + " uses a compression foldkit does not read");
     total += size;
-    if (total > max_bytes) throw InputError("", "the zip unpacks to more than " + std::to_string(max_bytes >> 20) + " MiB");
+    if (total > max_bytes)
+      throw InputError("", "the zip unpacks to more than " + std::to_string(max_bytes >> 20) + " MiB");
     if (get32(zip, local) != 0x04034b50) throw InputError("", "the zip entry " + name + " is damaged");
     const std::size_t data = local + 30 + get16(zip, local + 26) + get16(zip, local + 28);
     if (data + packed > zip.size()) throw InputError("", "the zip is truncated");
@@ -114,9 +117,9 @@ void write_zip(const std::string& zip_path, const std::vector<std::string>& file
         crc32(0L, reinterpret_cast<const Bytef*>(data.data()), static_cast<uInt>(data.size())));
     const std::uint32_t offset = static_cast<std::uint32_t>(out.size());
     put32(out, 0x04034b50);
-    put16(out, 20);  // version needed
+    put16(out, 20);      // version needed
     put16(out, 0x0800);  // UTF-8 names
-    put16(out, 0);   // stored
+    put16(out, 0);       // stored
     put16(out, dos_time);
     put16(out, dos_date);
     put32(out, crc);

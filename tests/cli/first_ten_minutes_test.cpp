@@ -118,8 +118,8 @@ TEST(Make, TheSameSeedGivesTheSameFiles) {
   const fs::path a = tmp("make-seed-a"), b = tmp("make-seed-b");
   for (const fs::path& d : {a, b}) {
     fs::remove_all(d);
-    const CliRun r = run("make " + example("geometry/l-shape.off") + " -o " + (d / "l.pdf").string() +
-                         " --seed 7 --max-nets 500");
+    const CliRun r =
+        run("make " + example("geometry/l-shape.off") + " -o " + (d / "l.pdf").string() + " --seed 7 --max-nets 500");
     ASSERT_EQ(r.code, 0) << r.out << r.err;
   }
   for (const char* f : {"l.pdf", "l.net.json", "l.layout.json", "l.svg", "l-p1.gpgl"}) {
@@ -244,7 +244,9 @@ TEST(ManPages, OnePagePerCommandFromTheOptionDefinitions) {
   EXPECT_TRUE(contains(make, ".SH EXIT STATUS")) << make;
   // The build makes and installs the same pages beside the binary's build tree.
   const fs::path built = fs::path(FOLDKIT_BINARY).parent_path().parent_path() / "share/man/man1/foldkit-make.1";
-  if (fs::exists(built)) { EXPECT_EQ(read(built), make); }
+  if (fs::exists(built)) {
+    EXPECT_EQ(read(built), make);
+  }
 }
 
 }  // namespace

@@ -113,8 +113,9 @@ TEST(UnfoldCommand, SearchesForThePrintSizeAndLayoutPrintsAtIt) {
   const auto lj = nlohmann::json::parse(std::ifstream(layout));
   EXPECT_NEAR(lj["scale"].get<double>(), print["scale"].get<double>(), 1e-9);
   EXPECT_EQ(lj["pieces_split"], 0);
-  EXPECT_EQ(lj["pieces"].size(), j["parent"].size() - std::count_if(j["parent"].begin(), j["parent"].end(),
-                                                                      [](const auto& p) { return p.template get<int>() >= 0; }));
+  EXPECT_EQ(lj["pieces"].size(),
+            j["parent"].size() - std::count_if(j["parent"].begin(), j["parent"].end(),
+                                               [](const auto& p) { return p.template get<int>() >= 0; }));
 }
 
 TEST(ExportCommand, WritesFoldAndGltf) {

@@ -49,7 +49,9 @@ TEST(Pose, UniformPathStopsEachHingeAtItsTarget) {
     if (net.parent[f] < 0) continue;
     const double stop = std::abs(an.theta[f]) / an.max_abs_theta;
     EXPECT_NEAR(an.progress(FoldPath::Uniform, f, stop), 1.0, 1e-12);
-    if (stop > 0.01) { EXPECT_LT(an.progress(FoldPath::Uniform, f, 0.5 * stop), 1.0); }
+    if (stop > 0.01) {
+      EXPECT_LT(an.progress(FoldPath::Uniform, f, 0.5 * stop), 1.0);
+    }
     EXPECT_DOUBLE_EQ(an.rate(FoldPath::Uniform, f, std::min(1.0, stop + 1e-9), 1.0), 0.0);
   }
 }

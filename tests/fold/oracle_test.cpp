@@ -49,7 +49,10 @@ std::array<Triangle3, 2> beyond_corner(const Triangle3& t, int k, double rho, do
   return {Triangle3{va, a2, b2}, Triangle3{va, b2, vb}};
 }
 
-struct OracleHit { int a = -1, b = -1; const char* kind = ""; };
+struct OracleHit {
+  int a = -1, b = -1;
+  const char* kind = "";
+};
 
 // How the oracle treats each pair of faces, decided once per net from the net's definition
 // (independently of the certifier's own classification).
@@ -167,14 +170,14 @@ TEST(Oracle, CertifiedFreeNetsNeverCollideUnderDenseExactSampling) {
           for (int k = 1; k < samples && !oracle_collides; ++k) {
             hit_time = static_cast<double>(k) / samples;
             an.pose(path, hit_time, pose);
-            oracle_collides = oracle_pose_collides(an, pairs, pose, co.face_shrink_relative * an.size,
-                                                   co.wedge_shrink_rad, &hit);
+            oracle_collides =
+                oracle_pose_collides(an, pairs, pose, co.face_shrink_relative * an.size, co.wedge_shrink_rad, &hit);
           }
           if (free && oracle_collides) {
             ++disagreements;
             ADD_FAILURE() << mesh.name << " seed " << seed << " path " << to_string(path)
-                          << ": certified free but the oracle finds a " << hit.kind << " collision of faces "
-                          << hit.a << " and " << hit.b << " at t = " << hit_time;
+                          << ": certified free but the oracle finds a " << hit.kind << " collision of faces " << hit.a
+                          << " and " << hit.b << " at t = " << hit_time;
           }
           if (!free && oracle_collides) ++agree_collide;
           if (!free && !oracle_collides) ++conservative;
@@ -182,9 +185,10 @@ TEST(Oracle, CertifiedFreeNetsNeverCollideUnderDenseExactSampling) {
       }
     }
   }
-  std::printf("oracle: %d nets on %zu meshes, %d certified free, %d oracle-checked (%d samples each), "
-              "%d both collide, %d called colliding but oracle-free, %d false free\n",
-              nets, oracle_meshes().size(), free_nets, oracle_checked, samples, agree_collide, conservative, disagreements);
+  std::printf(
+      "oracle: %d nets on %zu meshes, %d certified free, %d oracle-checked (%d samples each), "
+      "%d both collide, %d called colliding but oracle-free, %d false free\n",
+      nets, oracle_meshes().size(), free_nets, oracle_checked, samples, agree_collide, conservative, disagreements);
   EXPECT_EQ(disagreements, 0);
   EXPECT_GT(free_nets, 100);  // the comparison must cover many free verdicts to mean anything
 }

@@ -20,7 +20,8 @@ inline std::string glb_envelope(std::string json, std::string bin) {
     std::memcpy(s.data(), &v, 4);
     return s;
   };
-  std::string out = "glTF" + u32(2) + u32(static_cast<std::uint32_t>(20 + json.size() + (bin.empty() ? 0 : 8 + bin.size()))) +
+  std::string out = "glTF" + u32(2) +
+                    u32(static_cast<std::uint32_t>(20 + json.size() + (bin.empty() ? 0 : 8 + bin.size()))) +
                     u32(static_cast<std::uint32_t>(json.size())) + u32(0x4E4F534Au) + json;
   if (!bin.empty()) out += u32(static_cast<std::uint32_t>(bin.size())) + u32(0x004E4942u) + bin;
   return out;
@@ -40,7 +41,8 @@ inline std::uint8_t draco_param_byte(int position_id, int color_id, int uv_id) {
 
 inline std::string draco_fuzz_glb(const std::uint8_t* data, std::size_t size) {
   const std::uint8_t p = size ? data[0] : 0;
-  const std::string payload = size > kDracoHeader ? std::string(reinterpret_cast<const char*>(data) + kDracoHeader, size - kDracoHeader) : "";
+  const std::string payload =
+      size > kDracoHeader ? std::string(reinterpret_cast<const char*>(data) + kDracoHeader, size - kDracoHeader) : "";
   const bool color = p & 0x10, uv = p & 0x80;
   std::string attrs = "\"POSITION\":0", ids = "\"POSITION\":" + std::to_string(p & 3);
   if (color) attrs += ",\"COLOR_0\":1", ids += ",\"COLOR_0\":" + std::to_string((p >> 2) & 3);
@@ -50,13 +52,17 @@ inline std::string draco_fuzz_glb(const std::uint8_t* data, std::size_t size) {
       "{\"asset\":{\"version\":\"2.0\"},\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],"
       "\"extensionsRequired\":[\"KHR_draco_mesh_compression\"],\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
       "\"nodes\":[{\"mesh\":0,\"name\":\"fuzz\",\"scale\":[1,1,-1]}],"
-      "\"meshes\":[{\"primitives\":[{\"attributes\":{" + attrs + "},\"indices\":3" + (uv ? ",\"material\":0" : "") +
-      ",\"extensions\":{\"KHR_draco_mesh_compression\":{\"bufferView\":0,\"attributes\":{" + ids + "}}}}]}],"
+      "\"meshes\":[{\"primitives\":[{\"attributes\":{" +
+      attrs + "},\"indices\":3" + (uv ? ",\"material\":0" : "") +
+      ",\"extensions\":{\"KHR_draco_mesh_compression\":{\"bufferView\":0,\"attributes\":{" + ids +
+      "}}}}]}],"
       "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],"
       "\"accessors\":[{\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"},"
       "{\"componentType\":5121,\"normalized\":true,\"count\":3,\"type\":\"VEC4\"},"
-      "{\"componentType\":5126,\"count\":3,\"type\":\"VEC2\"},{\"componentType\":5125,\"count\":3,\"type\":\"SCALAR\"}],"
-      "\"bufferViews\":[{\"buffer\":0,\"byteLength\":" + n + "}],\"buffers\":[{\"byteLength\":" + n + "}]}";
+      "{\"componentType\":5126,\"count\":3,\"type\":\"VEC2\"},{\"componentType\":5125,\"count\":3,\"type\":\"SCALAR\"}]"
+      ","
+      "\"bufferViews\":[{\"buffer\":0,\"byteLength\":" +
+      n + "}],\"buffers\":[{\"byteLength\":" + n + "}]}";
   return glb_envelope(std::move(json), payload);
 }
 
@@ -83,7 +89,9 @@ inline std::string meshopt_fuzz_params(int filter, bool indices_mode, int index_
 inline std::string meshopt_fuzz_glb(const std::uint8_t* data, std::size_t size) {
   std::uint8_t h[kMeshoptHeader] = {0, 0, 0, 0, 0, 0, 0};
   std::memcpy(h, data, size < kMeshoptHeader ? size : kMeshoptHeader);
-  const std::string payload = size > kMeshoptHeader ? std::string(reinterpret_cast<const char*>(data) + kMeshoptHeader, size - kMeshoptHeader) : "";
+  const std::string payload =
+      size > kMeshoptHeader ? std::string(reinterpret_cast<const char*>(data) + kMeshoptHeader, size - kMeshoptHeader)
+                            : "";
   const std::string filter = kMeshoptFilters[h[0] & 3];
   const std::string mode = (h[0] & 4) ? "INDICES" : "TRIANGLES";
   const int istride = (h[0] & 8) ? 2 : 4;
@@ -100,19 +108,30 @@ inline std::string meshopt_fuzz_glb(const std::uint8_t* data, std::size_t size) 
   const std::string vstride = stride <= 252 && stride % 4 == 0 ? ",\"byteStride\":" + std::to_string(stride) : "";
   auto s = [](std::size_t v) { return std::to_string(v); };
   std::string json =
-      "{\"asset\":{\"version\":\"2.0\"},\"extensionsUsed\":[\"" + ext + "\"],\"extensionsRequired\":[\"" + ext + "\"],"
+      "{\"asset\":{\"version\":\"2.0\"},\"extensionsUsed\":[\"" + ext + "\"],\"extensionsRequired\":[\"" + ext +
+      "\"],"
       "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0,\"name\":\"fuzz\"}],"
       "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
-      "\"accessors\":[{\"bufferView\":0,\"componentType\":" + ptype + pnorm + ",\"count\":" + s(nv) + ",\"type\":\"VEC3\"},"
-      "{\"bufferView\":1,\"componentType\":" + (istride == 2 ? "5123" : "5125") + ",\"count\":" + s(ni) + ",\"type\":\"SCALAR\"}],"
-      "\"bufferViews\":[{\"buffer\":1,\"byteOffset\":0,\"byteLength\":" + s(vbytes) + vstride +
-      ",\"extensions\":{\"" + ext + "\":{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + s(vlen) +
-      ",\"byteStride\":" + s(static_cast<std::size_t>(stride)) + ",\"count\":" + s(nv) + ",\"mode\":\"ATTRIBUTES\",\"filter\":\"" + filter + "\"}}},"
-      "{\"buffer\":1,\"byteOffset\":" + s(ioffset) + ",\"byteLength\":" + s(ibytes) +
-      ",\"extensions\":{\"" + ext + "\":{\"buffer\":0,\"byteOffset\":" + s(vlen) + ",\"byteLength\":" + s(ilen) +
-      ",\"byteStride\":" + s(static_cast<std::size_t>(istride)) + ",\"count\":" + s(ni) + ",\"mode\":\"" + mode + "\"}}}],"
-      "\"buffers\":[{\"byteLength\":" + s(payload.size()) + "},{\"byteLength\":" + s(std::max<std::size_t>(1, ioffset + ibytes)) +
-      ",\"extensions\":{\"" + ext + "\":{\"fallback\":true}}}]}";
+      "\"accessors\":[{\"bufferView\":0,\"componentType\":" +
+      ptype + pnorm + ",\"count\":" + s(nv) +
+      ",\"type\":\"VEC3\"},"
+      "{\"bufferView\":1,\"componentType\":" +
+      (istride == 2 ? "5123" : "5125") + ",\"count\":" + s(ni) +
+      ",\"type\":\"SCALAR\"}],"
+      "\"bufferViews\":[{\"buffer\":1,\"byteOffset\":0,\"byteLength\":" +
+      s(vbytes) + vstride + ",\"extensions\":{\"" + ext +
+      "\":{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + s(vlen) +
+      ",\"byteStride\":" + s(static_cast<std::size_t>(stride)) + ",\"count\":" + s(nv) +
+      ",\"mode\":\"ATTRIBUTES\",\"filter\":\"" + filter +
+      "\"}}},"
+      "{\"buffer\":1,\"byteOffset\":" +
+      s(ioffset) + ",\"byteLength\":" + s(ibytes) + ",\"extensions\":{\"" + ext +
+      "\":{\"buffer\":0,\"byteOffset\":" + s(vlen) + ",\"byteLength\":" + s(ilen) +
+      ",\"byteStride\":" + s(static_cast<std::size_t>(istride)) + ",\"count\":" + s(ni) + ",\"mode\":\"" + mode +
+      "\"}}}],"
+      "\"buffers\":[{\"byteLength\":" +
+      s(payload.size()) + "},{\"byteLength\":" + s(std::max<std::size_t>(1, ioffset + ibytes)) + ",\"extensions\":{\"" +
+      ext + "\":{\"fallback\":true}}}]}";
   return glb_envelope(std::move(json), payload);
 }
 

@@ -23,9 +23,9 @@ namespace foldkit::test {
 
 // An indexed triangle mesh as a glTF file stores it: per-vertex attributes, uint32 indices.
 struct VertexMesh {
-  std::vector<float> positions;      // 3 per vertex
-  std::vector<std::uint8_t> colors;  // empty or 4 per vertex (COLOR_0, normalized u8)
-  std::vector<float> uvs;            // empty or 2 per vertex (TEXCOORD_0)
+  std::vector<float> positions;        // 3 per vertex
+  std::vector<std::uint8_t> colors;    // empty or 4 per vertex (COLOR_0, normalized u8)
+  std::vector<float> uvs;              // empty or 2 per vertex (TEXCOORD_0)
   std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise from outside
   std::size_t vertex_count() const { return positions.size() / 3; }
 };
@@ -169,8 +169,8 @@ class GltfBuilder {
 
 // The texture image used by textured models (set by the caller: tests make PNGs with libpng).
 struct ModelExtras {
-  std::string png;                               // non-empty: a base-colour texture from TEXCOORD_0
-  nlohmann::json node = {{"name", "ball"}};      // the node's JSON (name, transform)
+  std::string png;                           // non-empty: a base-colour texture from TEXCOORD_0
+  nlohmann::json node = {{"name", "ball"}};  // the node's JSON (name, transform)
 };
 
 // The uncompressed reference model.
@@ -179,7 +179,8 @@ inline std::string plain_glb(const VertexMesh& m, const ModelExtras& x = {}) {
   const std::size_t nv = m.vertex_count();
   nlohmann::json attrs;
   attrs["POSITION"] = b.add_accessor(b.add_plain_view(bytes_of(m.positions)), 5126, nv, "VEC3");
-  if (!m.colors.empty()) attrs["COLOR_0"] = b.add_accessor(b.add_plain_view(bytes_of(m.colors)), 5121, nv, "VEC4", true);
+  if (!m.colors.empty())
+    attrs["COLOR_0"] = b.add_accessor(b.add_plain_view(bytes_of(m.colors)), 5121, nv, "VEC4", true);
   if (!m.uvs.empty()) attrs["TEXCOORD_0"] = b.add_accessor(b.add_plain_view(bytes_of(m.uvs)), 5126, nv, "VEC2");
   const int idx = b.add_accessor(b.add_plain_view(bytes_of(m.indices)), 5125, m.indices.size(), "SCALAR");
   if (!x.png.empty()) b.add_texture_material(x.png);
@@ -200,13 +201,15 @@ inline DracoEncoded draco_encode(const VertexMesh& m, int position_bits = 16, in
   const int nf = static_cast<int>(m.indices.size() / 3);
   builder.Start(nf);
   const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
-  const int col = m.colors.empty() ? -1 : builder.AddAttribute(draco::GeometryAttribute::COLOR, 4, draco::DT_UINT8, true);
+  const int col =
+      m.colors.empty() ? -1 : builder.AddAttribute(draco::GeometryAttribute::COLOR, 4, draco::DT_UINT8, true);
   const int uv = m.uvs.empty() ? -1 : builder.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
   for (int f = 0; f < nf; ++f) {
     const std::uint32_t* t = &m.indices[3 * f];
     const draco::FaceIndex fi(f);
     builder.SetAttributeValuesForFace(pos, fi, &m.positions[3 * t[0]], &m.positions[3 * t[1]], &m.positions[3 * t[2]]);
-    if (col >= 0) builder.SetAttributeValuesForFace(col, fi, &m.colors[4 * t[0]], &m.colors[4 * t[1]], &m.colors[4 * t[2]]);
+    if (col >= 0)
+      builder.SetAttributeValuesForFace(col, fi, &m.colors[4 * t[0]], &m.colors[4 * t[1]], &m.colors[4 * t[2]]);
     if (uv >= 0) builder.SetAttributeValuesForFace(uv, fi, &m.uvs[2 * t[0]], &m.uvs[2 * t[1]], &m.uvs[2 * t[2]]);
   }
   std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
@@ -227,8 +230,8 @@ inline DracoEncoded draco_encode(const VertexMesh& m, int position_bits = 16, in
 // A GLB whose one primitive is KHR_draco_mesh_compression data `draco` (any bytes: tests and the
 // fuzzer pass broken ones) with the given attribute ids (-1: attribute absent). The accessors
 // have no bufferView (no uncompressed fallback); their counts are the mesh's.
-inline std::string draco_glb(const VertexMesh& m, const std::string& draco, int position_id, int color_id,
-                             int uv_id, const ModelExtras& x = {}) {
+inline std::string draco_glb(const VertexMesh& m, const std::string& draco, int position_id, int color_id, int uv_id,
+                             const ModelExtras& x = {}) {
   GltfBuilder b;
   const std::size_t nv = m.vertex_count();
   const int view = b.add_plain_view(draco);
@@ -260,7 +263,7 @@ struct MeshoptOptions {
   int index_stride = 4;                  // 2 or 4 bytes per index
   std::string position_filter = "NONE";  // "NONE", "EXPONENTIAL" (floats) or "OCTAHEDRAL" (unit vectors, i16)
   std::string extension = "EXT_meshopt_compression";  // or "KHR_meshopt_compression"
-  bool required = true;                  // in extensionsRequired too
+  bool required = true;                               // in extensionsRequired too
 };
 
 // One compressed stream as the extension describes it.
@@ -321,11 +324,11 @@ inline MeshoptStream meshopt_positions(const VertexMesh& m, const std::string& f
 inline int add_meshopt_view(GltfBuilder& b, const MeshoptStream& s, const std::string& extension,
                             std::size_t& fallback_at, bool vertex_stride) {
   const std::size_t at = b.append(s.bytes);
-  nlohmann::json e = {{"buffer", 0}, {"byteOffset", at}, {"byteLength", s.bytes.size()},
-                      {"byteStride", s.stride}, {"count", s.count}, {"mode", s.mode}};
+  nlohmann::json e = {{"buffer", 0},      {"byteOffset", at}, {"byteLength", s.bytes.size()}, {"byteStride", s.stride},
+                      {"count", s.count}, {"mode", s.mode}};
   if (s.filter != "NONE") e["filter"] = s.filter;
-  nlohmann::json v = {{"buffer", 1}, {"byteOffset", fallback_at}, {"byteLength", s.count * s.stride},
-                      {"extensions", {{extension, e}}}};
+  nlohmann::json v = {
+      {"buffer", 1}, {"byteOffset", fallback_at}, {"byteLength", s.count * s.stride}, {"extensions", {{extension, e}}}};
   if (vertex_stride) v["byteStride"] = s.stride;
   fallback_at += (s.count * s.stride + 3) / 4 * 4;
   return b.add_view(std::move(v));
@@ -343,17 +346,17 @@ inline GltfBuilder meshopt_document(const VertexMesh& m, const MeshoptOptions& o
   attrs["POSITION"] = o.position_filter == "OCTAHEDRAL" ? b.add_accessor(pview, 5122, nv, "VEC3", true)
                                                         : b.add_accessor(pview, 5126, nv, "VEC3");
   if (!m.colors.empty())
-    attrs["COLOR_0"] = b.add_accessor(add_meshopt_view(b, meshopt_vertices(m.colors.data(), nv, 4), o.extension, fb, true),
-                                      5121, nv, "VEC4", true);
+    attrs["COLOR_0"] = b.add_accessor(
+        add_meshopt_view(b, meshopt_vertices(m.colors.data(), nv, 4), o.extension, fb, true), 5121, nv, "VEC4", true);
   if (!m.uvs.empty())
-    attrs["TEXCOORD_0"] = b.add_accessor(add_meshopt_view(b, meshopt_vertices(m.uvs.data(), nv, 8), o.extension, fb, true),
-                                         5126, nv, "VEC2");
+    attrs["TEXCOORD_0"] = b.add_accessor(
+        add_meshopt_view(b, meshopt_vertices(m.uvs.data(), nv, 8), o.extension, fb, true), 5126, nv, "VEC2");
   const MeshoptStream is = meshopt_indices(m.indices, nv, o.index_mode, o.index_stride);
   const int idx = b.add_accessor(add_meshopt_view(b, is, o.extension, fb, false), o.index_stride == 2 ? 5123 : 5125,
                                  m.indices.size(), "SCALAR");
   if (!x.png.empty()) b.add_texture_material(x.png);
-  b.doc["buffers"].push_back({{"byteLength", std::max<std::size_t>(fb, 1)},
-                              {"extensions", {{o.extension, {{"fallback", true}}}}}});
+  b.doc["buffers"].push_back(
+      {{"byteLength", std::max<std::size_t>(fb, 1)}, {"extensions", {{o.extension, {{"fallback", true}}}}}});
   if (o.required) {
     b.require(o.extension.c_str());
   } else {

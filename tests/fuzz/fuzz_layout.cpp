@@ -14,7 +14,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace foldkit::plotter;
   try {
-    const LayoutDocument doc = parse_layout(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.layout.json");
+    const LayoutDocument doc =
+        parse_layout(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.layout.json");
     const SilhouetteModel* model = find_silhouette_model("cameo3");
     Material material;
     CutJobOptions options;

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
     write(dir + "/" + name, input);
     if (!gltf_dir.empty()) {
       const auto* p = reinterpret_cast<const std::uint8_t*>(input.data());
-      write(gltf_dir + "/" + name + ".glb", draco ? fuzz::draco_fuzz_glb(p, input.size()) : fuzz::meshopt_fuzz_glb(p, input.size()));
+      write(gltf_dir + "/" + name + ".glb",
+            draco ? fuzz::draco_fuzz_glb(p, input.size()) : fuzz::meshopt_fuzz_glb(p, input.size()));
     }
     ++n;
   };
@@ -43,9 +44,12 @@ int main(int argc, char** argv) {
         for (int bits : {8, 14}) {
           const test::DracoEncoded d = test::draco_encode(m, bits, speed);
           if (d.bytes.empty()) continue;
-          const std::string in = std::string(1, static_cast<char>(fuzz::draco_param_byte(d.position_id, d.color_id, d.uv_id))) + d.bytes;
-          emit(draco_dir, "sphere" + std::to_string(level) + "-a" + std::to_string(attrs) + "-s" + std::to_string(speed) +
-                              "-q" + std::to_string(bits), in, true);
+          const std::string in =
+              std::string(1, static_cast<char>(fuzz::draco_param_byte(d.position_id, d.color_id, d.uv_id))) + d.bytes;
+          emit(draco_dir,
+               "sphere" + std::to_string(level) + "-a" + std::to_string(attrs) + "-s" + std::to_string(speed) + "-q" +
+                   std::to_string(bits),
+               in, true);
         }
       if (attrs != 0) continue;
       // meshopt: positions with each filter and stride, indices in each mode and size
@@ -54,14 +58,18 @@ int main(int argc, char** argv) {
           for (int istride : {2, 4}) {
             const std::string fname = fuzz::kMeshoptFilters[filter];
             const test::MeshoptStream v = test::meshopt_positions(m, fname);
-            const test::MeshoptStream i = test::meshopt_indices(m.indices, m.vertex_count(), mode ? "INDICES" : "TRIANGLES", istride);
+            const test::MeshoptStream i =
+                test::meshopt_indices(m.indices, m.vertex_count(), mode ? "INDICES" : "TRIANGLES", istride);
             const int stride_sel = v.stride == 12 ? 0 : 1;
-            const std::string in = fuzz::meshopt_fuzz_params(filter, mode == 1, istride, (filter + mode) % 2 == 1, stride_sel,
-                                                             static_cast<std::uint16_t>(v.count), static_cast<std::uint16_t>(i.count),
-                                                             static_cast<std::uint16_t>(v.bytes.size())) +
-                                   v.bytes + i.bytes;
-            emit(meshopt_dir, "sphere" + std::to_string(level) + "-" + fname + "-" + (mode ? "INDICES" : "TRIANGLES") +
-                                  std::to_string(istride), in, false);
+            const std::string in =
+                fuzz::meshopt_fuzz_params(filter, mode == 1, istride, (filter + mode) % 2 == 1, stride_sel,
+                                          static_cast<std::uint16_t>(v.count), static_cast<std::uint16_t>(i.count),
+                                          static_cast<std::uint16_t>(v.bytes.size())) +
+                v.bytes + i.bytes;
+            emit(meshopt_dir,
+                 "sphere" + std::to_string(level) + "-" + fname + "-" + (mode ? "INDICES" : "TRIANGLES") +
+                     std::to_string(istride),
+                 in, false);
           }
     }
   std::printf("%d seeds\n", n);

@@ -21,8 +21,7 @@ namespace {
 
 const std::string kExamples = std::string(FOLDKIT_SOURCE_DIR) + "/examples";
 const char* const kOrgans[] = {"heart", "kidney", "stomach", "lung", "liver", "brain"};
-const char* const kSolids[] = {"tetrahedron", "cube", "octahedron", "icosahedron",
-                               "dodecahedron", "l-shape", "star"};
+const char* const kSolids[] = {"tetrahedron", "cube", "octahedron", "icosahedron", "dodecahedron", "l-shape", "star"};
 
 // Reads the generator's own OBJ/OFF output (triangles only, '#' comments). The project's
 // load_mesh is not used so this test checks the files independently of the loader.
@@ -72,8 +71,7 @@ TriangleMesh read_example(const std::string& path) {
 
 double signed_volume(const TriangleMesh& m) {
   double v = 0;
-  for (const Face& f : m.faces)
-    v += dot(m.vertices[f[0]], cross(m.vertices[f[1]], m.vertices[f[2]])) / 6.0;
+  for (const Face& f : m.faces) v += dot(m.vertices[f[0]], cross(m.vertices[f[1]], m.vertices[f[2]])) / 6.0;
   return v;
 }
 

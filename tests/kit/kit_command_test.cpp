@@ -29,8 +29,8 @@ fs::path scratch(const std::string& name) {
 // Runs the CLI; returns its exit code, stderr in `err`.
 int run(const std::string& args, std::string* err = nullptr) {
   const fs::path err_file = fs::temp_directory_path() / ("foldkit-kit-" + std::to_string(::getpid()) + ".err");
-  const std::string cmd = std::string("\"") + FOLDKIT_BINARY + "\" " + args + " > /dev/null 2> \"" +
-                          err_file.string() + "\"";
+  const std::string cmd =
+      std::string("\"") + FOLDKIT_BINARY + "\" " + args + " > /dev/null 2> \"" + err_file.string() + "\"";
   const int status = std::system(cmd.c_str());
   if (err) *err = read_file(err_file.string());
   fs::remove(err_file);
@@ -75,8 +75,7 @@ TEST(KitCommand, GeometryKitEndToEnd) {
   // The founding paper's L-28 folds linearly (and uniformly); the search must find such a net.
   EXPECT_EQ(r["models"][5]["name"], "l-shape");
   EXPECT_TRUE(r["models"][5]["linearly_foldable"].get<bool>());
-  for (const auto& m : r["models"])
-    EXPECT_EQ(m["unfolder"].get<std::string>().rfind("search", 0), 0u) << m["name"];
+  for (const auto& m : r["models"]) EXPECT_EQ(m["unfolder"].get<std::string>().rfind("search", 0), 0u) << m["name"];
   fs::remove_all(out);
 }
 
@@ -123,11 +122,14 @@ TEST(KitCommand, BrokenModelIsReportedAndTheRestMade) {
   const std::string geometry = std::string(FOLDKIT_SOURCE_DIR) + "/examples/geometry/";
   write_file_atomic((dir / "kit.toml").string(),
                     "title = \"T\"\n"
-                    "[[models]]\nname = \"cube\"\nmesh = \"" + geometry + "cube.off\"\n"
-                    "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n"
-                    // repair = "none": refused as open (by default it would be wrapped and made)
-                    "[[models]]\nname = \"open\"\nmesh = \"open.off\"\nrepair = \"none\"\n"
-                    "[[models]]\nname = \"tetra\"\nmesh = \"" + geometry + "tetrahedron.off\"\n");
+                    "[[models]]\nname = \"cube\"\nmesh = \"" +
+                        geometry +
+                        "cube.off\"\n"
+                        "[[models]]\nname = \"ghost\"\nmesh = \"missing.obj\"\n"
+                        // repair = "none": refused as open (by default it would be wrapped and made)
+                        "[[models]]\nname = \"open\"\nmesh = \"open.off\"\nrepair = \"none\"\n"
+                        "[[models]]\nname = \"tetra\"\nmesh = \"" +
+                        geometry + "tetrahedron.off\"\n");
   const fs::path out = dir / "out";
   std::string err;
   EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + out.string() + "\" --jobs 2", &err), 1);
@@ -168,12 +170,14 @@ TEST(KitCommand, GeneticBaselineUnfolder) {
 
 TEST(KitCommand, BadKitFileExitsOneWithTheLine) {
   const fs::path dir = scratch("bad");
-  write_file_atomic((dir / "kit.toml").string(), "title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\nfaces = \"many\"\n");
+  write_file_atomic((dir / "kit.toml").string(),
+                    "title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\nfaces = \"many\"\n");
   std::string err;
   EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o \"" + (dir / "out").string() + "\"", &err), 1);
   EXPECT_NE(err.find("kit.toml:5"), std::string::npos) << err;
   EXPECT_NE(err.find("faces must be a whole number"), std::string::npos) << err;
-  write_file_atomic((dir / "kit2.toml").string(), "title = \"T\"\nmaterial = \"unobtainium\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\n");
+  write_file_atomic((dir / "kit2.toml").string(),
+                    "title = \"T\"\nmaterial = \"unobtainium\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\n");
   EXPECT_EQ(run("kit \"" + (dir / "kit2.toml").string() + "\" -o \"" + (dir / "out").string() + "\"", &err), 1);
   EXPECT_NE(err.find("unobtainium"), std::string::npos) << err;
   EXPECT_EQ(run("kit \"" + (dir / "kit.toml").string() + "\" -o x --jobs 0"), 2);

@@ -41,9 +41,13 @@ int run(const std::string& args) {
 // A two-model kit (a cube on one sheet, the L-shape on two) so the test stays fast.
 fs::path write_kit(const fs::path& dir) {
   const fs::path kit = dir / "small.toml";
-  std::ofstream(kit) << "format = \"foldkit-kit\"\nversion = 1\ntitle = \"Small kit\"\naudience = \"tests\"\ncopies = 2\n\n"
-                        "[[models]]\nname = \"cube\"\nmesh = \"" << kModels << "/cube.off\"\nheight_mm = 60\n\n"
-                        "[[models]]\nname = \"ell\"\nmesh = \"" << kModels << "/l-shape.off\"\nheight_mm = 60\n";
+  std::ofstream(kit)
+      << "format = \"foldkit-kit\"\nversion = 1\ntitle = \"Small kit\"\naudience = \"tests\"\ncopies = 2\n\n"
+         "[[models]]\nname = \"cube\"\nmesh = \""
+      << kModels
+      << "/cube.off\"\nheight_mm = 60\n\n"
+         "[[models]]\nname = \"ell\"\nmesh = \""
+      << kModels << "/l-shape.off\"\nheight_mm = 60\n";
   return kit;
 }
 

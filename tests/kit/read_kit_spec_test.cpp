@@ -84,7 +84,8 @@ seed = 7
 [[models]]
 name = "b"
 mesh = "/abs/b.off"
-)", "/k/kits/kit.toml");
+)",
+                                     "/k/kits/kit.toml");
   EXPECT_EQ(kit.models[0].mesh_path, "/k/meshes/a.obj");
   EXPECT_EQ(kit.models[0].seed, 7u);
   EXPECT_EQ(kit.models[1].mesh_path, "/abs/b.off");
@@ -124,16 +125,16 @@ TEST(ReadKitSpec, BadValuesNameTheKeyAndLine) {
 }
 
 TEST(ReadKitSpec, UnknownKeysAreTypos) {
-  const std::string e =
-      error_of("title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\nhieght_mm = 90\n");
+  const std::string e = error_of("title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\nhieght_mm = 90\n");
   EXPECT_THAT(e, HasSubstr("kit.toml:5"));
   EXPECT_THAT(e, HasSubstr("unknown key 'models[1].hieght_mm'"));
   EXPECT_THAT(error_of(std::string("titel = \"x\"\n") + kMinimal), HasSubstr("unknown key 'titel'"));
 }
 
 TEST(ReadKitSpec, ModelNamesAreUniqueFileSafe) {
-  const std::string two = "title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\n"
-                          "[[models]]\nname = \"a\"\nmesh = \"b.obj\"\n";
+  const std::string two =
+      "title = \"T\"\n[[models]]\nname = \"a\"\nmesh = \"a.obj\"\n"
+      "[[models]]\nname = \"a\"\nmesh = \"b.obj\"\n";
   EXPECT_THAT(error_of(two), HasSubstr("used by an earlier model"));
   EXPECT_THAT(error_of("title = \"T\"\n[[models]]\nname = \"../x\"\nmesh = \"a.obj\"\n"),
               HasSubstr("may only use letters"));
@@ -155,11 +156,13 @@ repair = "wrap"
 [[models]]
 name = "b"
 mesh = "b.obj"
-)", "/k/kit.toml");
+)",
+                                     "/k/kit.toml");
   ASSERT_EQ(kit.models.size(), 2u);
   EXPECT_EQ(kit.models[0].part, "VH_M_kidney_capsule_R");
   EXPECT_EQ(kit.models[0].repair, "wrap");
-  EXPECT_EQ(kit.models[1].part, "");       // default: all for one part, else the largest
+  EXPECT_EQ(kit.models[1].part, "");  // default: all for one part, else the largest
   EXPECT_EQ(kit.models[1].repair, "auto");
-  EXPECT_THAT(error_of(std::string(kMinimal) + "repair = \"mend\"\n"), HasSubstr("repair must be one of auto, wrap, none"));
+  EXPECT_THAT(error_of(std::string(kMinimal) + "repair = \"mend\"\n"),
+              HasSubstr("repair must be one of auto, wrap, none"));
 }

@@ -62,7 +62,8 @@ TEST_F(CliLayout, WritesSheetsAndLayoutFileBesideThem) {
 
 TEST_F(CliLayout, HeightAndSplitAreReported) {
   const std::string layout = (dir / "custom.json").string();
-  const RunResult r = run("layout " + net + " --height 200 --paper A4 --layout " + layout + " -o " + (dir / "big.svg").string());
+  const RunResult r =
+      run("layout " + net + " --height 200 --paper A4 --layout " + layout + " -o " + (dir / "big.svg").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("layout: split"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("net split into"), std::string::npos) << r.out;

@@ -39,7 +39,8 @@ bool exact_overlap(const ETriangle& a, const ETriangle& b) {
 
 std::vector<ETriangle> fan(const std::vector<Vec2>& convex) {
   std::vector<ETriangle> out;
-  for (std::size_t i = 1; i + 1 < convex.size(); ++i) out.push_back(exact_triangle(convex[0], convex[i], convex[i + 1]));
+  for (std::size_t i = 1; i + 1 < convex.size(); ++i)
+    out.push_back(exact_triangle(convex[0], convex[i], convex[i + 1]));
   return out;
 }
 
@@ -208,7 +209,6 @@ void expect_glue_order_grows(const LayoutResult& L, const Net& net) {
   }
 }
 
-
 // Every item on a page (a piece with its tabs, a glue strip) keeps the blade gap from every
 // other: grown by the gap's inscribed part, no polygon of one meets a polygon of another
 // (exact constructions, Epeck).
@@ -221,14 +221,16 @@ void expect_items_apart(const LayoutResult& L, double gap_mm) {
   std::vector<Poly> polys;
   auto add = [&](std::vector<Vec2> pts, int item, int page) {
     Poly p{std::move(pts), item, page, 1e300, 1e300, -1e300, -1e300};
-    for (const Vec2& q : p.pts) p.x0 = std::min(p.x0, q.x), p.y0 = std::min(p.y0, q.y), p.x1 = std::max(p.x1, q.x), p.y1 = std::max(p.y1, q.y);
+    for (const Vec2& q : p.pts)
+      p.x0 = std::min(p.x0, q.x), p.y0 = std::min(p.y0, q.y), p.x1 = std::max(p.x1, q.x), p.y1 = std::max(p.y1, q.y);
     polys.push_back(std::move(p));
   };
   const int npieces = static_cast<int>(L.pieces.size());
   for (std::size_t f = 0; f < L.face_points.size(); ++f)
     add({L.face_points[f].begin(), L.face_points[f].end()}, L.face_piece[f], L.face_page[f]);
   for (const GlueTab& t : L.tabs) add({t.corners.begin(), t.corners.end()}, L.face_piece[t.face], t.page);
-  for (std::size_t k = 0; k < L.strips.size(); ++k) add(L.strips[k].outline, npieces + static_cast<int>(k), L.strips[k].page);
+  for (std::size_t k = 0; k < L.strips.size(); ++k)
+    add(L.strips[k].outline, npieces + static_cast<int>(k), L.strips[k].page);
   const double d = 0.999 * gap_mm * std::cos(M_PI / 8);
   int pairs = 0;
   for (std::size_t i = 0; i < polys.size(); ++i)
@@ -328,8 +330,7 @@ void expect_page_refs(const LayoutResult& L, const MeshTopology& topo) {
       std::string want;
       if (s.strip >= 0 && L.strips[s.strip].page != p.index)
         want = "strip p." + std::to_string(L.strips[s.strip].page + 1);
-      else if (L.face_page[other] != p.index)
-        want = "p." + std::to_string(L.face_page[other] + 1);
+      else if (L.face_page[other] != p.index) want = "p." + std::to_string(L.face_page[other] + 1);
       std::string got;
       for (const LayoutLabel& r : p.labels)
         if (r.role == LayoutLabel::Role::PageRef && r.seam == l.seam && r.face == l.face) got = r.text;
@@ -391,8 +392,8 @@ void expect_untabbed_justified(const LayoutResult& L, const Net& net) {
       };
       const double a = side_angle(net.mesh.faces[face][k]), b = side_angle(net.mesh.faces[face][(k + 1) % 3]);
       if (max_tab_height(norm(p[(k + 1) % 3] - p[k]), a, b) < 1.0) continue;  // edge too short
-      EXPECT_TRUE(collides_independently(L, tab_trapezoid(p[k], p[(k + 1) % 3], p[(k + 2) % 3], 1.0, a, b),
-                                         L.face_page[face]))
+      EXPECT_TRUE(
+          collides_independently(L, tab_trapezoid(p[k], p[(k + 1) % 3], p[(k + 2) % 3], 1.0, a, b), L.face_page[face]))
           << "seam " << s.label << " left untabbed although a small tab fits on face " << face;
     }
   }
@@ -461,7 +462,8 @@ TEST(LayoutNet, Bunny128BfsNet) {
   // each untabbed one must be justified: even a 1 mm tab with steep sides collides on both sides.
   expect_untabbed_justified(L, net);
   int valley = 0;
-  for (const LayoutPath& p : L.pages[0].paths) valley += p.op == PathOp::Score && !p.flat && p.kind == CreaseKind::Valley;
+  for (const LayoutPath& p : L.pages[0].paths)
+    valley += p.op == PathOp::Score && !p.flat && p.kind == CreaseKind::Valley;
   EXPECT_GT(valley, 0);  // the bunny is not convex
 }
 
@@ -656,7 +658,9 @@ TEST(LayoutNet, PlannedNetNumbersCreasesInPlanOrder) {
 namespace foldkit {
 namespace {
 
-Net kidney_unfold_net() { return read_net_file(std::string(FOLDKIT_TEST_DATA) + "/layout/kidney-unfold-seed1.net.json"); }
+Net kidney_unfold_net() {
+  return read_net_file(std::string(FOLDKIT_TEST_DATA) + "/layout/kidney-unfold-seed1.net.json");
+}
 
 // A net from `foldkit unfold` (kidney, seed 1): its untabbed seams are slits, and each gets a
 // glue strip; everything else stays well formed.
@@ -705,7 +709,9 @@ TEST(LayoutNet, PackingSharesPagesAndNeverNeedsMore) {
     expect_well_formed(single, net);
     ASSERT_GT(packed.pieces.size(), 2u);
     EXPECT_LE(packed.pages.size(), single.pages.size());
-    if (must_share) { EXPECT_LT(packed.pages.size(), packed.pieces.size()); }
+    if (must_share) {
+      EXPECT_LT(packed.pages.size(), packed.pieces.size());
+    }
     EXPECT_GE(static_cast<int>(packed.pages.size()), packed.pages_lower_bound);
     for (const PlacedPiece& p : single.pieces) EXPECT_EQ(p.page, p.index);
     for (const LayoutPage& p : single.pages) EXPECT_LE(p.pieces.size(), 1u);

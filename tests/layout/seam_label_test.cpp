@@ -45,8 +45,8 @@ void expect_inside(Vec2 a, Vec2 b, Vec2 c, const LabelPlacement& p, double width
 TEST(PlaceLabel, FitsInsideTheFaceWithItsFootTowardsTheEdge) {
   const struct {
     Vec2 a, b, c;
-  } tris[] = {{{0, 0}, {30, 0}, {15, 20}}, {{0, 0}, {30, 0}, {-10, 8}}, {{5, 5}, {5, 25}, {-10, 15}},
-              {{0, 0}, {8, 0}, {4, 3}}};
+  } tris[] = {
+      {{0, 0}, {30, 0}, {15, 20}}, {{0, 0}, {30, 0}, {-10, 8}}, {{5, 5}, {5, 25}, {-10, 15}}, {{0, 0}, {8, 0}, {4, 3}}};
   for (const auto& t : tris) {
     const LabelPlacement p = place_label_along_edge(t.a, t.b, t.c, 1.5, 0.5, 4.5);
     ASSERT_TRUE(p.fits);

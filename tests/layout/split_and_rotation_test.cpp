@@ -51,7 +51,9 @@ TEST(SplitToFit, MakesOneCutWhenItLeavesTwoFittingParts) {
 TEST(SplitToFit, LeavesFittingTreesAloneAndRefusesHugeFaces) {
   const std::vector<int> parent{-1, 0, 0, 1};
   int cuts = -1;
-  EXPECT_EQ(split_to_fit(parent, [](const std::vector<int>&) { return true; }, &cuts), parent);
+  EXPECT_EQ(split_to_fit(
+                parent, [](const std::vector<int>&) { return true; }, &cuts),
+            parent);
   EXPECT_EQ(cuts, 0);
   EXPECT_THROW(split_to_fit(parent, [](const std::vector<int>& f) { return f.size() < 1; }), UsageError);
 }

@@ -84,7 +84,9 @@ TEST(CertifySegment, NeverFreeWhereSamplingFindsACollision) {
       } else if (v.status == SegmentVerdict::Status::Collides) {
         ++collides;
       }
-      if (c.collides(q1.data())) { EXPECT_NE(v.status, SegmentVerdict::Status::Free); }
+      if (c.collides(q1.data())) {
+        EXPECT_NE(v.status, SegmentVerdict::Status::Free);
+      }
     }
   }
   // Both outcomes occur, or the test proves nothing.

@@ -9,8 +9,7 @@ namespace {
 
 double rosenbrock(const std::vector<double>& x) {
   double s = 0;
-  for (size_t i = 0; i + 1 < x.size(); ++i)
-    s += 100 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1 - x[i], 2);
+  for (size_t i = 0; i + 1 < x.size(); ++i) s += 100 * std::pow(x[i + 1] - x[i] * x[i], 2) + std::pow(1 - x[i], 2);
   return s;
 }
 

@@ -36,10 +36,11 @@ const std::string kCube = std::string(FOLDKIT_SHARED_MODELS) + "/classic/cube.of
 TEST(LearnCli, LearnWritesFoldableNetAndParamsThenFeaturesAndPlan) {
   const std::string d = tmp_dir();
   const std::string net = d + "/cube.json", params = d + "/params.json", log = d + "/log.txt";
-  ASSERT_EQ(run("learn " + kCube + " --unfolders 4 --iterations 3 --population 30 --generations 15 --seed 4 --jobs 2 -o " +
-                    net + " --params-out " + params,
-                log),
-            0)
+  ASSERT_EQ(
+      run("learn " + kCube + " --unfolders 4 --iterations 3 --population 30 --generations 15 --seed 4 --jobs 2 -o " +
+              net + " --params-out " + params,
+          log),
+      0)
       << slurp(log);
   const auto j = nlohmann::json::parse(slurp(net));
   EXPECT_EQ(j["seed"], 4);

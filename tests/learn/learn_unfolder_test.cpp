@@ -105,7 +105,13 @@ TEST(LearnUnfolder, TransferLearnsOnTheSimplifiedMeshFirst) {
   EXPECT_EQ(r.transfer->history.size(), 1u);
   EXPECT_EQ(r.full.history.size(), 1u);
   EXPECT_EQ(r.full.best_net.num_faces(), 128);
-  EXPECT_THROW(learn_unfolder(m, [] { LearnOptions x; x.transfer_from_faces = 500; return x; }()), UsageError);
+  EXPECT_THROW(learn_unfolder(m,
+                              [] {
+                                LearnOptions x;
+                                x.transfer_from_faces = 500;
+                                return x;
+                              }()),
+               UsageError);
 }
 
 TEST(LearnUnfolder, TimeLimitIsHonoured) {
@@ -137,7 +143,9 @@ TEST(MeasureAppt, CountsPlansAndRatio) {
   EXPECT_EQ(r.arbitrary.plans, 2 * r.arbitrary.nets);
   EXPECT_EQ(r.optimised.plans, 2 * r.optimised.nets);
   EXPECT_GT(r.arbitrary.appt_s, 0.0);
-  if (r.optimised.appt_s > 0) { EXPECT_NEAR(r.speedup, r.arbitrary.appt_s / r.optimised.appt_s, 1e-12); }
+  if (r.optimised.appt_s > 0) {
+    EXPECT_NEAR(r.speedup, r.arbitrary.appt_s / r.optimised.appt_s, 1e-12);
+  }
 }
 
 }  // namespace

@@ -83,7 +83,8 @@ TEST(CliInfo, GltfIsInMetresByDefaultAndSaysSo) {
   EXPECT_EQ(j["unit_auto"], true);
   EXPECT_NEAR(j["bbox_size_mm"][0].get<double>(), 1000, 1e-6);  // the Box is 1 x 1 x 1 m
   const CliRun t = run("info " + f);
-  EXPECT_NE(t.out.find("unit:        m (the format's unit: glTF is in metres; --unit to change)"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("unit:        m (the format's unit: glTF is in metres; --unit to change)"), std::string::npos)
+      << t.out;
   const CliRun o = run("info " + test::model("classic/cube.off"));
   EXPECT_NE(o.out.find("unit:        mm (the format's unit; --unit to change)"), std::string::npos) << o.out;
   const CliRun mm = run("info " + f + " --unit mm --json");
@@ -155,7 +156,9 @@ TEST(CliSimplify, ColouredModelReadsBack) {
     ASSERT_EQ(r.code, 0) << r.err;
     const TriangleMesh back = load_mesh(out);
     EXPECT_EQ(back.num_faces(), 300) << ext;
-    if (std::string(ext) == ".ply") { EXPECT_EQ(back.face_colors.size(), back.faces.size()); }
+    if (std::string(ext) == ".ply") {
+      EXPECT_EQ(back.face_colors.size(), back.faces.size());
+    }
   }
   std::filesystem::remove_all(dir);
 }
@@ -179,7 +182,8 @@ TEST(CliSimplify, ExitCodes) {
   const std::string out = (dir / "x.obj").string();
   EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " -o " + out).code, 2) << "--faces missing";
   EXPECT_EQ(run("simplify " + test::model("classic/cube.off") + " --faces 2 -o " + out).code, 2);
-  EXPECT_EQ(run("simplify " + test::model("organs/stomach.obj") + " --faces 100 -o " + (dir / "x.xyz").string()).code, 2);
+  EXPECT_EQ(run("simplify " + test::model("organs/stomach.obj") + " --faces 100 -o " + (dir / "x.xyz").string()).code,
+            2);
   const std::string triangle = test::model("gltf/TriangleWithoutIndices/glTF/TriangleWithoutIndices.gltf");
   const CliRun open = run("simplify " + triangle + " --faces 100 --repair none -o " + out);
   EXPECT_EQ(open.code, 1);

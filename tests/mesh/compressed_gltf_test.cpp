@@ -104,8 +104,10 @@ TEST(DracoGltf, DecodesToTheUncompressedMesh) {
   ASSERT_GE(d.uv_id, 0);
   const nlohmann::json node = {{"name", "ball"}, {"translation", {0.5, 0, 0}}, {"scale", {2, 1, -1}}};
   const TriangleMesh plain = load_glb(test::plain_glb(m, textured(node)), "plain.glb");
-  const TriangleMesh draco = load_glb(test::draco_glb(m, d.bytes, d.position_id, d.color_id, d.uv_id, textured(node)), "draco.glb");
-  const std::size_t raw = test::bytes_of(m.positions).size() + m.colors.size() + 4 * m.uvs.size() + 4 * m.indices.size();
+  const TriangleMesh draco =
+      load_glb(test::draco_glb(m, d.bytes, d.position_id, d.color_id, d.uv_id, textured(node)), "draco.glb");
+  const std::size_t raw =
+      test::bytes_of(m.positions).size() + m.colors.size() + 4 * m.uvs.size() + 4 * m.indices.size();
   EXPECT_LT(d.bytes.size() * 3 / 2, raw) << "the encoder compressed something";
   EXPECT_EQ(draco.num_faces(), 1280);
   ASSERT_TRUE(draco.has_texture());
@@ -151,7 +153,8 @@ TEST(DracoGltf, CorruptBuffersAreInputErrorsNamingThePrimitive) {
   for (const auto& [what, bytes] : cases) {
     // (textured: the BIN chunk holds the image too, so an empty Draco view is still a valid GLB)
     const std::string e = load_error(test::draco_glb(m, bytes, d.position_id, d.color_id, d.uv_id, textured()));
-    EXPECT_EQ(e.rfind("bad.glb: primitive 0 of mesh 0: Draco buffer could not be decoded: ", 0), 0u) << what << ": " << e;
+    EXPECT_EQ(e.rfind("bad.glb: primitive 0 of mesh 0: Draco buffer could not be decoded: ", 0), 0u)
+        << what << ": " << e;
   }
   // Bytes changed inside the stream: refused or decoded into some mesh, never a crash.
   const std::string e = load_error(test::draco_glb(m, flipped, d.position_id, d.color_id, d.uv_id));
@@ -161,8 +164,8 @@ TEST(DracoGltf, CorruptBuffersAreInputErrorsNamingThePrimitive) {
 TEST(DracoGltf, BadAttributeIds) {
   const VertexMesh m = test::sphere_mesh(1);
   const test::DracoEncoded d = test::draco_encode(m);
-  EXPECT_NE(load_error(test::draco_glb(m, d.bytes, 57, -1, -1)).find(
-                "primitive 0 of mesh 0 POSITION: Draco attribute id 57 is not in the compressed data"),
+  EXPECT_NE(load_error(test::draco_glb(m, d.bytes, 57, -1, -1))
+                .find("primitive 0 of mesh 0 POSITION: Draco attribute id 57 is not in the compressed data"),
             std::string::npos)
       << load_error(test::draco_glb(m, d.bytes, 57, -1, -1));
   // COLOR_0 pointing at the positions: 3 components for a VEC4 accessor.
@@ -262,34 +265,48 @@ TEST(MeshoptGltf, BrokenStreamsAndParametersAreRefused) {
   };
   // view 0: positions, 1: colours, 2: UVs (never read: no texture), 3: indices.
   const std::vector<std::tuple<std::string, std::function<void(test::GltfBuilder&)>, std::string>> cases = {
-      {"truncated vertex stream", [&](test::GltfBuilder& b) { ext(b, 0)["byteLength"] = ext(b, 0)["byteLength"].get<int>() / 2; },
-       "bad.glb: primitive 0 of mesh 0 POSITION accessor 0: bufferView 0 (EXT_meshopt_compression): compressed data could not be decoded (meshoptimizer error"},
+      {"truncated vertex stream",
+       [&](test::GltfBuilder& b) { ext(b, 0)["byteLength"] = ext(b, 0)["byteLength"].get<int>() / 2; },
+       "bad.glb: primitive 0 of mesh 0 POSITION accessor 0: bufferView 0 (EXT_meshopt_compression): compressed data "
+       "could not be decoded (meshoptimizer error"},
       {"truncated index stream", [&](test::GltfBuilder& b) { ext(b, 3)["byteLength"] = 5; },
        "bufferView 3 (EXT_meshopt_compression): compressed data could not be decoded"},
-      {"empty stream", [&](test::GltfBuilder& b) { ext(b, 1)["byteLength"] = 0; }, "could not be decoded (meshoptimizer error"},
+      {"empty stream", [&](test::GltfBuilder& b) { ext(b, 1)["byteLength"] = 0; },
+       "could not be decoded (meshoptimizer error"},
       {"stream from the wrong place", [&](test::GltfBuilder& b) { ext(b, 3)["byteOffset"] = ext(b, 0)["byteOffset"]; },
        "could not be decoded"},
       {"stride not a multiple of 4", [&](test::GltfBuilder& b) { ext(b, 0)["byteStride"] = 6; },
        "byteStride 6 must be a multiple of 4 from 4 to 256 for ATTRIBUTES"},
-      {"stride above 256", [&](test::GltfBuilder& b) { ext(b, 0)["byteStride"] = 260; }, "must be a multiple of 4 from 4 to 256"},
-      {"index stride 3", [&](test::GltfBuilder& b) { ext(b, 3)["byteStride"] = 3; }, "byteStride 3 must be 2 or 4 for TRIANGLES"},
-      {"triangles not a multiple of 3", [&](test::GltfBuilder& b) { ext(b, 3)["count"] = 5; }, "count 5 is not a multiple of 3"},
+      {"stride above 256", [&](test::GltfBuilder& b) { ext(b, 0)["byteStride"] = 260; },
+       "must be a multiple of 4 from 4 to 256"},
+      {"index stride 3", [&](test::GltfBuilder& b) { ext(b, 3)["byteStride"] = 3; },
+       "byteStride 3 must be 2 or 4 for TRIANGLES"},
+      {"triangles not a multiple of 3", [&](test::GltfBuilder& b) { ext(b, 3)["count"] = 5; },
+       "count 5 is not a multiple of 3"},
       {"count zero", [&](test::GltfBuilder& b) { ext(b, 1)["count"] = 0; }, "count is 0"},
       {"absurd count", [&](test::GltfBuilder& b) { ext(b, 1)["count"] = 4000000000ll; }, "above the limit"},
       {"count x stride is not byteLength", [&](test::GltfBuilder& b) { ext(b, 1)["count"] = 100; },
        "byteLength 648 is not count x byteStride (100 x 4)"},
-      {"source past its buffer", [&](test::GltfBuilder& b) { ext(b, 1)["byteOffset"] = 1u << 30; }, "runs past buffer 0"},
+      {"source past its buffer", [&](test::GltfBuilder& b) { ext(b, 1)["byteOffset"] = 1u << 30; },
+       "runs past buffer 0"},
       {"missing source buffer", [&](test::GltfBuilder& b) { ext(b, 1)["buffer"] = 7; }, "refers to missing buffer 7"},
-      {"source is the fallback", [&](test::GltfBuilder& b) { ext(b, 1)["buffer"] = 1; }, "a fallback buffer without data"},
+      {"source is the fallback", [&](test::GltfBuilder& b) { ext(b, 1)["buffer"] = 1; },
+       "a fallback buffer without data"},
       {"unknown filter", [&](test::GltfBuilder& b) { ext(b, 1)["filter"] = "COLOR"; }, "filter COLOR is not supported"},
-      {"filter on indices", [&](test::GltfBuilder& b) { ext(b, 3)["filter"] = "EXPONENTIAL"; }, "only allowed for ATTRIBUTES"},
-      {"quaternion filter with stride 4", [&](test::GltfBuilder& b) { ext(b, 1)["filter"] = "QUATERNION"; }, "QUATERNION filter needs byteStride 8"},
-      {"octahedral filter with stride 12", [&](test::GltfBuilder& b) { ext(b, 0)["filter"] = "OCTAHEDRAL"; }, "OCTAHEDRAL filter needs byteStride 4 or 8"},
+      {"filter on indices", [&](test::GltfBuilder& b) { ext(b, 3)["filter"] = "EXPONENTIAL"; },
+       "only allowed for ATTRIBUTES"},
+      {"quaternion filter with stride 4", [&](test::GltfBuilder& b) { ext(b, 1)["filter"] = "QUATERNION"; },
+       "QUATERNION filter needs byteStride 8"},
+      {"octahedral filter with stride 12", [&](test::GltfBuilder& b) { ext(b, 0)["filter"] = "OCTAHEDRAL"; },
+       "OCTAHEDRAL filter needs byteStride 4 or 8"},
       {"unknown mode", [&](test::GltfBuilder& b) { ext(b, 1)["mode"] = "POINTS"; },
        "JSON: $.bufferViews[1].extensions.EXT_meshopt_compression.mode must be \"ATTRIBUTES\""},
-      {"mode missing", [&](test::GltfBuilder& b) { ext(b, 1).erase("mode"); }, "EXT_meshopt_compression.mode is missing"},
-      {"negative offset", [&](test::GltfBuilder& b) { ext(b, 1)["byteOffset"] = -4; }, "must be a non-negative integer"},
-      {"fallback not a boolean", [&](test::GltfBuilder& b) { b.doc["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"] = 1; },
+      {"mode missing", [&](test::GltfBuilder& b) { ext(b, 1).erase("mode"); },
+       "EXT_meshopt_compression.mode is missing"},
+      {"negative offset", [&](test::GltfBuilder& b) { ext(b, 1)["byteOffset"] = -4; },
+       "must be a non-negative integer"},
+      {"fallback not a boolean",
+       [&](test::GltfBuilder& b) { b.doc["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"] = 1; },
        "fallback must be true or false"},
       {"plain view into the fallback", [&](test::GltfBuilder& b) { b.doc["bufferViews"][1].erase("extensions"); },
        "is not compressed but refers to buffer 1, a meshopt fallback buffer without data"},

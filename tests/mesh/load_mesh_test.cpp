@@ -119,8 +119,9 @@ TEST(LoadMesh, PlyAndStlInAsciiAndBinary) {
   EXPECT_TRUE(repaired_report(ply).closed_manifold);
 
   // Binary little-endian PLY of the same tetrahedron.
-  std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
   const float pts[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
   bin.append(reinterpret_cast<const char*>(pts), sizeof pts);
   const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
@@ -166,8 +167,7 @@ TEST(LoadMesh, PlyAndStlInAsciiAndBinary) {
 
 TEST(LoadGltf, BoxInEveryStorageVariant) {
   for (const char* v : {"gltf/Box/glTF/Box.gltf", "gltf/Box/glTF-Binary/Box.glb", "gltf/Box/glTF-Embedded/Box.gltf",
-                        "gltf/Box/glTF-pbrSpecularGlossiness/Box.gltf",
-                        "gltf/BoxInterleaved/glTF/BoxInterleaved.gltf",
+                        "gltf/Box/glTF-pbrSpecularGlossiness/Box.gltf", "gltf/BoxInterleaved/glTF/BoxInterleaved.gltf",
                         "gltf/BoxInterleaved/glTF-Binary/BoxInterleaved.glb",
                         "gltf/BoxInterleaved/glTF-Embedded/BoxInterleaved.gltf"}) {
     const TriangleMesh m = load_mesh(model(v));
@@ -182,9 +182,9 @@ TEST(LoadGltf, BoxInEveryStorageVariant) {
 }
 
 TEST(LoadGltf, VertexColoursBecomeFaceColours) {
-  for (const char* v : {"gltf/BoxVertexColors/glTF/BoxVertexColors.gltf",
-                        "gltf/BoxVertexColors/glTF-Binary/BoxVertexColors.glb",
-                        "gltf/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf"}) {
+  for (const char* v :
+       {"gltf/BoxVertexColors/glTF/BoxVertexColors.gltf", "gltf/BoxVertexColors/glTF-Binary/BoxVertexColors.glb",
+        "gltf/BoxVertexColors/glTF-Embedded/BoxVertexColors.gltf"}) {
     const TriangleMesh m = load_mesh(model(v));
     ASSERT_EQ(m.face_colors.size(), m.faces.size()) << v;
     // Not all faces the same colour: the vertex colours vary around the box.
@@ -223,7 +223,8 @@ TEST(LoadGltf, MeshUsedByTwoNodesAppearsTwice) {
 }
 
 TEST(LoadGltf, DuckIsClosed) {
-  for (const char* v : {"gltf/Duck/glTF/Duck.gltf", "gltf/Duck/glTF-Binary/Duck.glb", "gltf/Duck/glTF-Embedded/Duck.gltf"}) {
+  for (const char* v :
+       {"gltf/Duck/glTF/Duck.gltf", "gltf/Duck/glTF-Binary/Duck.glb", "gltf/Duck/glTF-Embedded/Duck.gltf"}) {
     const TriangleMesh m = load_mesh(model(v));
     EXPECT_EQ(m.num_faces(), 4212) << v;
     const MeshReport r = repaired_report(m);
@@ -285,9 +286,10 @@ TEST(LoadGltf, SparseAccessorOverridesPositions) {
       "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":8,\"type\":\"VEC3\","
       "\"sparse\":{\"count\":1,\"indices\":{\"bufferView\":2,\"componentType\":5123},\"values\":{\"bufferView\":3}}},"
       "{\"bufferView\":1,\"componentType\":5123,\"count\":36,\"type\":\"SCALAR\"}],"
-      "\"bufferViews\":[{\"buffer\":0,\"byteLength\":" + std::to_string(pos.size()) + "},{\"buffer\":0,\"byteOffset\":" +
-      std::to_string(o1) + ",\"byteLength\":" + std::to_string(idx.size()) + "},{\"buffer\":0,\"byteOffset\":" +
-      std::to_string(o2) + ",\"byteLength\":2},{\"buffer\":0,\"byteOffset\":" + std::to_string(o3) +
+      "\"bufferViews\":[{\"buffer\":0,\"byteLength\":" +
+      std::to_string(pos.size()) + "},{\"buffer\":0,\"byteOffset\":" + std::to_string(o1) +
+      ",\"byteLength\":" + std::to_string(idx.size()) + "},{\"buffer\":0,\"byteOffset\":" + std::to_string(o2) +
+      ",\"byteLength\":2},{\"buffer\":0,\"byteOffset\":" + std::to_string(o3) +
       ",\"byteLength\":12}],\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
       ",\"uri\":\"data:application/octet-stream;base64," + test::base64(buf) + "\"}]}";
   const TriangleMesh m = load_mesh_from_memory(doc, "gltf", "sparse.gltf");
@@ -303,7 +305,8 @@ TEST(LoadGltf, NormalizedIntegerPositions) {
       "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
       "\"accessors\":[{\"bufferView\":0,\"componentType\":5121,\"normalized\":true,\"count\":3,\"type\":\"VEC3\"}],"
       "\"bufferViews\":[{\"buffer\":0,\"byteLength\":12,\"byteStride\":4}],"
-      "\"buffers\":[{\"byteLength\":12,\"uri\":\"data:application/octet-stream;base64," + test::base64(pos) + "\"}]}";
+      "\"buffers\":[{\"byteLength\":12,\"uri\":\"data:application/octet-stream;base64," +
+      test::base64(pos) + "\"}]}";
   const TriangleMesh m = load_mesh_from_memory(doc, "gltf", "quantized.gltf");
   ASSERT_EQ(m.num_faces(), 1);
   EXPECT_DOUBLE_EQ(m.vertices[1].x, 1000);  // 1 m
@@ -315,8 +318,8 @@ TEST(LoadGltf, UrisOutsideTheModelFolderAreRefused) {
   std::filesystem::create_directories(dir / "model");
   const std::string bin(100, '\0');
   test::write_text(dir / "secret.bin", bin);
-  for (const std::string& uri : {std::string("../secret.bin"), (dir / "secret.bin").string(),
-                                std::string("sub/../../secret.bin")}) {
+  for (const std::string& uri :
+       {std::string("../secret.bin"), (dir / "secret.bin").string(), std::string("sub/../../secret.bin")}) {
     test::write_text(dir / "model" / "m.gltf",
                      "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":100,\"uri\":\"" + uri + "\"}]}");
     try {

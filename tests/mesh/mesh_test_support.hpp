@@ -58,8 +58,7 @@ inline std::vector<float> cube_positions() {
   return {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
 }
 inline std::vector<std::uint16_t> cube_indices() {
-  return {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4,
-          1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
+  return {0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7};
 }
 
 // A glTF with one buffer (data URI) holding positions then indices, one mesh, one node whose
@@ -71,14 +70,14 @@ inline std::string cube_gltf(const std::string& node_extra = "", int mode = 4,
   while (idx.size() % 4) idx += '\0';
   const std::string buf = pos + idx;
   std::string node = "{\"mesh\":0" + (node_extra.empty() ? "" : "," + node_extra) + "}";
-  return std::string("{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],") +
-         "\"nodes\":[" + node + "]," +
-         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"mode\":" +
+  return std::string("{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],") + "\"nodes\":[" +
+         node + "]," + "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"mode\":" +
          std::to_string(mode) + "}]}]," +
          "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":8,\"type\":\"VEC3\"}," +
          "{\"bufferView\":1,\"componentType\":5123,\"count\":" + std::to_string(indices.size()) +
-         ",\"type\":\"SCALAR\"}]," + "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" +
-         std::to_string(pos.size()) + "},{\"buffer\":0,\"byteOffset\":" + std::to_string(pos.size()) +
+         ",\"type\":\"SCALAR\"}]," +
+         "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + std::to_string(pos.size()) +
+         "},{\"buffer\":0,\"byteOffset\":" + std::to_string(pos.size()) +
          ",\"byteLength\":" + std::to_string(indices.size() * 2) + "}]," +
          "\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
          ",\"uri\":\"data:application/octet-stream;base64," + base64(buf) + "\"}]}";

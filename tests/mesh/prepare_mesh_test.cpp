@@ -107,11 +107,11 @@ TEST(PrepareMesh, RefusesOpenAndNonManifoldWithCounts) {
 
 TEST(PrepareMesh, DropsDegenerateAndDuplicateFaces) {
   TriangleMesh m = cube();
-  m.vertices.push_back({0.5, 0.5, 0});            // on edge? no: inside the bottom face plane
-  m.faces.push_back({0, 1, 1});                   // repeats a vertex
-  m.faces.push_back(m.faces[0]);                  // duplicate
-  m.vertices.push_back({0, 0, 0});                // coincides with vertex 0
-  m.faces.push_back({9, 0, 1});                   // collapses after welding
+  m.vertices.push_back({0.5, 0.5, 0});  // on edge? no: inside the bottom face plane
+  m.faces.push_back({0, 1, 1});         // repeats a vertex
+  m.faces.push_back(m.faces[0]);        // duplicate
+  m.vertices.push_back({0, 0, 0});      // coincides with vertex 0
+  m.faces.push_back({9, 0, 1});         // collapses after welding
   MeshReport r;
   const TriangleMesh out = repair_mesh(m, {}, &r);
   EXPECT_EQ(r.dropped_faces, 3);

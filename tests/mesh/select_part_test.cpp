@@ -56,7 +56,8 @@ TEST(NamedParts, ObjObjectsAndGroups) {
   const std::string faces = "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
   // Faces before any o/g line are in OBJ's "default" group; "g" names win over the "o" name;
   // a new "o" clears the group; a repeated group name is the same group.
-  const std::string obj = "f 1 2 3\no Body\nf 1 3 4\ng shell outer\n" + faces + "o Lid\nf 1 2 3\ng shell outer\nf 2 3 4\n";
+  const std::string obj =
+      "f 1 2 3\no Body\nf 1 3 4\ng shell outer\n" + faces + "o Lid\nf 1 2 3\ng shell outer\nf 2 3 4\n";
   const TriangleMesh m = load_mesh_from_memory(cube + obj, "obj", "groups.obj");
   ASSERT_EQ(m.num_faces(), 16);
   ASSERT_EQ(m.face_group.size(), 16u);
@@ -145,7 +146,9 @@ TEST(SelectPart, Selectors) {
   PartSelection d = select_part(m, "");
   EXPECT_EQ(d.chosen, (std::vector<int>{1}));
   EXPECT_EQ(d.mesh.num_faces(), 12);
-  EXPECT_EQ(d.note, "3 parts; folding the largest, 'cortex' (12 faces); part all folds them together, a part's name or index picks one");
+  EXPECT_EQ(d.note,
+            "3 parts; folding the largest, 'cortex' (12 faces); part all folds them together, a part's name or index "
+            "picks one");
   EXPECT_EQ(select_part(m, "default").chosen, d.chosen);
   EXPECT_EQ(select_part(m, "largest").chosen, (std::vector<int>{1}));
   EXPECT_TRUE(select_part(m, "largest").note.empty());

@@ -32,7 +32,8 @@ std::string slurp(const std::string& p) {
 }
 
 std::uint32_t be32(const std::string& b, std::size_t at) {
-  return std::uint32_t(static_cast<unsigned char>(b[at])) << 24 | std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16 |
+  return std::uint32_t(static_cast<unsigned char>(b[at])) << 24 |
+         std::uint32_t(static_cast<unsigned char>(b[at + 1])) << 16 |
          std::uint32_t(static_cast<unsigned char>(b[at + 2])) << 8 | static_cast<unsigned char>(b[at + 3]);
 }
 
@@ -221,7 +222,8 @@ TEST(Texture, UvsFollowTheirCornersThroughMirroringAndReorientation) {
   const std::string png = checker_png();
   const auto a = prepare_closed_mesh(load_tetra(test::textured_tetra_gltf("c.png"), "c.png", png), "tetra");
   expect_uvs_follow_corners(a, false, false);
-  const auto b = prepare_closed_mesh(load_tetra(test::textured_tetra_gltf("c.png", "\"scale\":[-1,1,1]"), "c.png", png), "tetra");
+  const auto b =
+      prepare_closed_mesh(load_tetra(test::textured_tetra_gltf("c.png", "\"scale\":[-1,1,1]"), "c.png", png), "tetra");
   expect_uvs_follow_corners(b, true, false);
   MeshReport r;
   const auto c = repair_mesh(load_tetra(test::textured_tetra_gltf("c.png", "", true), "c.png", png), {}, &r);

@@ -22,7 +22,8 @@ TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b) {
   for (Face f : b.faces) m.faces.push_back({f[0] + n, f[1] + n, f[2] + n});
   if (!a.face_colors.empty() || !b.face_colors.empty()) {
     m.face_colors.resize(a.faces.size(), Color{});
-    for (std::size_t f = 0; f < b.faces.size(); ++f) m.face_colors.push_back(b.face_colors.empty() ? Color{} : b.face_colors[f]);
+    for (std::size_t f = 0; f < b.faces.size(); ++f)
+      m.face_colors.push_back(b.face_colors.empty() ? Color{} : b.face_colors[f]);
   }
   return m;
 }
@@ -90,9 +91,7 @@ TEST(WrapMesh, SmallerAlphaGivesMoreFaces) {
   EXPECT_LT(wrap_mesh(m, coarse).mesh.num_faces(), wrap_mesh(m, fine).mesh.num_faces());
 }
 
-TEST(WrapMesh, EmptyInputIsAnError) {
-  EXPECT_ANY_THROW(wrap_mesh(TriangleMesh{}));
-}
+TEST(WrapMesh, EmptyInputIsAnError) { EXPECT_ANY_THROW(wrap_mesh(TriangleMesh{})); }
 
 }  // namespace
 }  // namespace foldkit

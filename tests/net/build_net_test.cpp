@@ -20,7 +20,8 @@ void expect_exact_unfolding(const Net& net, const MeshTopology& topo) {
       const double l2 = norm(net.flat[f][(k + 1) % 3] - net.flat[f][k]);
       EXPECT_NEAR(l3, l2, 1e-9 * (1 + l3)) << "face " << f;
     }
-    EXPECT_GT(cross(net.flat[f][1] - net.flat[f][0], net.flat[f][2] - net.flat[f][0]), 0) << "face " << f << " mirrored";
+    EXPECT_GT(cross(net.flat[f][1] - net.flat[f][0], net.flat[f][2] - net.flat[f][0]), 0)
+        << "face " << f << " mirrored";
     const int p = net.parent[f];
     if (p < 0) continue;
     const int e = net.parent_edge[f];

@@ -54,7 +54,8 @@ TEST_F(CutCommand, DryRunReportsTravelBeforeAndAfter) {
   const CliRun r = run(test::data("layout/hexagon-grid.layout.json") + " --dry-run");
   ASSERT_EQ(r.code, 0) << r.output;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.output, m, std::regex(R"(travel ([0-9.]+) mm in layout order -> ([0-9.]+) mm planned)")))
+  ASSERT_TRUE(
+      std::regex_search(r.output, m, std::regex(R"(travel ([0-9.]+) mm in layout order -> ([0-9.]+) mm planned)")))
       << r.output;
   EXPECT_LT(std::stod(m[2]), std::stod(m[1]));
   EXPECT_THAT(r.output, HasSubstr("dry run"));
@@ -90,7 +91,9 @@ TEST_F(CutCommand, ExitCodes) {
   EXPECT_EQ(run(two_pieces() + " --material vellum --dry-run").code, 1);
   EXPECT_EQ(run((dir_ / "missing.json").string() + " --dry-run").code, 1);
   const std::string bad = (dir_ / "bad.layout.json").string();
-  write_file_atomic(bad, R"({"format":"foldkit-layout","version":1,"pages":[{"width_mm":10,"height_mm":10,"paths":[{"op":"cut","points":[[0,0],[20,0]]}]}]})");
+  write_file_atomic(
+      bad,
+      R"({"format":"foldkit-layout","version":1,"pages":[{"width_mm":10,"height_mm":10,"paths":[{"op":"cut","points":[[0,0],[20,0]]}]}]})");
   const CliRun r = run(bad + " --dry-run");
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.output, HasSubstr("off the page"));
@@ -188,8 +191,8 @@ TEST_F(CutCommand, ResumeAfterUnplugSendsNothingTwice) {
   const std::string first = (dir_ / "first.gpgl").string(), second = (dir_ / "second.gpgl").string();
   const std::string whole = (dir_ / "whole.gpgl").string();
   ASSERT_EQ(run(two_pieces() + " --page 1 -o " + whole).code, 0);
-  const CliRun a = run(two_pieces() + " --page 1 --device mock:vanish-after=300,record=" + first +
-                       " --resume-file " + progress);
+  const CliRun a =
+      run(two_pieces() + " --page 1 --device mock:vanish-after=300,record=" + first + " --resume-file " + progress);
   EXPECT_EQ(a.code, 1) << a.output;
   EXPECT_THAT(a.output, HasSubstr("reached page 1, inside path"));
   EXPECT_THAT(a.output, HasSubstr("run the same command with --resume"));
@@ -198,7 +201,8 @@ TEST_F(CutCommand, ResumeAfterUnplugSendsNothingTwice) {
   EXPECT_EQ(run(two_pieces() + " --page 1 --device mock --resume-file " + progress).code, 2);
   // Other options make other bytes: refused.
   EXPECT_EQ(run(two_pieces() + " --page 1 --overcut 1 --device mock --resume --resume-file " + progress).code, 2);
-  const CliRun b = run(two_pieces() + " --page 1 --device mock:record=" + second + " --resume --resume-file " + progress);
+  const CliRun b =
+      run(two_pieces() + " --page 1 --device mock:record=" + second + " --resume --resume-file " + progress);
   ASSERT_EQ(b.code, 0) << b.output;
   EXPECT_THAT(b.output, HasSubstr("resuming page 1, inside path"));
   EXPECT_FALSE(std::filesystem::exists(progress));
@@ -233,14 +237,17 @@ TEST_F(CutCommand, NoMediaAndPausedPlotter) {
 // Ctrl-C while cutting: exit 130, the plotter gets the end-of-job commands (tool up, home).
 TEST_F(CutCommand, InterruptLiftsTheToolAndParks) {
   const std::string record = (dir_ / "got.gpgl").string(), progress = (dir_ / "p.json").string();
-  const std::string cmd = "sh -c '" + std::string(FOLDKIT_BINARY) + " cut " + test::data("layout/hexagon-grid.layout.json") +
+  const std::string cmd = "sh -c '" + std::string(FOLDKIT_BINARY) + " cut " +
+                          test::data("layout/hexagon-grid.layout.json") +
                           " --device mock:delay-ms=150,record=" + record + " --resume-file " + progress +
                           " >/dev/null 2>&1 & pid=$!; "
                           // Interrupt only once the cut is under way (its progress file is written
                           // after the first chunk): a fixed sleep raced a slow start (sanitizer
                           // build), and a background job ignores SIGINT until main installs its
                           // handler.
-                          "i=0; while [ ! -s " + progress + " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; "
+                          "i=0; while [ ! -s " +
+                          progress +
+                          " ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i+1)); done; "
                           "kill -INT $pid; wait $pid; echo $?'";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_TRUE(p);
@@ -269,9 +276,9 @@ TEST_F(CutCommand, LayoutThenCutDecodesBackToTheLayout) {
   ASSERT_EQ(r.code, 0) << r.output;
   const DecodedGpgl d = decode_gpgl(read_file(job));
   const LayoutPage& page = layout.pages[0];
-  ASSERT_EQ(d.strokes.size(), page.paths.size() - std::count_if(page.paths.begin(), page.paths.end(), [](const LayoutPath& p) {
-                                 return p.op == PathOp::Draw;
-                               }));
+  ASSERT_EQ(d.strokes.size(),
+            page.paths.size() - std::count_if(page.paths.begin(), page.paths.end(),
+                                              [](const LayoutPath& p) { return p.op == PathOp::Draw; }));
   int cuts = 0;
   for (const LayoutPath& lp : page.paths) {
     if (lp.op == PathOp::Draw) continue;

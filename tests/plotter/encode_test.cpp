@@ -34,11 +34,32 @@ CutJob square_job(double x0, double y0, double side, double page = 100) {
 TEST(EncodeGpgl, TenMillimetreSquareByHand) {
   const EncodedJob e = encode_gpgl(plan_paths(square_job(10, 10, 10)), cameo3());
   const std::string expected =
-      "TG1\x03" "FN0\x03" "TB50,0\x03" "\\0,0\x03" "Z2000,2000\x03"
-      "J1\x03" "!5,1\x03" "FX14,1\x03" "FE0,1\x03" "FF1,0,1\x03" "FF1,1,1\x03"
-      "FC0,1,1\x03" "FC18,1,1\x03" "TF3,1\x03"
-      "M200,200\x03" "D200,400\x03" "D400,400\x03" "D400,200\x03" "D200,200\x03" "D200,210\x03"
-      "L0\x03" "\\0,0\x03" "M0,0\x03" "J0\x03" "FN0\x03" "TB50,0\x03";
+      "TG1\x03"
+      "FN0\x03"
+      "TB50,0\x03"
+      "\\0,0\x03"
+      "Z2000,2000\x03"
+      "J1\x03"
+      "!5,1\x03"
+      "FX14,1\x03"
+      "FE0,1\x03"
+      "FF1,0,1\x03"
+      "FF1,1,1\x03"
+      "FC0,1,1\x03"
+      "FC18,1,1\x03"
+      "TF3,1\x03"
+      "M200,200\x03"
+      "D200,400\x03"
+      "D400,400\x03"
+      "D400,200\x03"
+      "D200,200\x03"
+      "D200,210\x03"
+      "L0\x03"
+      "\\0,0\x03"
+      "M0,0\x03"
+      "J0\x03"
+      "FN0\x03"
+      "TB50,0\x03";
   EXPECT_EQ(e.bytes, expected);
   ASSERT_EQ(e.spans.size(), 1u);
   EXPECT_EQ(e.bytes.substr(e.spans[0].begin, 9), "M200,200\x03");
@@ -49,8 +70,15 @@ TEST(EncodeGpgl, LegacyModelsUseTheOldDialect) {
   const EncodedJob e = encode_gpgl(plan_paths(square_job(10, 10, 10)), *find_silhouette_model("cameo2"));
   EXPECT_EQ(e.bytes.find("J1"), std::string::npos);
   EXPECT_EQ(e.bytes.find("TG"), std::string::npos);
-  EXPECT_THAT(e.bytes, HasSubstr("FW300\x03" "!5\x03" "FX14\x03" "FC18\x03" "FY1\x03"));
-  EXPECT_THAT(e.bytes, HasSubstr("L0\x03" "FE0,0\x03" "FF0,0,0\x03" "M200,200\x03"));
+  EXPECT_THAT(e.bytes, HasSubstr("FW300\x03"
+                                 "!5\x03"
+                                 "FX14\x03"
+                                 "FC18\x03"
+                                 "FY1\x03"));
+  EXPECT_THAT(e.bytes, HasSubstr("L0\x03"
+                                 "FE0,0\x03"
+                                 "FF0,0,0\x03"
+                                 "M200,200\x03"));
   EXPECT_TRUE(e.bytes.ends_with("H\x03"));
 }
 
@@ -111,9 +139,11 @@ TEST(EncodeGpgl, GoldenTwoPiecesPage1) {
 TEST(EncodeGpgl, GoldenTwoPiecesPage2WithRegistrationMarks) {
   const PlannedJob plan = plan_paths(cut_job_from_layout(test::two_pieces(), 1, test::material("card-160gsm")));
   const EncodedJob e = encode_gpgl(plan, cameo3());
-  EXPECT_THAT(e.bytes, HasSubstr("TB50,0\x03TB99\x03TB52,2\x03TB51,400\x03TB53,10\x03TB55,1\x03TB123,4600,3600,200,100\x03"));
+  EXPECT_THAT(e.bytes,
+              HasSubstr("TB50,0\x03TB99\x03TB52,2\x03TB51,400\x03TB53,10\x03TB55,1\x03TB123,4600,3600,200,100\x03"));
   // Relative to the top-left mark at (15, 20) mm: the crease's end (50, 80) -> (35, 60) mm.
-  EXPECT_THAT(e.bytes, HasSubstr("M1200,700\x03" "D1200,1500\x03"));
+  EXPECT_THAT(e.bytes, HasSubstr("M1200,700\x03"
+                                 "D1200,1500\x03"));
   expect_golden(e.bytes, "two-pieces-p2.cameo3.card-160gsm.gpgl");
 }
 
@@ -183,9 +213,13 @@ TEST(DecodeGpgl, RoundTripMatchesTheLayout) {
 }
 
 TEST(DecodeGpgl, RejectsMalformedBytes) {
-  EXPECT_THROW(decode_gpgl("M10,10\x03" "D5\x03"), InputError);
+  EXPECT_THROW(decode_gpgl("M10,10\x03"
+                           "D5\x03"),
+               InputError);
   EXPECT_THROW(decode_gpgl("M1x,10\x03"), InputError);
-  EXPECT_THROW(decode_gpgl("M10,10\x03" "D20,20"), InputError);
+  EXPECT_THROW(decode_gpgl("M10,10\x03"
+                           "D20,20"),
+               InputError);
 }
 
 }  // namespace

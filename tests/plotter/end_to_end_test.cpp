@@ -165,8 +165,8 @@ class EndToEnd : public ::testing::Test {
 };
 
 TEST_F(EndToEnd, NetLayoutGpglMockMatchesTheLayoutWithinTolerance) {
-  for (const Model& model : {Model{"classic/cube.off", 60}, Model{"classic/octahedron.off", 80},
-                             Model{"classic/tripod.off", 120}}) {
+  for (const Model& model :
+       {Model{"classic/cube.off", 60}, Model{"classic/octahedron.off", 80}, Model{"classic/tripod.off", 120}}) {
     for (const char* material : {"card-160gsm", "copy-paper-80gsm"}) {
       const Outcome o = run_chain(model, material, dir_);
       EXPECT_GT(o.paths, 0);

@@ -31,8 +31,8 @@ TEST(LayoutDocument, ReadsTheHandWrittenExample) {
 }
 
 std::string page_with(const std::string& path_json, const std::string& page_extra = "") {
-  return R"({"format":"foldkit-layout","version":1,"pages":[{"index":0,"width_mm":100,"height_mm":50,)" +
-         page_extra + R"("paths":[)" + path_json + "]}]}";
+  return R"({"format":"foldkit-layout","version":1,"pages":[{"index":0,"width_mm":100,"height_mm":50,)" + page_extra +
+         R"("paths":[)" + path_json + "]}]}";
 }
 
 void expect_rejected(const std::string& text, const std::string& fragment) {

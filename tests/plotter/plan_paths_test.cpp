@@ -64,7 +64,7 @@ TEST(PlanPaths, OpenPathsMayRunBackwards) {
   job.width_mm = job.height_mm = 100;
   CutPath a, b;
   a.op = b.op = PathOp::Score;
-  a.points = {{50, 0}, {0, 0}};    // starts far from the origin
+  a.points = {{50, 0}, {0, 0}};  // starts far from the origin
   b.points = {{50, 10}, {90, 10}};
   job.paths = {b, a};
   const PlannedJob plan = plan_paths(job);
@@ -140,8 +140,7 @@ TEST(BladeOffset, SharpCornerGetsAnArcAroundTheCorner) {
 
 TEST(BladeOffset, ShallowTurnHasNoArc) {
   const double a = 2.0 * std::numbers::pi / 180;  // 2 degrees, below the 5-degree threshold
-  const auto out = compensate_blade_offset({{0, 0}, {10, 0}, {10 + 10 * std::cos(a), 10 * std::sin(a)}},
-                                           {0.5, 5, 15});
+  const auto out = compensate_blade_offset({{0, 0}, {10, 0}, {10 + 10 * std::cos(a), 10 * std::sin(a)}}, {0.5, 5, 15});
   EXPECT_EQ(out.size(), 4u);
 }
 

@@ -224,10 +224,17 @@ TEST(SendJob, NoMediaWaitsWhenAskedAndSaysWhy) {
 
 TEST(FakeSilhouette, RejectsMalformedCommands) {
   FakeSilhouette f;
-  f.receive("M1x,2\x03" "Q9\x03" "D5\x03" "M10,10\x03" "D20,20\x03");
+  f.receive(
+      "M1x,2\x03"
+      "Q9\x03"
+      "D5\x03"
+      "M10,10\x03"
+      "D20,20\x03");
   EXPECT_THAT(f.rejected(), ::testing::ElementsAre("M1x,2", "Q9", "D5"));
   ASSERT_EQ(f.decoded().strokes.size(), 1u);
-  EXPECT_EQ(f.job_bytes(), "M10,10\x03" "D20,20\x03");
+  EXPECT_EQ(f.job_bytes(),
+            "M10,10\x03"
+            "D20,20\x03");
 }
 
 TEST(CutPreview, SvgAndPngShowEveryStrokePerTool) {

@@ -119,9 +119,27 @@ void expect_matches_capture(const EncodedJob& e, const std::string& capture) {
 TEST(StudioCapture, ParserReadsTheCaptures) {
   const Capture c = read_capture("silhouette_cameo3_default_settings.txt");
   EXPECT_EQ(c.setup_and_tool,
-            "TG1\x03" "FN0\x03" "TB50,0\x03" "\\0,0\x03" "Z6096,6096\x03" "J1\x03" "!5,1\x03" "FX10,1\x03" "FE0,1\x03"
-            "FF1,0,1\x03" "FF1,1,1\x03" "FC0,1,1\x03" "FC18,1,1\x03" "TF1,1\x03");
-  EXPECT_EQ(c.end, "L0\x03" "\\0,0\x03" "M0,0\x03" "J0\x03" "FN0\x03" "TB50,0\x03");
+            "TG1\x03"
+            "FN0\x03"
+            "TB50,0\x03"
+            "\\0,0\x03"
+            "Z6096,6096\x03"
+            "J1\x03"
+            "!5,1\x03"
+            "FX10,1\x03"
+            "FE0,1\x03"
+            "FF1,0,1\x03"
+            "FF1,1,1\x03"
+            "FC0,1,1\x03"
+            "FC18,1,1\x03"
+            "TF1,1\x03");
+  EXPECT_EQ(c.end,
+            "L0\x03"
+            "\\0,0\x03"
+            "M0,0\x03"
+            "J0\x03"
+            "FN0\x03"
+            "TB50,0\x03");
 }
 
 TEST(StudioCapture, Cameo3DefaultSettingsAutoBladeDepth1) {
@@ -182,11 +200,17 @@ TEST(EncodeGpglDraw, OnePairPerDrawByDefault) {
       EXPECT_EQ(std::count(c.begin(), c.end(), ','), 1) << c;
     }
   EXPECT_EQ(draws, 4);  // the square's four sides, each its own D
-  EXPECT_THAT(e.bytes, HasSubstr("M400,400\x03" "D400,800\x03" "D800,800\x03" "D800,400\x03" "D400,400\x03"));
+  EXPECT_THAT(e.bytes, HasSubstr("M400,400\x03"
+                                 "D400,800\x03"
+                                 "D800,800\x03"
+                                 "D800,400\x03"
+                                 "D400,400\x03"));
   GpglOptions o;
   o.max_points_per_draw = 3;  // the longer form stays an option, off by default
   EXPECT_THAT(encode_gpgl(square(blade(HolderTool::AutoBlade, 5, 10, 1)), model("cameo3"), o).bytes,
-              HasSubstr("M400,400\x03" "D400,800,800,800,800,400\x03" "D400,400\x03"));
+              HasSubstr("M400,400\x03"
+                        "D400,800,800,800,800,400\x03"
+                        "D400,400\x03"));
   o.max_points_per_draw = 0;
   EXPECT_THROW(encode_gpgl(square(blade(HolderTool::AutoBlade, 5, 10, 1)), model("cameo3"), o), UsageError);
 }
@@ -236,7 +260,8 @@ TEST(EncodeGpglTools, MaterialToolsReachTheJob) {
   EXPECT_EQ(m.holder_tools[0], HolderTool::AutoBlade);
   EXPECT_EQ(m.holder_tools[1], HolderTool::ScoringTool);
   const CutJob job = cut_job_from_layout(test::two_pieces(), 0, m);
-  EXPECT_THAT(encode_gpgl(plan_paths(job), model("cameo3")).bytes, HasSubstr("FC18,1,1\x03" "TF3,1\x03"));
+  EXPECT_THAT(encode_gpgl(plan_paths(job), model("cameo3")).bytes, HasSubstr("FC18,1,1\x03"
+                                                                             "TF3,1\x03"));
   m.holder_tools[0] = HolderTool::RatchetBlade;
   EXPECT_THAT(encode_gpgl(plan_paths(cut_job_from_layout(test::two_pieces(), 0, m)), model("cameo3")).bytes,
               Not(HasSubstr("TF")));
@@ -256,7 +281,8 @@ TEST(MaterialTools, ParsedFromTheMaterialFile) {
     "draw": {"holder": 2, "force": 10, "speed": 5},)";
   const Material m = parse_material(base + R"( "tools": {"1": "ratchet", "2": "pen"},
     "hpgl": {"force_unit": "levels", "cut_force": 5, "score_force": 2, "draw_force": 1, "velocity_cm_s": 10,
-             "blade_offset_mm": 0.25}})", "m.json");
+             "blade_offset_mm": 0.25}})",
+                                    "m.json");
   EXPECT_EQ(m.holder_tools[0], HolderTool::RatchetBlade);
   EXPECT_EQ(m.holder_tools[1], HolderTool::Pen);
   EXPECT_EQ(m.hpgl_force_unit, HpglForceUnit::Levels);
@@ -276,10 +302,24 @@ TEST(EncodeGpglLegacy, Cameo2FollowsGraphtecPy) {
   // FY1, FN0 TB50,0, FE0,0; plot(): \0,0 Z L0 FE0,0 FF0,0,0, strokes, home H. No TG, no J.
   const EncodedJob e = encode_gpgl(square(blade(HolderTool::AutoBlade, 5, 10, 3)), model("cameo2"));
   EXPECT_EQ(without_strokes(e).setup_and_tool,
-            "FW300\x03" "!5\x03" "FX10\x03" "FC18\x03" "FY1\x03" "FN0\x03" "TB50,0\x03" "FE0,0\x03"
-            "\\0,0\x03" "Z6096,6096\x03" "L0\x03" "FE0,0\x03" "FF0,0,0\x03");
+            "FW300\x03"
+            "!5\x03"
+            "FX10\x03"
+            "FC18\x03"
+            "FY1\x03"
+            "FN0\x03"
+            "TB50,0\x03"
+            "FE0,0\x03"
+            "\\0,0\x03"
+            "Z6096,6096\x03"
+            "L0\x03"
+            "FE0,0\x03"
+            "FF0,0,0\x03");
   EXPECT_EQ(without_strokes(e).end, "H\x03");
-  EXPECT_EQ(e.spans.front().tool_commands, "!5\x03" "FX10\x03" "FC18\x03");
+  EXPECT_EQ(e.spans.front().tool_commands,
+            "!5\x03"
+            "FX10\x03"
+            "FC18\x03");
   // The fake, playing a Cameo 2, takes it all.
   FakeSilhouette fake(fake_options_for(model("cameo2")));
   fake.receive(e.bytes);
@@ -293,31 +333,61 @@ TEST(EncodeGpglLegacy, Cameo2FollowsGraphtecPy) {
 TEST(EncodeGpglCameo4, AddsTjAndTheSecondForceAsGraphtecPy) {
   // Graphtec.py setup(), PRODUCT_LINE_CAMEO4: J, FX, TJ0, !, FC0,1,n, FE, FF start/end, FX
   // again, TJ3, FC18,1,n, then TF.
-  const std::string expected = "TG1\x03" "FN0\x03" "TB50,0\x03" "\\0,0\x03" "Z6096,6096\x03"
-                               "J1\x03" "FX10,1\x03" "TJ0\x03" "!5,1\x03" "FC0,1,1\x03" "FE0,1\x03" "FF1,0,1\x03"
-                               "FF1,1,1\x03" "FX10,1\x03" "TJ3\x03" "FC18,1,1\x03" "TF1,1\x03";
+  const std::string expected =
+      "TG1\x03"
+      "FN0\x03"
+      "TB50,0\x03"
+      "\\0,0\x03"
+      "Z6096,6096\x03"
+      "J1\x03"
+      "FX10,1\x03"
+      "TJ0\x03"
+      "!5,1\x03"
+      "FC0,1,1\x03"
+      "FE0,1\x03"
+      "FF1,0,1\x03"
+      "FF1,1,1\x03"
+      "FX10,1\x03"
+      "TJ3\x03"
+      "FC18,1,1\x03"
+      "TF1,1\x03";
   for (const char* key : {"cameo4", "cameo5", "cameo5plus", "cameo4plus", "cameo4pro", "cameopromk2"}) {
     GpglOptions o;
     o.mat = 1;
     const EncodedJob e = encode_gpgl(square(blade(HolderTool::AutoBlade, 5, 10, 1)), model(key), o);
     EXPECT_EQ(without_strokes(e).setup_and_tool, expected) << key;
-    EXPECT_EQ(without_strokes(e).end, "L0\x03" "\\0,0\x03" "M0,0\x03" "J0\x03" "FN0\x03" "TB50,0\x03") << key;
+    EXPECT_EQ(without_strokes(e).end,
+              "L0\x03"
+              "\\0,0\x03"
+              "M0,0\x03"
+              "J0\x03"
+              "FN0\x03"
+              "TB50,0\x03")
+        << key;
   }
   // A pen: no knife offset either time, corners FF0,0.
   ToolSetting pen;
   pen.kind = ToolKind::Pen;
   pen.tool = HolderTool::Pen;
   pen.holder = 2;
-  EXPECT_THAT(encode_gpgl(square(pen), model("cameo4")).bytes,
-              HasSubstr("J2\x03" "FX14,2\x03" "TJ0\x03" "!5,2\x03" "FC0,1,2\x03" "FE0,2\x03" "FF0,0,2\x03" "FX14,2\x03"
-                        "TJ3\x03" "FC0,1,2\x03" "M"));
+  EXPECT_THAT(encode_gpgl(square(pen), model("cameo4")).bytes, HasSubstr("J2\x03"
+                                                                         "FX14,2\x03"
+                                                                         "TJ0\x03"
+                                                                         "!5,2\x03"
+                                                                         "FC0,1,2\x03"
+                                                                         "FE0,2\x03"
+                                                                         "FF0,0,2\x03"
+                                                                         "FX14,2\x03"
+                                                                         "TJ3\x03"
+                                                                         "FC0,1,2\x03"
+                                                                         "M"));
 }
 
 TEST(EncodeGpglCameo4, PlusAndProMatsAndWidths) {
   const ToolSetting t = blade(HolderTool::AutoBlade, 5, 10, 1);
   EXPECT_TRUE(encode_gpgl(square(t), model("cameo4plus")).bytes.starts_with("TG8\x03"));  // 15 x 15 in
   EXPECT_TRUE(encode_gpgl(square(t), model("cameo5plus")).bytes.starts_with("TG8\x03"));
-  EXPECT_TRUE(encode_gpgl(square(t), model("cameo4pro")).bytes.starts_with("TG9\x03"));   // 24 x 24 in
+  EXPECT_TRUE(encode_gpgl(square(t), model("cameo4pro")).bytes.starts_with("TG9\x03"));  // 24 x 24 in
   EXPECT_TRUE(encode_gpgl(square(t), model("cameo4")).bytes.starts_with("TG1\x03"));
   // Widths of the references: Cameo 4 Pro 600 mm, 4 Plus 372 mm, Cameo 5 330.2 mm.
   auto fits = [&](const std::string& key, double x) {
@@ -354,9 +424,21 @@ TEST(EncodeGpglCameo4, CameoProMk2IsKnown) {
 TEST(EncodeGpglCameo4, Portrait3HasOneHolderAndNoJ) {
   // Studio's Portrait 3 log: `FX15 !10 FC0 FE0,0 FF1,0,0 FF1,1,0 FX15 FC18 TF2,1`.
   const EncodedJob e = encode_gpgl(square(blade(HolderTool::AutoBlade, 10, 15, 2), 203, 304.8), model("portrait3"));
-  EXPECT_EQ(without_strokes(e).setup_and_tool, "TG3\x03" "FN0\x03" "TB50,0\x03" "\\0,0\x03" "Z6096,4060\x03"
-                                               "FX15\x03" "!10\x03" "FC0\x03" "FE0,0\x03" "FF1,0,0\x03"
-                                               "FF1,1,0\x03" "FX15\x03" "FC18\x03" "TF2,1\x03");
+  EXPECT_EQ(without_strokes(e).setup_and_tool,
+            "TG3\x03"
+            "FN0\x03"
+            "TB50,0\x03"
+            "\\0,0\x03"
+            "Z6096,4060\x03"
+            "FX15\x03"
+            "!10\x03"
+            "FC0\x03"
+            "FE0,0\x03"
+            "FF1,0,0\x03"
+            "FF1,1,0\x03"
+            "FX15\x03"
+            "FC18\x03"
+            "TF2,1\x03");
   FakeSilhouette fake(fake_options_for(model("portrait3")));
   fake.receive(e.bytes);
   EXPECT_TRUE(fake.rejected().empty());
@@ -367,7 +449,16 @@ TEST(EncodeGpglCameo4, Portrait3HasOneHolderAndNoJ) {
 TEST(FakeSilhouette, RefusesWhatARealMachineWouldNot) {
   FakeSilhouetteOptions portrait = fake_options_for(model("portrait3"));
   FakeSilhouette fake(portrait);
-  fake.receive("D10,10,20,20\x03" "J2\x03" "!31\x03" "FX34\x03" "TB72\x03" "FB\x03" "TF3,2\x03" "QQ\x03" "M10,10\x03");
+  fake.receive(
+      "D10,10,20,20\x03"
+      "J2\x03"
+      "!31\x03"
+      "FX34\x03"
+      "TB72\x03"
+      "FB\x03"
+      "TF3,2\x03"
+      "QQ\x03"
+      "M10,10\x03");
   EXPECT_EQ(fake.rejected(),
             (std::vector<std::string>{"D10,10,20,20", "J2", "!31", "FX34", "TB72", "FB", "TF3,2", "QQ"}));
   EXPECT_THAT(fake.rejection_reasons()[0], HasSubstr("more than 1 coordinate pair"));
@@ -375,7 +466,10 @@ TEST(FakeSilhouette, RefusesWhatARealMachineWouldNot) {
   FakeSilhouetteOptions ratchet;  // a Cameo 3 with a ratchet blade in holder 1
   ratchet.autoblade_in_holder1 = false;
   FakeSilhouette r(ratchet);
-  r.receive("TF3,1\x03" "J2\x03" "D10,10\x03");
+  r.receive(
+      "TF3,1\x03"
+      "J2\x03"
+      "D10,10\x03");
   EXPECT_EQ(r.rejected(), (std::vector<std::string>{"TF3,1"}));
   EXPECT_THAT(r.rejection_reasons()[0], HasSubstr("without an AutoBlade"));
 }
@@ -427,7 +521,7 @@ TEST(SendJobBusy, DrainsStaleRepliesBeforeEachPoll) {
   SendOptions o;
   o.poll_interval = std::chrono::milliseconds(0);
   MockTransportOptions mo;
-  mo.device.status_script = "01111";    // ready for the job, then moving before chunk 2
+  mo.device.status_script = "01111";     // ready for the job, then moving before chunk 2
   mo.device.stale_ready_after_poll = 2;  // a stray "0" waits in the pipe while it is moving
   const EncodedJob job = several_chunks();
   {

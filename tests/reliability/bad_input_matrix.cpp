@@ -34,8 +34,8 @@ struct Command {
   std::string name;
   Input input;
   std::vector<std::string> args;
-  std::string out_ext;    // extension of {out}; empty: the command writes no file
-  std::string kept_file;  // the file under {out} whose earlier content is checked ("" = {out} itself)
+  std::string out_ext;                     // extension of {out}; empty: the command writes no file
+  std::string kept_file;                   // the file under {out} whose earlier content is checked ("" = {out} itself)
   std::vector<std::string> dev_full_args;  // the same run with a write going to /dev/full (empty: n/a)
 };
 
@@ -44,23 +44,37 @@ const std::vector<Command>& commands() {
       {"info", Input::Model, {"info", "{in}"}, "", "", {}},
       {"simplify", Input::Model, {"simplify", "{in}", "--faces", "20", "-o", "{out}"}, ".off", "", {}},
       {"net", Input::Model, {"net", "{in}", "-o", "{out}"}, ".net.json", "", {"net", "{in}", "-o", "/dev/full"}},
-      {"unfold", Input::Model, {"unfold", "{in}", "--time-limit", "10", "-o", "{out}"}, ".net.json", "",
+      {"unfold",
+       Input::Model,
+       {"unfold", "{in}", "--time-limit", "10", "-o", "{out}"},
+       ".net.json",
+       "",
        {"unfold", "{in}", "--time-limit", "10", "-o", "/dev/full"}},
-      {"learn", Input::Model,
+      {"learn",
+       Input::Model,
        {"learn", "{in}", "--iterations", "2", "--unfolders", "4", "--population", "20", "--generations", "5",
         "--time-limit", "10", "-o", "{out}"},
-       ".net.json", "",
+       ".net.json",
+       "",
        {"learn", "{in}", "--iterations", "2", "--unfolders", "4", "--population", "20", "--generations", "5",
         "--time-limit", "10", "-o", "/dev/full"}},
       {"appt", Input::Model, {"appt", "{in}", "--nets", "2", "--plans", "1", "--learn-time-limit", "2"}, "", "", {}},
       {"check", Input::Net, {"check", "{in}"}, "", "", {}},
       {"features", Input::Net, {"features", "{in}"}, "", "", {}},
-      {"plan", Input::Net, {"plan", "{in}", "--time-limit", "5", "-o", "{out}"}, ".net.json", "",
+      {"plan",
+       Input::Net,
+       {"plan", "{in}", "--time-limit", "5", "-o", "{out}"},
+       ".net.json",
+       "",
        {"plan", "{in}", "--time-limit", "5", "-o", "/dev/full"}},
       {"export", Input::Net, {"export", "{in}", "-o", "{out}"}, ".fold", "", {}},
       {"layout", Input::Net, {"layout", "{in}", "-o", "{out}", "--layout", "{out}.layout.json"}, ".svg", "", {}},
       {"simulate", Input::Net, {"simulate", "{in}", "--steps", "30", "-o", "{out}"}, "", ".json", {}},
-      {"cut", Input::Layout, {"cut", "{in}", "--model", "cameo3", "-o", "{out}"}, ".gpgl", "",
+      {"cut",
+       Input::Layout,
+       {"cut", "{in}", "--model", "cameo3", "-o", "{out}"},
+       ".gpgl",
+       "",
        {"cut", "{in}", "--protocol", "hpgl", "-o", "/dev/full"}},
       {"kit", Input::Kit, {"kit", "{in}", "--time-limit", "5", "-o", "{out}"}, "", "/report.json", {}},
   };
@@ -76,8 +90,8 @@ class Fixtures {
   }
   fs::path dir;
   std::map<Input, fs::path> good;
-  std::map<Input, std::string> ext = {{Input::Model, ".off"}, {Input::Net, ".net.json"},
-                                      {Input::Layout, ".layout.json"}, {Input::Kit, ".toml"}};
+  std::map<Input, std::string> ext = {
+      {Input::Model, ".off"}, {Input::Net, ".net.json"}, {Input::Layout, ".layout.json"}, {Input::Kit, ".toml"}};
 
   fs::path variant(Input in, const std::string& kind) const { return dir / ("in-" + kind + ext.at(in)); }
 
@@ -92,11 +106,15 @@ class Fixtures {
     run_foldkit({"net", good[Input::Model].string(), "-o", good[Input::Net].string()});
     run_foldkit({"layout", good[Input::Net].string(), "-o", (dir / "good.svg").string(), "--layout",
                  good[Input::Layout].string()});
-    write_text(good[Input::Kit], "format = \"foldkit-kit\"\nversion = 1\ntitle = \"Matrix\"\n\n[[models]]\n"
-                                 "name = \"octahedron\"\nmesh = \"" + kExamples + "octahedron.off\"\n");
+    write_text(good[Input::Kit],
+               "format = \"foldkit-kit\"\nversion = 1\ntitle = \"Matrix\"\n\n[[models]]\n"
+               "name = \"octahedron\"\nmesh = \"" +
+                   kExamples + "octahedron.off\"\n");
     // Wrong format: each input gets the text of another kind of file.
-    const std::map<Input, Input> wrong = {{Input::Model, Input::Net}, {Input::Net, Input::Model},
-                                          {Input::Layout, Input::Net}, {Input::Kit, Input::Layout}};
+    const std::map<Input, Input> wrong = {{Input::Model, Input::Net},
+                                          {Input::Net, Input::Model},
+                                          {Input::Layout, Input::Net},
+                                          {Input::Kit, Input::Layout}};
     for (const auto& [in, path] : good) {
       const std::string text = read_text(path);
       write_text(variant(in, "empty"), "");
@@ -176,7 +194,8 @@ TEST_P(BadInput, EveryCommandExitsOneNamingTheFileAndKeepsEarlierOutput) {
   Fixtures& fx = Fixtures::get();
   for (const Command& c : commands()) {
     SCOPED_TRACE(c.name + " with a " + kind + " input");
-    const fs::path in = kind == "missing" ? fx.dir / ("does-not-exist" + fx.ext.at(c.input)) : fx.variant(c.input, kind);
+    const fs::path in =
+        kind == "missing" ? fx.dir / ("does-not-exist" + fx.ext.at(c.input)) : fx.variant(c.input, kind);
     const fs::path out = output_for(c, kind);
     if (writes_output(c)) write_text(kept_path(c, out), kPrevious);
     const RunResult r = run_foldkit(args_for(c.args, in.string(), out.string()));
@@ -274,7 +293,8 @@ TEST(Interrupt, LayoutWritesNothingAndExits130) {
   const std::string bunny = std::string(FOLDKIT_SHARED_MODELS) + "/classic/bunny-3674.obj";
   if (!fs::exists(bunny)) GTEST_SKIP() << bunny;
   const fs::path dir = Fixtures::get().dir;
-  const fs::path net = dir / "bunny.net.json", sheet = dir / "interrupted.svg", layout = dir / "interrupted.layout.json";
+  const fs::path net = dir / "bunny.net.json", sheet = dir / "interrupted.svg",
+                 layout = dir / "interrupted.layout.json";
   ASSERT_EQ(run_foldkit({"net", bunny, "-o", net.string()}).code, 0);
   write_text(sheet, kPrevious);
   write_text(layout, kPrevious);

@@ -41,9 +41,9 @@ void replay_layout(const std::string& text, const std::string& where) {
     CutJobOptions options;
     options.draw = true;
     for (int page = 0; page < static_cast<int>(doc.pages.size()) && page < 4; ++page)
-      decode_gpgl(encode_gpgl(plan_paths(cut_job_from_layout(doc, page, Material{}, options)),
-                              *find_silhouette_model("cameo3"))
-                      .bytes);
+      decode_gpgl(
+          encode_gpgl(plan_paths(cut_job_from_layout(doc, page, Material{}, options)), *find_silhouette_model("cameo3"))
+              .bytes);
   } catch (const InputError&) {
   } catch (const UsageError&) {
   }

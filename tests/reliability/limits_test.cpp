@@ -51,14 +51,17 @@ std::string input_error_of(F&& f) {
 std::string nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
 
 TEST(Limits, FileSizesAreCheckedBeforeReading) {
-  EXPECT_NE(input_error_of([] { read_net_file(sparse_file("big.net.json", kMaxNetFileBytes + 1).string()); })
-                .find("larger than the limit"),
+  EXPECT_NE(input_error_of([] {
+              read_net_file(sparse_file("big.net.json", kMaxNetFileBytes + 1).string());
+            }).find("larger than the limit"),
             std::string::npos);
-  EXPECT_NE(input_error_of([] { plotter::read_layout_file(sparse_file("big.layout.json", (256u << 20) + 1).string()); })
-                .find("larger than the limit"),
+  EXPECT_NE(input_error_of([] {
+              plotter::read_layout_file(sparse_file("big.layout.json", (256u << 20) + 1).string());
+            }).find("larger than the limit"),
             std::string::npos);
-  EXPECT_NE(input_error_of([] { read_kit_spec(sparse_file("big.toml", (1u << 20) + 1).string()); })
-                .find("larger than the limit"),
+  EXPECT_NE(input_error_of([] {
+              read_kit_spec(sparse_file("big.toml", (1u << 20) + 1).string());
+            }).find("larger than the limit"),
             std::string::npos);
   LoadOptions small;
   small.max_file_bytes = 100;

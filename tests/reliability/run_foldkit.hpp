@@ -22,18 +22,18 @@
 namespace foldkit::testing {
 
 struct RunResult {
-  int code = -1;        // exit status, or 128 + signal when killed by a signal
+  int code = -1;  // exit status, or 128 + signal when killed by a signal
   bool timed_out = false;
   std::string out, err;
   double seconds = 0;
 };
 
 struct RunFaults {
-  long file_size_limit = -1;            // RLIMIT_FSIZE in bytes (SIGXFSZ ignored: writes fail with EFBIG)
-  std::string interrupt_when_stderr_has;  // send SIGINT once stderr contains this
-  int slow_reader_fd = -1;              // drain this FIFO slowly (4 KiB every 20 ms) while the run lasts
+  long file_size_limit = -1;                   // RLIMIT_FSIZE in bytes (SIGXFSZ ignored: writes fail with EFBIG)
+  std::string interrupt_when_stderr_has;       // send SIGINT once stderr contains this
+  int slow_reader_fd = -1;                     // drain this FIFO slowly (4 KiB every 20 ms) while the run lasts
   std::size_t interrupt_after_fifo_bytes = 0;  // with slow_reader_fd: SIGINT once this many bytes were read
-  double max_seconds = 240;             // SIGKILL after this
+  double max_seconds = 240;                    // SIGKILL after this
 };
 
 inline RunResult run_foldkit(const std::vector<std::string>& args, const RunFaults& faults = {}) {

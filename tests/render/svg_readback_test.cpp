@@ -149,13 +149,13 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
   int seam_edges = 0;
   for (int e = 0; e < topo.num_edges(); ++e) seam_edges += !crease[e];
 
-  std::map<int, int> tabs_per_edge;                 // mesh edge -> tabs found in the cut outlines
-  std::vector<std::vector<Vec2>> tabs;              // every tab polygon, with its page
+  std::map<int, int> tabs_per_edge;     // mesh edge -> tabs found in the cut outlines
+  std::vector<std::vector<Vec2>> tabs;  // every tab polygon, with its page
   std::vector<int> tab_page;
   std::map<int, std::vector<std::pair<std::string, int>>> labels_of_seam;  // seam -> (text, face)
-  std::vector<std::vector<Vec2>> strips;            // glue strip outlines, with their page
-  std::vector<int> strip_page, strip_seam_of_cut;   // ... and the strip index of the cut
-  std::map<int, std::vector<std::string>> strip_labels;  // seam -> texts printed on its strip
+  std::vector<std::vector<Vec2>> strips;                                   // glue strip outlines, with their page
+  std::vector<int> strip_page, strip_seam_of_cut;                          // ... and the strip index of the cut
+  std::map<int, std::vector<std::string>> strip_labels;                    // seam -> texts printed on its strip
   for (std::size_t pg = 0; pg < files.size(); ++pg) {
     const std::string svg = read_file(files[pg]);
     EXPECT_EQ(svg.find("transform"), std::string::npos) << "a transform in " << files[pg];
@@ -221,7 +221,8 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
         EXPECT_EQ(off.size(), 2u) << name << ": excursion of " << between.size() << " points";
         EXPECT_LE(tab.size(), 2u);
         std::vector<Vec2> quad;
-        quad.push_back(between.size() == 4 || (between.size() == 3 && segment_distance(between[0], p, q) < 2e-4) ? between[0] : p);
+        quad.push_back(
+            between.size() == 4 || (between.size() == 3 && segment_distance(between[0], p, q) < 2e-4) ? between[0] : p);
         for (const Vec2& v : off) quad.push_back(v);
         quad.push_back(segment_distance(between.back(), p, q) < 2e-4 ? between.back() : q);
         // The outer corners lie on the far side of the edge from the face's third corner.
@@ -249,13 +250,15 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
         for (const Vec2& v : sp) c = c + v, ++n;
       c = (1.0 / n) * c;
       const auto& t = L.face_points[face];
-      const double s0 = cross(t[1] - t[0], c - t[0]), s1 = cross(t[2] - t[1], c - t[1]), s2 = cross(t[0] - t[2], c - t[2]);
+      const double s0 = cross(t[1] - t[0], c - t[0]), s1 = cross(t[2] - t[1], c - t[1]),
+                   s2 = cross(t[0] - t[2], c - t[2]);
       EXPECT_TRUE((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0))
           << name << ": label " << p.attrs.at("data-text") << " outside face " << face;
     }
     // Creases are on the score layer, and only there.
     int creases_here = 0;
-    for (int f = 0; f < net.num_faces(); ++f) creases_here += L.face_page[f] == static_cast<int>(pg) && L.parent[f] >= 0;
+    for (int f = 0; f < net.num_faces(); ++f)
+      creases_here += L.face_page[f] == static_cast<int>(pg) && L.parent[f] >= 0;
     int score_paths = 0;
     for (const SvgPath& p : paths_of_group(svg, "score")) score_paths += p.attrs.count("data-strip") == 0;
     EXPECT_EQ(score_paths, creases_here) << name;
@@ -294,7 +297,8 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
     for (int f = 0; f < net.num_faces(); ++f) {
       if (L.face_page[f] != tab_page[t]) continue;
       const auto& tri = L.face_points[f];
-      EXPECT_FALSE(interiors_overlap(tabs[t], {tri.begin(), tri.end()})) << name << ": tab " << t << " overlaps face " << f;
+      EXPECT_FALSE(interiors_overlap(tabs[t], {tri.begin(), tri.end()}))
+          << name << ": tab " << t << " overlaps face " << f;
     }
     for (std::size_t u = t + 1; u < tabs.size(); ++u) {
       if (tab_page[u] != tab_page[t]) continue;
@@ -313,12 +317,17 @@ Readback check_svg_against_net(const Net& net, const LayoutOptions& lo, const st
     for (int f = 0; f < net.num_faces(); ++f) {
       if (L.face_page[f] != strip_page[k]) continue;
       const auto& tri = L.face_points[f];
-      EXPECT_FALSE(interiors_overlap(strips[k], {tri.begin(), tri.end()})) << name << ": strip " << k << " on face " << f;
+      EXPECT_FALSE(interiors_overlap(strips[k], {tri.begin(), tri.end()}))
+          << name << ": strip " << k << " on face " << f;
     }
     for (std::size_t t = 0; t < tabs.size(); ++t)
-      if (tab_page[t] == strip_page[k]) { EXPECT_FALSE(interiors_overlap(strips[k], tabs[t])) << name << ": strip on tab"; }
+      if (tab_page[t] == strip_page[k]) {
+        EXPECT_FALSE(interiors_overlap(strips[k], tabs[t])) << name << ": strip on tab";
+      }
     for (std::size_t u = k + 1; u < strips.size(); ++u)
-      if (strip_page[u] == strip_page[k]) { EXPECT_FALSE(interiors_overlap(strips[k], strips[u])) << name << ": strips"; }
+      if (strip_page[u] == strip_page[k]) {
+        EXPECT_FALSE(interiors_overlap(strips[k], strips[u])) << name << ": strips";
+      }
   }
   fs::remove_all(dir);
   return r;

@@ -130,8 +130,8 @@ TEST(TextureRender, PngShowsTheCheckerCellsWhereTheUvsPutThem) {
           for (int j = 0; j < 3; ++j) d += std::abs(got[j] - test::checker_colours()[c][j]);
           if (d < best) best = d, nearest = c;
         }
-        EXPECT_EQ(nearest, cell) << "seed " << seed << " face " << f << " corner " << k << " uv " << uv.x << ","
-                                 << uv.y << " pixel " << got[0] << "," << got[1] << "," << got[2];
+        EXPECT_EQ(nearest, cell) << "seed " << seed << " face " << f << " corner " << k << " uv " << uv.x << "," << uv.y
+                                 << " pixel " << got[0] << "," << got[1] << "," << got[2];
         EXPECT_LT(best, 60) << "seed " << seed << " face " << f << " corner " << k;
         ++checked;
       }

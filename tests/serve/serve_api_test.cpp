@@ -214,8 +214,9 @@ TEST(ServeApi, NetJobGivesSheetsNetAndAnimation) {
   EXPECT_EQ(done["progress"], 1.0);
   EXPECT_EQ(done["verdict"]["linear"]["status"], "free") << done["verdict"].dump();
   const json& files = done["files"];
-  for (const char* name : {"icosahedron.pdf", "icosahedron.svg", "icosahedron.net.json", "icosahedron.gltf",
-                           "icosahedron.fold", "icosahedron-storyboard.svg", "icosahedron-p1.gpgl", "icosahedron-p1.hpgl", "kit.pdf"})
+  for (const char* name :
+       {"icosahedron.pdf", "icosahedron.svg", "icosahedron.net.json", "icosahedron.gltf", "icosahedron.fold",
+        "icosahedron-storyboard.svg", "icosahedron-p1.gpgl", "icosahedron-p1.hpgl", "kit.pdf"})
     EXPECT_TRUE(lists(files, name)) << name << " not in " << files.dump();
   auto svg = c.Get(("/api/jobs/" + id + "/files/icosahedron.svg").c_str());
   ASSERT_TRUE(svg);
@@ -385,8 +386,12 @@ TEST(ServeApi, KitJobMakesKitPdf) {
   auto c = s.client();
   const std::string cube = upload(c, "cube.off", kCube);
   const std::string ico = upload(c, "icosahedron.off", kIcosahedron);
-  const json kit = {{"kind", "kit"}, {"title", "Solids"}, {"audience", "ages 10-12"}, {"copies", 2},
-                    {"max_nets", 2000}, {"time_limit", 20},
+  const json kit = {{"kind", "kit"},
+                    {"title", "Solids"},
+                    {"audience", "ages 10-12"},
+                    {"copies", 2},
+                    {"max_nets", 2000},
+                    {"time_limit", 20},
                     {"models", {{{"model", cube}, {"height_mm", 50}}, {{"model", ico}, {"height_mm", 50}}}}};
   const std::string id = submit(c, kit);
   const json done = wait_finished(c, id);

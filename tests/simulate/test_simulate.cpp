@@ -268,8 +268,10 @@ TEST(SimulateCli, WritesTheFourOutputs) {
   write_net_file((d / "free.net.json").string(), free_net());
   write_net_file((d / "coll.net.json").string(), colliding_net());
   const std::string bin = FOLDKIT_BINARY;
-  const std::string run_free = bin + " simulate " + (d / "free.net.json").string() + " --steps 400 -o " + (d / "free").string() + " > /dev/null 2>&1";
-  const std::string run_coll = bin + " simulate " + (d / "coll.net.json").string() + " --steps 400 -o " + (d / "coll.json").string() + " > /dev/null 2>&1";
+  const std::string run_free = bin + " simulate " + (d / "free.net.json").string() + " --steps 400 -o " +
+                               (d / "free").string() + " > /dev/null 2>&1";
+  const std::string run_coll = bin + " simulate " + (d / "coll.net.json").string() + " --steps 400 -o " +
+                               (d / "coll.json").string() + " > /dev/null 2>&1";
   const int free_rc = std::system(run_free.c_str()), coll_rc = std::system(run_coll.c_str());
   EXPECT_EQ(WEXITSTATUS(free_rc), 0);
   EXPECT_EQ(WEXITSTATUS(coll_rc), 3);  // contact

@@ -43,8 +43,8 @@ inline std::vector<std::uint8_t> checker_rgba(int cell, const std::array<Rgba8, 
 }
 
 inline const std::array<Rgba8, 4>& checker_colours() {
-  static const std::array<Rgba8, 4> c = {Rgba8{230, 30, 30, 255}, Rgba8{30, 190, 30, 255},
-                                         Rgba8{30, 30, 230, 255}, Rgba8{230, 220, 30, 255}};
+  static const std::array<Rgba8, 4> c = {Rgba8{230, 30, 30, 255}, Rgba8{30, 190, 30, 255}, Rgba8{30, 30, 230, 255},
+                                         Rgba8{230, 220, 30, 255}};
   return c;
 }
 
@@ -104,8 +104,9 @@ inline std::string textured_tetra_gltf(const std::string& image_uri, const std::
          "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":" + n + ",\"type\":\"VEC3\"}," +
          "{\"bufferView\":1,\"componentType\":5126,\"count\":" + n + ",\"type\":\"VEC2\"}]," +
          "\"bufferViews\":[{\"buffer\":0,\"byteOffset\":0,\"byteLength\":" + std::to_string(pb.size()) +
-         "},{\"buffer\":0,\"byteOffset\":" + std::to_string(pb.size()) + ",\"byteLength\":" +
-         std::to_string(ub.size()) + "}]," + "\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
+         "},{\"buffer\":0,\"byteOffset\":" + std::to_string(pb.size()) +
+         ",\"byteLength\":" + std::to_string(ub.size()) + "}]," +
+         "\"buffers\":[{\"byteLength\":" + std::to_string(buf.size()) +
          ",\"uri\":\"data:application/octet-stream;base64," + b64(buf) + "\"}]}";
 }
 

@@ -82,7 +82,8 @@ void expect_same_pairs(const Tally& t) {
 }
 
 TEST(IncrementalScreening, SamePairsAsFullSamplingOnTheLinearPath) {
-  for (std::uint64_t seed : {1u, 2u, 3u}) expect_same_pairs(compare_over_swaps(make_icosphere(2), FoldPath::Linear, seed, 60));
+  for (std::uint64_t seed : {1u, 2u, 3u})
+    expect_same_pairs(compare_over_swaps(make_icosphere(2), FoldPath::Linear, seed, 60));
   expect_same_pairs(compare_over_swaps(make_grid_box(3), FoldPath::Linear, 4, 60));
 }
 

@@ -144,8 +144,7 @@ TEST(PrintFit, WeighingSlitsInTheSearchLeavesFewerNarrowSlits) {
   }
   EXPECT_LT(weighed, after_only) << "narrow slits over 2 seeds: weighed in the search " << weighed
                                  << ", widened afterwards only " << after_only;
-  std::printf("narrow slits over 2 seeds: weighed in the search %d, widened afterwards only %d\n", weighed,
-              after_only);
+  std::printf("narrow slits over 2 seeds: weighed in the search %d, widened afterwards only %d\n", weighed, after_only);
 }
 
 }  // namespace

@@ -10,14 +10,12 @@
 
 namespace foldkit::examples {
 
-TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre,
-                                 double half_extent_mm, const MarchingOptions& options) {
+TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre, double half_extent_mm,
+                                 const MarchingOptions& options) {
   const double h = options.spacing_mm;
   const int n = static_cast<int>(std::ceil(2 * half_extent_mm / h)) + 1;  // points per axis
   const Vec3 origin = centre - Vec3{half_extent_mm, half_extent_mm, half_extent_mm};
-  auto index = [n](int i, int j, int k) {
-    return (static_cast<std::int64_t>(k) * n + j) * n + i;
-  };
+  auto index = [n](int i, int j, int k) { return (static_cast<std::int64_t>(k) * n + j) * n + i; };
   auto position = [&](std::int64_t id) {
     const int i = static_cast<int>(id % n), j = static_cast<int>((id / n) % n),
               k = static_cast<int>(id / (static_cast<std::int64_t>(n) * n));
@@ -56,9 +54,8 @@ TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre,
 
   // Kuhn triangulation: the six paths 0 -> e_a -> e_a + e_b -> 7 through the cube corners
   // (corner bit 1 = +x, 2 = +y, 4 = +z); neighbouring cubes agree on their shared faces.
-  static constexpr std::array<std::array<int, 4>, 6> kTets{{{0, 1, 3, 7}, {0, 1, 5, 7},
-                                                             {0, 2, 3, 7}, {0, 2, 6, 7},
-                                                             {0, 4, 5, 7}, {0, 4, 6, 7}}};
+  static constexpr std::array<std::array<int, 4>, 6> kTets{
+      {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}}};
   for (int k = 0; k + 1 < n; ++k)
     for (int j = 0; j + 1 < n; ++j)
       for (int i = 0; i + 1 < n; ++i) {
@@ -83,8 +80,8 @@ TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre,
           } else if (nout == 1) {
             emit(crossing(in[0], out[0]), crossing(in[1], out[0]), crossing(in[2], out[0]), outward);
           } else {  // a quad through the four edges between the two inside and two outside corners
-            const int ac = crossing(in[0], out[0]), ad = crossing(in[0], out[1]),
-                      bd = crossing(in[1], out[1]), bc = crossing(in[1], out[0]);
+            const int ac = crossing(in[0], out[0]), ad = crossing(in[0], out[1]), bd = crossing(in[1], out[1]),
+                      bc = crossing(in[1], out[0]);
             emit(ac, ad, bd, outward);
             emit(ac, bd, bc, outward);
           }

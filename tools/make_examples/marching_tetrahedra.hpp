@@ -18,7 +18,7 @@ struct MarchingOptions {
 // Samples `distance` on a grid covering the cube of half-size `half_extent_mm` around `centre`.
 // Faces are counter-clockwise seen from the positive (outside) side. The shape must not touch
 // the cube's boundary.
-TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre,
-                                 double half_extent_mm, const MarchingOptions& options = {});
+TriangleMesh marching_tetrahedra(const SignedDistance& distance, Vec3 centre, double half_extent_mm,
+                                 const MarchingOptions& options = {});
 
 }  // namespace foldkit::examples

@@ -50,21 +50,18 @@ double min_triangle_angle_deg(const TriangleMesh& mesh) {
   double worst = 180;
   for (const Face& f : mesh.faces)
     for (int k = 0; k < 3; ++k) {
-      const Vec3 a = mesh.vertices[f[k]], b = mesh.vertices[f[(k + 1) % 3]],
-                 c = mesh.vertices[f[(k + 2) % 3]];
+      const Vec3 a = mesh.vertices[f[k]], b = mesh.vertices[f[(k + 1) % 3]], c = mesh.vertices[f[(k + 2) % 3]];
       const double cosang = dot(normalized(b - a), normalized(c - a));
       worst = std::min(worst, std::acos(std::clamp(cosang, -1.0, 1.0)) * 180.0 / M_PI);
     }
   return worst;
 }
 
-ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 inside_point,
-                                         double bounding_radius_mm,
+ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 inside_point, double bounding_radius_mm,
                                          const ImplicitMeshOptions& options) {
-  if (!(distance(inside_point) < 0))
-    throw std::runtime_error("the seed point is not inside the shape");
-  const TriangleMesh sampled = marching_tetrahedra(distance, inside_point, bounding_radius_mm,
-                                                   MarchingOptions{options.fine_spacing_mm});
+  if (!(distance(inside_point) < 0)) throw std::runtime_error("the seed point is not inside the shape");
+  const TriangleMesh sampled =
+      marching_tetrahedra(distance, inside_point, bounding_radius_mm, MarchingOptions{options.fine_spacing_mm});
   SurfaceMesh fine;
   for (const Vec3& p : sampled.vertices) fine.add_vertex(Point(p.x, p.y, p.z));
   for (const Face& f : sampled.faces)
@@ -74,8 +71,7 @@ ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 in
   // Tiny separate blobs (where a bump pinches off) are not part of the organ.
   PMP::keep_largest_connected_components(fine, 1);
   fine.collect_garbage();
-  if (fine.is_empty() || !CGAL::is_closed(fine))
-    throw std::runtime_error("the fine sampling is not a closed surface");
+  if (fine.is_empty() || !CGAL::is_closed(fine)) throw std::runtime_error("the fine sampling is not a closed surface");
 
   ImplicitMeshResult result;
   result.fine_faces = static_cast<int>(fine.number_of_faces());
@@ -108,8 +104,7 @@ ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 in
 
   result.edge_length_mm = best_length;
   result.self_intersects = PMP::does_self_intersect(best);
-  const long euler = static_cast<long>(best.number_of_vertices()) -
-                     static_cast<long>(best.number_of_edges()) +
+  const long euler = static_cast<long>(best.number_of_vertices()) - static_cast<long>(best.number_of_edges()) +
                      static_cast<long>(best.number_of_faces());
   result.genus = static_cast<int>((2 - euler) / 2);
   result.mesh = to_triangle_mesh(best);

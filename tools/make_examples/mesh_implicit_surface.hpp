@@ -10,10 +10,10 @@
 namespace foldkit::examples {
 
 struct ImplicitMeshOptions {
-  int target_faces = 220;          // papercraft size
-  double face_tolerance = 0.08;    // accept counts within +-8% of the target
-  double fine_spacing_mm = 2.0;    // grid step of the fine sampling
-  int remesh_iterations = 8;       // isotropic remeshing rounds per attempt
+  int target_faces = 220;        // papercraft size
+  double face_tolerance = 0.08;  // accept counts within +-8% of the target
+  double fine_spacing_mm = 2.0;  // grid step of the fine sampling
+  int remesh_iterations = 8;     // isotropic remeshing rounds per attempt
 };
 
 struct ImplicitMeshResult {
@@ -26,8 +26,7 @@ struct ImplicitMeshResult {
 };
 
 // Throws std::runtime_error when the shape does not mesh to a closed manifold.
-ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 inside_point,
-                                         double bounding_radius_mm,
+ImplicitMeshResult mesh_implicit_surface(const SignedDistance& distance, Vec3 inside_point, double bounding_radius_mm,
                                          const ImplicitMeshOptions& options);
 
 // Smallest interior angle (degrees) over all triangles.

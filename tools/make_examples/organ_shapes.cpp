@@ -19,8 +19,7 @@ double heart_unscaled(Vec3 p) {
   const double ventricles = ellipsoid(Vec3{q.x / taper, q.y, q.z / taper}, {}, {38, 50, 33});
   const double right_atrium = ellipsoid(p, {-30, 28, -2}, {20, 22, 22});
   const double left_atrium = ellipsoid(p, {14, 34, -14}, {24, 16, 20});
-  const double aorta = tube_path(p, {{{-4, 25, 0}, 12}, {{-6, 62, 0}, 12},
-                                     {{6, 80, -8}, 11}, {{24, 78, -20}, 10}}, 6);
+  const double aorta = tube_path(p, {{{-4, 25, 0}, 12}, {{-6, 62, 0}, 12}, {{6, 80, -8}, 11}, {{24, 78, -20}, 10}}, 6);
   const double pulmonary = tube_path(p, {{{14, 20, 22}, 12}, {{28, 52, 16}, 10.5}}, 4);
   const double vena_cava = tube_path(p, {{{-36, 35, -4}, 10}, {{-38, 66, -6}, 9}}, 4);
   double d = smooth_union(ventricles, right_atrium, 10);
@@ -56,15 +55,16 @@ double kidney(Vec3 p) {
 // front to back.
 double stomach(Vec3 p) {
   const Vec3 q{p.x, p.y, p.z / 0.75};
-  const double body = tube_path(q, {{{-2, 58, 0}, 9},
-                                    {{2, 42, 0}, 13},
-                                    {{12, 20, 0}, 28},
-                                    {{8, -10, 0}, 28},
-                                    {{-6, -36, 0}, 23},
-                                    {{-30, -44, 0}, 17},
-                                    {{-52, -32, 0}, 12},
-                                    {{-62, -16, 0}, 11},
-                                    {{-64, -6, 0}, 11}},
+  const double body = tube_path(q,
+                                {{{-2, 58, 0}, 9},
+                                 {{2, 42, 0}, 13},
+                                 {{12, 20, 0}, 28},
+                                 {{8, -10, 0}, 28},
+                                 {{-6, -36, 0}, 23},
+                                 {{-30, -44, 0}, 17},
+                                 {{-52, -32, 0}, 12},
+                                 {{-62, -16, 0}, 11},
+                                 {{-64, -6, 0}, 11}},
                                 10);
   const double fundus = sphere(q, {20, 34, 0}, 24);
   return smooth_union(body, fundus, 12);
@@ -113,12 +113,9 @@ double brain(Vec3 p) {
 
 std::vector<OrganShape> organ_shapes() {
   return {
-      {"heart", heart, {0, 0, 0}, 120, 260},
-      {"kidney", kidney, {0, 0, 0}, 90, 200},
-      {"stomach", stomach, {8, 0, 0}, 110, 240},
-      {"lung", lung, {0, 0, 0}, 100, 220},
-      {"liver", liver, {-20, 10, 0}, 100, 200},
-      {"brain", brain, {0, 0, 0}, 100, 240},
+      {"heart", heart, {0, 0, 0}, 120, 260},     {"kidney", kidney, {0, 0, 0}, 90, 200},
+      {"stomach", stomach, {8, 0, 0}, 110, 240}, {"lung", lung, {0, 0, 0}, 100, 220},
+      {"liver", liver, {-20, 10, 0}, 100, 200},  {"brain", brain, {0, 0, 0}, 100, 240},
   };
 }
 

@@ -11,11 +11,11 @@
 namespace foldkit::examples {
 
 struct OrganShape {
-  std::string name;          // file stem, e.g. "heart"
-  SignedDistance distance;   // negative inside
-  Vec3 inside_point;         // a point well inside (the sampling centre)
-  double bounding_radius_mm; // the shape lies within this distance of inside_point
-  int target_faces;          // papercraft size (the paper's organs had 144-274 faces)
+  std::string name;           // file stem, e.g. "heart"
+  SignedDistance distance;    // negative inside
+  Vec3 inside_point;          // a point well inside (the sampling centre)
+  double bounding_radius_mm;  // the shape lies within this distance of inside_point
+  int target_faces;           // papercraft size (the paper's organs had 144-274 faces)
 };
 
 std::vector<OrganShape> organ_shapes();

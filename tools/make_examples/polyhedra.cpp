@@ -65,8 +65,7 @@ TriangleMesh convex_solid(const std::vector<Vec3>& points) {
              std::atan2(dot(points[b] - c, w), dot(points[b] - c, u));
     });
     std::rotate(poly.begin(), std::min_element(poly.begin(), poly.end()), poly.end());
-    for (std::size_t i = 1; i + 1 < poly.size(); ++i)
-      mesh.faces.push_back({poly[0], poly[i], poly[i + 1]});
+    for (std::size_t i = 1; i + 1 < poly.size(); ++i) mesh.faces.push_back({poly[0], poly[i], poly[i + 1]});
   }
   if (mesh.faces.size() != 2 * points.size() - 4)
     throw std::runtime_error("hull dropped a vertex");  // Euler: F = 2V - 4 for a triangulated sphere
@@ -94,8 +93,7 @@ TriangleMesh cube() {
 }
 
 TriangleMesh octahedron() {
-  return convex_solid(with_edge(
-      {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, 0, 2, 50));
+  return convex_solid(with_edge({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, 0, 2, 50));
 }
 
 TriangleMesh icosahedron() {
@@ -131,8 +129,7 @@ TriangleMesh dodecahedron() {
 // share) is extruded; top and bottom are three squares of two triangles each.
 TriangleMesh l_shape() {
   const double s = 40;
-  const std::array<std::array<double, 2>, 8> outline{
-      {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 1}}};
+  const std::array<std::array<double, 2>, 8> outline{{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}, {0, 1}}};
   TriangleMesh mesh;
   for (double z : {0.0, 1.0})
     for (const auto& o : outline) mesh.vertices.push_back({s * o[0], s * o[1], s * z});
@@ -179,12 +176,16 @@ TriangleMesh star() {
 }  // namespace
 
 std::vector<NamedMesh> geometry_solids() {
-  return {{"tetrahedron", tetrahedron()}, {"cube", cube()},
-          {"octahedron", octahedron()},   {"icosahedron", icosahedron()},
-          {"dodecahedron", dodecahedron()}, {"l-shape", l_shape()},
+  return {{"tetrahedron", tetrahedron()},
+          {"cube", cube()},
+          {"octahedron", octahedron()},
+          {"icosahedron", icosahedron()},
+          {"dodecahedron", dodecahedron()},
+          {"l-shape", l_shape()},
           {"star", star()},
           // Benchmark stand-ins for the paper's Moneybox-48 and Fish-96 (docs/benchmarks.md).
-          {"moneybox-48", make_slotted_box()}, {"fish-96", make_fish()}};
+          {"moneybox-48", make_slotted_box()},
+          {"fish-96", make_fish()}};
 }
 
 }  // namespace foldkit::examples

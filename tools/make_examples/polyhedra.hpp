@@ -11,8 +11,8 @@
 namespace foldkit::examples {
 
 struct NamedMesh {
-  std::string name;  // file stem
-  TriangleMesh mesh; // closed, CCW from outside, mm
+  std::string name;   // file stem
+  TriangleMesh mesh;  // closed, CCW from outside, mm
 };
 
 std::vector<NamedMesh> geometry_solids();

@@ -18,8 +18,8 @@ constexpr int kLabel = 28;
 
 // Draws one orthographic view: `right` and `up` span the image plane, `toward` points to the
 // viewer. Faces turned away are culled; the rest are painted back to front.
-void draw_view(cairo_t* cr, const TriangleMesh& mesh, Vec3 right, Vec3 up, Vec3 toward,
-               double x0, double y0, double scale, Vec3 centre) {
+void draw_view(cairo_t* cr, const TriangleMesh& mesh, Vec3 right, Vec3 up, Vec3 toward, double x0, double y0,
+               double scale, Vec3 centre) {
   const Vec3 light = normalized(Vec3{-0.4, 0.6, 0.7});
   const Vec3 light_view = normalized(light.x * right + light.y * up + light.z * toward);
   std::vector<int> order(mesh.faces.size());
@@ -41,10 +41,8 @@ void draw_view(cairo_t* cr, const TriangleMesh& mesh, Vec3 right, Vec3 up, Vec3 
       const Vec3 p = mesh.vertices[t[k]] - centre;
       const double px = x0 + kPanel / 2.0 + scale * dot(p, right);
       const double py = y0 + kPanel / 2.0 - scale * dot(p, up);
-      if (k == 0)
-        cairo_move_to(cr, px, py);
-      else
-        cairo_line_to(cr, px, py);
+      if (k == 0) cairo_move_to(cr, px, py);
+      else cairo_line_to(cr, px, py);
     }
     cairo_close_path(cr);
     cairo_set_source_rgb(cr, 0.85 * shade, 0.45 * shade, 0.40 * shade);
@@ -91,8 +89,8 @@ void render_preview(const std::vector<NamedMesh>& meshes, const std::string& png
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
     cairo_set_font_size(cr, 16);
     cairo_move_to(cr, x0 + 8, y0 + 20);
-    const std::string label = meshes[i].name + "  " + std::to_string(mesh.num_faces()) +
-                              " faces  (front | from the viewer's right)";
+    const std::string label =
+        meshes[i].name + "  " + std::to_string(mesh.num_faces()) + " faces  (front | from the viewer's right)";
     cairo_show_text(cr, label.c_str());
   }
   cairo_destroy(cr);

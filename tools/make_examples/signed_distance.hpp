@@ -45,12 +45,8 @@ inline double smooth_union(double a, double b, double k) {
   const double h = std::max(k - std::abs(a - b), 0.0) / k;
   return std::min(a, b) - h * h * k * 0.25;
 }
-inline double smooth_intersection(double a, double b, double k) {
-  return -smooth_union(-a, -b, k);
-}
-inline double smooth_subtraction(double a, double cut, double k) {
-  return smooth_intersection(a, -cut, k);
-}
+inline double smooth_intersection(double a, double b, double k) { return -smooth_union(-a, -b, k); }
+inline double smooth_subtraction(double a, double cut, double k) { return smooth_intersection(a, -cut, k); }
 
 // A tube through a polyline of centres with a radius at each (rounded at both ends).
 struct TubePoint {
@@ -60,8 +56,7 @@ struct TubePoint {
 inline double tube_path(Vec3 p, const std::vector<TubePoint>& path, double blend_mm) {
   double d = 1e30;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const double di = tapered_tube(p, path[i].centre, path[i + 1].centre, path[i].radius_mm,
-                                   path[i + 1].radius_mm);
+    const double di = tapered_tube(p, path[i].centre, path[i + 1].centre, path[i].radius_mm, path[i + 1].radius_mm);
     d = i == 0 ? di : smooth_union(d, di, blend_mm);
   }
   return d;

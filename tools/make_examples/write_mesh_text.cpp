@@ -23,9 +23,7 @@ std::string coordinate(double v) {
   return buf;
 }
 
-std::string point(const Vec3& p) {
-  return coordinate(p.x) + " " + coordinate(p.y) + " " + coordinate(p.z);
-}
+std::string point(const Vec3& p) { return coordinate(p.x) + " " + coordinate(p.y) + " " + coordinate(p.z); }
 
 }  // namespace
 
@@ -33,8 +31,7 @@ std::string obj_text(const TriangleMesh& mesh, const std::string& comment) {
   std::string out = commented(comment);
   for (const Vec3& p : mesh.vertices) out += "v " + point(p) + "\n";
   for (const Face& f : mesh.faces)
-    out += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " +
-           std::to_string(f[2] + 1) + "\n";
+    out += "f " + std::to_string(f[0] + 1) + " " + std::to_string(f[1] + 1) + " " + std::to_string(f[2] + 1) + "\n";
   return out;
 }
 
@@ -46,8 +43,7 @@ std::string off_text(const TriangleMesh& mesh, const std::string& comment) {
   out += std::to_string(mesh.num_vertices()) + " " + std::to_string(mesh.num_faces()) + " 0\n";
   for (const Vec3& p : mesh.vertices) out += point(p) + "\n";
   for (const Face& f : mesh.faces)
-    out += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) +
-           "\n";
+    out += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
   return out;
 }
 

@@ -30,16 +30,16 @@ struct Rigid {
 
 struct ArticulatedNet {
   int num_faces = 0;
-  std::vector<int> parent;       // -1 at roots
-  std::vector<int> order;        // parents before children
+  std::vector<int> parent;  // -1 at roots
+  std::vector<int> order;   // parents before children
   std::vector<int> depth;
   std::vector<int> piece;
   std::vector<Vec3> axis_point;  // a point of the hinge to the parent (mesh coordinates)
   std::vector<Vec3> axis_dir;    // unit direction of the hinge, as ordered in the parent face
   std::vector<double> theta;     // signed target angle of the hinge
   double max_abs_theta = 0;
-  std::vector<Triangle3> rest;   // each face at its mesh position (its local frame)
-  std::vector<Triangle3> shrunk; // rest, moved inwards by the face shrink
+  std::vector<Triangle3> rest;    // each face at its mesh position (its local frame)
+  std::vector<Triangle3> shrunk;  // rest, moved inwards by the face shrink
   // Speed-bound data (foldability.md): chain length from the root to the hinge midpoint m_F,
   // and the largest distance of F's corners from m_F.
   std::vector<double> chain_length;
@@ -73,8 +73,6 @@ struct ArticulatedNet {
 // `shrink_offset_mm` moves every face inwards for `shrunk` (see CertifyOptions).
 ArticulatedNet make_articulated_net(const Net& net, double shrink_offset_mm);
 
-inline Triangle3 transform(const Rigid& m, const Triangle3& t) {
-  return {m.apply(t[0]), m.apply(t[1]), m.apply(t[2])};
-}
+inline Triangle3 transform(const Rigid& m, const Triangle3& t) { return {m.apply(t[0]), m.apply(t[1]), m.apply(t[2])}; }
 
 }  // namespace foldkit

@@ -19,7 +19,7 @@ enum class PairKind : std::uint8_t { General, TouchAtEnd, Wedge };
 
 struct Pair {
   int a, b;
-  int c;          // lowest common ancestor
+  int c;  // lowest common ancestor
   PairKind kind;
   int va = -1, vb = -1;  // corner index of the shared net vertex in a and b (Wedge)
 };
@@ -329,7 +329,8 @@ class Certifier {
       safe = proven_radius(0, omega, gap);
       if (rates_constant_) {
         // Relative rotation angle within r of the midpoint: |w_rel(tm)| r + Theta^2 r^2 / 2.
-        safe = std::max(safe, std::min(taylor_reach_, proven_radius(0.5 * omega * omega, norm(omega_[p.a] - omega_[p.b]), gap)));
+        safe = std::max(
+            safe, std::min(taylor_reach_, proven_radius(0.5 * omega * omega, norm(omega_[p.a] - omega_[p.b]), gap)));
       }
       return safe > h ? Outcome::Free : Outcome::Open;
     }
@@ -533,7 +534,10 @@ class Certifier {
     if (slots_.empty()) grow_pair_slots();
     size_t general = 0;
     constexpr int kQueue = 8;
-    struct Queued { std::uint64_t k; int a, b; };
+    struct Queued {
+      std::uint64_t k;
+      int a, b;
+    };
     Queued queue[kQueue];
     int queued = 0, next = 0;
     // False when the candidate limit is exceeded.
@@ -686,16 +690,21 @@ class Certifier {
   bool rates_constant_ = true;
   std::vector<std::uint32_t> needed_;  // faces posed in the current interval (== epoch_)
   std::uint32_t epoch_ = 0;
-  std::vector<Vec3> centre_;    // bounding sphere of each face (local frame)
+  std::vector<Vec3> centre_;  // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
-  struct BoxF { float lo[3], hi[3]; };
+  struct BoxF {
+    float lo[3], hi[3];
+  };
   std::vector<PairEntry> pairs_;
   std::vector<Slot> slots_;
   size_t slots_used_ = 0;
   double taylor_reach_ = 0;  // how far past the midpoint the joint rates stay constant
   std::vector<BoxF> boxes_;
-  struct SweepBox { float x0, x1, y0, y1, z0, z1; int face; };
+  struct SweepBox {
+    float x0, x1, y0, y1, z0, z1;
+    int face;
+  };
   std::vector<SweepBox> sweep_;
   std::vector<Collision> collisions_;
   std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
@@ -750,9 +759,7 @@ std::vector<int> screening_groups(const TriangleMesh& mesh, const std::vector<st
     return f;
   };
   const int nb = static_cast<int>(before.size());
-  auto crease_before = [&](int f, int p) {
-    return f < nb && p < nb && (before[f] == p || before[p] == f);
-  };
+  auto crease_before = [&](int f, int p) { return f < nb && p < nb && (before[f] == p || before[p] == f); };
   std::vector<char> near_swap(nf, 0);
   auto mark = [&](int f) {
     for (int v : mesh.faces[f])

@@ -74,10 +74,10 @@ CertifyResult certify_path(const Net& net, const ArticulatedNet& an, FoldPath pa
 // one side, which the caller vouches for) count as found. Screening only: certify_path never
 // takes this shortcut.
 struct SampleOrder {
-  std::vector<int> first;          // sample indices k (t = k / samples) to test first, in this order
-  bool flat_known_free = false;    // the caller has already found no flat overlap: skip that test
+  std::vector<int> first;                   // sample indices k (t = k / samples) to test first, in this order
+  bool flat_known_free = false;             // the caller has already found no flat overlap: skip that test
   const std::vector<int>* group = nullptr;  // per face; null: test every pair
-  std::vector<Collision> known;    // with `group`: collisions within one side, taken as found
+  std::vector<Collision> known;             // with `group`: collisions within one side, taken as found
 };
 CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
                           const CertifyOptions& options, const SampleOrder& order);

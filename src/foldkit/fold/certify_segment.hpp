@@ -37,7 +37,7 @@ struct SegmentCertifyOptions {
 struct SegmentVerdict {
   enum class Status { Free, Collides, Unknown };
   Status status = Status::Unknown;
-  double s = 0;                 // where the collision was seen (or where the budget ran out)
+  double s = 0;  // where the collision was seen (or where the budget ran out)
   int face_a = -1, face_b = -1;
   std::int64_t pair_tests = 0;  // narrow-phase (triangle distance) tests
   std::int64_t steps = 0;       // poses computed
@@ -56,13 +56,12 @@ class SegmentCertifier {
 
  private:
   struct Pair {
-    int a, b, c;               // faces and their lowest common ancestor
-    int shared_vertex = -1;    // corner index in a of a net vertex shared with b, else -1
+    int a, b, c;                      // faces and their lowest common ancestor
+    int shared_vertex = -1;           // corner index in a of a net vertex shared with b, else -1
     double lever_a = 0, lever_b = 0;  // |x - V| bounds when they share net vertex V
     Vec3 ua, wa, ub, wb;              // shortened corner arcs at V (unit, rest frame)
   };
-  void pose(const double* q0, const double* dq, double s, std::vector<Rigid>& rigid,
-            std::vector<Triangle3>& out) const;
+  void pose(const double* q0, const double* dq, double s, std::vector<Rigid>& rigid, std::vector<Triangle3>& out) const;
   SegmentCertifyOptions o_;
   ArticulatedNet an_;
   std::vector<int> hinge_face_, hinge_of_face_;

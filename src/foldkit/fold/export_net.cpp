@@ -150,15 +150,23 @@ std::string net_to_gltf_animation(const Net& net, const AnimationOptions& option
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
     const int view = add_view(off, buf.size() - off);
-    accessors.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"},
-                         {"min", {s * lo.x, s * lo.y, s * lo.z}}, {"max", {s * hi.x, s * hi.y, s * hi.z}}});
+    accessors.push_back({{"bufferView", view},
+                         {"componentType", 5126},
+                         {"count", 3},
+                         {"type", "VEC3"},
+                         {"min", {s * lo.x, s * lo.y, s * lo.z}},
+                         {"max", {s * hi.x, s * hi.y, s * hi.z}}});
     meshes.push_back({{"primitives", {{{"attributes", {{"POSITION", accessors.size() - 1}}}, {"material", 0}}}}});
   }
   // Keyframe times.
   const size_t time_off = buf.size();
   for (int i = 0; i < frames; ++i) put_floats(buf, {options.seconds * i / (frames - 1)});
-  accessors.push_back({{"bufferView", add_view(time_off, buf.size() - time_off)}, {"componentType", 5126},
-                       {"count", frames}, {"type", "SCALAR"}, {"min", {0.0}}, {"max", {options.seconds}}});
+  accessors.push_back({{"bufferView", add_view(time_off, buf.size() - time_off)},
+                       {"componentType", 5126},
+                       {"count", frames},
+                       {"type", "SCALAR"},
+                       {"min", {0.0}},
+                       {"max", {options.seconds}}});
   const int time_accessor = static_cast<int>(accessors.size()) - 1;
   std::vector<std::vector<Rigid>> poses(frames);
   for (int i = 0; i < frames; ++i) an.pose(options.path, static_cast<double>(i) / (frames - 1), poses[i]);
@@ -169,8 +177,10 @@ std::string net_to_gltf_animation(const Net& net, const AnimationOptions& option
       const auto q = quaternion(poses[i][f].R);
       put_floats(buf, {q[0], q[1], q[2], q[3]});
     }
-    accessors.push_back({{"bufferView", add_view(roff, buf.size() - roff)}, {"componentType", 5126},
-                         {"count", frames}, {"type", "VEC4"}});
+    accessors.push_back({{"bufferView", add_view(roff, buf.size() - roff)},
+                         {"componentType", 5126},
+                         {"count", frames},
+                         {"type", "VEC4"}});
     samplers.push_back({{"input", time_accessor}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", f}, {"path", "rotation"}}}});
     const size_t toff = buf.size();
@@ -178,8 +188,10 @@ std::string net_to_gltf_animation(const Net& net, const AnimationOptions& option
       const Vec3& T = poses[i][f].T;
       put_floats(buf, {s * T.x, s * T.y, s * T.z});
     }
-    accessors.push_back({{"bufferView", add_view(toff, buf.size() - toff)}, {"componentType", 5126},
-                         {"count", frames}, {"type", "VEC3"}});
+    accessors.push_back({{"bufferView", add_view(toff, buf.size() - toff)},
+                         {"componentType", 5126},
+                         {"count", frames},
+                         {"type", "VEC3"}});
     samplers.push_back({{"input", time_accessor}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
     channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", f}, {"path", "translation"}}}});
     const auto q0 = quaternion(poses[0][f].R);
@@ -194,17 +206,20 @@ std::string net_to_gltf_animation(const Net& net, const AnimationOptions& option
   material["pbrMetallicRoughness"] = {{"baseColorFactor", {0.95, 0.9, 0.8, 1.0}}, {"metallicFactor", 0.0}};
   json scene_nodes = json::array();
   for (int f = 0; f < nf; ++f) scene_nodes.push_back(f);
-  json gltf = {{"asset", {{"version", "2.0"}, {"generator", "foldkit"}}},
-               {"scene", 0},
-               {"scenes", {{{"nodes", scene_nodes}}}},
-               {"nodes", nodes},
-               {"meshes", meshes},
-               {"materials", json::array({material})},
-               {"accessors", accessors},
-               {"bufferViews", views},
-               {"buffers", {{{"byteLength", buf.size()}, {"uri", "data:application/octet-stream;base64," + base64(buf)}}}},
-               {"animations", {{{"name", std::string("fold (") + to_string(options.path) + ")"},
-                                {"samplers", samplers}, {"channels", channels}}}}};
+  json gltf = {
+      {"asset", {{"version", "2.0"}, {"generator", "foldkit"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", scene_nodes}}}},
+      {"nodes", nodes},
+      {"meshes", meshes},
+      {"materials", json::array({material})},
+      {"accessors", accessors},
+      {"bufferViews", views},
+      {"buffers", {{{"byteLength", buf.size()}, {"uri", "data:application/octet-stream;base64," + base64(buf)}}}},
+      {"animations",
+       {{{"name", std::string("fold (") + to_string(options.path) + ")"},
+         {"samplers", samplers},
+         {"channels", channels}}}}};
   return gltf.dump() + "\n";
 }
 

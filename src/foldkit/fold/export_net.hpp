@@ -17,8 +17,8 @@ std::string net_to_fold(const Net& net);
 
 struct AnimationOptions {
   FoldPath path = FoldPath::Linear;
-  int frames = 60;           // keyframes from flat (t = 0) to folded (t = 1)
-  double seconds = 4.0;      // animation length
+  int frames = 60;       // keyframes from flat (t = 0) to folded (t = 1)
+  double seconds = 4.0;  // animation length
 };
 
 // A self-contained glTF (JSON with an embedded base64 buffer).

@@ -30,8 +30,7 @@ std::string temp_name_for(const std::string& path) {
 }
 }  // namespace
 
-void produce_file_atomic(const std::string& path,
-                         const std::function<void(const std::string&)>& produce) {
+void produce_file_atomic(const std::string& path, const std::function<void(const std::string&)>& produce) {
   const fs::path target(path);
   if (fs::is_directory(target)) throw OutputError(path, "is a directory");
   // A device or pipe (/dev/null, /dev/full, a FIFO) is written in place: renaming a file over
@@ -44,7 +43,8 @@ void produce_file_atomic(const std::string& path,
   }
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (!fs::is_directory(dir))
-    throw OutputError(path, fs::exists(dir) ? dir.string() + " is not a folder" : "folder " + dir.string() + " does not exist");
+    throw OutputError(
+        path, fs::exists(dir) ? dir.string() + " is not a folder" : "folder " + dir.string() + " does not exist");
   const std::string temp = temp_name_for(path);
   try {
     produce(temp);
@@ -73,8 +73,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     // EINVAL: a device such as /dev/null that cannot be synced, which is not a failure.
     if (!error && fsync(fileno(f)) != 0 && errno != EINVAL) error = errno;
     if (std::fclose(f) != 0 && !error) error = errno ? errno : EIO;
-    if (error)
-      throw OutputError(path, std::string("write failed: ") + std::strerror(error));
+    if (error) throw OutputError(path, std::string("write failed: ") + std::strerror(error));
   });
 }
 
@@ -87,8 +86,8 @@ std::string read_file(const std::string& path, std::size_t max_bytes) {
   const auto size = in.tellg();
   if (size < 0) throw InputError(path, "cannot read");
   if (static_cast<std::size_t>(size) > max_bytes)
-    throw InputError(path, "file is " + std::to_string(size) + " bytes, larger than the limit of " +
-                               std::to_string(max_bytes));
+    throw InputError(
+        path, "file is " + std::to_string(size) + " bytes, larger than the limit of " + std::to_string(max_bytes));
   in.seekg(0);
   std::string data(static_cast<size_t>(size), '\0');
   in.read(data.data(), size);

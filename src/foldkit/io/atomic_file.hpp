@@ -14,8 +14,7 @@ void write_file_atomic(const std::string& path, const std::string& content);
 // For writers that need a file name (Cairo surfaces, libraries): `produce` writes the output to
 // the temporary path it is given; on success the temporary file is renamed to `path`, on an
 // exception it is removed and the exception propagates.
-void produce_file_atomic(const std::string& path,
-                         const std::function<void(const std::string& temp_path)>& produce);
+void produce_file_atomic(const std::string& path, const std::function<void(const std::string& temp_path)>& produce);
 
 // Reads a whole file. Throws InputError ("cannot open", "is a directory", "larger than
 // max_bytes") naming the path.

@@ -51,20 +51,20 @@ void draw_sheet(cairo_t* cr, const LayoutResult& layout, const LayoutPage& page,
 }
 
 std::string folding_instructions(int pieces, int seams, bool linear_path_collides) {
-  std::string text =
-      "Cut out the " + std::to_string(pieces) + " piece" + (pieces == 1 ? "" : "s") +
-      " and crease every fold line first (mountain and valley as printed), then fold all creases "
-      "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
-      "Glue the seams in label order: the glue numbers on the sheets, 1, 2, 3, ... (" +
-      std::to_string(seams) + " seams).";
+  std::string text = "Cut out the " + std::to_string(pieces) + " piece" + (pieces == 1 ? "" : "s") +
+                     " and crease every fold line first (mountain and valley as printed), then fold all creases "
+                     "together a little at a time, as in the steps above (t = 0 flat, t = 1 closed). "
+                     "Glue the seams in label order: the glue numbers on the sheets, 1, 2, 3, ... (" +
+                     std::to_string(seams) + " seams).";
   if (linear_path_collides)
-    text += " Folding all creases together collides for this net: fold it step by step instead, closing the "
-            "seams in order.";
+    text +=
+        " Folding all creases together collides for this net: fold it step by step instead, closing the "
+        "seams in order.";
   return text;
 }
 
-void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& net, const std::string& name,
-                            int pieces, const std::string& font) {
+void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& net, const std::string& name, int pieces,
+                            const std::string& font) {
   cairo_pdf_surface_set_size(surface, kA4WidthPt, kA4HeightPt);
   StoryboardOptions so;
   so.font = font;
@@ -95,7 +95,8 @@ void write_sheets_pdf(const LayoutResult& layout, const std::string& path, const
       cairo_show_page(cr);
     }
     if (instructions) {
-      draw_instructions_page(cr, s, *instructions, model_name.empty() ? layout.model : model_name, static_cast<int>(layout.pieces.size()), font);
+      draw_instructions_page(cr, s, *instructions, model_name.empty() ? layout.model : model_name,
+                             static_cast<int>(layout.pieces.size()), font);
       cairo_show_page(cr);
     }
     finish_pdf(cr, s, path);

@@ -28,8 +28,8 @@ std::string folding_instructions(int pieces, int seams, bool linear_path_collide
 
 // The storyboard page of `net` ("<name>: how it folds", six moments of its linear path, then
 // folding_instructions) on an A4 portrait page of `surface`.
-void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& net, const std::string& name,
-                            int pieces, const std::string& font);
+void draw_instructions_page(cairo_t* cr, cairo_surface_t* surface, const Net& net, const std::string& name, int pieces,
+                            const std::string& font);
 
 // The model's sheets, one PDF page per layout page at its paper size, written atomically; with
 // `instructions`, a last page with the storyboard of that net titled with `model_name`

@@ -20,8 +20,8 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
   if (options.jobs < 1) throw UsageError("jobs must be at least 1");
   const auto start = std::chrono::steady_clock::now();
   const PaperSize paper = paper_from_spec(kit.paper, options.paper_templates_dir);
-  const plotter::Material material = plotter::load_material(plotter::find_templates_dir(options.templates_dir),
-                                                            kit.material);
+  const plotter::Material material =
+      plotter::load_material(plotter::find_templates_dir(options.templates_dir), kit.material);
   const plotter::SilhouetteModel* device = plotter::find_silhouette_model(options.device);
   if (!device) throw UsageError("device " + options.device + " is not a known Silhouette model");
   std::error_code ec;

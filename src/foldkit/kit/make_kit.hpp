@@ -12,19 +12,20 @@
 namespace foldkit {
 
 struct KitOptions {
-  std::string output_dir;        // created if missing
+  std::string output_dir;           // created if missing
   std::string paper_templates_dir;  // templates/paper, for the kit's paper name
-  std::string templates_dir;     // templates root, for the kit's material (materials/<name>.json)
-  std::string device = "cameo3"; // Silhouette model key for the GPGL jobs (plotter/silhouette_model)
-  std::uint64_t seed = 1;        // models without their own seed get mix_seed(seed, index)
-  int jobs = 1;                  // models made in parallel; each unfolds serially when > 1
+  std::string templates_dir;        // templates root, for the kit's material (materials/<name>.json)
+  std::string device = "cameo3";    // Silhouette model key for the GPGL jobs (plotter/silhouette_model)
+  std::uint64_t seed = 1;           // models without their own seed get mix_seed(seed, index)
+  int jobs = 1;                     // models made in parallel; each unfolds serially when > 1
   KitUnfolder unfolder = KitUnfolder::Search;
-  std::int64_t max_nets = 20000;    // search: per model, the budget (nets evaluated) when no linearly foldable net is found
-  double time_limit_seconds = 120; // search: per model, a safety net only (see KitModelOptions)
-  int max_pieces = 1;            // search: split a net with no linear fold into at most this many
+  std::int64_t max_nets =
+      20000;  // search: per model, the budget (nets evaluated) when no linearly foldable net is found
+  double time_limit_seconds = 120;   // search: per model, a safety net only (see KitModelOptions)
+  int max_pieces = 1;                // search: split a net with no linear fold into at most this many
   FoldPath path = FoldPath::Linear;  // search: the folding path the nets are certified for
-  int population = 400;          // genetic unfolder
-  int generations = -1;          // -1: the unfolder's default
+  int population = 400;              // genetic unfolder
+  int generations = -1;              // -1: the unfolder's default
   const CancelToken* cancel = nullptr;
   KitProgressCallback progress;  // called from worker threads, serialised by make_kit
 };
@@ -32,10 +33,10 @@ struct KitOptions {
 struct KitResult {
   std::vector<KitModelResult> models;  // in kit order, whatever the job count
   std::string report_path;
-  std::string kit_pdf_path;            // DIR/kit.pdf: cover, sheets, storyboards, teacher's page
+  std::string kit_pdf_path;  // DIR/kit.pdf: cover, sheets, storyboards, teacher's page
   int kit_pdf_pages = 0;
-  int sheets_to_print = 0;             // sum over models of pages x copies
-  bool all_made = false;               // every model laid out (no errors)
+  int sheets_to_print = 0;  // sum over models of pages x copies
+  bool all_made = false;    // every model laid out (no errors)
   double seconds = 0;
 };
 

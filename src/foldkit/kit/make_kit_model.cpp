@@ -81,8 +81,8 @@ PreparedModel load_and_prepare(const KitModel& model, const KitModelOptions& opt
 
 // The certified search for a net whose folding along options.path is collision-free and whose
 // pieces fit the kit's paper. Sets *failure when the net it found overlaps itself.
-Net unfold_by_search(const TriangleMesh& mesh, const KitModel& model, const KitModelOptions& options,
-                     KitModelResult& r, std::string* failure) {
+Net unfold_by_search(const TriangleMesh& mesh, const KitModel& model, const KitModelOptions& options, KitModelResult& r,
+                     std::string* failure) {
   UnfoldOptions uo;
   uo.path = options.path;
   uo.seed = options.seed;
@@ -131,8 +131,8 @@ Net unfold_genetic(const TriangleMesh& mesh, const MeshTopology& topo, const Kit
   r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
   r.valid_net = g.valid;
   if (!r.valid_net)
-    *failure = "no overlap-free net found (" + std::to_string(g.overlaps) + " overlapping face pairs in the best net after " +
-               std::to_string(g.generations_run) + " generations)";
+    *failure = "no overlap-free net found (" + std::to_string(g.overlaps) +
+               " overlapping face pairs in the best net after " + std::to_string(g.generations_run) + " generations)";
   return std::move(g.net);
 }
 
@@ -171,8 +171,7 @@ void lay_out_and_write(const Net& net, const KitModel& model, const KitModelOpti
   r.files.push_back(pdf_path);
   RenderOptions ro;
   ro.font = options.font;
-  for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".svg")).string()))
-    r.files.push_back(f);
+  for (const std::string& f : render_layout(layout, ro, (dir / (model.name + ".svg")).string())) r.files.push_back(f);
   step(options, model, 0.95, "plotter jobs");
   PlotterJobOptions po;
   po.material = options.material;
@@ -186,8 +185,7 @@ void lay_out_and_write(const Net& net, const KitModel& model, const KitModelOpti
 
 }  // namespace
 
-KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
-                              const KitModelOptions& options) {
+KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model, const KitModelOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   KitModelResult r;
   r.name = model.name;
@@ -222,10 +220,8 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model,
     r.error = e.what();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (r.error.empty())
-    step(options, model, 1.0, "done");
-  else
-    step(options, model, 1.0, "failed", r.error);
+  if (r.error.empty()) step(options, model, 1.0, "done");
+  else step(options, model, 1.0, "failed", r.error);
   return r;
 }
 

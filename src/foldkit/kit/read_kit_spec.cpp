@@ -39,13 +39,11 @@ class KitReader {
                  const std::string& context) const {
     for (auto&& [key, node] : table) {
       const std::string_view name = key.str();  // clang 14 cannot capture a structured binding
-      const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                     [&](const char* a) { return name == a; });
+      const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; });
       if (!known) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        fail_at(key.source(), "unknown key '" + context + std::string(key.str()) +
-                                  "' (expected one of: " + list + ")");
+        fail_at(key.source(), "unknown key '" + context + std::string(key.str()) + "' (expected one of: " + list + ")");
       }
     }
   }
@@ -56,25 +54,22 @@ class KitReader {
     return s.str();
   }
 
-  std::optional<std::string> string(const toml::table& t, const char* key,
-                                    const std::string& context) const {
+  std::optional<std::string> string(const toml::table& t, const char* key, const std::string& context) const {
     const toml::node* node = t.get(key);
     if (!node) return std::nullopt;
-    if (!node->is_string())
-      fail(node, context + key + " must be a string, not " + type_name(*node));
+    if (!node->is_string()) fail(node, context + key + " must be a string, not " + type_name(*node));
     return node->value<std::string>();
   }
 
-  std::optional<std::int64_t> integer(const toml::table& t, const char* key, std::int64_t lo,
-                                      std::int64_t hi, const std::string& context) const {
+  std::optional<std::int64_t> integer(const toml::table& t, const char* key, std::int64_t lo, std::int64_t hi,
+                                      const std::string& context) const {
     const toml::node* node = t.get(key);
     if (!node) return std::nullopt;
-    if (!node->is_integer())
-      fail(node, context + key + " must be a whole number, not " + type_name(*node));
+    if (!node->is_integer()) fail(node, context + key + " must be a whole number, not " + type_name(*node));
     const std::int64_t v = *node->value<std::int64_t>();
     if (v < lo || v > hi)
-      fail(node, context + key + " must be between " + std::to_string(lo) + " and " +
-                     std::to_string(hi) + " (got " + std::to_string(v) + ")");
+      fail(node, context + key + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+                     std::to_string(v) + ")");
     return v;
   }
 
@@ -82,13 +77,11 @@ class KitReader {
                                const std::string& context) const {
     const toml::node* node = t.get(key);
     if (!node) return std::nullopt;
-    if (!node->is_number())
-      fail(node, context + key + " must be a number, not " + type_name(*node));
+    if (!node->is_number()) fail(node, context + key + " must be a number, not " + type_name(*node));
     const double v = *node->value<double>();
     if (!std::isfinite(v) || v <= lo || v > hi) {
       std::ostringstream s;
-      s << context << key << " must be greater than " << lo << " and at most " << hi << " (got "
-        << v << ")";
+      s << context << key << " must be greater than " << lo << " and at most " << hi << " (got " << v << ")";
       fail(node, s.str());
     }
     return v;
@@ -112,15 +105,13 @@ bool is_paper_spec(const std::string& s) {
   const auto x = s.find_first_of("xX");
   if (x == std::string::npos || x == 0 || x + 1 == s.size()) return false;
   auto numeric = [](const std::string& part) {
-    return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) {
-      return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
-    });
+    return !part.empty() && std::all_of(part.begin(), part.end(),
+                                        [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; });
   };
   return numeric(s.substr(0, x)) && numeric(s.substr(x + 1));
 }
 
-void check_unit(const KitReader& r, const toml::table& t, const std::string& unit,
-                const std::string& context) {
+void check_unit(const KitReader& r, const toml::table& t, const std::string& unit, const std::string& context) {
   if (unit != "auto" && unit != "mm" && unit != "cm" && unit != "m" && unit != "in")
     r.fail(t.get("unit"), context + "unit must be one of auto, mm, cm, m, in (got '" + unit + "')");
 }
@@ -133,14 +124,13 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
-    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ":" +
-                         std::to_string(e.source().begin.column),
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column),
                      "not valid TOML: " + std::string(e.description()));
   }
-  r.only_keys(root,
-              {"format", "version", "title", "description", "audience", "paper", "material",
-               "copies", "defaults", "models"},
-              "");
+  r.only_keys(
+      root,
+      {"format", "version", "title", "description", "audience", "paper", "material", "copies", "defaults", "models"},
+      "");
 
   KitSpec kit;
   kit.path = path;
@@ -153,12 +143,14 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
   kit.audience = r.string(root, "audience", "").value_or("");
   kit.paper = r.string(root, "paper", "").value_or(kit.paper);
   if (!is_paper_spec(kit.paper))
-    r.fail(root.get("paper"), "paper must be a preset name such as \"A4\" or a size \"WxH\" in mm "
-                              "(got \"" + kit.paper + "\")");
+    r.fail(root.get("paper"),
+           "paper must be a preset name such as \"A4\" or a size \"WxH\" in mm "
+           "(got \"" +
+               kit.paper + "\")");
   kit.material = r.string(root, "material", "").value_or(kit.material);
   if (!is_identifier(kit.material))
-    r.fail(root.get("material"), "material must be a template name such as \"card-160gsm\" (got \"" +
-                                     kit.material + "\")");
+    r.fail(root.get("material"),
+           "material must be a template name such as \"card-160gsm\" (got \"" + kit.material + "\")");
   kit.copies = static_cast<int>(r.integer(root, "copies", 1, 1000, "").value_or(1));
 
   // [defaults] fill in what a model leaves out.
@@ -191,8 +183,8 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
     m.name = r.string(t, "name", context).value_or("");
     if (m.name.empty()) r.fail(&t, context + "name is missing or empty");
     if (!is_identifier(m.name))
-      r.fail(t.get("name"), context + "name \"" + m.name +
-                                "\" may only use letters, digits, '-' and '_' (it names output files)");
+      r.fail(t.get("name"),
+             context + "name \"" + m.name + "\" may only use letters, digits, '-' and '_' (it names output files)");
     if (!names.insert(m.name).second)
       r.fail(t.get("name"), context + "name \"" + m.name + "\" is used by an earlier model");
     m.mesh = r.string(t, "mesh", context).value_or("");

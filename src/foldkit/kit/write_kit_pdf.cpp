@@ -16,7 +16,7 @@ namespace foldkit {
 
 namespace {
 
-constexpr double kMm = 72.0 / 25.4;  // PDF points per mm
+constexpr double kMm = 72.0 / 25.4;               // PDF points per mm
 constexpr double kW = 210 * kMm, kH = 297 * kMm;  // A4 portrait
 
 std::string fmt(const char* f, double v) {
@@ -120,8 +120,11 @@ void cover(cairo_t* cr, const KitSpec& kit, const std::vector<KitModelResult>& m
   for (const KitModelResult& m : models) {
     const double y0 = w.y;
     const bool ok = made(m);
-    const std::string cells[] = {m.name, std::to_string(m.faces), ok ? std::to_string(m.seams) : "-",
-                                 ok ? std::to_string(m.pieces) : "-", ok ? difficulty(m.seams) : "-",
+    const std::string cells[] = {m.name,
+                                 std::to_string(m.faces),
+                                 ok ? std::to_string(m.seams) : "-",
+                                 ok ? std::to_string(m.pieces) : "-",
+                                 ok ? difficulty(m.seams) : "-",
                                  ok ? (linear_ok(m) ? "yes" : "no") : "not made"};
     for (int c = 0; c < 6; ++c) {
       w.y = y0;
@@ -150,10 +153,10 @@ void sheet_page(cairo_t* cr, cairo_surface_t* surface, const KitModelResult& m, 
   const double margin = std::max(6.0, m.layout->margin_mm);
   Writer w{cr, o.font, (margin - 6) * kMm};
   w.text(margin * kMm, 8,
-         m.name + ": sheet " + std::to_string(page + 1) + "/" + std::to_string(m.layout->pages.size()) +
-             ", print " + copies_text(m.copies) + " - difficulty: " + difficulty(m.seams) + " (" +
-             std::to_string(m.seams) + " seams, " + std::to_string(m.pieces) + " piece" +
-             (m.pieces == 1 ? "" : "s") + ")" + (linear_ok(m) ? ", folds linearly" : ""),
+         m.name + ": sheet " + std::to_string(page + 1) + "/" + std::to_string(m.layout->pages.size()) + ", print " +
+             copies_text(m.copies) + " - difficulty: " + difficulty(m.seams) + " (" + std::to_string(m.seams) +
+             " seams, " + std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") + ")" +
+             (linear_ok(m) ? ", folds linearly" : ""),
          true);
 }
 
@@ -204,8 +207,8 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
       jobs += (p > 1 ? ", " : "") + m.name + "-p" + std::to_string(p);
     }
     const std::string cells[] = {m.name, made(m) ? page_range(plan.first_sheet[i], pages) : "not made",
-                                 made(m) ? "x " + std::to_string(m.copies) : "-",
-                                 std::to_string(pages * m.copies), jobs};
+                                 made(m) ? "x " + std::to_string(m.copies) : "-", std::to_string(pages * m.copies),
+                                 jobs};
     for (int c = 0; c < 5; ++c) {
       w.y = y0;
       w.text(cols[c] * kMm, 9, cells[c]);
@@ -234,15 +237,16 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
   w.text(25 * kMm, 10, "- a blunt knife or empty ballpoint pen and a ruler to crease the fold lines");
   w.y += 10;
   w.text(20 * kMm, 12, "Time estimate", true);
-  w.text(25 * kMm, 9, "per copy: " + fmt("%.1f", o.minutes_base) + " min + " + fmt("%.1f", o.minutes_per_seam) +
-                          " min per seam");
+  w.text(25 * kMm, 9,
+         "per copy: " + fmt("%.1f", o.minutes_base) + " min + " + fmt("%.1f", o.minutes_per_seam) + " min per seam");
   double total = 0;
   for (const auto& m : models) {
     if (!made(m)) continue;
     const double one = minutes_per_copy(m, o);
     total += one * m.copies;
-    w.text(25 * kMm, 10, m.name + ": " + fmt("%.0f", one) + " min each, x " + std::to_string(m.copies) + " = " +
-                             fmt("%.0f", one * m.copies) + " min");
+    w.text(25 * kMm, 10,
+           m.name + ": " + fmt("%.0f", one) + " min each, x " + std::to_string(m.copies) + " = " +
+               fmt("%.0f", one * m.copies) + " min");
   }
   w.y += 4;
   w.text(25 * kMm, 11, "total for the kit: " + fmt("%.0f", total) + " min (" + fmt("%.1f", total / 60) + " h)", true);

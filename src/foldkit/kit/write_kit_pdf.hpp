@@ -16,7 +16,7 @@
 namespace foldkit {
 
 struct KitPdfOptions {
-  double minutes_base = 2;      // time estimate per model copy: base + per_seam x seams
+  double minutes_base = 2;  // time estimate per model copy: base + per_seam x seams
   double minutes_per_seam = 0.4;
   std::string font = "DejaVu Sans";
 };

@@ -14,7 +14,7 @@ namespace foldkit {
 struct PlotterJobOptions {
   plotter::Material material;                        // cut/score settings
   const plotter::SilhouetteModel* device = nullptr;  // GPGL dialect; nullptr: cameo3
-  bool hpgl = true;                                   // also write the HPGL files
+  bool hpgl = true;                                  // also write the HPGL files
 };
 
 // Writes the files atomically next to `path_stem` (e.g. DIR/cube -> DIR/cube-p1.gpgl) and

@@ -64,8 +64,7 @@ void push_label_row(LayoutPage& page, LayoutLabel lab, LayoutLabel::Role order_r
 class PageAssembler {
  public:
   PageAssembler(const PageInputs& in, const LayoutOptions& o, LayoutResult& res)
-      : in_(in), o_(o), res_(res), letters_(o.labels == LabelStyle::Letters),
-        seam_of_edge_(in.topo.num_edges(), -1) {
+      : in_(in), o_(o), res_(res), letters_(o.labels == LabelStyle::Letters), seam_of_edge_(in.topo.num_edges(), -1) {
     for (const Seam& s : res.seams) seam_of_edge_[s.edge] = s.index;
   }
 
@@ -166,8 +165,7 @@ class PageAssembler {
         const int other_page = res_.face_page[in_.topo.other_face(e, f)];
         if (s.strip >= 0 && res_.strips[s.strip].page != pg)
           row.ref_text = "strip p." + std::to_string(res_.strips[s.strip].page + 1);
-        else if (other_page != pg)
-          row.ref_text = "p." + std::to_string(other_page + 1);
+        else if (other_page != pg) row.ref_text = "p." + std::to_string(other_page + 1);
         row.gap_em = row.order_text.empty() ? 0.0 : 0.25;
         row.ref_gap_em = row.ref_text.empty() ? 0.0 : 0.25;
         const double width_em = text_width_em(s.label) + row.gap_em + kOrderRatio * text_width_em(row.order_text) +
@@ -175,8 +173,8 @@ class PageAssembler {
         // Each label keeps to the third of the face between its edge and the centroid, so the
         // labels of a face with two or three cut edges never run into each other.
         const Vec2 centroid = (1.0 / 3.0) * (pts[0] + pts[1] + pts[2]);
-        const LabelPlacement pl = place_label_along_edge(pts[k], pts[(k + 1) % 3], centroid, width_em,
-                                                         o_.min_label_mm, o_.max_label_mm);
+        const LabelPlacement pl =
+            place_label_along_edge(pts[k], pts[(k + 1) % 3], centroid, width_em, o_.min_label_mm, o_.max_label_mm);
         if (!pl.fits) ++res_.labels_not_fitting;
         LayoutLabel lab;
         lab.role = LayoutLabel::Role::Seam;

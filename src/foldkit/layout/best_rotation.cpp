@@ -48,8 +48,7 @@ std::vector<double> angles(double step_deg) {
 }
 }  // namespace
 
-RotationFit max_scale_rotation(const std::vector<Vec2>& points, double box_w, double box_h,
-                               double step_deg) {
+RotationFit max_scale_rotation(const std::vector<Vec2>& points, double box_w, double box_h, double step_deg) {
   const std::vector<Vec2> hull = convex_hull_points(points);
   RotationFit best;
   best.scale = -1;
@@ -68,8 +67,7 @@ RotationFit max_scale_rotation(const std::vector<Vec2>& points, double box_w, do
   return best;
 }
 
-RotationFit fit_rotation(const std::vector<Vec2>& points, double scale, double box_w, double box_h,
-                         double step_deg) {
+RotationFit fit_rotation(const std::vector<Vec2>& points, double scale, double box_w, double box_h, double step_deg) {
   const std::vector<Vec2> hull = convex_hull_points(points);
   RotationFit best_fit, best_any;
   double area_fit = std::numeric_limits<double>::infinity(), area_any = area_fit;

@@ -9,10 +9,10 @@
 namespace foldkit {
 
 struct RotationFit {
-  double angle_deg = 0;        // counter-clockwise rotation (y up) applied to the points
+  double angle_deg = 0;          // counter-clockwise rotation (y up) applied to the points
   double width = 0, height = 0;  // bounding box of the rotated points (at the given scale)
-  double scale = 1;            // the scale the box was measured at
-  bool fits = false;           // the box fits the target box
+  double scale = 1;              // the scale the box was measured at
+  bool fits = false;             // the box fits the target box
 };
 
 // Convex hull (CGAL) of the points, counter-clockwise; what every fit below measures.
@@ -23,8 +23,7 @@ RotationFit rotated_box(const std::vector<Vec2>& points, double angle_deg, doubl
 
 // The rotation giving the largest scale at which the points fit a box_w x box_h box; `scale` of
 // the result is that scale (fits is true).
-RotationFit max_scale_rotation(const std::vector<Vec2>& points, double box_w, double box_h,
-                               double step_deg = 5);
+RotationFit max_scale_rotation(const std::vector<Vec2>& points, double box_w, double box_h, double step_deg = 5);
 
 // At a fixed scale: among the rotations at which the points fit the box, the one with the
 // smallest bounding-box area (ties: the smallest angle). When none fits, the smallest-area

@@ -19,8 +19,7 @@ double max_tab_height(double edge_len, double angle_a, double angle_b, double mi
   return cots > 0 ? edge_len * (1.0 - min_top_fraction) / cots : 0.0;
 }
 
-std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, double angle_a,
-                                  double angle_b) {
+std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, double angle_a, double angle_b) {
   const Vec2 d = b - a;
   const double len = norm(d);
   const Vec2 u = (1.0 / len) * d;
@@ -41,8 +40,7 @@ Vec2 outward_normal(Vec2 a, Vec2 b, Vec2 inside) {
 }
 }  // namespace
 
-std::array<Vec2, 4> partial_tab(Vec2 a, Vec2 b, Vec2 inside, double s0, double s1, double height,
-                                double side_angle) {
+std::array<Vec2, 4> partial_tab(Vec2 a, Vec2 b, Vec2 inside, double s0, double s1, double height, double side_angle) {
   const Vec2 d = b - a;
   const Vec2 u = (1.0 / norm(d)) * d, n = outward_normal(a, b, inside);
   const Vec2 p = a + s0 * d, q = a + s1 * d;
@@ -154,12 +152,8 @@ StripShape glue_strip_shape(double len, double angle0_a, double angle0_b, double
   s.height0 = std::min(max_height, max_tab_height(len, angle0_a, angle0_b));
   s.height1 = std::min(max_height, max_tab_height(len, angle1_a, angle1_b));
   const double h0 = s.height0, h1 = s.height1;
-  s.outline = {Vec2{0, 0},
-               Vec2{h0 / std::tan(angle0_a), -h0},
-               Vec2{len - h0 / std::tan(angle0_b), -h0},
-               Vec2{len, 0},
-               Vec2{len - h1 / std::tan(angle1_b), h1},
-               Vec2{h1 / std::tan(angle1_a), h1}};
+  s.outline = {Vec2{0, 0},   Vec2{h0 / std::tan(angle0_a), -h0},      Vec2{len - h0 / std::tan(angle0_b), -h0},
+               Vec2{len, 0}, Vec2{len - h1 / std::tan(angle1_b), h1}, Vec2{h1 / std::tan(angle1_a), h1}};
   return s;
 }
 

@@ -19,14 +19,12 @@ double max_tab_height(double edge_len, double angle_a, double angle_b, double mi
 
 // The trapezoid {a, top near a, top near b, b} on edge a-b, on the side away from `inside`
 // (a point of the tab's own face), `height` tall, with side angles angle_a / angle_b (rad).
-std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, double angle_a,
-                                  double angle_b);
+std::array<Vec2, 4> tab_trapezoid(Vec2 a, Vec2 b, Vec2 inside, double height, double angle_a, double angle_b);
 
 // The trapezoid {base start, top near a, top near b, base end} on the part [s0, s1] (fractions
 // from a to b) of edge a-b, away from `inside`, `height` tall, both sides at `side_angle` (rad).
 // A shorter tab fits where the net leaves room along only part of an edge.
-std::array<Vec2, 4> partial_tab(Vec2 a, Vec2 b, Vec2 inside, double s0, double s1, double height,
-                                double side_angle);
+std::array<Vec2, 4> partial_tab(Vec2 a, Vec2 b, Vec2 inside, double s0, double s1, double height, double side_angle);
 
 // Whether `q` lies in the triangle over edge a-b on the side away from `inside` whose angles
 // at a and b are alpha_a and alpha_b (rad): the part of the face a tab is glued under that the

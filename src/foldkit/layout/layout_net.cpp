@@ -92,8 +92,7 @@ std::optional<RegistrationMarks> registration_marks(const PrintBox& print, const
   if (!(m.width_mm > 2 * m.bracket_mm && m.height_mm > 2 * m.bracket_mm && m.square_mm > 0 && m.line_mm > 0 &&
         m.left_mm >= 0 && m.top_mm >= 0))
     throw UsageError("the registration marks do not fit the paper");
-  const double l = m.left_mm, t = m.top_mm, r = l + m.width_mm, b = t + m.height_mm, q = m.square_mm,
-               k = m.bracket_mm;
+  const double l = m.left_mm, t = m.top_mm, r = l + m.width_mm, b = t + m.height_mm, q = m.square_mm, k = m.bracket_mm;
   m.square = {Vec2{l, t}, Vec2{l + q, t}, Vec2{l + q, t + q}, Vec2{l, t + q}};
   m.brackets = {{{Vec2{r - k, t}, Vec2{r, t}, Vec2{r, t + k}},
                  {Vec2{l, b - k}, Vec2{l, b}, Vec2{l + k, b}},
@@ -133,14 +132,13 @@ double layout_scale(const Net& net, const std::vector<std::vector<int>>& net_pie
     case LayoutOptions::Size::FitPage: {
       double s = std::numeric_limits<double>::infinity();
       for (const auto& piece : net_pieces)
-        s = std::min(s, max_scale_rotation(points_of(net, piece), print.width_mm, print.height_mm,
-                                           o.rotation_step_deg).scale);
+        s = std::min(
+            s, max_scale_rotation(points_of(net, piece), print.width_mm, print.height_mm, o.rotation_step_deg).scale);
       return s * (1 - 1e-9);  // stay inside the box despite rounding
     }
     case LayoutOptions::Size::Height:
     case LayoutOptions::Size::Width:
-    case LayoutOptions::Size::Scale:
-      break;
+    case LayoutOptions::Size::Scale: break;
   }
   return print_scale(net.mesh, o);
 }
@@ -205,8 +203,7 @@ void place_pieces(const Net& net, const PrintBox& print, const LayoutOptions& o,
 }
 
 // 4. The seams (every edge that is no crease), labelled and sorted in their glue order.
-void order_seams(const MeshTopology& topo, const std::vector<bool>& crease, const LayoutOptions& o,
-                 LayoutResult& res) {
+void order_seams(const MeshTopology& topo, const std::vector<bool>& crease, const LayoutOptions& o, LayoutResult& res) {
   const std::vector<int> depth = tree_depth(res.parent);
   std::vector<int> seam_edges;
   std::vector<SeamForOrder> for_order;
@@ -247,7 +244,8 @@ int pack_onto_pages(const LayoutOptions& o, std::vector<std::vector<Vec2>>& stri
   std::vector<PackItem> items(npieces + res.strips.size());
   for (int f = 0; f < nf; ++f)
     items[res.face_piece[f]].polygons.push_back({res.face_points[f].begin(), res.face_points[f].end()});
-  for (const GlueTab& t : res.tabs) items[res.face_piece[t.face]].polygons.push_back({t.corners.begin(), t.corners.end()});
+  for (const GlueTab& t : res.tabs)
+    items[res.face_piece[t.face]].polygons.push_back({t.corners.begin(), t.corners.end()});
   for (int p = 0; p < npieces; ++p) items[p].own_page = o.one_piece_per_page;
   for (std::size_t k = 0; k < res.strips.size(); ++k) items[npieces + k].polygons.push_back(res.strips[k].outline);
   const PackResult packed = pack_items(items, po);

@@ -65,8 +65,8 @@ std::string layout_to_json(const LayoutResult& L) {
   j["tabs_reduced"] = L.tabs_reduced;
   json pieces = json::array();
   for (const PlacedPiece& p : L.pieces)
-    pieces.push_back({{"index", p.index}, {"root", p.root}, {"page", p.page},
-                      {"rotation_deg", p.rotation_deg}, {"faces", p.faces}});
+    pieces.push_back(
+        {{"index", p.index}, {"root", p.root}, {"page", p.page}, {"rotation_deg", p.rotation_deg}, {"faces", p.faces}});
   j["pieces"] = std::move(pieces);
   json pages = json::array();
   for (const LayoutPage& pg : L.pages) {
@@ -106,19 +106,18 @@ std::string layout_to_json(const LayoutResult& L) {
       }
       json square = json::array();
       for (const Vec2& q : m.square) square.push_back(point(q));
-      page["registration"] = {{"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},
-                              {"width_mm", r6(m.width_mm)},   {"height_mm", r6(m.height_mm)},
-                              {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
-                              {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},
-                              {"brackets", std::move(brackets)}};
+      page["registration"] = {
+          {"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},       {"width_mm", r6(m.width_mm)},
+          {"height_mm", r6(m.height_mm)}, {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
+          {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},  {"brackets", std::move(brackets)}};
     }
     pages.push_back(std::move(page));
   }
   j["pages"] = std::move(pages);
   json seams = json::array();
   for (const Seam& s : L.seams) {
-    json js = {{"label", s.label}, {"edge", s.edge},         {"faces", s.faces},
-               {"order", s.order}, {"pages", s.pages},       {"between_pieces", s.between_pieces}};
+    json js = {{"label", s.label}, {"edge", s.edge},   {"faces", s.faces},
+               {"order", s.order}, {"pages", s.pages}, {"between_pieces", s.between_pieces}};
     js["tab_on_face"] = s.tab_on_face >= 0 ? json(s.tab_on_face) : json(nullptr);
     js["strip"] = s.strip >= 0 ? json(s.strip) : json(nullptr);
     seams.push_back(std::move(js));
@@ -128,8 +127,12 @@ std::string layout_to_json(const LayoutResult& L) {
   for (const GlueTab& t : L.tabs) {
     json c = json::array();
     for (const Vec2& p : t.corners) c.push_back(point(p));
-    tabs.push_back({{"seam", t.seam}, {"face", t.face}, {"edge", t.edge}, {"page", t.page},
-                    {"height_mm", r6(t.height_mm)}, {"corners", std::move(c)}});
+    tabs.push_back({{"seam", t.seam},
+                    {"face", t.face},
+                    {"edge", t.edge},
+                    {"page", t.page},
+                    {"height_mm", r6(t.height_mm)},
+                    {"corners", std::move(c)}});
   }
   j["tabs"] = std::move(tabs);
   json strips = json::array();

@@ -29,8 +29,8 @@ Vec2 half_apex(double len, double ha, double hb, double sign) {
 
 }  // namespace
 
-std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopology& topo,
-                                                const LayoutOptions& o, LayoutResult& res) {
+std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopology& topo, const LayoutOptions& o,
+                                                LayoutResult& res) {
   const TriangleMesh& mesh = net.mesh;
   const double max_angle = o.tab_max_angle_deg * M_PI / 180.0;
   std::vector<std::vector<Vec2>> strip_apex;
@@ -39,7 +39,8 @@ std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopolo
     const MeshEdge& me = topo.edges[s.edge];
     auto half_angle = [&](int face, int v) {
       for (int i = 0; i < 3; ++i)
-        if (mesh.faces[face][i] == v) return std::min(max_angle, o.tab_corner_fraction * corner_angle(net.flat[face], i));
+        if (mesh.faces[face][i] == v)
+          return std::min(max_angle, o.tab_corner_fraction * corner_angle(net.flat[face], i));
       return 0.0;
     };
     const double a0 = half_angle(s.faces[0], me.v0), b0 = half_angle(s.faces[0], me.v1);

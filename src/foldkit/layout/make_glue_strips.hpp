@@ -14,7 +14,7 @@ namespace foldkit {
 // Fills result.strips, each untabbed seam's strip and result.glue_strips (nothing with
 // options.glue_strips off or no tabs at all). Returns, per strip, the apex of each half in the
 // strip's frame: where the labels on that half lean towards.
-std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopology& topo,
-                                                const LayoutOptions& options, LayoutResult& result);
+std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopology& topo, const LayoutOptions& options,
+                                                LayoutResult& result);
 
 }  // namespace foldkit

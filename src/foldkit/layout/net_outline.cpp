@@ -4,8 +4,7 @@
 
 namespace foldkit {
 
-std::vector<BoundarySide> piece_boundary(const MeshTopology& topo, const std::vector<bool>& crease,
-                                         int start_face) {
+std::vector<BoundarySide> piece_boundary(const MeshTopology& topo, const std::vector<bool>& crease, int start_face) {
   // Find a boundary side of the piece: every tree of triangles has one unless it is the whole
   // closed mesh, which a spanning tree of >= 2 faces never is.
   std::vector<int> stack{start_face};

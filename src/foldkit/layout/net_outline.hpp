@@ -16,7 +16,6 @@ struct BoundarySide {
 // Walks the boundary of the piece containing `start_face`, where `crease[e]` says which mesh
 // edges join faces of the piece. The walk keeps the piece on its left in the net's own
 // (counter-clockwise, y up) frame. A piece is a tree of triangles, so its boundary is one loop.
-std::vector<BoundarySide> piece_boundary(const MeshTopology& topo, const std::vector<bool>& crease,
-                                         int start_face);
+std::vector<BoundarySide> piece_boundary(const MeshTopology& topo, const std::vector<bool>& crease, int start_face);
 
 }  // namespace foldkit

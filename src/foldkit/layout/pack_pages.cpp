@@ -36,7 +36,9 @@ namespace {
 struct Box {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   void add(Vec2 p) { x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y); }
-  void add(const Box& b) { x0 = std::min(x0, b.x0), y0 = std::min(y0, b.y0), x1 = std::max(x1, b.x1), y1 = std::max(y1, b.y1); }
+  void add(const Box& b) {
+    x0 = std::min(x0, b.x0), y0 = std::min(y0, b.y0), x1 = std::max(x1, b.x1), y1 = std::max(y1, b.y1);
+  }
   bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
   Box moved(Vec2 t) const { return {x0 + t.x, y0 + t.y, x1 + t.x, y1 + t.y}; }
 };
@@ -176,7 +178,8 @@ class PageState {
       for (int x = x0; x <= x1; ++x) {
         if (full_[y * fx_ + x]) continue;
         const double px = x * kFine, py = y * kFine;
-        if (inside({px, py}) && inside({px + kFine, py}) && inside({px, py + kFine}) && inside({px + kFine, py + kFine}))
+        if (inside({px, py}) && inside({px + kFine, py}) && inside({px, py + kFine}) &&
+            inside({px + kFine, py + kFine}))
           full_[y * fx_ + x] = 1;
       }
   }

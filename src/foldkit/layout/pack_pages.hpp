@@ -17,11 +17,11 @@ struct PackItem {
 };
 
 struct PackOptions {
-  double width = 0, height = 0;      // the region items go in: [0, width] x [0, height]
-  double gap_mm = 2;                 // at least this much paper between two items
-  double rotation_step_deg = 30;     // rotations tried (0 first, then steps over [0, 360))
-  double grid_mm = 1.5;              // step of the candidate positions
-  bool centre = true;                // centre each page's items (their joint box) in the region
+  double width = 0, height = 0;   // the region items go in: [0, width] x [0, height]
+  double gap_mm = 2;              // at least this much paper between two items
+  double rotation_step_deg = 30;  // rotations tried (0 first, then steps over [0, 360))
+  double grid_mm = 1.5;           // step of the candidate positions
+  bool centre = true;             // centre each page's items (their joint box) in the region
 };
 
 // Where an item goes: a page point is rotate(p, rotation_deg) + offset, rotate taking +x
@@ -35,8 +35,8 @@ struct PackPlacement {
 struct PackResult {
   std::vector<PackPlacement> placements;  // one per item, in the input order
   int pages = 0;
-  int lower_bound = 0;   // ceil(sum of item areas / region area): no packing uses fewer pages
-  double fill = 0;       // sum of item areas / (pages x region area)
+  int lower_bound = 0;  // ceil(sum of item areas / region area): no packing uses fewer pages
+  double fill = 0;      // sum of item areas / (pages x region area)
 };
 
 // Throws UsageError when an item does not fit the region at any rotation tried.

@@ -36,7 +36,8 @@ namespace {
 
 // Millimetres per unit of a paper size ("210x297", "21x29.7cm", "8.5x11in"); 0 when unknown.
 double paper_unit_mm(std::string unit) {
-  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(unit.begin(), unit.end(), unit.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (unit.empty() || unit == "mm") return 1;
   if (unit == "cm") return 10;
   if (unit == "in") return 25.4;
@@ -64,8 +65,7 @@ std::string preset_names(const std::string& templates_dir) {
 }  // namespace
 
 PaperSize paper_from_spec(const std::string& spec, const std::string& templates_dir) {
-  static const std::regex size_re(
-      R"(^\s*([0-9]+(?:\.[0-9]*)?)\s*[xX]\s*([0-9]+(?:\.[0-9]*)?)\s*([a-zA-Z]*)\s*$)");
+  static const std::regex size_re(R"(^\s*([0-9]+(?:\.[0-9]*)?)\s*[xX]\s*([0-9]+(?:\.[0-9]*)?)\s*([a-zA-Z]*)\s*$)");
   std::smatch m;
   if (std::regex_match(spec, m, size_re)) {
     const double unit = paper_unit_mm(m[3].str());

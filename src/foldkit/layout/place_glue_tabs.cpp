@@ -34,14 +34,15 @@ template <class Pts>
 Box2 box_of(const Pts& pts) {
   Box2 b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
          -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  for (const Vec2& p : pts) b.x0 = std::min(b.x0, p.x), b.y0 = std::min(b.y0, p.y), b.x1 = std::max(b.x1, p.x), b.y1 = std::max(b.y1, p.y);
+  for (const Vec2& p : pts)
+    b.x0 = std::min(b.x0, p.x), b.y0 = std::min(b.y0, p.y), b.x1 = std::max(b.x1, p.x), b.y1 = std::max(b.y1, p.y);
   return b;
 }
 
 double max_tab_angle(const LayoutOptions& o) { return o.tab_max_angle_deg * M_PI / 180.0; }
 
-SeamSide side_of(const Net& net, const MeshTopology& topo, const LayoutOptions& o, const LayoutResult& res,
-                 int e, int face) {
+SeamSide side_of(const Net& net, const MeshTopology& topo, const LayoutOptions& o, const LayoutResult& res, int e,
+                 int face) {
   const TriangleMesh& mesh = net.mesh;
   const double max_angle = max_tab_angle(o);
   SeamSide sd;
@@ -62,7 +63,8 @@ SeamSide side_of(const Net& net, const MeshTopology& topo, const LayoutOptions& 
   sd.angle_b = std::min(max_angle, sd.region_b);
   const auto& pts = res.face_points[face];
   const double len = norm(pts[(sd.k + 1) % 3] - pts[sd.k]);
-  sd.max_h = sd.angle_a > 0 && sd.angle_b > 0 ? std::min(o.tab_width_mm, max_tab_height(len, sd.angle_a, sd.angle_b)) : 0;
+  sd.max_h =
+      sd.angle_a > 0 && sd.angle_b > 0 ? std::min(o.tab_width_mm, max_tab_height(len, sd.angle_a, sd.angle_b)) : 0;
   return sd;
 }
 
@@ -246,8 +248,8 @@ std::vector<Candidate> TabPlacer::fallback_candidates(const Seam& s) const {
 
 }  // namespace
 
-std::vector<std::array<SeamSide, 2>> seam_sides(const Net& net, const MeshTopology& topo,
-                                                const LayoutOptions& options, const LayoutResult& result) {
+std::vector<std::array<SeamSide, 2>> seam_sides(const Net& net, const MeshTopology& topo, const LayoutOptions& options,
+                                                const LayoutResult& result) {
   std::vector<std::array<SeamSide, 2>> out(result.seams.size());
   for (const Seam& s : result.seams) {
     std::array<SeamSide, 2> sides = {side_of(net, topo, options, result, s.edge, s.faces[0]),

@@ -22,8 +22,8 @@ struct SeamSide {
 };
 
 // Both sides of every seam of `result` (by seam index), the side that allows the taller tab first.
-std::vector<std::array<SeamSide, 2>> seam_sides(const Net& net, const MeshTopology& topo,
-                                                const LayoutOptions& options, const LayoutResult& result);
+std::vector<std::array<SeamSide, 2>> seam_sides(const Net& net, const MeshTopology& topo, const LayoutOptions& options,
+                                                const LayoutResult& result);
 
 // Fills result.tabs and each seam's tab and tab_on_face; counts tabs_moved and tabs_reduced.
 void place_glue_tabs(const std::vector<std::array<SeamSide, 2>>& sides, const LayoutOptions& options,

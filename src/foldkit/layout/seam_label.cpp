@@ -14,10 +14,9 @@ std::string seam_label_text(int index, bool letters) {
 }
 
 bool reads_differently_rotated(const std::string& text) {
-  static const std::map<char, char> turned = {{'0', '0'}, {'1', '1'}, {'8', '8'}, {'6', '9'},
-                                              {'9', '6'}, {'H', 'H'}, {'I', 'I'}, {'N', 'N'},
-                                              {'O', 'O'}, {'S', 'S'}, {'X', 'X'}, {'Z', 'Z'},
-                                              {'M', 'W'}, {'W', 'M'}};
+  static const std::map<char, char> turned = {{'0', '0'}, {'1', '1'}, {'8', '8'}, {'6', '9'}, {'9', '6'},
+                                              {'H', 'H'}, {'I', 'I'}, {'N', 'N'}, {'O', 'O'}, {'S', 'S'},
+                                              {'X', 'X'}, {'Z', 'Z'}, {'M', 'W'}, {'W', 'M'}};
   if (text.empty()) return false;
   std::string r;
   for (auto it = text.rbegin(); it != text.rend(); ++it) {
@@ -41,8 +40,7 @@ double text_width_em(const std::string& text) {
   return w;
 }
 
-LabelPlacement place_label_along_edge(Vec2 a, Vec2 b, Vec2 c, double width_em, double min_size,
-                                      double max_size) {
+LabelPlacement place_label_along_edge(Vec2 a, Vec2 b, Vec2 c, double width_em, double min_size, double max_size) {
   const double len = norm(b - a);
   const Vec2 u = (1.0 / len) * (b - a);
   Vec2 n{-u.y, u.x};

@@ -22,14 +22,13 @@ double text_width_em(const std::string& text);
 // Where a text box goes inside triangle (a, b, c), along edge a-b, upright with its foot
 // towards the edge (page coordinates: y down).
 struct LabelPlacement {
-  Vec2 center;            // centre of the box
-  Vec2 along;             // unit reading direction
-  double angle_deg = 0;   // reading direction from +x towards +y
-  double size_mm = 0;     // font size
-  bool fits = false;      // false: even min_size does not fit (placed at min_size anyway)
+  Vec2 center;           // centre of the box
+  Vec2 along;            // unit reading direction
+  double angle_deg = 0;  // reading direction from +x towards +y
+  double size_mm = 0;    // font size
+  bool fits = false;     // false: even min_size does not fit (placed at min_size anyway)
 };
-LabelPlacement place_label_along_edge(Vec2 a, Vec2 b, Vec2 c, double width_em, double min_size,
-                                      double max_size);
+LabelPlacement place_label_along_edge(Vec2 a, Vec2 b, Vec2 c, double width_em, double min_size, double max_size);
 
 // Height of capitals and digits in ems (DejaVu Sans: 0.729).
 constexpr double kCapHeightEm = 0.73;

@@ -82,8 +82,9 @@ std::vector<int> split_to_fit(const std::vector<int>& parent_in,
       }
       if (best < 0) {
         // Nothing below fits: some face on its own is too large (the leaves are single faces).
-        throw UsageError("a face of the net does not fit the printable area at this size; "
-                         "choose a smaller size or larger paper");
+        throw UsageError(
+            "a face of the net does not fit the printable area at this size; "
+            "choose a smaller size or larger paper");
       }
       auto& sib = children[parent[best]];
       sib.erase(std::find(sib.begin(), sib.end(), best));
@@ -94,8 +95,9 @@ std::vector<int> split_to_fit(const std::vector<int>& parent_in,
   // A single face root that does not fit is caught here too.
   for (int f = 0; f < n; ++f)
     if (parent[f] < 0 && children[f].empty() && !fits({f}))
-      throw UsageError("a face of the net does not fit the printable area at this size; "
-                       "choose a smaller size or larger paper");
+      throw UsageError(
+          "a face of the net does not fit the printable area at this size; "
+          "choose a smaller size or larger paper");
   if (cuts) *cuts = removed;
   return parent;
 }

@@ -13,7 +13,6 @@ namespace foldkit {
 // of a fitting set fits), as it is for bounding boxes. Returns the new forest; `cuts` counts the
 // links removed. Throws UsageError when a single face does not fit.
 std::vector<int> split_to_fit(const std::vector<int>& parent,
-                              const std::function<bool(const std::vector<int>& faces)>& fits,
-                              int* cuts = nullptr);
+                              const std::function<bool(const std::vector<int>& faces)>& fits, int* cuts = nullptr);
 
 }  // namespace foldkit

@@ -90,7 +90,8 @@ void CmaEs::tell(const std::vector<std::vector<double>>& cand, const std::vector
   ++s.gen;
   const Eigen::VectorXd old = s.mean;
   Eigen::MatrixXd Y(s.n, s.mu);  // (x_i - old mean) / sigma of the mu best
-  for (int i = 0; i < s.mu; ++i) Y.col(i) = (Eigen::Map<const Eigen::VectorXd>(cand[idx[i]].data(), s.n) - old) / s.sigma;
+  for (int i = 0; i < s.mu; ++i)
+    Y.col(i) = (Eigen::Map<const Eigen::VectorXd>(cand[idx[i]].data(), s.n) - old) / s.sigma;
   const Eigen::VectorXd yw = Y * s.w;
   s.mean = old + s.sigma * yw;
   // C^{-1/2} yw = B D^{-1} B^T yw

@@ -13,8 +13,8 @@
 namespace foldkit {
 
 struct CmaEsOptions {
-  int lambda = 0;       // population size; 0 = 4 + floor(3 ln n)
-  double sigma = 0.3;   // initial step size
+  int lambda = 0;      // population size; 0 = 4 + floor(3 ln n)
+  double sigma = 0.3;  // initial step size
   std::uint64_t seed = 1;
 };
 

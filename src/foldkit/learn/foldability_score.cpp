@@ -12,12 +12,9 @@ FoldabilityScore score_foldability(const Net& net, FoldPath path, const Foldabil
   const CertifyResult r = certify_path(net, path, co);
   FoldabilityScore s;
   s.verdict = r.verdict;
-  if (r.verdict.status == PathVerdict::Status::Free)
-    s.score = 1.0;
-  else if (!r.flat_overlaps.empty())
-    s.score = 0.0;
-  else
-    s.score = 0.5 / (1.0 + std::max(1, r.verdict.colliding_pairs));
+  if (r.verdict.status == PathVerdict::Status::Free) s.score = 1.0;
+  else if (!r.flat_overlaps.empty()) s.score = 0.0;
+  else s.score = 0.5 / (1.0 + std::max(1, r.verdict.colliding_pairs));
   return s;
 }
 

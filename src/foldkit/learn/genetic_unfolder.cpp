@@ -49,10 +49,8 @@ struct Evaluator {
       if (e >= 0) crease[e] = 1;
     ind.local = count_local_overlaps(hv, crease);
     ind.overlaps = static_cast<int>(flat_overlaps(net).size());
-    if (ind.overlaps == 0 && ind.local == 0)
-      ind.fitness = score ? score(net) : 0.0;
-    else
-      ind.fitness = -(o.overlap_weight * ind.overlaps + o.local_overlap_weight * ind.local);
+    if (ind.overlaps == 0 && ind.local == 0) ind.fitness = score ? score(net) : 0.0;
+    else ind.fitness = -(o.overlap_weight * ind.overlaps + o.local_overlap_weight * ind.local);
   }
 };
 

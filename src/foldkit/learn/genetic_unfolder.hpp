@@ -29,14 +29,14 @@ namespace foldkit {
 
 struct GeneticOptions {
   int population = 400;
-  int generations = -1;         // -1: 200 for meshes under 50 faces, 300 otherwise (the lab's)
+  int generations = -1;  // -1: 200 for meshes under 50 faces, 300 otherwise (the lab's)
   int tournament = 7;
   double crossover_rate = 0.4;
   double mutation_rate = 0.01;  // per gene
   double mutation_sigma = 0.3;
   double overlap_weight = 1.0;          // λ0
   double local_overlap_weight = 100.0;  // λ1
-  bool stop_when_valid = false;  // stop at the first generation whose best net is valid
+  bool stop_when_valid = false;         // stop at the first generation whose best net is valid
   std::uint64_t seed = 1;
   int threads = 0;  // evaluation threads; 0 = all cores, 1 = serial (no TBB)
   const CancelToken* cancel = nullptr;
@@ -53,7 +53,7 @@ struct GeneticResult {
   double fitness = 0;          // f' of the best
   int overlaps = 0;            // overlapping face pairs of the best net's flat layout
   int local_overlaps = 0;
-  bool valid = false;          // no overlaps at all
+  bool valid = false;  // no overlaps at all
   int generations_run = 0;
   int first_valid_generation = -1;  // -1: never valid
   std::int64_t evaluations = 0;

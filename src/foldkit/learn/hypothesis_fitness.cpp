@@ -38,8 +38,7 @@ HypothesisParams params_from_json(const std::string& text, const std::string& wh
   } catch (const std::exception& e) {
     throw InputError(where, std::string("not JSON: ") + e.what());
   }
-  if (!j.is_object() || !j.contains("target") || !j["target"].is_array() ||
-      j["target"].size() != kNumFitnessFeatures)
+  if (!j.is_object() || !j.contains("target") || !j["target"].is_array() || j["target"].size() != kNumFitnessFeatures)
     throw InputError(where, "expected an object with \"target\": an array of 4 numbers");
   if (j.contains("form") && j["form"] != "target") throw InputError(where, "unknown fitness form");
   HypothesisParams p;

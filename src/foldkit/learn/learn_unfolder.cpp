@@ -65,9 +65,7 @@ LearnStage learn_stage(const TriangleMesh& mesh, const std::string& label, const
   co.sigma = o.initial_sigma;
   co.seed = mix_seed(o.seed, 1000 + stage_index);
   CmaEs cma(x0, co);
-  auto stopped = [&] {
-    return (o.cancel && o.cancel->cancelled()) || (deadline && Clock::now() >= *deadline);
-  };
+  auto stopped = [&] { return (o.cancel && o.cancel->cancelled()) || (deadline && Clock::now() >= *deadline); };
   for (int it = 0; it < o.iterations; ++it) {
     if (stopped()) {
       st.status = LearnStage::Status::Cancelled;
@@ -186,7 +184,8 @@ LearnResult learn_unfolder(const TriangleMesh& mesh, const LearnOptions& o, cons
   // A stage stopped by the time limit (not by the user) ran out of budget.
   const bool user = o.cancel && o.cancel->requested();
   for (LearnStage* s : {&res.full, res.transfer ? &*res.transfer : nullptr})
-    if (s && s->status == LearnStage::Status::Cancelled && !user && deadline) s->status = LearnStage::Status::BudgetExhausted;
+    if (s && s->status == LearnStage::Status::Cancelled && !user && deadline)
+      s->status = LearnStage::Status::BudgetExhausted;
   res.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return res;
 }

@@ -21,19 +21,19 @@ namespace foldkit {
 
 struct LearnOptions {
   FoldPath path = FoldPath::Linear;
-  int unfolders = 40;    // K: enhanced unfolders per iteration (= CMA-ES population λ)
-  int iterations = 50;   // CMA-ES iterations per stage
+  int unfolders = 40;   // K: enhanced unfolders per iteration (= CMA-ES population λ)
+  int iterations = 50;  // CMA-ES iterations per stage
   // Unfolder settings (population 400, 200/300 generations by default); seed, threads, cancel
   // and deadline are set by the learner.
   GeneticOptions genetic;
   std::uint64_t seed = 1;
-  double initial_sigma = 0.25;              // CMA-ES step size in target space ([0,1]^4)
-  std::optional<HypothesisParams> init;     // start of the search; default all targets 0.5
-  int transfer_from_faces = 0;              // > 0: learn on the mesh simplified to N faces first
-  double transfer_time_fraction = 0.5;      // share of time_limit_s the simplified stage may use
-  double time_limit_s = 0;                  // 0: no limit
-  int threads = 0;                          // unfolders run in parallel; 0 = all cores
-  int max_colliding_pairs = 500;            // evaluator's pair-count limit
+  double initial_sigma = 0.25;           // CMA-ES step size in target space ([0,1]^4)
+  std::optional<HypothesisParams> init;  // start of the search; default all targets 0.5
+  int transfer_from_faces = 0;           // > 0: learn on the mesh simplified to N faces first
+  double transfer_time_fraction = 0.5;   // share of time_limit_s the simplified stage may use
+  double time_limit_s = 0;               // 0: no limit
+  int threads = 0;                       // unfolders run in parallel; 0 = all cores
+  int max_colliding_pairs = 500;         // evaluator's pair-count limit
   const CancelToken* cancel = nullptr;
 };
 
@@ -41,8 +41,8 @@ struct LearnIteration {
   int iteration = 0;
   double best_score = 0, mean_score = 0;
   int valid_nets = 0, foldable_nets = 0;
-  double seconds = 0;     // wall time of the iteration
-  double sigma = 0;       // CMA-ES step size after the update
+  double seconds = 0;  // wall time of the iteration
+  double sigma = 0;    // CMA-ES step size after the update
 };
 
 struct LearnStage {
@@ -50,15 +50,15 @@ struct LearnStage {
   Status status = Status::BudgetExhausted;
   std::string mesh_label;  // "simplified" or "full"
   int faces = 0;
-  Net best_net;            // highest-scoring net (verdict of the learned path set)
+  Net best_net;  // highest-scoring net (verdict of the learned path set)
   double best_score = -1;
   int best_iteration = -1, best_unfolder = -1;
-  std::uint64_t best_seed = 0;         // genetic unfolder seed that produced best_net
-  HypothesisParams best_params;        // the targets that produced best_net
-  HypothesisParams mean_params;        // CMA-ES mean at the end
+  std::uint64_t best_seed = 0;   // genetic unfolder seed that produced best_net
+  HypothesisParams best_params;  // the targets that produced best_net
+  HypothesisParams mean_params;  // CMA-ES mean at the end
   std::vector<LearnIteration> history;
   std::int64_t evaluator_calls = 0;
-  double evaluator_seconds = 0;        // summed certify time
+  double evaluator_seconds = 0;  // summed certify time
   double seconds = 0;
 };
 const char* to_string(LearnStage::Status s);

@@ -4,8 +4,7 @@
 
 namespace foldkit {
 
-HyperbolicVertices find_hyperbolic_vertices(const TriangleMesh& mesh, const MeshTopology& topo,
-                                            double tolerance_rad) {
+HyperbolicVertices find_hyperbolic_vertices(const TriangleMesh& mesh, const MeshTopology& topo, double tolerance_rad) {
   const int nv = mesh.num_vertices();
   // Angle sum above 2 pi + tolerance is a defect below -tolerance.
   const std::vector<double> defect = vertex_defects(mesh);

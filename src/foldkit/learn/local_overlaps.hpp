@@ -10,8 +10,8 @@
 namespace foldkit {
 
 struct HyperbolicVertices {
-  std::vector<int> vertices;                 // mesh vertices with angle sum > 2π (+ tolerance)
-  std::vector<std::vector<int>> edges;       // for each of them, its incident mesh edges
+  std::vector<int> vertices;            // mesh vertices with angle sum > 2π (+ tolerance)
+  std::vector<std::vector<int>> edges;  // for each of them, its incident mesh edges
 };
 
 // Angle sums above 2π + `tolerance_rad` count as hyperbolic.

@@ -18,21 +18,21 @@ struct ApptOptions {
   int nets = 40;
   int plans = 10;
   std::uint64_t seed = 1;
-  GeneticOptions genetic;  // unfolder settings for both kinds (seed, stop_when_valid set here)
-  PlanOptions plan;        // per plan; a timed-out plan counts with the time limit
+  GeneticOptions genetic;      // unfolder settings for both kinds (seed, stop_when_valid set here)
+  PlanOptions plan;            // per plan; a timed-out plan counts with the time limit
   HypothesisParams optimised;  // learned targets for the optimised nets
   const CancelToken* cancel = nullptr;
 };
 
 struct ApptRow {
-  std::string kind;            // "arbitrary" or "optimised"
-  int nets = 0;                // valid nets planned
-  int unfold_failures = 0;     // unfolder runs that gave no valid net (skipped)
+  std::string kind;         // "arbitrary" or "optimised"
+  int nets = 0;             // valid nets planned
+  int unfold_failures = 0;  // unfolder runs that gave no valid net (skipped)
   int plans = 0;
-  int timeouts = 0;            // plans that hit the time limit (counted at the limit)
-  int straight_line = 0;       // plans solved by the straight line (linearly foldable nets)
-  double appt_s = 0;           // mean planning time over all plans
-  double mean_foldability = 0; // mean f* over all plans (0 for timeouts)
+  int timeouts = 0;             // plans that hit the time limit (counted at the limit)
+  int straight_line = 0;        // plans solved by the straight line (linearly foldable nets)
+  double appt_s = 0;            // mean planning time over all plans
+  double mean_foldability = 0;  // mean f* over all plans (0 for timeouts)
   double unfold_seconds = 0;
 };
 

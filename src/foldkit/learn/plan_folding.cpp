@@ -149,8 +149,8 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
     so.max_pair_tests = o.max_segment_tests;
     certifier.emplace(net, so);
     const auto si0 = ss.getSpaceInformation();
-    si0->setMotionValidator(std::make_shared<CertifiedMotionValidator>(si0, *certifier, checker, segment_tests, segments,
-                                                                       unknown));
+    si0->setMotionValidator(
+        std::make_shared<CertifiedMotionValidator>(si0, *certifier, checker, segment_tests, segments, unknown));
   }
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < n; ++i) {
@@ -172,8 +172,7 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
     for (int i = 0; i < n; ++i) clamped = clamped || goal[i] != goal_q[i];
     if (certifier && !clamped)
       straight = certify_path(net, FoldPath::Linear).verdict.status == PathVerdict::Status::Free;
-    else
-      straight = si->checkMotion(start.get(), goal.get());
+    else straight = si->checkMotion(start.get(), goal.get());
   }
   std::vector<std::vector<double>> frames;
   auto state_values = [n](const ob::State* s) {

@@ -23,27 +23,27 @@ namespace foldkit {
 struct PlanOptions {
   enum class MotionCheck { Certified, Sampled };
   MotionCheck motion_check = MotionCheck::Certified;
-  double time_limit_s = 10;       // planner time per plan
-  double resolution_rad = 0.01;   // Sampled: motion-validation step (L2 norm over hinge angles)
+  double time_limit_s = 10;                    // planner time per plan
+  double resolution_rad = 0.01;                // Sampled: motion-validation step (L2 norm over hinge angles)
   std::int64_t max_segment_tests = 2'000'000;  // Certified: a segment needing more is rejected
-  double shrink_relative = 1e-4;  // face shrink (configuration_checker.hpp)
-  double bound_margin_rad = 0.01; // hinges move within [-π + m, π - m]
+  double shrink_relative = 1e-4;               // face shrink (configuration_checker.hpp)
+  double bound_margin_rad = 0.01;              // hinges move within [-π + m, π - m]
   bool try_straight_line = true;
-  bool simplify = true;           // shortcut the found path (after timing; not in T_plan)
+  bool simplify = true;  // shortcut the found path (after timing; not in T_plan)
   double simplify_time_s = 1.0;
-  std::uint64_t seed = 1;         // OMPL's global RNG seed, set before every plan
+  std::uint64_t seed = 1;  // OMPL's global RNG seed, set before every plan
   const CancelToken* cancel = nullptr;
 };
 
 struct PlanResult {
   enum class Status { StraightLine, Planned, Timeout, InvalidNet };
   Status status = Status::Timeout;
-  std::vector<int> hinge_faces;               // face turned by each hinge (keyframe order)
-  std::vector<std::vector<double>> keyframes;  // hinge-angle vectors from flat to folded (rad)
-  double plan_seconds = 0;    // T_plan: straight-line attempt + planner
-  double check_seconds = 0;   // T_check: validating the returned path once
-  double foldability = 0;     // f* = T_check / T_plan (0 when no path)
-  std::int64_t validity_checks = 0;  // state checks (Sampled) or segment pair tests (Certified)
+  std::vector<int> hinge_faces;                             // face turned by each hinge (keyframe order)
+  std::vector<std::vector<double>> keyframes;               // hinge-angle vectors from flat to folded (rad)
+  double plan_seconds = 0;                                  // T_plan: straight-line attempt + planner
+  double check_seconds = 0;                                 // T_check: validating the returned path once
+  double foldability = 0;                                   // f* = T_check / T_plan (0 when no path)
+  std::int64_t validity_checks = 0;                         // state checks (Sampled) or segment pair tests (Certified)
   std::int64_t segments_checked = 0, segments_unknown = 0;  // Certified: motions, and those over budget
   std::string note;
   bool solved() const { return status == Status::StraightLine || status == Status::Planned; }

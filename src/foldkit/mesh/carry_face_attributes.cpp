@@ -166,8 +166,8 @@ CarriedAttributes carry_face_attributes(const TriangleMesh& in, TriangleMesh& ou
   out.face_uvs.clear();
   if (in.has_texture()) {
     result.texture_dropped_faces = carry_texture(in, surface, out);
-    result.textured_faces = static_cast<int>(
-        std::count_if(out.face_texture.begin(), out.face_texture.end(), [](int t) { return t >= 0; }));
+    result.textured_faces =
+        static_cast<int>(std::count_if(out.face_texture.begin(), out.face_texture.end(), [](int t) { return t >= 0; }));
     if (result.texture_dropped_faces > 0)
       out.warnings.push_back("could not keep texture coordinates on " + std::to_string(result.texture_dropped_faces) +
                              " of " + std::to_string(result.texture_dropped_faces + result.textured_faces) +

@@ -164,8 +164,8 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
   c.object(doc["asset"], "$.asset");
   c.string(doc["asset"], "version", "$.asset");
   if (doc["asset"].contains("version") && doc["asset"]["version"].get<std::string>().rfind("2.", 0) != 0)
-    throw InputError(where, "glTF version " + doc["asset"]["version"].get<std::string>() +
-                                " is not supported (only glTF 2.0)");
+    throw InputError(
+        where, "glTF version " + doc["asset"]["version"].get<std::string>() + " is not supported (only glTF 2.0)");
   for (const char* list : {"extensionsRequired", "extensionsUsed"})
     if (doc.contains(list)) {
       if (!doc[list].is_array()) c.fail(std::string("$.") + list, "an array of strings", doc[list]);
@@ -194,15 +194,14 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
       if (!pr.contains("attributes")) throw InputError(where, "JSON: " + pp + ".attributes is missing");
       c.object(pr["attributes"], pp + ".attributes");
       for (auto it = pr["attributes"].begin(); it != pr["attributes"].end(); ++it)
-        if (!(it.value().is_number_unsigned() ||
-              (it.value().is_number_integer() && it.value().get<long long>() >= 0)))
+        if (!(it.value().is_number_unsigned() || (it.value().is_number_integer() && it.value().get<long long>() >= 0)))
           c.fail(pp + ".attributes." + it.key(), "a non-negative integer", it.value());
       c.uint(pr, "indices", pp);
       c.uint(pr, "material", pp);
       c.uint(pr, "mode", pp);
       if (pr.contains("extensions") && pr["extensions"].contains("KHR_draco_mesh_compression")) {
-        out.draco[{mesh_index, prim_index}] = check_draco(
-            c, pr["extensions"]["KHR_draco_mesh_compression"], pp + ".extensions.KHR_draco_mesh_compression", where);
+        out.draco[{mesh_index, prim_index}] = check_draco(c, pr["extensions"]["KHR_draco_mesh_compression"],
+                                                          pp + ".extensions.KHR_draco_mesh_compression", where);
         draco_indices = draco_indices || pr.contains("indices");
       }
       ++prim_index;
@@ -234,8 +233,7 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
     if (v.contains("extensions"))
       for (const char* ext : kMeshoptExtensions)
         if (v["extensions"].contains(ext) && !out.meshopt_views.count(view_index))
-          out.meshopt_views[view_index] =
-              check_meshopt(c, v["extensions"][ext], p + ".extensions." + ext, where, ext);
+          out.meshopt_views[view_index] = check_meshopt(c, v["extensions"][ext], p + ".extensions." + ext, where, ext);
     ++view_index;
   });
   std::uint64_t buffer_index = 0;
@@ -298,7 +296,8 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
       // tinygltf refuses an indices accessor without a bufferView, which is how a Draco
       // primitive's indices are declared; the triangles come from the Draco data anyway.
       for (const auto& [key, params] : out.draco)
-        doc["meshes"][static_cast<std::size_t>(key.first)]["primitives"][static_cast<std::size_t>(key.second)].erase("indices");
+        doc["meshes"][static_cast<std::size_t>(key.first)]["primitives"][static_cast<std::size_t>(key.second)].erase(
+            "indices");
       *tinygltf_json = doc.dump(-1, ' ', false, json::error_handler_t::replace);
     }
   }

@@ -18,7 +18,7 @@ namespace foldkit {
 struct MeshoptView {
   std::string extension;  // "EXT_meshopt_compression" or "KHR_meshopt_compression"
   std::uint64_t buffer = 0, byte_offset = 0, byte_length = 0, byte_stride = 0, count = 0;
-  std::string mode;            // "ATTRIBUTES", "TRIANGLES" or "INDICES"
+  std::string mode;             // "ATTRIBUTES", "TRIANGLES" or "INDICES"
   std::string filter = "NONE";  // "NONE", "OCTAHEDRAL", "QUATERNION", "EXPONENTIAL" (KHR: "COLOR")
 };
 
@@ -29,7 +29,7 @@ struct DracoPrimitive {
 };
 
 struct GltfCompression {
-  std::map<std::uint64_t, MeshoptView> meshopt_views;  // by bufferView index
+  std::map<std::uint64_t, MeshoptView> meshopt_views;                       // by bufferView index
   std::map<std::pair<std::uint64_t, std::uint64_t>, DracoPrimitive> draco;  // by (mesh, primitive)
   // Buffers marked `"fallback": true` by a meshopt extension that have no uri: they hold no data
   // (only compressed bufferViews may point at them).

@@ -151,7 +151,8 @@ bool jpeg_size(const std::string& bytes, int& w, int& h, char* message, std::siz
 DecodedImage decode_jpeg(const std::string& bytes, const std::string& where, const ImageLimits& lim) {
   char message[JMSG_LENGTH_MAX] = {0};
   int w = 0, h = 0;
-  if (!jpeg_size(bytes, w, h, message, sizeof message)) throw InputError(where, std::string("corrupt JPEG image: ") + message);
+  if (!jpeg_size(bytes, w, h, message, sizeof message))
+    throw InputError(where, std::string("corrupt JPEG image: ") + message);
   check_size(w, h, "JPEG", where, lim);
   DecodedImage out;
   out.mime = "image/jpeg";

@@ -10,8 +10,8 @@
 namespace foldkit {
 
 struct ImageLimits {
-  int max_side = 8192;        // pixels; a wider or taller image is refused before decoding
-  double max_pixels = 64e6;   // pixels of one image (4 bytes each once decoded)
+  int max_side = 8192;       // pixels; a wider or taller image is refused before decoding
+  double max_pixels = 64e6;  // pixels of one image (4 bytes each once decoded)
 };
 
 struct DecodedImage {

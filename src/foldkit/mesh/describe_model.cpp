@@ -34,9 +34,9 @@ ModelDescription describe_model(const std::string& path, const LoadOptions& load
 }
 
 std::string folding_sentence(const ModelDescription& d, const std::string& repair_option) {
-  std::string folding = d.keeps ? "kept as it is (one closed, intersection-free 2-manifold)"
-                                : "wrapped into one closed shell (" + repair_option + " auto; " + repair_option +
-                                      " none refuses it)";
+  std::string folding =
+      d.keeps ? "kept as it is (one closed, intersection-free 2-manifold)"
+              : "wrapped into one closed shell (" + repair_option + " auto; " + repair_option + " none refuses it)";
   if (!d.whole_model) folding = "the largest part (it encloses the others) " + folding;
   else if (d.parts.size() > 1) folding = "all parts together " + folding;
   return folding;

@@ -17,15 +17,15 @@ namespace foldkit {
 
 struct ModelDescription {
   double unit_mm = 1;
-  bool unit_auto = true;                // the unit came from the format (LoadOptions::unit_mm 0)
+  bool unit_auto = true;  // the unit came from the format (LoadOptions::unit_mm 0)
   int file_vertices = 0, file_faces = 0;
   bool has_colors = false;
-  MeshReport report;                    // of the repaired (welded, oriented) mesh
+  MeshReport report;  // of the repaired (welded, oriented) mesh
   std::vector<PartInfo> parts;
-  SelfIntersections crossings;          // of the whole repaired mesh
-  std::vector<int> default_part;        // parts the folding commands take without --part
-  bool whole_model = true;              // ... which are all of them
-  bool keeps = false;                   // repair auto keeps them as they are (else wraps them)
+  SelfIntersections crossings;    // of the whole repaired mesh
+  std::vector<int> default_part;  // parts the folding commands take without --part
+  bool whole_model = true;        // ... which are all of them
+  bool keeps = false;             // repair auto keeps them as they are (else wraps them)
   double load_ms = 0, repair_ms = 0;
 };
 

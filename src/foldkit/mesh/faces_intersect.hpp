@@ -11,8 +11,8 @@
 namespace foldkit {
 
 struct IndexedTriangle {
-  std::array<int, 3> v;    // vertex indices (equal index = shared vertex)
-  std::array<Vec3, 3> p;   // positions
+  std::array<int, 3> v;   // vertex indices (equal index = shared vertex)
+  std::array<Vec3, 3> p;  // positions
 };
 
 // True when the triangles overlap beyond a shared vertex or shared edge; two faces on the same

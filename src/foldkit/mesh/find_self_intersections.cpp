@@ -39,14 +39,15 @@ SelfIntersections find_self_intersections(const TriangleMesh& mesh, const SelfIn
   auto on_pair = [&](const Box* a, const Box* b) {
     const int fa = a->info(), fb = b->info();
     if (!faces_intersect(tri(fa), tri(fb))) return;
-    if (static_cast<int>(out.first.size()) < options.examples) out.first.push_back({std::min(fa, fb), std::max(fa, fb)});
+    if (static_cast<int>(out.first.size()) < options.examples)
+      out.first.push_back({std::min(fa, fb), std::max(fa, fb)});
     if (++out.pairs >= options.max_pairs) throw StopCounting{};
   };
   try {
     // Closed boxes: faces that only touch are still tested (a touching corner is an intersection
     // unless it is a shared vertex, which faces_intersect sorts out).
     CGAL::box_self_intersection_d<CGAL::Sequential_tag>(ptrs.begin(), ptrs.end(), on_pair, std::ptrdiff_t(2000),
-                                                                   CGAL::Box_intersection_d::CLOSED);
+                                                        CGAL::Box_intersection_d::CLOSED);
   } catch (const StopCounting&) {
     out.count_capped = true;
   }

@@ -12,8 +12,8 @@
 namespace foldkit {
 
 struct SelfIntersections {
-  long long pairs = 0;                   // crossing face pairs (counted up to max_pairs)
-  bool count_capped = false;             // stopped counting at max_pairs
+  long long pairs = 0;                    // crossing face pairs (counted up to max_pairs)
+  bool count_capped = false;              // stopped counting at max_pairs
   std::vector<std::array<int, 2>> first;  // the first few pairs (face indices, lower first)
 };
 

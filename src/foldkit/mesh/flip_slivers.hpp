@@ -9,8 +9,8 @@
 namespace foldkit {
 
 struct FlipOptions {
-  double max_fold_deg = 12;   // only flip edges whose two faces meet at most this far from flat
-  double min_gain_deg = 1;    // a flip must raise the pair's smallest angle by at least this
+  double max_fold_deg = 12;  // only flip edges whose two faces meet at most this far from flat
+  double min_gain_deg = 1;   // a flip must raise the pair's smallest angle by at least this
   int max_passes = 8;
 };
 

@@ -46,8 +46,7 @@ struct FilePolicy {
 std::string expand_path(const std::string& path, void*) { return path; }  // no ~ or $VAR expansion
 
 bool allowed_relative(const std::string& rel) {
-  if (rel.empty() || rel.front() == '/' || rel.find('\\') != std::string::npos ||
-      rel.find(':') != std::string::npos)
+  if (rel.empty() || rel.front() == '/' || rel.find('\\') != std::string::npos || rel.find(':') != std::string::npos)
     return false;
   for (const auto& part : fs::path(rel))
     if (part == "..") return false;
@@ -81,8 +80,7 @@ bool file_exists(const std::string& abs, void* user) {
   return true;
 }
 
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void* user) {
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
   auto* p = static_cast<FilePolicy*>(user);
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
@@ -256,7 +254,8 @@ class GltfReader {
   const unsigned char* view_bytes(int view_index, std::size_t& length, const std::string& what) const {
     if (view_index < 0 || view_index >= static_cast<int>(m_.bufferViews.size()))
       fail(what + ": bufferView " + std::to_string(view_index) + " does not exist");
-    if (const auto it = comp_.meshopt_views.find(static_cast<std::uint64_t>(view_index)); it != comp_.meshopt_views.end())
+    if (const auto it = comp_.meshopt_views.find(static_cast<std::uint64_t>(view_index));
+        it != comp_.meshopt_views.end())
       return meshopt_view(view_index, it->second, length, what);
     const auto& bv = m_.bufferViews[view_index];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(m_.buffers.size()))
@@ -267,17 +266,15 @@ class GltfReader {
            std::to_string(bv.buffer) + ", a meshopt fallback buffer without data");
     const auto& data = m_.buffers[bv.buffer].data;
     if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
-      fail(what + ": bufferView " + std::to_string(view_index) + " (offset " +
-           std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
-           ") runs past its buffer of " + std::to_string(data.size()) + " bytes" +
-           (data.empty() ? " (buffer missing or not loaded)" : ""));
+      fail(what + ": bufferView " + std::to_string(view_index) + " (offset " + std::to_string(bv.byteOffset) +
+           ", length " + std::to_string(bv.byteLength) + ") runs past its buffer of " + std::to_string(data.size()) +
+           " bytes" + (data.empty() ? " (buffer missing or not loaded)" : ""));
     length = bv.byteLength;
     return data.data() + bv.byteOffset;
   }
 
   // All components of an accessor as doubles (count x ncomp), sparse substitution applied.
-  std::vector<double> read(int index, const std::string& what, std::initializer_list<int> types,
-                           int& ncomp_out) const {
+  std::vector<double> read(int index, const std::string& what, std::initializer_list<int> types, int& ncomp_out) const {
     if (index < 0 || index >= static_cast<int>(m_.accessors.size()))
       fail(what + ": accessor " + std::to_string(index) + " does not exist");
     const auto& a = m_.accessors[index];
@@ -300,9 +297,8 @@ class GltfReader {
       if (stride < elem) fail(name + ": byteStride " + std::to_string(stride) + " is smaller than an element");
       if (a.count > 0 && (a.byteOffset > len || (a.count - 1) > (len - a.byteOffset) / stride ||
                           (a.count - 1) * stride + elem > len - a.byteOffset))
-        fail(name + " (" + std::to_string(a.count) + " elements, offset " +
-             std::to_string(a.byteOffset) + ", stride " + std::to_string(stride) +
-             ") runs past its bufferView of " + std::to_string(len) + " bytes");
+        fail(name + " (" + std::to_string(a.count) + " elements, offset " + std::to_string(a.byteOffset) + ", stride " +
+             std::to_string(stride) + ") runs past its bufferView of " + std::to_string(len) + " bytes");
       for (std::size_t i = 0; i < a.count; ++i) {
         const unsigned char* e = base + a.byteOffset + i * stride;
         for (int c = 0; c < ncomp; ++c)
@@ -327,10 +323,10 @@ class GltfReader {
       return it->second.data();
     }
     const std::string name = what + ": bufferView " + std::to_string(view_index) + " (" + e.extension + ")";
-    if (e.buffer >= m_.buffers.size())
-      fail(name + " refers to missing buffer " + std::to_string(e.buffer));
+    if (e.buffer >= m_.buffers.size()) fail(name + " refers to missing buffer " + std::to_string(e.buffer));
     if (comp_.fallback_buffers.count(e.buffer))
-      fail(name + ": its compressed data is in buffer " + std::to_string(e.buffer) + ", a fallback buffer without data");
+      fail(name + ": its compressed data is in buffer " + std::to_string(e.buffer) +
+           ", a fallback buffer without data");
     const auto& src = m_.buffers[e.buffer].data;
     if (e.byte_offset > src.size() || e.byte_length > src.size() - e.byte_offset)
       fail(name + ": compressed data (offset " + std::to_string(e.byte_offset) + ", length " +
@@ -345,14 +341,18 @@ class GltfReader {
       if (stride == 0 || stride > 256 || stride % 4 != 0)
         fail(name + ": byteStride " + std::to_string(stride) + " must be a multiple of 4 from 4 to 256 for ATTRIBUTES");
     } else {
-      if (stride != 2 && stride != 4) fail(name + ": byteStride " + std::to_string(stride) + " must be 2 or 4 for " + e.mode);
-      if (e.mode == "TRIANGLES" && count % 3 != 0) fail(name + ": count " + std::to_string(count) + " is not a multiple of 3");
+      if (stride != 2 && stride != 4)
+        fail(name + ": byteStride " + std::to_string(stride) + " must be 2 or 4 for " + e.mode);
+      if (e.mode == "TRIANGLES" && count % 3 != 0)
+        fail(name + ": count " + std::to_string(count) + " is not a multiple of 3");
       if (e.filter != "NONE") fail(name + ": filter " + e.filter + " is only allowed for ATTRIBUTES");
     }
-    if (e.filter == "OCTAHEDRAL" && stride != 4 && stride != 8) fail(name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
+    if (e.filter == "OCTAHEDRAL" && stride != 4 && stride != 8)
+      fail(name + ": OCTAHEDRAL filter needs byteStride 4 or 8");
     if (e.filter == "QUATERNION" && stride != 8) fail(name + ": QUATERNION filter needs byteStride 8");
     if (e.filter != "NONE" && e.filter != "OCTAHEDRAL" && e.filter != "QUATERNION" && e.filter != "EXPONENTIAL")
-      fail(name + ": filter " + e.filter + " is not supported (meshoptimizer 0.18 decodes OCTAHEDRAL, QUATERNION, EXPONENTIAL)");
+      fail(name + ": filter " + e.filter +
+           " is not supported (meshoptimizer 0.18 decodes OCTAHEDRAL, QUATERNION, EXPONENTIAL)");
     const std::uint64_t out_len = count * stride;  // at most (3 * max_faces + 3) * 256: no overflow
     const auto& bv = m_.bufferViews[view_index];
     if (bv.byteLength != out_len)
@@ -369,12 +369,9 @@ class GltfReader {
     const unsigned char* in = src.data() + e.byte_offset;
     const std::size_t in_len = static_cast<std::size_t>(e.byte_length);
     int rc = 0;
-    if (e.mode == "ATTRIBUTES")
-      rc = meshopt_decodeVertexBuffer(out.data(), count, stride, in, in_len);
-    else if (e.mode == "TRIANGLES")
-      rc = meshopt_decodeIndexBuffer(out.data(), count, stride, in, in_len);
-    else
-      rc = meshopt_decodeIndexSequence(out.data(), count, stride, in, in_len);
+    if (e.mode == "ATTRIBUTES") rc = meshopt_decodeVertexBuffer(out.data(), count, stride, in, in_len);
+    else if (e.mode == "TRIANGLES") rc = meshopt_decodeIndexBuffer(out.data(), count, stride, in, in_len);
+    else rc = meshopt_decodeIndexSequence(out.data(), count, stride, in, in_len);
     if (rc != 0)
       fail(name + ": compressed data could not be decoded (meshoptimizer error " + std::to_string(rc) +
            (e.byte_length == 0 ? ", empty" : "") + ")");
@@ -469,8 +466,7 @@ Mat4 local_transform(const tinygltf::Node& n, const GltfReader& r, int index) {
   const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (qn > 0)
     for (double& v : q) v /= qn;
-  else
-    q[3] = 1;
+  else q[3] = 1;
   const double x = q[0], y = q[1], z = q[2], w = q[3];
   const double R[9] = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),
                        2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),
@@ -484,8 +480,7 @@ Mat4 local_transform(const tinygltf::Node& n, const GltfReader& r, int index) {
 }
 
 double det3(const Mat4& m) {
-  return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
-         m[8] * (m[1] * m[6] - m[5] * m[2]);
+  return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) + m[8] * (m[1] * m[6] - m[5] * m[2]);
 }
 
 Vec3 apply(const Mat4& m, double x, double y, double z) {
@@ -559,15 +554,17 @@ std::vector<double> draco_attribute(const GltfReader& r, const DracoMesh& d, std
   if (std::find(types.begin(), types.end(), a.type) == types.end())
     r.fail(what + " accessor " + std::to_string(accessor) + " has the wrong type (" + std::to_string(a.type) + ")");
   const int ncomp = component_count(a.type);
-  const draco::PointAttribute* att =
-      id <= std::numeric_limits<std::uint32_t>::max() ? d.mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id)) : nullptr;
+  const draco::PointAttribute* att = id <= std::numeric_limits<std::uint32_t>::max()
+                                         ? d.mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id))
+                                         : nullptr;
   if (!att) r.fail(what + ": Draco attribute id " + std::to_string(id) + " is not in the compressed data");
   if (att->num_components() != ncomp)
     r.fail(what + ": Draco attribute " + std::to_string(id) + " has " + std::to_string(att->num_components()) +
            " components, the accessor " + std::to_string(ncomp));
   const int ctype = gltf_component_type(att->data_type());
   const int csize = component_size(ctype);
-  if (ctype == 0 || !att->buffer()) r.fail(what + ": Draco attribute " + std::to_string(id) + " has an unsupported data type");
+  if (ctype == 0 || !att->buffer())
+    r.fail(what + ": Draco attribute " + std::to_string(id) + " has an unsupported data type");
   const std::size_t np = d.mesh->num_points();
   if (!att->is_mapping_identity() && att->indices_map_size() < np)
     r.fail(what + ": Draco attribute " + std::to_string(id) + " maps fewer points than the mesh has");
@@ -636,9 +633,8 @@ class SceneBuilder {
 
   // Reads attribute `attr` (accessor `accessor`) of the primitive: from the decoded Draco mesh
   // when the Draco extension lists it, else from the accessor.
-  using AttributeReader =
-      std::function<std::vector<double>(const std::string& attr, int accessor, const std::string& what,
-                                        std::initializer_list<int> types, int& ncomp)>;
+  using AttributeReader = std::function<std::vector<double>(
+      const std::string& attr, int accessor, const std::string& what, std::initializer_list<int> types, int& ncomp)>;
 
   void add_primitive(const tinygltf::Primitive& prim, int mesh_index, int prim_index, const Mat4& world) {
     const std::string name = "primitive " + std::to_string(prim_index) + " of mesh " + std::to_string(mesh_index);
@@ -647,17 +643,19 @@ class SceneBuilder {
         mode == TINYGLTF_MODE_LINE_STRIP)
       reader_.fail(name + " draws points or lines (mode " + std::to_string(mode) +
                    "); only triangle meshes can become paper nets");
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN)
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
       reader_.fail(name + " has an unknown mode " + std::to_string(mode));
     static const DracoMesh no_draco;
     const DracoMesh* dp = &no_draco;
-    const std::pair<std::uint64_t, std::uint64_t> key{static_cast<std::uint64_t>(mesh_index), static_cast<std::uint64_t>(prim_index)};
+    const std::pair<std::uint64_t, std::uint64_t> key{static_cast<std::uint64_t>(mesh_index),
+                                                      static_cast<std::uint64_t>(prim_index)};
     if (const auto d = comp_.draco.find(key); d != comp_.draco.end()) {
       if (mode != TINYGLTF_MODE_TRIANGLES)
-        reader_.fail(name + " is Draco-compressed but its mode is " + std::to_string(mode) + " (Draco stores triangle lists)");
+        reader_.fail(name + " is Draco-compressed but its mode is " + std::to_string(mode) +
+                     " (Draco stores triangle lists)");
       auto cached = draco_cache_.find(key);  // a mesh used by several nodes is decoded once
-      if (cached == draco_cache_.end()) cached = draco_cache_.emplace(key, decode_draco(reader_, d->second, name, opt_)).first;
+      if (cached == draco_cache_.end())
+        cached = draco_cache_.emplace(key, decode_draco(reader_, d->second, name, opt_)).first;
       dp = &cached->second;
     }
     const DracoMesh& draco = *dp;
@@ -671,7 +669,8 @@ class SceneBuilder {
     const auto pos_it = prim.attributes.find("POSITION");
     if (pos_it == prim.attributes.end()) reader_.fail(name + " has no POSITION attribute");
     int nc = 0;
-    const std::vector<double> pos = read_attribute("POSITION", pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
+    const std::vector<double> pos =
+        read_attribute("POSITION", pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
     const std::size_t nv = pos.size() / 3;
     std::vector<int> corners;  // vertex index per triangle-list corner
     if (draco.mesh) {
@@ -682,8 +681,8 @@ class SceneBuilder {
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t v = dm.face(draco::FaceIndex(f))[k].value();
           if (v >= nv)
-            reader_.fail(name + ": Draco face " + std::to_string(f) + " refers to point " + std::to_string(v) +
-                         " (" + std::to_string(nv) + " vertices)");
+            reader_.fail(name + ": Draco face " + std::to_string(f) + " refers to point " + std::to_string(v) + " (" +
+                         std::to_string(nv) + " vertices)");
           corners.push_back(static_cast<int>(v));
         }
     } else if (prim.indices >= 0) {
@@ -708,7 +707,8 @@ class SceneBuilder {
     if (mode == TINYGLTF_MODE_TRIANGLES) {
       if (corners.size() % 3 != 0)
         reader_.fail(name + ": " + std::to_string(corners.size()) + " indices is not a multiple of 3");
-      for (std::size_t i = 0; i + 2 < corners.size(); i += 3) tris.push_back({corners[i], corners[i + 1], corners[i + 2]});
+      for (std::size_t i = 0; i + 2 < corners.size(); i += 3)
+        tris.push_back({corners[i], corners[i + 1], corners[i + 2]});
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
       for (std::size_t i = 0; i + 2 < corners.size(); ++i)
         tris.push_back(i % 2 == 0 ? Face{corners[i], corners[i + 1], corners[i + 2]}
@@ -745,7 +745,8 @@ class SceneBuilder {
     int vcomp = 0;
     const auto col_it = prim.attributes.find("COLOR_0");
     if (col_it != prim.attributes.end()) {
-      vcol = read_attribute("COLOR_0", col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
+      vcol =
+          read_attribute("COLOR_0", col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
       if (vcol.size() / vcomp != nv) reader_.fail(name + ": COLOR_0 count differs from POSITION count");
       colored = true;
     }
@@ -755,7 +756,8 @@ class SceneBuilder {
     }
 
     const int offset = static_cast<int>(mesh.vertices.size());
-    for (std::size_t i = 0; i < nv; ++i) mesh.vertices.push_back(apply(world, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
+    for (std::size_t i = 0; i < nv; ++i)
+      mesh.vertices.push_back(apply(world, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
     const bool mirror = det3(world) < 0;  // a mirroring transform turns CCW into CW
     for (Face t : tris) {
       Color vc;  // the face's average COLOR_0 (white without)
@@ -837,11 +839,13 @@ class SceneBuilder {
     }
     const auto& tex = m_.textures[gltf_texture];
     if (tex.source < 0 || tex.source >= static_cast<int>(m_.images.size())) {
-      warn(what + " has no image foldkit can read (WebP/KTX2 extensions are not supported); drawn in the material colour");
+      warn(what +
+           " has no image foldkit can read (WebP/KTX2 extensions are not supported); drawn in the material colour");
       return slot;
     }
     const auto& image = m_.images[tex.source];
-    const std::string iname = "image " + std::to_string(tex.source) + (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " ('" + image.uri + "')");
+    const std::string iname = "image " + std::to_string(tex.source) +
+                              (image.uri.empty() || image.uri.rfind("data:", 0) == 0 ? "" : " ('" + image.uri + "')");
     std::string bytes;
     try {
       if (image.bufferView >= 0) {
@@ -858,7 +862,8 @@ class SceneBuilder {
       const double pixels = static_cast<double>(decoded.width) * decoded.height;
       if (decoded_pixels_ + pixels > opt_.max_texture_pixels_total) {
         warn(iname + ": the model's textures together exceed " +
-             std::to_string(static_cast<long long>(opt_.max_texture_pixels_total)) + " pixels; drawn in the material colour");
+             std::to_string(static_cast<long long>(opt_.max_texture_pixels_total)) +
+             " pixels; drawn in the material colour");
         return slot;
       }
       decoded_pixels_ += pixels;
@@ -968,7 +973,8 @@ TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const
   SceneBuilder builder(model, where, options, images, compression);
   std::vector<int> roots;
   int scene = model.defaultScene;
-  if (scene >= static_cast<int>(model.scenes.size())) throw InputError(where, "default scene " + std::to_string(scene) + " does not exist");
+  if (scene >= static_cast<int>(model.scenes.size()))
+    throw InputError(where, "default scene " + std::to_string(scene) + " does not exist");
   if (scene < 0 && !model.scenes.empty()) scene = 0;
   if (scene >= 0) {
     roots = model.scenes[scene].nodes;

@@ -10,7 +10,7 @@ namespace foldkit {
 
 // `bytes` is the .gltf JSON or the .glb container; external URIs resolve inside `base_dir`
 // only (empty: every external URI is refused). Units are not applied here.
-TriangleMesh load_gltf(const std::string& bytes, const std::string& where,
-                       const std::string& base_dir, const LoadOptions& options);
+TriangleMesh load_gltf(const std::string& bytes, const std::string& where, const std::string& base_dir,
+                       const LoadOptions& options);
 
 }  // namespace foldkit

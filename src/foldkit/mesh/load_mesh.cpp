@@ -53,9 +53,8 @@ std::string unit_name(double unit_mm) {
   return buf;
 }
 
-TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format,
-                                   const std::string& where, const LoadOptions& options,
-                                   const std::string& base_dir) {
+TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format, const std::string& where,
+                                   const LoadOptions& options, const std::string& base_dir) {
   if (!(options.unit_mm >= 0) || !std::isfinite(options.unit_mm))
     throw UsageError("unit scale must be a positive number of millimetres (or 0 for the format's unit)");
   const double unit_mm = resolve_unit_mm(options.unit_mm, format);
@@ -63,13 +62,12 @@ TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& 
     throw InputError(where, "file is " + std::to_string(bytes.size()) + " bytes, larger than the limit of " +
                                 std::to_string(options.max_file_bytes));
   TriangleMesh mesh;
-  if (format == "gltf" || format == "glb")
-    mesh = load_gltf(bytes, where, base_dir, options);
+  if (format == "gltf" || format == "glb") mesh = load_gltf(bytes, where, base_dir, options);
   else if (format == "obj" || format == "off" || format == "ply" || format == "stl")
     mesh = load_polygon_file(bytes, format, where, options);
   else
-    throw InputError(where, "unknown model format '" + format +
-                                "' (foldkit reads .obj, .off, .ply, .stl, .gltf, .glb)");
+    throw InputError(where,
+                     "unknown model format '" + format + "' (foldkit reads .obj, .off, .ply, .stl, .gltf, .glb)");
   if (mesh.faces.empty()) throw InputError(where, "the model has no triangles");
   // Only vertices that faces use matter: an unused NaN vertex is harmless, a used one is not.
   std::vector<bool> used(mesh.vertices.size(), false);
@@ -79,12 +77,10 @@ TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& 
     if (!used[i]) continue;
     Vec3& p = mesh.vertices[i];
     if (!is_finite(p))
-      throw InputError(where, "vertex " + std::to_string(i) + " has a non-finite coordinate (" +
-                                  std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
-                                  std::to_string(p.z) + ")");
+      throw InputError(where, "vertex " + std::to_string(i) + " has a non-finite coordinate (" + std::to_string(p.x) +
+                                  ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
     p = unit_mm * p;
-    if (!is_finite(p))
-      throw InputError(where, "vertex " + std::to_string(i) + " overflows when scaled to mm");
+    if (!is_finite(p)) throw InputError(where, "vertex " + std::to_string(i) + " overflows when scaled to mm");
   }
   mesh.name = fs::path(where).stem().string();
   return mesh;

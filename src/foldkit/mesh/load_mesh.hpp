@@ -14,10 +14,10 @@ struct LoadOptions {
   // own unit, metres for glTF/GLB (the glTF specification's unit), millimetres for the others.
   double unit_mm = 0;
   std::size_t max_file_bytes = std::size_t(512) << 20;  // refuse larger files
-  int max_faces = 5'000'000;                             // refuse absurd counts
-  int max_vertices = 15'000'000;                         // refuse absurd counts
-  int max_node_depth = 64;           // glTF: deepest node nesting accepted
-  int max_node_instances = 100'000;  // glTF: most node visits (a DAG can repeat subtrees)
+  int max_faces = 5'000'000;                            // refuse absurd counts
+  int max_vertices = 15'000'000;                        // refuse absurd counts
+  int max_node_depth = 64;                              // glTF: deepest node nesting accepted
+  int max_node_instances = 100'000;                     // glTF: most node visits (a DAG can repeat subtrees)
   // glTF base-colour textures: decoded unless false; an image over these limits, corrupt or
   // missing leaves its faces in the material colour with a warning in TriangleMesh::warnings.
   bool load_textures = true;
@@ -33,9 +33,8 @@ TriangleMesh load_mesh(const std::string& path, const LoadOptions& options = {})
 // The same from bytes already in memory (fuzz targets, tests). `format` is the lower-case
 // extension without dot ("obj", "off", "ply", "stl", "gltf", "glb"); `where` names the input in
 // messages; external glTF files are looked up in `base_dir` only (empty: refused).
-TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format,
-                                   const std::string& where, const LoadOptions& options = {},
-                                   const std::string& base_dir = "");
+TriangleMesh load_mesh_from_memory(const std::string& bytes, const std::string& format, const std::string& where,
+                                   const LoadOptions& options = {}, const std::string& base_dir = "");
 
 // Millimetres per unit for "mm", "cm", "m", "in", and 0 for "auto" (LoadOptions::unit_mm's
 // "by format"); throws UsageError otherwise.

@@ -52,12 +52,9 @@ class SoupImporter : public OMIO::BaseImporter {
   bool any_face_color = false, any_vertex_color = false;
   std::string first_error;
 
-  VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
-    return add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2]));
-  }
+  VertexHandle add_vertex(const OpenMesh::Vec3f& p) override { return add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2])); }
   VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
-    if (points.size() >= max_vertices_)
-      throw ImportAbort{"more than " + std::to_string(max_vertices_) + " vertices"};
+    if (points.size() >= max_vertices_) throw ImportAbort{"more than " + std::to_string(max_vertices_) + " vertices"};
     points.push_back({p[0], p[1], p[2]});
     vertex_color.emplace_back();
     return VertexHandle(static_cast<int>(points.size() - 1));
@@ -65,16 +62,14 @@ class SoupImporter : public OMIO::BaseImporter {
   VertexHandle add_vertex() override { return add_vertex(OpenMesh::Vec3d(0, 0, 0)); }
   HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
   FaceHandle add_face(const VHandles& idx) override {
-    if (polygons.size() >= max_polygons_)
-      throw ImportAbort{"more than " + std::to_string(max_polygons_) + " faces"};
+    if (polygons.size() >= max_polygons_) throw ImportAbort{"more than " + std::to_string(max_polygons_) + " faces"};
     std::vector<int> poly;
     poly.reserve(idx.size());
     for (const VertexHandle& vh : idx) {
       if (vh.idx() < 0 || static_cast<std::size_t>(vh.idx()) >= points.size()) {
         if (first_error.empty())
-          first_error = "face " + std::to_string(polygons.size() + 1) +
-                        " refers to vertex " + std::to_string(vh.idx() + 1) + " but there are " +
-                        std::to_string(points.size()) + " vertices";
+          first_error = "face " + std::to_string(polygons.size() + 1) + " refers to vertex " +
+                        std::to_string(vh.idx() + 1) + " but there are " + std::to_string(points.size()) + " vertices";
         poly.clear();
         break;
       }
@@ -100,9 +95,7 @@ class SoupImporter : public OMIO::BaseImporter {
   void set_color(VertexHandle vh, const OpenMesh::Vec4uc& c) override {
     set_vcolor(vh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, c[3] / 255.f));
   }
-  void set_color(VertexHandle vh, const OpenMesh::Vec3f& c) override {
-    set_vcolor(vh, to_color(c[0], c[1], c[2], 1));
-  }
+  void set_color(VertexHandle vh, const OpenMesh::Vec3f& c) override { set_vcolor(vh, to_color(c[0], c[1], c[2], 1)); }
   void set_color(VertexHandle vh, const OpenMesh::Vec4f& c) override {
     set_vcolor(vh, to_color(c[0], c[1], c[2], c[3]));
   }
@@ -128,12 +121,8 @@ class SoupImporter : public OMIO::BaseImporter {
   void set_color(FaceHandle fh, const OpenMesh::Vec4uc& c) override {
     set_fcolor(fh, to_color(c[0] / 255.f, c[1] / 255.f, c[2] / 255.f, c[3] / 255.f));
   }
-  void set_color(FaceHandle fh, const OpenMesh::Vec3f& c) override {
-    set_fcolor(fh, to_color(c[0], c[1], c[2], 1));
-  }
-  void set_color(FaceHandle fh, const OpenMesh::Vec4f& c) override {
-    set_fcolor(fh, to_color(c[0], c[1], c[2], c[3]));
-  }
+  void set_color(FaceHandle fh, const OpenMesh::Vec3f& c) override { set_fcolor(fh, to_color(c[0], c[1], c[2], 1)); }
+  void set_color(FaceHandle fh, const OpenMesh::Vec4f& c) override { set_fcolor(fh, to_color(c[0], c[1], c[2], c[3])); }
   void set_status(FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
   void add_texture_information(int, std::string) override {}
   bool is_triangle_mesh() const override { return false; }
@@ -226,14 +215,12 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
       if (tok.size() < need + 1) throw at("'" + std::string(tok[0]) + "' line has too few numbers");
       for (size_t i = 1; i < tok.size(); ++i) {
         double d;
-        if (!parse_double(tok[i], d))
-          throw at("malformed number '" + std::string(tok[i].substr(0, 40)) + "'");
+        if (!parse_double(tok[i], d)) throw at("malformed number '" + std::string(tok[i].substr(0, 40)) + "'");
         if (tok[0] == "v" && i <= 3 && !std::isfinite(d))
           throw at("vertex coordinate is not finite ('" + std::string(tok[i].substr(0, 40)) + "')");
       }
       if (tok[0] == "v") {
-        if (++nv > opt.max_vertices)
-          throw at("more than " + std::to_string(opt.max_vertices) + " vertices");
+        if (++nv > opt.max_vertices) throw at("more than " + std::to_string(opt.max_vertices) + " vertices");
       } else if (tok[0] == "vt") {
         ++nvt;
       } else {
@@ -269,12 +256,11 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
             continue;
           }
           long long idx;
-          if (!parse_long(num, idx))
-            throw at("malformed index '" + std::string(tok[i].substr(0, 40)) + "'");
+          if (!parse_long(num, idx)) throw at("malformed index '" + std::string(tok[i].substr(0, 40)) + "'");
           static const char* names[3] = {"vertex", "texture coordinate", "normal"};
           if (idx == 0 || idx > counts[part] || -idx > counts[part])
-            throw at(std::string(names[part]) + " index " + std::to_string(idx) +
-                     " out of range (" + std::to_string(counts[part]) + " defined so far)");
+            throw at(std::string(names[part]) + " index " + std::to_string(idx) + " out of range (" +
+                     std::to_string(counts[part]) + " defined so far)");
         }
       }
     }
@@ -307,11 +293,9 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   const std::string magic(head[0]);
   // The file must start with the keyword itself: OpenMesh looks for "OFF" anywhere in the first
   // line and then misreads garbage before it (fuzz_polygon hang).
-  const bool known = magic == "OFF" || magic == "COFF" || magic == "NOFF" || magic == "CNOFF" ||
-                     magic == "STOFF" || magic == "STCOFF" || magic == "STNOFF" || magic == "STCNOFF" ||
-                     magic == "4OFF" || magic == "nOFF";
-  if (!known || bytes.compare(0, magic.size(), magic) != 0)
-    throw InputError(where, "not an OFF file (no OFF header)");
+  const bool known = magic == "OFF" || magic == "COFF" || magic == "NOFF" || magic == "CNOFF" || magic == "STOFF" ||
+                     magic == "STCOFF" || magic == "STNOFF" || magic == "STCNOFF" || magic == "4OFF" || magic == "nOFF";
+  if (!known || bytes.compare(0, magic.size(), magic) != 0) throw InputError(where, "not an OFF file (no OFF header)");
   if (magic.find('4') != std::string::npos || magic.find('n') != std::string::npos)
     throw InputError(where, "OFF variant '" + magic + "' (4D or n-dimensional) is not supported");
   head.erase(head.begin());
@@ -325,8 +309,8 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   head = lines[1].second;
   next = 2;
   long long nv, nf, ne;
-  if (head.size() != 3 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || !parse_long(head[2], ne) ||
-      nv < 0 || nf < 0 || ne < 0)
+  if (head.size() != 3 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || !parse_long(head[2], ne) || nv < 0 ||
+      nf < 0 || ne < 0)
     throw InputError(where, "OFF header: bad counts line (expected 'vertices faces edges')");
   if (nv < 3 || nf < 1) throw InputError(where, "OFF file has no faces");
   if (nv > opt.max_vertices || nf > opt.max_faces)
@@ -345,8 +329,8 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
     for (size_t k = 0; k < tok.size(); ++k) {
       double d;
       if (!parse_double(tok[k], d))
-        throw InputError(where, "line " + std::to_string(no) + ": malformed number '" +
-                                    std::string(tok[k].substr(0, 40)) + "'");
+        throw InputError(
+            where, "line " + std::to_string(no) + ": malformed number '" + std::string(tok[k].substr(0, 40)) + "'");
     }
   }
   for (long long i = 0; i < nf; ++i) {
@@ -355,9 +339,11 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
     // Faces of fewer than 3 corners made OpenMesh's reader spin (fuzz_polygon); they are no
     // polygons anyway.
     if (!parse_long(tok[0], n) || n < 3 || n > 65536)
-      throw InputError(where, "line " + std::to_string(no) + ": bad face size '" + std::string(tok[0].substr(0, 40)) + "'");
+      throw InputError(where,
+                       "line " + std::to_string(no) + ": bad face size '" + std::string(tok[0].substr(0, 40)) + "'");
     if (static_cast<long long>(tok.size()) < n + 1)
-      throw InputError(where, "line " + std::to_string(no) + ": face lists fewer than " + std::to_string(n) + " vertices");
+      throw InputError(where,
+                       "line " + std::to_string(no) + ": face lists fewer than " + std::to_string(n) + " vertices");
     for (long long k = 1; k <= n; ++k) {
       long long idx;
       if (!parse_long(tok[k], idx) || idx < 0 || idx >= nv)
@@ -383,7 +369,7 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
 // crashed it, found by fuzz_polygon), so the header is checked line by line here, and the
 // element counts against the file size.
 bool ply_scalar_type(std::string_view t) {
-  static const char* types[] = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+  static const char* types[] = {"char", "uchar", "short", "ushort", "int",   "uint",   "float",   "double",
                                 "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
   for (const char* k : types)
     if (t == k) return true;
@@ -430,8 +416,8 @@ void prescan_ply(const std::string& bytes, const std::string& where, const LoadO
       if (tok.size() != 3 || !plain_name(tok[1]) || !parse_long(tok[2], n) || n < 0)
         throw bad("bad element line '" + std::string(trim(line)).substr(0, 60) + "'");
       if ((tok[1] == "vertex" && n > opt.max_vertices) || (tok[1] == "face" && n > opt.max_faces))
-        throw InputError(where, "PLY header claims " + std::to_string(n) + " " + std::string(tok[1]) +
-                                    " elements, above the limit");
+        throw InputError(
+            where, "PLY header claims " + std::to_string(n) + " " + std::string(tok[1]) + " elements, above the limit");
       total += n;
       if (total > static_cast<long long>(bytes.size()))
         throw InputError(where, "PLY header claims more elements than the file can hold (truncated?)");
@@ -493,8 +479,8 @@ std::mutex& openmesh_mutex() {
 
 }  // namespace
 
-TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format,
-                               const std::string& where, const LoadOptions& options) {
+TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format, const std::string& where,
+                               const LoadOptions& options) {
   if (bytes.empty()) throw InputError(where, "file is empty");
   OMIO::Options opt;
   ObjGroups groups;
@@ -513,8 +499,7 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
     throw InputError(where, "unknown mesh format '" + format + "'");
   }
 
-  SoupImporter importer(static_cast<std::size_t>(options.max_vertices),
-                        static_cast<std::size_t>(options.max_faces));
+  SoupImporter importer(static_cast<std::size_t>(options.max_vertices), static_cast<std::size_t>(options.max_faces));
   bool ok = false;
   {
     std::lock_guard<std::mutex> lock(openmesh_mutex());
@@ -531,8 +516,7 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
     }
   }
   if (!importer.first_error.empty()) throw InputError(where, importer.first_error);
-  if (!ok)
-    throw InputError(where, "OpenMesh could not read this " + format + " file (malformed or truncated)");
+  if (!ok) throw InputError(where, "OpenMesh could not read this " + format + " file (malformed or truncated)");
 
   TriangleMesh mesh;
   mesh.vertices = std::move(importer.points);

@@ -9,7 +9,7 @@
 namespace foldkit {
 
 // `format` is "obj", "off", "ply" or "stl". Units are not applied here.
-TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format,
-                               const std::string& where, const LoadOptions& options);
+TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format, const std::string& where,
+                               const LoadOptions& options);
 
 }  // namespace foldkit

@@ -10,8 +10,7 @@ namespace foldkit {
 
 namespace {
 std::uint64_t key(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 }  // namespace
 
@@ -26,8 +25,7 @@ MeshTopology build_topology(const TriangleMesh& mesh, const std::string& where) 
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
       if (a == b)
-        throw InputError(where, "degenerate face " + std::to_string(f) + " repeats vertex " +
-                                    std::to_string(a));
+        throw InputError(where, "degenerate face " + std::to_string(f) + " repeats vertex " + std::to_string(a));
       if (half.count(key(a, b)))
         throw InputError(where, "edge " + std::to_string(a) + "-" + std::to_string(b) +
                                     " is used twice in the same direction (inconsistent "
@@ -37,8 +35,8 @@ MeshTopology build_topology(const TriangleMesh& mesh, const std::string& where) 
       if (twin != half.end()) {
         MeshEdge& e = topo.edges[twin->second];
         if (e.f1 != -1)
-          throw InputError(where, "non-manifold edge " + std::to_string(a) + "-" +
-                                      std::to_string(b) + " at face " + std::to_string(f));
+          throw InputError(where, "non-manifold edge " + std::to_string(a) + "-" + std::to_string(b) + " at face " +
+                                      std::to_string(f));
         e.f1 = f;
         e.k1 = k;
         topo.face_edges[f][k] = twin->second;
@@ -60,10 +58,9 @@ MeshTopology build_topology(const TriangleMesh& mesh, const std::string& where) 
     }
   if (open > 0) {
     const MeshEdge& e = topo.edges[first_open];
-    throw InputError(where, "mesh is not closed: " + std::to_string(open) +
-                                " boundary edges, first between vertices " +
-                                std::to_string(e.v0) + " and " + std::to_string(e.v1) +
-                                " (face " + std::to_string(e.f0) + ")");
+    throw InputError(where, "mesh is not closed: " + std::to_string(open) + " boundary edges, first between vertices " +
+                                std::to_string(e.v0) + " and " + std::to_string(e.v1) + " (face " +
+                                std::to_string(e.f0) + ")");
   }
   return topo;
 }

@@ -27,13 +27,9 @@ struct MeshTopology {
     const MeshEdge& e = edges[face_edges[f][k]];
     return e.f0 == f ? e.f1 : e.f0;
   }
-  int other_face(int edge, int f) const {
-    return edges[edge].f0 == f ? edges[edge].f1 : edges[edge].f0;
-  }
+  int other_face(int edge, int f) const { return edges[edge].f0 == f ? edges[edge].f1 : edges[edge].f0; }
   // Local index (0..2) of `edge` within face f.
-  int local_index(int edge, int f) const {
-    return edges[edge].f0 == f ? edges[edge].k0 : edges[edge].k1;
-  }
+  int local_index(int edge, int f) const { return edges[edge].f0 == f ? edges[edge].k0 : edges[edge].k1; }
 };
 
 // Builds the topology. Throws InputError (naming `where` and the first offending edge) unless

@@ -57,7 +57,6 @@ EdgeUses collect_edges(const TriangleMesh& m) {
   return uses;
 }
 
-
 // Face components through shared (undirected) edges; labels ordered by first face.
 std::vector<int> face_components(const TriangleMesh& m, const EdgeUses& uses, int& count) {
   DisjointSets ds(m.faces.size());
@@ -112,7 +111,7 @@ std::string edge_name(int a, int b) { return std::to_string(a) + "-" + std::to_s
 int orient_consistently(TriangleMesh& m) {
   const EdgeUses uses = collect_edges(m);
   for (const auto& [key, list] : uses)
-    if (list.size() > 2) return 0;  // non-manifold: orientation is not well defined
+    if (list.size() > 2) return 0;                                    // non-manifold: orientation is not well defined
   std::vector<std::vector<std::pair<int, int>>> adj(m.faces.size());  // (neighbour, edge same-direction?)
   for (const auto& [key, list] : uses)
     if (list.size() == 2) {
@@ -280,8 +279,8 @@ void count_components(const TriangleMesh& mesh, const EdgeUses& uses, MeshReport
     ++comp_edges[c];
     if (list.size() != 2 || list[0].forward == list[1].forward) comp_closed[c] = false;
   }
-  r.closed_manifold = r.faces > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0 &&
-                      r.inconsistent_edges == 0 && r.non_manifold_vertices == 0 && r.degenerate_faces == 0;
+  r.closed_manifold = r.faces > 0 && r.boundary_edges == 0 && r.non_manifold_edges == 0 && r.inconsistent_edges == 0 &&
+                      r.non_manifold_vertices == 0 && r.degenerate_faces == 0;
   r.genus = r.closed_manifold ? 0 : -1;
   for (int c = 0; c < ncomp; ++c) {
     const int chi = static_cast<int>(comp_vertices[c].size()) - comp_edges[c] + r.component_faces[c];
@@ -420,8 +419,8 @@ MeshReport analyze_mesh(const TriangleMesh& mesh) {
   scan_edges(mesh, uses, r, first);
   scan_vertices(mesh, uses, r, first);
   count_components(mesh, uses, r);
-  for (const std::string* m : {&first.degenerate, &first.boundary, &first.non_manifold_edge, &first.inconsistent,
-                               &first.non_manifold_vertex})
+  for (const std::string* m :
+       {&first.degenerate, &first.boundary, &first.non_manifold_edge, &first.inconsistent, &first.non_manifold_vertex})
     if (!m->empty()) {
       r.first_problem = *m;
       break;
@@ -448,8 +447,7 @@ TriangleMesh repair_mesh(const TriangleMesh& mesh, const RepairOptions& options,
   return out;
 }
 
-TriangleMesh prepare_closed_mesh(const TriangleMesh& mesh, const std::string& where,
-                                 const RepairOptions& options) {
+TriangleMesh prepare_closed_mesh(const TriangleMesh& mesh, const std::string& where, const RepairOptions& options) {
   MeshReport r;
   TriangleMesh out = repair_mesh(mesh, options, &r);
   if (r.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");

@@ -26,10 +26,12 @@ std::string fixed(double v, int digits) {
 std::string defects_in(const PreparedModel& m) {
   std::string s = plural(m.part.components, "part", "parts");
   if (m.part.boundary_edges) s += " / " + plural(m.part.boundary_edges, "boundary edge", "boundary edges");
-  if (m.part.non_manifold_edges) s += " / " + plural(m.part.non_manifold_edges, "non-manifold edge", "non-manifold edges");
+  if (m.part.non_manifold_edges)
+    s += " / " + plural(m.part.non_manifold_edges, "non-manifold edge", "non-manifold edges");
   if (m.part.non_manifold_vertices)
     s += " / " + plural(m.part.non_manifold_vertices, "non-manifold vertex", "non-manifold vertices");
-  if (m.part_self_intersections) s += " / " + plural(m.part_self_intersections, "self-intersection", "self-intersections");
+  if (m.part_self_intersections)
+    s += " / " + plural(m.part_self_intersections, "self-intersection", "self-intersections");
   return s;
 }
 
@@ -131,8 +133,8 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
     SimplifyOptions so = options.simplify;
     so.target_faces = options.target_faces;
     so.measure_shape_error = false;  // measured below, against the part rather than the wrap
-    report(progress, "prepare", 0.6, "simplifying " + std::to_string(mesh.num_faces()) + " faces to " +
-                                         std::to_string(options.target_faces));
+    report(progress, "prepare", 0.6,
+           "simplifying " + std::to_string(mesh.num_faces()) + " faces to " + std::to_string(options.target_faces));
     SimplifyResult sr = simplify_mesh(mesh, so, progress);
     out.simplified = true;
     out.reached_target = sr.reached_target;

@@ -34,26 +34,27 @@ std::string to_string(RepairMode mode);
 
 struct PrepareOptions {
   RepairMode repair = RepairMode::Auto;
-  std::string part;      // select_part's selector: "" (default, see resolve_part_selector), all, largest, an index or a name
+  std::string
+      part;  // select_part's selector: "" (default, see resolve_part_selector), all, largest, an index or a name
   int target_faces = 0;  // simplify to this many faces when there are more; 0 = keep the count
   RepairOptions weld;
-  WrapOptions wrap;      // wrap.target_faces is taken from target_faces when that is set
+  WrapOptions wrap;          // wrap.target_faces is taken from target_faces when that is set
   SimplifyOptions simplify;  // simplify.target_faces is taken from target_faces
 };
 
 struct PreparedModel {
-  TriangleMesh mesh;            // closed, oriented, 2-manifold, no self-intersection
-  MeshReport input;             // the whole file after welding (what `info` reports)
-  std::vector<int> parts;       // the parts chosen (1-based, as `info` lists them)
-  int part_count = 0;           // parts in the file
-  MeshReport part;              // the chosen part(s) before wrapping
+  TriangleMesh mesh;                      // closed, oriented, 2-manifold, no self-intersection
+  MeshReport input;                       // the whole file after welding (what `info` reports)
+  std::vector<int> parts;                 // the parts chosen (1-based, as `info` lists them)
+  int part_count = 0;                     // parts in the file
+  MeshReport part;                        // the chosen part(s) before wrapping
   long long part_self_intersections = 0;  // crossing face pairs of the chosen part(s)
   bool wrapped = false;
-  WrapResult wrap;              // alpha, offset, border width (mesh moved into `mesh`)
+  WrapResult wrap;  // alpha, offset, border width (mesh moved into `mesh`)
   bool simplified = false;
-  bool reached_target = true;   // false: the simplification stopped above target_faces
-  double min_angle_deg = 0;     // of `mesh`
-  ShapeDistance shape_error;    // `mesh` against the chosen part(s); zero when nothing changed
+  bool reached_target = true;      // false: the simplification stopped above target_faces
+  double min_angle_deg = 0;        // of `mesh`
+  ShapeDistance shape_error;       // `mesh` against the chosen part(s); zero when nothing changed
   std::vector<std::string> notes;  // one line each: what was chosen / done, for the user
 };
 

@@ -34,8 +34,8 @@ std::vector<int> component_labels(const TriangleMesh& m, int& count) {
       int a = m.faces[f][k], b = m.faces[f][(k + 1) % 3];
       if (a == b) continue;
       if (a > b) std::swap(a, b);
-      const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-                                static_cast<std::uint32_t>(b);
+      const std::uint64_t key =
+          (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
       const auto [it, inserted] = first_face.emplace(key, f);
       if (!inserted) {
         const int ra = find_root(parent, it->second), rb = find_root(parent, f);
@@ -111,8 +111,8 @@ std::string with_commas(long long n) {
 
 struct Parts {
   std::vector<std::vector<int>> faces;  // per part, ascending
-  std::vector<PartInfo> info;        // per part
-  std::vector<std::string> base;     // per part: the group name before any " #k" suffix
+  std::vector<PartInfo> info;           // per part
+  std::vector<std::string> base;        // per part: the group name before any " #k" suffix
 };
 
 Parts compute_parts(const TriangleMesh& m) {
@@ -155,8 +155,8 @@ Parts compute_parts(const TriangleMesh& m) {
 std::string part_list(const std::vector<PartInfo>& parts, std::size_t max_listed = 10) {
   std::string s;
   for (std::size_t i = 0; i < parts.size() && i < max_listed; ++i)
-    s += (i ? ", " : "") + std::to_string(parts[i].index) + " '" + parts[i].name + "' (" +
-         with_commas(parts[i].faces) + " faces)";
+    s += (i ? ", " : "") + std::to_string(parts[i].index) + " '" + parts[i].name + "' (" + with_commas(parts[i].faces) +
+         " faces)";
   if (parts.size() > max_listed) s += ", and " + std::to_string(parts.size() - max_listed) + " more";
   return s;
 }
@@ -190,7 +190,8 @@ PartSelection select_part(const TriangleMesh& repaired, const std::string& selec
       const int b = largest(p.info);
       chosen = {b};
       out.note = std::to_string(n) + " parts; folding the largest, '" + p.info[b].name + "' (" +
-                 with_commas(p.info[b].faces) + " faces); part all folds them together, a part's name or index picks one";
+                 with_commas(p.info[b].faces) +
+                 " faces); part all folds them together, a part's name or index picks one";
     }
   } else if (key == "all") {
     chosen.resize(n);

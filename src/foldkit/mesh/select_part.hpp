@@ -11,8 +11,8 @@
 namespace foldkit {
 
 struct PartInfo {
-  int index = 0;      // 1-based, as `foldkit info` prints it; file order (see list_parts)
-  std::string name;   // "kidney capsule", "cortex #2", or "part 3" when the file names none
+  int index = 0;     // 1-based, as `foldkit info` prints it; file order (see list_parts)
+  std::string name;  // "kidney capsule", "cortex #2", or "part 3" when the file names none
   int faces = 0;
   bool closed = false;  // a closed oriented 2-manifold on its own
   double area_mm2 = 0;

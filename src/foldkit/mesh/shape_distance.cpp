@@ -25,7 +25,8 @@ SurfaceMesh to_surface_mesh(const TriangleMesh& in) {
   for (const Face& t : in.faces) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
     if (m.add_face(vh[t[0]], vh[t[1]], vh[t[2]]) != SurfaceMesh::null_face()) continue;
-    const auto a = m.add_vertex(m.point(vh[t[0]])), b = m.add_vertex(m.point(vh[t[1]])), c = m.add_vertex(m.point(vh[t[2]]));
+    const auto a = m.add_vertex(m.point(vh[t[0]])), b = m.add_vertex(m.point(vh[t[1]])),
+               c = m.add_vertex(m.point(vh[t[2]]));
     m.add_face(a, b, c);
   }
   return m;
@@ -46,7 +47,8 @@ double one_sided(const SurfaceMesh& from, const SurfaceMesh& to, const ShapeDist
 
 }  // namespace
 
-ShapeDistance shape_distance(const TriangleMesh& result, const TriangleMesh& reference, const ShapeDistanceOptions& options) {
+ShapeDistance shape_distance(const TriangleMesh& result, const TriangleMesh& reference,
+                             const ShapeDistanceOptions& options) {
   ShapeDistance d;
   if (reference.vertices.empty() || result.vertices.empty()) return d;
   Vec3 lo = reference.vertices[0], hi = lo;

@@ -11,8 +11,8 @@
 namespace foldkit {
 
 struct ShapeDistanceOptions {
-  int samples = 4000;            // points sampled on each surface (spread by area)
-  std::uint32_t seed = 1;        // CGAL's sampler is random: fixed seed, same figures every run
+  int samples = 4000;      // points sampled on each surface (spread by area)
+  std::uint32_t seed = 1;  // CGAL's sampler is random: fixed seed, same figures every run
 };
 
 struct ShapeDistance {

@@ -15,11 +15,11 @@ namespace foldkit {
 TriangleMesh make_icosphere(int levels, double radius_mm) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriangleMesh m;
-  m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  m.faces = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-             {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-             {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  m.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  m.faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+             {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+             {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int l = 0; l < levels; ++l) {
     std::map<std::pair<int, int>, int> mid;
     auto midpoint = [&](int a, int b) {
@@ -59,7 +59,9 @@ TriangleMesh make_grid_box(int n, double sx, double sy, double sz) {
   };
   // Each side: origin o, axes u, v (u x v points outwards).
   const Vec3 X{sx, 0, 0}, Y{0, sy, 0}, Z{0, 0, sz}, O{0, 0, 0};
-  const struct { Vec3 o, u, v; } sides[6] = {{O, Y, X}, {Z, X, Y}, {O, X, Z}, {X, Y, Z}, {Y + X, -1.0 * X, Z}, {Y, -1.0 * Y, Z}};
+  const struct {
+    Vec3 o, u, v;
+  } sides[6] = {{O, Y, X}, {Z, X, Y}, {O, X, Z}, {X, Y, Z}, {Y + X, -1.0 * X, Z}, {Y, -1.0 * Y, Z}};
   for (const auto& s : sides)
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
@@ -135,7 +137,9 @@ TriangleMesh make_fish(const FishOptions& o) {
   // Rings as fractions of the length: position along x, half-width (y), half-height (z) and
   // the height of the ring's centre. Body widest a third of the way back, a narrow caudal
   // peduncle, then a tall thin fin.
-  struct Ring { double x, w, h, zc; };
+  struct Ring {
+    double x, w, h, zc;
+  };
   const Ring rings[] = {{0.06, 0.05, 0.06, 0.0},  {0.18, 0.09, 0.14, 0.01}, {0.34, 0.10, 0.17, 0.02},
                         {0.52, 0.08, 0.13, 0.01}, {0.68, 0.035, 0.06, 0.0}, {0.86, 0.015, 0.16, 0.0}};
   const double L = o.length_mm;

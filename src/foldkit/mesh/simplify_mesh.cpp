@@ -96,7 +96,8 @@ class QualityFilter {
       if (min_angle_ > 0 && smallest_angle_deg(p, q2, r) < min_angle_) return boost::none;
     }
     // Last, as the dearest test: no new triangle may cross another face.
-    if (!guard_->collapse_is_embedded(profile.triangles(), removed, profile.v0(), profile.v1(), *op)) return boost::none;
+    if (!guard_->collapse_is_embedded(profile.triangles(), removed, profile.v0(), profile.v1(), *op))
+      return boost::none;
     return op;
   }
 
@@ -148,8 +149,7 @@ SimplifyResult simplify_mesh(const TriangleMesh& mesh, const SimplifyOptions& op
                                     "; wrap it first (repair mode wrap)");
   const double a = std::max(0.0, std::min(options.min_angle_deg, 59.0));
   // From strict to permissive; the last keeps only the flip veto.
-  const std::vector<Limits> schedule = {
-      {a, 45}, {a, 75}, {a * 0.6, 90}, {a * 0.3, 120}, {0, 150}};
+  const std::vector<Limits> schedule = {{a, 45}, {a, 75}, {a * 0.6, 90}, {a * 0.3, 120}, {0, 150}};
   // Each step goes on from where the stricter one stalled, so the relaxed limits only apply to
   // the collapses the strict ones could not do.
   TriangleMesh best = mesh;

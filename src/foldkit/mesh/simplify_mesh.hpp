@@ -11,19 +11,19 @@
 namespace foldkit {
 
 struct SimplifyOptions {
-  int target_faces = 200;          // stop at or just below this many faces
-  double min_angle_deg = 10.0;     // refuse collapses that create smaller triangle angles, where possible
-  bool measure_shape_error = true; // fill SimplifyResult::shape_error (a fraction of a second)
+  int target_faces = 200;           // stop at or just below this many faces
+  double min_angle_deg = 10.0;      // refuse collapses that create smaller triangle angles, where possible
+  bool measure_shape_error = true;  // fill SimplifyResult::shape_error (a fraction of a second)
   ShapeDistanceOptions shape_error_options;
 };
 
 struct SimplifyResult {
-  TriangleMesh mesh;               // closed 2-manifold; source_face maps to the input's faces
+  TriangleMesh mesh;  // closed 2-manifold; source_face maps to the input's faces
   int input_faces = 0;
-  double min_angle_deg = 0;        // smallest triangle angle of the result
-  bool reached_target = false;     // false when no further collapse kept the mesh valid and
-                                   // free of self-intersections (the count it stopped at is mesh's)
-  ShapeDistance shape_error;       // Hausdorff distances to the input (fractions of its diagonal)
+  double min_angle_deg = 0;     // smallest triangle angle of the result
+  bool reached_target = false;  // false when no further collapse kept the mesh valid and
+                                // free of self-intersections (the count it stopped at is mesh's)
+  ShapeDistance shape_error;    // Hausdorff distances to the input (fractions of its diagonal)
   // Textured input: faces of the result that kept a texture, and those that could not (they
   // straddle a texture seam) and show their average texture colour instead (also a warning).
   int textured_faces = 0, texture_dropped_faces = 0;

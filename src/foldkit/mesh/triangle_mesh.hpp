@@ -62,7 +62,9 @@ struct TriangleMesh {
 
   int num_faces() const { return static_cast<int>(faces.size()); }
   int num_vertices() const { return static_cast<int>(vertices.size()); }
-  bool has_texture() const { return !textures.empty() && face_texture.size() == faces.size() && face_uvs.size() == faces.size(); }
+  bool has_texture() const {
+    return !textures.empty() && face_texture.size() == faces.size() && face_uvs.size() == faces.size();
+  }
 };
 
 }  // namespace foldkit

@@ -12,8 +12,7 @@ std::vector<Face> fan(const std::vector<int>& c) {
 }
 }  // namespace
 
-std::vector<Face> triangulate_polygon(const std::vector<Vec3>& vertices,
-                                      const std::vector<int>& corners) {
+std::vector<Face> triangulate_polygon(const std::vector<Vec3>& vertices, const std::vector<int>& corners) {
   const size_t n = corners.size();
   if (n < 3) return {};
   if (n == 3) return {{corners[0], corners[1], corners[2]}};

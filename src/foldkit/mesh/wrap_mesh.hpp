@@ -23,7 +23,7 @@ struct WrapOptions {
 };
 
 struct WrapResult {
-  TriangleMesh mesh;     // closed, 2-manifold, no self-intersection; attributes carried over
+  TriangleMesh mesh;  // closed, 2-manifold, no self-intersection; attributes carried over
   double alpha_mm = 0, offset_mm = 0;
   double widest_border_mm = 0;  // extent of the widest open border loop of the input (0: none)
   int textured_faces = 0, texture_dropped_faces = 0;

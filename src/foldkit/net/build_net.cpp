@@ -54,12 +54,12 @@ std::vector<double> edge_fold_angles(const TriangleMesh& mesh, const MeshTopolog
   return angles;
 }
 
-Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
-              double piece_gap_mm, const std::vector<double>* fold_angles) {
+Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent, double piece_gap_mm,
+              const std::vector<double>* fold_angles) {
   const int nf = mesh.num_faces();
   if (static_cast<int>(parent.size()) != nf)
-    throw InputError("", "parent list has " + std::to_string(parent.size()) + " entries for " +
-                             std::to_string(nf) + " faces");
+    throw InputError(
+        "", "parent list has " + std::to_string(parent.size()) + " entries for " + std::to_string(nf) + " faces");
   Net net;
   net.mesh = mesh;
   net.parent = parent;
@@ -81,8 +81,7 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
     if (p >= nf) throw InputError("", "parent of face " + std::to_string(f) + " out of range");
     const int e = shared_edge(topo, f, p);
     if (e < 0)
-      throw InputError("", "face " + std::to_string(f) + " and its parent " + std::to_string(p) +
-                               " share no edge");
+      throw InputError("", "face " + std::to_string(f) + " and its parent " + std::to_string(p) + " share no edge");
     net.parent_edge[f] = e;
     net.fold_angle[f] = fold_angles ? (*fold_angles)[e] : signed_fold_angle(mesh, p, f);
     ++child_start[p + 1];
@@ -136,7 +135,8 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
     // Place the piece to the right of the previous ones.
     double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx;
     for (int f : piece)
-      for (const Vec2& q : net.flat[f]) minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
+      for (const Vec2& q : net.flat[f])
+        minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
     for (int f : piece)
       for (Vec2& q : net.flat[f]) q = Vec2{q.x - minx + next_x, q.y - miny};
     next_x += (maxx - minx) + piece_gap_mm;

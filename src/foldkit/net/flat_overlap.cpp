@@ -53,10 +53,13 @@ std::vector<std::pair<int, int>> flat_overlaps(const Net& net, const FlatOverlap
   if (nf == 0) return out;
   double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx, maxy = -minx;
   for (const FlatTriangle& t : net.flat)
-    for (const Vec2& p : t) minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+    for (const Vec2& p : t)
+      minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
   const double offset = options.shrink_relative * std::max(maxx - minx, maxy - miny);
   std::vector<FlatTriangle> tri(nf);
-  struct Box { double x0, x1, y0, y1; };
+  struct Box {
+    double x0, x1, y0, y1;
+  };
   std::vector<Box> box(nf);
   for (int f = 0; f < nf; ++f) {
     tri[f] = offset > 0 ? shrink_flat_triangle(net.flat[f], offset) : net.flat[f];
@@ -94,7 +97,9 @@ std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std:
   const int nf = net.num_faces();
   std::vector<std::pair<int, int>> out;
   if (nf == 0 || static_cast<int>(side.size()) != nf) return out;
-  struct Box { double x0, x1, y0, y1; };
+  struct Box {
+    double x0, x1, y0, y1;
+  };
   auto box_of = [](const FlatTriangle& t) {
     return Box{std::min({t[0].x, t[1].x, t[2].x}), std::max({t[0].x, t[1].x, t[2].x}),
                std::min({t[0].y, t[1].y, t[2].y}), std::max({t[0].y, t[1].y, t[2].y})};

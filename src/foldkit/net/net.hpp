@@ -23,31 +23,31 @@ struct PathVerdict {
   Status status = Status::NotChecked;
   // First collision found (earliest in time, to the checker's resolution), when Collides.
   int face_a = -1, face_b = -1;
-  double time = -1;          // path parameter t in [0,1]; 0 means the flat layout overlaps
-  int colliding_pairs = 0;   // distinct colliding face pairs found (a lower bound if truncated)
-  double seconds = 0;        // wall time of the check
+  double time = -1;            // path parameter t in [0,1]; 0 means the flat layout overlaps
+  int colliding_pairs = 0;     // distinct colliding face pairs found (a lower bound if truncated)
+  double seconds = 0;          // wall time of the check
   std::int64_t intervals = 0;  // certificate size: time intervals the proof used
-  std::string note;          // e.g. "flat layout overlaps", "interval limit reached"
+  std::string note;            // e.g. "flat layout overlaps", "interval limit reached"
 };
 
 const char* to_string(PathVerdict::Status s);
 PathVerdict::Status path_status_from_string(const std::string& s);
 
 struct Net {
-  TriangleMesh mesh;                // the 3D model the net folds into (mm)
-  std::vector<int> parent;          // parent face in the unfolding tree, -1 for each piece's root
-  std::vector<int> parent_edge;     // mesh edge (MeshTopology index) shared with the parent, -1 for roots
-  std::vector<double> fold_angle;   // signed angle (rad) of the crease to the parent; > 0 mountain
-                                    // (convex, seen from the printed outside), < 0 valley; 0 for roots
-  std::vector<FlatTriangle> flat;   // 2D corners (mm), in the order of mesh.faces, counter-clockwise
+  TriangleMesh mesh;               // the 3D model the net folds into (mm)
+  std::vector<int> parent;         // parent face in the unfolding tree, -1 for each piece's root
+  std::vector<int> parent_edge;    // mesh edge (MeshTopology index) shared with the parent, -1 for roots
+  std::vector<double> fold_angle;  // signed angle (rad) of the crease to the parent; > 0 mountain
+                                   // (convex, seen from the printed outside), < 0 valley; 0 for roots
+  std::vector<FlatTriangle> flat;  // 2D corners (mm), in the order of mesh.faces, counter-clockwise
 
   // Provenance and results, written into the net file.
-  std::string source;               // path of the model file it came from
-  std::string generator;            // e.g. "net --tree bfs", "unfold"
+  std::string source;     // path of the model file it came from
+  std::string generator;  // e.g. "net --tree bfs", "unfold"
   std::optional<std::uint64_t> seed;
   std::map<std::string, PathVerdict> verdicts;  // "linear", "uniform"
   std::map<std::string, double> quality;        // e.g. "hull_area_ratio", "cut_length_mm"
-  std::string extras_json = "{}";  // stage-specific JSON object, kept verbatim on round trips
+  std::string extras_json = "{}";               // stage-specific JSON object, kept verbatim on round trips
 
   int num_faces() const { return mesh.num_faces(); }
   // Roots of the pieces (faces with parent -1), in face order.

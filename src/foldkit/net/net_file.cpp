@@ -135,13 +135,15 @@ void read_textures(const json& j, const Reader& r, TriangleMesh& mesh) {
     if (t.contains("wrap") && t["wrap"] == "mirror") wrap = Texture::Wrap::MirroredRepeat;
     std::string bytes;
     if (!base64_decode(data.get<std::string>(), bytes)) {
-      mesh.warnings.push_back(r.where + ": " + what + " is not valid base64; its faces are drawn in their average colour");
+      mesh.warnings.push_back(r.where + ": " + what +
+                              " is not valid base64; its faces are drawn in their average colour");
       continue;
     }
     try {
       DecodedImage img = decode_image(bytes, r.where + " " + what, limits.texture_limits);
       if (pixels + double(img.width) * img.height > limits.max_texture_pixels_total) {
-        mesh.warnings.push_back(r.where + ": " + what + " exceeds the total texture pixel limit; its faces are drawn in their average colour");
+        mesh.warnings.push_back(r.where + ": " + what +
+                                " exceeds the total texture pixel limit; its faces are drawn in their average colour");
         continue;
       }
       pixels += double(img.width) * img.height;
@@ -190,8 +192,7 @@ std::string net_to_json(const Net& net) {
   j["faces"] = std::move(faces);
   j["parent"] = net.parent;
   json flat = json::array();
-  for (const FlatTriangle& t : net.flat)
-    flat.push_back({{t[0].x, t[0].y}, {t[1].x, t[1].y}, {t[2].x, t[2].y}});
+  for (const FlatTriangle& t : net.flat) flat.push_back({{t[0].x, t[0].y}, {t[1].x, t[1].y}, {t[2].x, t[2].y}});
   j["flat"] = std::move(flat);
   j["fold_angle"] = net.fold_angle;
   // Convenience lists for other tools (derived; ignored on reading).
@@ -285,8 +286,9 @@ void read_face_data(const json& j, const Reader& r, TriangleMesh& mesh) {
     if (static_cast<int>(cs.size()) != nf) r.fail("\"face_colors\" must have one entry per face");
     for (size_t i = 0; i < cs.size(); ++i) {
       const json& c = r.array(cs[i], "face_colors[" + std::to_string(i) + "]", 4);
-      mesh.face_colors.push_back(Color{static_cast<float>(r.number(c[0], "colour")), static_cast<float>(r.number(c[1], "colour")),
-                                       static_cast<float>(r.number(c[2], "colour")), static_cast<float>(r.number(c[3], "colour"))});
+      mesh.face_colors.push_back(
+          Color{static_cast<float>(r.number(c[0], "colour")), static_cast<float>(r.number(c[1], "colour")),
+                static_cast<float>(r.number(c[2], "colour")), static_cast<float>(r.number(c[3], "colour"))});
     }
   }
   if (j.contains("source_face")) {
@@ -343,14 +345,15 @@ PathVerdict read_verdict(const std::string& path, const json& v, const Reader& r
   } catch (const std::exception&) {
     r.fail("verdict \"" + path + "\" has an unknown status");
   }
-  if (v.contains("colliding_pairs") && v["colliding_pairs"].is_number_integer()) pv.colliding_pairs = v["colliding_pairs"];
+  if (v.contains("colliding_pairs") && v["colliding_pairs"].is_number_integer())
+    pv.colliding_pairs = v["colliding_pairs"];
   if (v.contains("seconds") && v["seconds"].is_number()) pv.seconds = v["seconds"];
   if (v.contains("intervals") && v["intervals"].is_number_integer()) pv.intervals = v["intervals"];
   if (v.contains("note") && v["note"].is_string()) pv.note = v["note"];
   if (v.contains("first_collision") && v["first_collision"].is_object()) {
     const json& fc = v["first_collision"];
-    if (fc.contains("faces") && fc["faces"].is_array() && fc["faces"].size() == 2 && fc["faces"][0].is_number_integer() &&
-        fc["faces"][1].is_number_integer()) {
+    if (fc.contains("faces") && fc["faces"].is_array() && fc["faces"].size() == 2 &&
+        fc["faces"][0].is_number_integer() && fc["faces"][1].is_number_integer()) {
       pv.face_a = fc["faces"][0];
       pv.face_b = fc["faces"][1];
     }

@@ -26,8 +26,7 @@ Vec3 face_centroid(const TriangleMesh& m, int f) {
 }
 
 // Adjacency list of the dual graph restricted to a set of tree edges, then parent links by BFS.
-std::vector<int> orient_forest(const MeshTopology& topo, const std::vector<int>& tree_edges,
-                               int root) {
+std::vector<int> orient_forest(const MeshTopology& topo, const std::vector<int>& tree_edges, int root) {
   const int nf = static_cast<int>(topo.face_edges.size());
   std::vector<std::vector<int>> adj(nf);
   for (int e : tree_edges) {
@@ -97,16 +96,13 @@ std::vector<int> orient_forest(const MeshTopology& topo, const std::vector<int>&
 
 }  // namespace
 
-std::vector<int> tree_from_crease_edges(const MeshTopology& topo, const std::vector<int>& crease_edges,
-                                        int root) {
+std::vector<int> tree_from_crease_edges(const MeshTopology& topo, const std::vector<int>& crease_edges, int root) {
   return orient_forest(topo, crease_edges, root);
 }
 
-std::vector<int> tree_from_edge_weights(const MeshTopology& topo, const std::vector<double>& weights,
-                                        int root) {
+std::vector<int> tree_from_edge_weights(const MeshTopology& topo, const std::vector<double>& weights, int root) {
   const int ne = topo.num_edges();
-  if (static_cast<int>(weights.size()) != ne)
-    throw UsageError("tree_from_edge_weights: one weight per edge needed");
+  if (static_cast<int>(weights.size()) != ne) throw UsageError("tree_from_edge_weights: one weight per edge needed");
   std::vector<int> order(ne);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return weights[a] < weights[b]; });
@@ -129,8 +125,7 @@ std::vector<int> tree_from_edge_weights(const MeshTopology& topo, const std::vec
   return orient_forest(topo, tree, root);
 }
 
-std::vector<int> spanning_tree(const TriangleMesh& mesh, const MeshTopology& topo,
-                               const SpanningTreeOptions& options) {
+std::vector<int> spanning_tree(const TriangleMesh& mesh, const MeshTopology& topo, const SpanningTreeOptions& options) {
   const int nf = mesh.num_faces();
   if (nf == 0) return {};
   int root = options.root;

@@ -27,11 +27,9 @@ std::vector<int> spanning_tree(const TriangleMesh& mesh, const MeshTopology& top
 // Minimum spanning forest of the dual graph under per-edge weights (size topo.num_edges()),
 // rooted at `root` (or, when -1, at the tree's centre: the face minimising the tree depth).
 // This is the genome decoding of the genetic unfolders.
-std::vector<int> tree_from_edge_weights(const MeshTopology& topo, const std::vector<double>& weights,
-                                        int root = -1);
+std::vector<int> tree_from_edge_weights(const MeshTopology& topo, const std::vector<double>& weights, int root = -1);
 
 // Re-roots a forest given as undirected tree edges (mesh edge indices that are creases).
-std::vector<int> tree_from_crease_edges(const MeshTopology& topo, const std::vector<int>& crease_edges,
-                                        int root = -1);
+std::vector<int> tree_from_crease_edges(const MeshTopology& topo, const std::vector<int>& crease_edges, int root = -1);
 
 }  // namespace foldkit

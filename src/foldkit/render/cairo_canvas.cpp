@@ -14,8 +14,8 @@ void polyline(cairo_t* cr, const std::vector<Vec2>& pts, bool closed) {
 }
 }  // namespace
 
-double append_text_path(cairo_t* cr, const std::string& font, const std::string& text, Vec2 anchor,
-                        double angle_deg, double size_mm, bool centered) {
+double append_text_path(cairo_t* cr, const std::string& font, const std::string& text, Vec2 anchor, double angle_deg,
+                        double size_mm, bool centered) {
   cairo_save(cr);
   cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_translate(cr, anchor.x, anchor.y);
@@ -44,7 +44,7 @@ bool CairoCanvas::fill_textured_triangle(CanvasLayer, const std::array<Vec2, 3>&
   if (!m || cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) return false;
   cairo_pattern_t* pattern = cairo_pattern_create_for_surface(surface);
   cairo_pattern_set_matrix(pattern, &*m);
-  cairo_pattern_set_extend(pattern, texture.wrap == Texture::Wrap::ClampToEdge     ? CAIRO_EXTEND_PAD
+  cairo_pattern_set_extend(pattern, texture.wrap == Texture::Wrap::ClampToEdge      ? CAIRO_EXTEND_PAD
                                     : texture.wrap == Texture::Wrap::MirroredRepeat ? CAIRO_EXTEND_REFLECT
                                                                                     : CAIRO_EXTEND_REPEAT);
   cairo_pattern_set_filter(pattern, CAIRO_FILTER_GOOD);
@@ -55,8 +55,8 @@ bool CairoCanvas::fill_textured_triangle(CanvasLayer, const std::array<Vec2, 3>&
   return true;
 }
 
-void CairoCanvas::stroke_polyline(CanvasLayer, const std::vector<Vec2>& pts, bool closed,
-                                  const StrokeStyle& s, const CanvasTags&) {
+void CairoCanvas::stroke_polyline(CanvasLayer, const std::vector<Vec2>& pts, bool closed, const StrokeStyle& s,
+                                  const CanvasTags&) {
   polyline(cr_, pts, closed);
   cairo_set_source_rgb(cr_, s.color.r, s.color.g, s.color.b);
   cairo_set_line_width(cr_, s.width_mm);
@@ -67,8 +67,8 @@ void CairoCanvas::stroke_polyline(CanvasLayer, const std::vector<Vec2>& pts, boo
   cairo_set_dash(cr_, nullptr, 0, 0);
 }
 
-void CairoCanvas::text(CanvasLayer, const std::string& text, Vec2 anchor, double angle_deg, double size,
-                       Rgb c, bool centered, bool underline, const CanvasTags&) {
+void CairoCanvas::text(CanvasLayer, const std::string& text, Vec2 anchor, double angle_deg, double size, Rgb c,
+                       bool centered, bool underline, const CanvasTags&) {
   // Glyphs through cairo_show_text, so PDFs keep real (searchable, subset-embedded) text.
   cairo_save(cr_);
   cairo_select_font_face(cr_, font_.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

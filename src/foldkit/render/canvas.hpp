@@ -40,13 +40,12 @@ class Canvas {
   // when the mapping is degenerate.
   virtual bool fill_textured_triangle(CanvasLayer layer, const std::array<Vec2, 3>& pts, const Texture& texture,
                                       const FaceUv& uv, const CanvasTags& tags = {}) = 0;
-  virtual void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed,
-                               const StrokeStyle& style, const CanvasTags& tags = {}) = 0;
+  virtual void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed, const StrokeStyle& style,
+                               const CanvasTags& tags = {}) = 0;
   // Text whose cap-height centre is at `center` (align_center) or whose baseline starts at
   // `center` (left aligned), reading along angle_deg (from +x towards +y), `size_mm` em.
-  virtual void text(CanvasLayer layer, const std::string& text, Vec2 anchor, double angle_deg,
-                    double size_mm, Rgb color, bool centered, bool underline,
-                    const CanvasTags& tags = {}) = 0;
+  virtual void text(CanvasLayer layer, const std::string& text, Vec2 anchor, double angle_deg, double size_mm,
+                    Rgb color, bool centered, bool underline, const CanvasTags& tags = {}) = 0;
 };
 
 }  // namespace foldkit

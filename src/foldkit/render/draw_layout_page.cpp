@@ -53,8 +53,8 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     if (L.face_page[f] != page.index) continue;
     const Color& k = L.face_colors[f];
     const auto& t = L.face_points[f];
-    c.fill_polygon(CanvasLayer::Print, {t.begin(), t.end()}, {linear_to_srgb(k.r), linear_to_srgb(k.g), linear_to_srgb(k.b)},
-                   {{"face", std::to_string(f)}});
+    c.fill_polygon(CanvasLayer::Print, {t.begin(), t.end()},
+                   {linear_to_srgb(k.r), linear_to_srgb(k.g), linear_to_srgb(k.b)}, {{"face", std::to_string(f)}});
   }
   // Textures over the flat colours: the colour beneath hides the hairline seams antialiasing
   // leaves between neighbouring textured triangles, and shows where a reader ignores patterns.

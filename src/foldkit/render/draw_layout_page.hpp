@@ -13,8 +13,7 @@ struct PageStyle {
   bool legend = true;        // line-style legend under the title
 };
 
-void draw_layout_page(Canvas& canvas, const LayoutResult& layout, const LayoutPage& page,
-                      const PageStyle& style);
+void draw_layout_page(Canvas& canvas, const LayoutResult& layout, const LayoutPage& page, const PageStyle& style);
 
 // The line-style legend (cut, mountain, valley, tab, glue order) from (x, y) in page mm: one
 // line kLegendWidth_mm long, or two lines when `width_mm` is less.

@@ -46,8 +46,9 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
 
 }  // namespace
 
-void draw_mesh_views(cairo_t* cr, const std::vector<const TriangleMesh*>& meshes, const std::vector<std::string>& captions,
-                     double x0, double y0, double cell_w, double cell_h, const std::vector<MeshViewOptions>& options) {
+void draw_mesh_views(cairo_t* cr, const std::vector<const TriangleMesh*>& meshes,
+                     const std::vector<std::string>& captions, double x0, double y0, double cell_w, double cell_h,
+                     const std::vector<MeshViewOptions>& options) {
   const ViewAxes v = view_axes();
   const double caption_h = captions.empty() ? 0 : 28;
   double span = 1e-9;
@@ -130,7 +131,8 @@ void write_mesh_views_png(const std::string& path, const std::vector<const Trian
   std::string bytes;
   const cairo_status_t st = cairo_surface_write_to_png_stream(surface, append_bytes, &bytes);
   cairo_surface_destroy(surface);
-  if (st != CAIRO_STATUS_SUCCESS) throw OutputError(path, std::string("cannot encode PNG: ") + cairo_status_to_string(st));
+  if (st != CAIRO_STATUS_SUCCESS)
+    throw OutputError(path, std::string("cannot encode PNG: ") + cairo_status_to_string(st));
   write_file_atomic(path, bytes);
 }
 

@@ -13,14 +13,15 @@
 namespace foldkit {
 
 struct MeshViewOptions {
-  bool edges = true;     // outline every face (meshes of a few hundred faces: the paper faces)
+  bool edges = true;  // outline every face (meshes of a few hundred faces: the paper faces)
   double edge_width = 0.6;
 };
 
 // Draws each mesh in its cell of a row (x0 + i * cell_w, y0, cell_w, cell_h), all at the scale
 // that fits the largest; `captions` (may be shorter) go under the cells.
-void draw_mesh_views(cairo_t* cr, const std::vector<const TriangleMesh*>& meshes, const std::vector<std::string>& captions,
-                     double x0, double y0, double cell_w, double cell_h, const std::vector<MeshViewOptions>& options);
+void draw_mesh_views(cairo_t* cr, const std::vector<const TriangleMesh*>& meshes,
+                     const std::vector<std::string>& captions, double x0, double y0, double cell_w, double cell_h,
+                     const std::vector<MeshViewOptions>& options);
 
 // The same row written as a PNG of `width` x `height` pixels on white; throws OutputError.
 void write_mesh_views_png(const std::string& path, const std::vector<const TriangleMesh*>& meshes,

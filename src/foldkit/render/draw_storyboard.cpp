@@ -74,7 +74,8 @@ void draw_pose(cairo_t* cr, const View& v, const std::vector<Triangle3>& tris, d
 
 // One line of text with its baseline size * 1.35 below y; returns the new y.
 double line(cairo_t* cr, const std::string& font, double x, double y, double size, const std::string& s, bool bold) {
-  cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
   cairo_set_source_rgb(cr, 0, 0, 0);
   y += size * 1.35;
@@ -87,7 +88,8 @@ double line(cairo_t* cr, const std::string& font, double x, double y, double siz
 
 double draw_paragraph(cairo_t* cr, const std::string& font, double x, double y, double size, const std::string& s,
                       double width, bool bold) {
-  cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_select_font_face(cr, font.c_str(), CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
   std::string text, word;
   auto flush_word = [&] {

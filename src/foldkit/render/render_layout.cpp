@@ -42,7 +42,8 @@ void draw_instructions(cairo_t* cr, const LayoutResult& L, const RenderOptions& 
   const std::string name = L.model.empty() ? std::string("model") : L.model;
   double y = draw_storyboard(
       cr, *o.instructions, name + ": how it folds",
-      "Cut out the " + std::to_string(L.pieces.size()) + " piece(s) and crease every fold line first (mountain "
+      "Cut out the " + std::to_string(L.pieces.size()) +
+          " piece(s) and crease every fold line first (mountain "
           "and valley as printed), then fold all creases together a little at a time, as in the steps above "
           "(t = 0 flat, t = 1 closed). Glue the seams in the order below; both edges of a seam carry its label.",
       so);
@@ -99,8 +100,7 @@ RenderOptions::Format format_of(const RenderOptions& o, const std::string& path)
 std::string page_file_path(const std::string& path, int index) {
   if (index == 0) return path;
   const std::filesystem::path p(path);
-  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(index + 1) + p.extension().string()))
-      .string();
+  return (p.parent_path() / (p.stem().string() + "-" + std::to_string(index + 1) + p.extension().string())).string();
 }
 
 namespace {
@@ -120,8 +120,7 @@ std::pair<int, int> png_pixels(double width_mm, double height_mm, const RenderOp
 }
 }  // namespace
 
-std::vector<std::string> render_layout(const LayoutResult& L, const RenderOptions& o,
-                                       const std::string& path) {
+std::vector<std::string> render_layout(const LayoutResult& L, const RenderOptions& o, const std::string& path) {
   const auto format = format_of(o, path);
   if (L.pages.empty()) throw UsageError("the layout has no pages");
   std::vector<std::string> written;
@@ -193,10 +192,9 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
     produce_file_atomic(out, [&](const std::string& tmp) {
       const bool svg = format == RenderOptions::Format::Svg;
       const double unit = svg ? 1.0 : o.dpi / 72.0;  // device units per PDF point
-      cairo_surface_t* s =
-          svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
-              : cairo_image_surface_create(CAIRO_FORMAT_RGB24, png_pixels(210, 297, o).first,
-                                           png_pixels(210, 297, o).second);
+      cairo_surface_t* s = svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
+                               : cairo_image_surface_create(CAIRO_FORMAT_RGB24, png_pixels(210, 297, o).first,
+                                                            png_pixels(210, 297, o).second);
       check(s, out);
       cairo_t* cr = cairo_create(s);
       cairo_set_source_rgb(cr, 1, 1, 1);

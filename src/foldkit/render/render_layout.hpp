@@ -18,14 +18,14 @@ struct RenderOptions {
   // PNG only: a page image larger than this (pixels, 4 bytes each) is refused with a UsageError
   // rather than exhausting memory; A4 at 1200 dpi is 139 Mpx. Cairo's own limit is 32767 a side.
   double max_png_pixels = 150e6;
-  bool color_faces = false;      // fill faces with the mesh's face colours when it has them
-  bool textures = true;          // with color_faces: map base-colour textures onto the faces
-  bool legend = true;            // line-style legend under the title
+  bool color_faces = false;  // fill faces with the mesh's face colours when it has them
+  bool textures = true;      // with color_faces: map base-colour textures onto the faces
+  bool legend = true;        // line-style legend under the title
   std::string font = "DejaVu Sans";
   // When set: the folding storyboard of this net (the net the layout came from) with the glue
   // order and the legend, as a last PDF page or as OUT-instructions.png / .svg.
   const Net* instructions = nullptr;
-  int storyboard_steps = 6;      // 5-8 moments of the folding path
+  int storyboard_steps = 6;  // 5-8 moments of the folding path
 };
 
 // The file of page `index` (0-based): `path` itself for the first page, then "OUT-2.svg", ...

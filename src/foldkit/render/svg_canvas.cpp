@@ -97,8 +97,8 @@ std::string& SvgCanvas::layer(CanvasLayer l) {
 
 void SvgCanvas::fill_polygon(CanvasLayer l, const std::vector<Vec2>& pts, Rgb c, const CanvasTags& tags) {
   if (pts.empty()) return;
-  layer(l) += "  <path d=\"" + polyline_data(pts, true) + "\" fill=\"" + hex(c) + "\" stroke=\"none\"" +
-              attrs(tags) + "/>\n";
+  layer(l) +=
+      "  <path d=\"" + polyline_data(pts, true) + "\" fill=\"" + hex(c) + "\" stroke=\"none\"" + attrs(tags) + "/>\n";
 }
 
 bool SvgCanvas::fill_textured_triangle(CanvasLayer l, const std::array<Vec2, 3>& pts, const Texture& texture,
@@ -111,16 +111,16 @@ bool SvgCanvas::fill_textured_triangle(CanvasLayer l, const std::array<Vec2, 3>&
     const std::string file = texture_image_file(texture, mime);
     const std::string id = "texture" + std::to_string(images_.size());
     defs_ += "  <image id=\"" + id + "\" width=\"" + std::to_string(texture.width) + "\" height=\"" +
-             std::to_string(texture.height) + "\" preserveAspectRatio=\"none\" xlink:href=\"data:" + mime +
-             ";base64," + base64(file) + "\"/>\n";
+             std::to_string(texture.height) + "\" preserveAspectRatio=\"none\" xlink:href=\"data:" + mime + ";base64," +
+             base64(file) + "\"/>\n";
     it = images_.emplace(&texture, id).first;
   }
   // SVG patterns only tile (repeat); clamp and mirrored wraps are drawn as repeat here.
   const std::string pid = "face-texture" + std::to_string(patterns_++);
   defs_ += "  <pattern id=\"" + pid + "\" patternUnits=\"userSpaceOnUse\" width=\"" + std::to_string(texture.width) +
            "\" height=\"" + std::to_string(texture.height) + "\" patternTransform=\"matrix(" + precise(m->xx) + " " +
-           precise(m->yx) + " " + precise(m->xy) + " " + precise(m->yy) + " " + precise(m->x0) + " " +
-           precise(m->y0) + ")\"><use xlink:href=\"#" + it->second + "\"/></pattern>\n";
+           precise(m->yx) + " " + precise(m->xy) + " " + precise(m->yy) + " " + precise(m->x0) + " " + precise(m->y0) +
+           ")\"><use xlink:href=\"#" + it->second + "\"/></pattern>\n";
   layer(l) += "  <path d=\"" + polyline_data({pts.begin(), pts.end()}, true) + "\" fill=\"url(#" + pid +
               ")\" stroke=\"none\"" + attrs(tags) + "/>\n";
   return true;
@@ -142,8 +142,8 @@ void SvgCanvas::stroke_polyline(CanvasLayer l, const std::vector<Vec2>& pts, boo
   layer(l) += e + attrs(tags) + "/>\n";
 }
 
-void SvgCanvas::text(CanvasLayer l, const std::string& text, Vec2 anchor, double angle_deg, double size,
-                     Rgb c, bool centered, bool underline, const CanvasTags& tags) {
+void SvgCanvas::text(CanvasLayer l, const std::string& text, Vec2 anchor, double angle_deg, double size, Rgb c,
+                     bool centered, bool underline, const CanvasTags& tags) {
   cairo_new_path(scratch_);
   const double advance = append_text_path(scratch_, font_, text, anchor, angle_deg, size, centered);
   if (underline) {
@@ -184,13 +184,12 @@ std::string SvgCanvas::document() const {
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
       "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" version=\"1.1\" width=\"" +
-      w + "mm\" height=\"" + h + "mm\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" + escape(title_) +
-      "</title>\n";
+      w + "mm\" height=\"" + h + "mm\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" + escape(title_) + "</title>\n";
   if (!defs_.empty()) out += "<defs>\n" + defs_ + "</defs>\n";
   // Bottom to top: artwork, then creases, then the cut outline, as the machine works.
   auto group = [&](const char* id, const std::string& body) {
-    out += std::string("<g id=\"") + id + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + id + "\">\n" +
-           body + "</g>\n";
+    out += std::string("<g id=\"") + id + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + id + "\">\n" + body +
+           "</g>\n";
   };
   group("print", print_);
   group("score", score_);

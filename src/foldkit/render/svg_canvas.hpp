@@ -20,17 +20,16 @@ class SvgCanvas : public Canvas {
   SvgCanvas(const SvgCanvas&) = delete;
   SvgCanvas& operator=(const SvgCanvas&) = delete;
 
-  void fill_polygon(CanvasLayer layer, const std::vector<Vec2>& pts, Rgb color,
-                    const CanvasTags& tags = {}) override;
+  void fill_polygon(CanvasLayer layer, const std::vector<Vec2>& pts, Rgb color, const CanvasTags& tags = {}) override;
   // The print layer's one exception to "no transform": the texture is an <image> in <defs>
   // (once per page), and each face a path in page mm filled with a <pattern> whose
   // patternTransform maps texels onto the face. Cut and score paths never carry a transform.
   bool fill_textured_triangle(CanvasLayer layer, const std::array<Vec2, 3>& pts, const Texture& texture,
                               const FaceUv& uv, const CanvasTags& tags = {}) override;
-  void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed,
-                       const StrokeStyle& style, const CanvasTags& tags = {}) override;
-  void text(CanvasLayer layer, const std::string& text, Vec2 anchor, double angle_deg, double size_mm,
-            Rgb color, bool centered, bool underline, const CanvasTags& tags = {}) override;
+  void stroke_polyline(CanvasLayer layer, const std::vector<Vec2>& pts, bool closed, const StrokeStyle& style,
+                       const CanvasTags& tags = {}) override;
+  void text(CanvasLayer layer, const std::string& text, Vec2 anchor, double angle_deg, double size_mm, Rgb color,
+            bool centered, bool underline, const CanvasTags& tags = {}) override;
 
   std::string document() const;
 
@@ -39,7 +38,7 @@ class SvgCanvas : public Canvas {
   double width_, height_;
   std::string font_, title_;
   std::string print_, score_, cut_;
-  std::string defs_;                          // embedded images and texture patterns
+  std::string defs_;                              // embedded images and texture patterns
   std::map<const Texture*, std::string> images_;  // texture -> id of its <image> in defs_
   int patterns_ = 0;
   cairo_surface_t* scratch_surface_;  // glyph outlines are made on a 1x1 image surface

@@ -31,8 +31,7 @@ class TextureSurfaces {
 
 // The Cairo pattern matrix (page mm -> texel pixels) that maps page[k] to uv[k] * (w, h);
 // nullopt when either triangle is degenerate.
-std::optional<cairo_matrix_t> page_to_texels(const std::array<Vec2, 3>& page, const FaceUv& uv, int width,
-                                             int height);
+std::optional<cairo_matrix_t> page_to_texels(const std::array<Vec2, 3>& page, const FaceUv& uv, int width, int height);
 
 // The texture as an image file for embedding (SVG): the model's own PNG/JPEG when no factor was
 // baked in, else the pixels re-encoded as PNG. Sets `mime`.

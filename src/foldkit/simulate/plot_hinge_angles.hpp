@@ -12,7 +12,7 @@ struct HingePlotOptions {
   int width_px = 1000, height_px = 600;  // PNG pixels; the SVG uses the same size in pt
   std::string title;                     // drawn above the plot when not empty
   std::string font = "DejaVu Sans";
-  int max_legend_entries = 24;           // further hinges are summarised as "+ N more"
+  int max_legend_entries = 24;  // further hinges are summarised as "+ N more"
 };
 
 // Writes the plot as SVG and/or PNG (empty path: skipped), each atomically.

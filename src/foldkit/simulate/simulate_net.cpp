@@ -104,7 +104,7 @@ struct World {
     if (exact) mlcp = static_cast<btMultiBodyMLCPConstraintSolver*>(solver.get());
   }
   std::vector<std::unique_ptr<btConvexHullShape>> shapes;
-  std::vector<std::unique_ptr<btMultiBody>> bodies;           // one per piece
+  std::vector<std::unique_ptr<btMultiBody>> bodies;                 // one per piece
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // one per face
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   ~World() {
@@ -121,7 +121,8 @@ void check_options(const SimulateOptions& o) {
   if (!(o.time_step_s > 0)) throw UsageError("simulate: time step must be positive");
   if (!(o.fold_fraction > 0 && o.fold_fraction <= 1)) throw UsageError("simulate: fold fraction must be in (0, 1]");
   if (o.substeps < 1) throw UsageError("simulate: substeps must be at least 1");
-  if (o.solver_iterations < 1 || o.fallback_iterations < 1) throw UsageError("simulate: solver iterations must be at least 1");
+  if (o.solver_iterations < 1 || o.fallback_iterations < 1)
+    throw UsageError("simulate: solver iterations must be at least 1");
   if (!(o.limit_slack_deg >= 0)) throw UsageError("simulate: limit slack must not be negative");
   if (!(o.motor_strength > 0)) throw UsageError("simulate: motor strength must be positive");
   if (o.keyframe_every < 1) throw UsageError("simulate: keyframe interval must be at least 1");
@@ -389,9 +390,9 @@ void FoldSimulation::add_hinges() {
     // as ArticulatedNet::compose_hinge does, so q = 0 is flat and q = theta folded.
     const Vec3 ad = an_.axis_dir[f];
     const Rigid& F = flat_[f];
-    const Vec3 ax = normalized(Vec3{F.R[0] * ad.x + F.R[1] * ad.y + F.R[2] * ad.z,
-                                    F.R[3] * ad.x + F.R[4] * ad.y + F.R[5] * ad.z,
-                                    F.R[6] * ad.x + F.R[7] * ad.y + F.R[8] * ad.z});
+    const Vec3 ax =
+        normalized(Vec3{F.R[0] * ad.x + F.R[1] * ad.y + F.R[2] * ad.z, F.R[3] * ad.x + F.R[4] * ad.y + F.R[5] * ad.z,
+                        F.R[6] * ad.x + F.R[7] * ad.y + F.R[8] * ad.z});
     const btVector3 ap = bt((1.0 / u_) * (F.apply(an_.axis_point[f]) - c0_));
     const btMatrix3x3 rel = Tf.getBasis().transpose() * Tp.getBasis();  // parent frame -> this frame
     btQuaternion q_rel;
@@ -455,8 +456,9 @@ void FoldSimulation::add_motors_and_limits() {
     hg.motor = motor.get();
     W_->world.addMultiBodyConstraint(motor.get());
     W_->constraints.push_back(std::move(motor));
-    auto limit = std::make_unique<NearLimitConstraint>(hg.body, hg.link, btScalar(std::min(0.0, hg.target) - slack),
-                                                       btScalar(std::max(0.0, hg.target) + slack), btScalar(0.5 * slack));
+    auto limit =
+        std::make_unique<NearLimitConstraint>(hg.body, hg.link, btScalar(std::min(0.0, hg.target) - slack),
+                                              btScalar(std::max(0.0, hg.target) + slack), btScalar(0.5 * slack));
     W_->world.addMultiBodyConstraint(limit.get());
     W_->constraints.push_back(std::move(limit));
   }
@@ -469,8 +471,8 @@ void FoldSimulation::check_folded_pose() {
   place_colliders();
   const double fold_check_mm = max_vertex_offset_mm();
   if (fold_check_mm > 1e-3 * diag_)
-    throw InputError("", "fold angles do not match the mesh (folded net is " + std::to_string(fold_check_mm) +
-                             " mm off the model)");
+    throw InputError(
+        "", "fold angles do not match the mesh (folded net is " + std::to_string(fold_check_mm) + " mm off the model)");
   for (const Hinge& hg : hinges_) hg.body->setJointPos(hg.link, 0);
   place_colliders();
 }
@@ -488,7 +490,8 @@ void FoldSimulation::record_keyframe(int step) {
   an_.pose(o_.control, std::min(1.0, clock(step * o_.time_step_s) / T_fold_), ideal_);
   for (int f = 0; f < nf_; ++f)
     for (int k : net_.mesh.faces[f])
-      res_.max_path_deviation_mm = std::max(res_.max_path_deviation_mm, norm(pose[f].apply(V_[k]) - ideal_[f].apply(V_[k])));
+      res_.max_path_deviation_mm =
+          std::max(res_.max_path_deviation_mm, norm(pose[f].apply(V_[k]) - ideal_[f].apply(V_[k])));
   res_.keyframe_step.push_back(step);
   res_.keyframe_pose.push_back(std::move(pose));
 }
@@ -584,8 +587,8 @@ void FoldSimulation::finish() {
   const std::vector<double>& last = res_.angle_deg.back();
   for (std::size_t i = 0; i < hinges_.size(); ++i)
     res_.max_angle_error_deg = std::max(res_.max_angle_error_deg, std::abs(last[i] - res_.target_deg[i]));
-  res_.reached_folded = res_.status == SimulationResult::Status::Completed &&
-                        res_.max_angle_error_deg <= o_.angle_tolerance_deg;
+  res_.reached_folded =
+      res_.status == SimulationResult::Status::Completed && res_.max_angle_error_deg <= o_.angle_tolerance_deg;
   res_.max_vertex_error_mm = max_vertex_offset_mm();
 }
 

@@ -90,8 +90,11 @@ std::string simulation_to_gltf(const Net& net, const SimulationResult& r) {
 
   const bool colored = static_cast<int>(net.mesh.face_colors.size()) == nf;
   if (!colored)
-    materials.push_back({{"name", "paper"}, {"doubleSided", true},
-                         {"pbrMetallicRoughness", {{"baseColorFactor", {0.9, 0.88, 0.8, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}});
+    materials.push_back(
+        {{"name", "paper"},
+         {"doubleSided", true},
+         {"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.9, 0.88, 0.8, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}}}});
   for (int f = 0; f < nf; ++f) {
     const Face& t = net.mesh.faces[f];
     const Vec3 c = (1.0 / 3.0) * (V[t[0]] + V[t[1]] + V[t[2]]);
@@ -108,20 +111,22 @@ std::string simulation_to_gltf(const Net& net, const SimulationResult& r) {
         lo[i] = std::min(lo[i], double(fv)), hi[i] = std::max(hi[i], double(fv));
       }
     }
-    const int pos = add_accessor(add_view(p_off, 36), 3, "VEC3",
-                                 {{"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}});
+    const int pos =
+        add_accessor(add_view(p_off, 36), 3, "VEC3", {{"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}});
     const std::size_t n_off = buf.size();
     for (int k = 0; k < 3; ++k) put(buf, float(n.x)), put(buf, float(n.y)), put(buf, float(n.z));
     const int nor = add_accessor(add_view(n_off, 36), 3, "VEC3");
     int material = 0;
     if (colored) {
       const Color& col = net.mesh.face_colors[f];
-      materials.push_back({{"doubleSided", true},
-                           {"pbrMetallicRoughness", {{"baseColorFactor", {col.r, col.g, col.b, col.a}}, {"metallicFactor", 0.0}}}});
+      materials.push_back(
+          {{"doubleSided", true},
+           {"pbrMetallicRoughness", {{"baseColorFactor", {col.r, col.g, col.b, col.a}}, {"metallicFactor", 0.0}}}});
       material = static_cast<int>(materials.size()) - 1;
     }
-    meshes.push_back({{"name", "face " + std::to_string(f)},
-                      {"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}}, {"material", material}}}}});
+    meshes.push_back(
+        {{"name", "face " + std::to_string(f)},
+         {"primitives", {{{"attributes", {{"POSITION", pos}, {"NORMAL", nor}}}, {"material", material}}}}});
 
     // Keyframes: node translation = R c + T (the centroid's place), rotation = R.
     const std::size_t tr_off = buf.size();

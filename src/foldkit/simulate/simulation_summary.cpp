@@ -19,7 +19,9 @@ std::string simulation_summary_json(const std::string& net_path, const Net& net,
   j["max_path_deviation_mm"] = r.max_path_deviation_mm;
   if (r.first_contact) {
     const SimContact& c = *r.first_contact;
-    j["first_contact"] = {{"faces", {c.face_a, c.face_b}}, {"step", c.step}, {"depth_mm", c.depth_mm},
+    j["first_contact"] = {{"faces", {c.face_a, c.face_b}},
+                          {"step", c.step},
+                          {"depth_mm", c.depth_mm},
                           {"point_mm", {c.point.x, c.point.y, c.point.z}}};
   } else {
     j["first_contact"] = nullptr;
@@ -51,8 +53,10 @@ std::string simulation_summary_json(const std::string& net_path, const Net& net,
   json hinges = json::array();
   const auto& last = r.angle_deg.back();
   for (std::size_t i = 0; i < r.hinge_face.size(); ++i)
-    hinges.push_back({{"face", r.hinge_face[i]}, {"parent", net.parent[r.hinge_face[i]]},
-                      {"target_deg", r.target_deg[i]}, {"final_deg", last[i]}});
+    hinges.push_back({{"face", r.hinge_face[i]},
+                      {"parent", net.parent[r.hinge_face[i]]},
+                      {"target_deg", r.target_deg[i]},
+                      {"final_deg", last[i]}});
   j["hinge_angles"] = hinges;
   j["seconds"] = r.seconds;
   return j.dump(2) + "\n";

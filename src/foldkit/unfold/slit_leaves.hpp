@@ -30,9 +30,9 @@ struct SlitOptions {
 };
 
 struct Slit {
-  int vertex = -1;   // the leaf vertex of the cut tree
-  int edge = -1;     // its one cut edge
-  double room = 0;   // slit_tab_room of the wedge (model units)
+  int vertex = -1;  // the leaf vertex of the cut tree
+  int edge = -1;    // its one cut edge
+  double room = 0;  // slit_tab_room of the wedge (model units)
 };
 
 // Counts narrow slits of cut trees over one mesh. Crease flags are per mesh edge (MeshTopology

@@ -108,7 +108,8 @@ class Search {
       res.status = UnfoldStatus::Found;
     } else {
       const bool timed_out = Clock::now() >= deadline_;
-      res.status = cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
+      res.status =
+          cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
       res.out_of_time = timed_out && !out_of_evaluations();
     }
     res.evaluations = searched_;  // the searches' nets, not the re-cuts after them
@@ -499,9 +500,9 @@ class Search {
   // (delta 0, to a cut tree not seen before) lets the next round look from there.
   void widen_slits() {
     if (o_.slit_seconds <= 0) return;
-    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                   std::chrono::duration<double>(o_.slit_seconds)),
-                                deadline_);
+    const auto until = std::min(
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.slit_seconds)),
+        deadline_);
     auto out_of_time = [&] { return Clock::now() >= until || (cancel_ && cancel_->cancelled()); };
     std::mt19937_64 rng(best_seed_ ^ 0x2545f4914f6cdd1dULL);
     CreaseForest forest(topo_, best_parent_);
@@ -519,8 +520,9 @@ class Search {
       moves.clear();
       for (const SlitMove& m : slit_moves(forest, slit))
         if (m.delta >= lo && m.delta <= hi) moves.push_back({m.delta, m.open, m.close, rng()});
-      std::sort(moves.begin(), moves.end(),
-                [](const Move& a, const Move& b) { return a.delta != b.delta ? a.delta < b.delta : a.order < b.order; });
+      std::sort(moves.begin(), moves.end(), [](const Move& a, const Move& b) {
+        return a.delta != b.delta ? a.delta < b.delta : a.order < b.order;
+      });
       int tries = 0;
       for (const Move& m : moves) {
         if (tries >= max_tries || out_of_time()) break;
@@ -612,7 +614,8 @@ class Search {
     fit.pieces = static_cast<int>(net.roots().size());
     if (fit.overshoot > 1) {
       int cuts = 0;
-      split_to_fit(net.parent, [&](const std::vector<int>& faces) { return fits_page(net, faces); }, &cuts);
+      split_to_fit(
+          net.parent, [&](const std::vector<int>& faces) { return fits_page(net, faces); }, &cuts);
       fit.pieces += cuts;
     }
     return fit;
@@ -646,9 +649,9 @@ class Search {
   // the page (PageFit). Runs only when the net found does not fit as it is.
   void fit_to_page() {
     if (!fitting() || o_.print.fit_seconds <= 0) return;
-    const auto until = std::min(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                   std::chrono::duration<double>(o_.print.fit_seconds)),
-                                deadline_);
+    const auto until = std::min(
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.print.fit_seconds)),
+        deadline_);
     std::mt19937_64 rng(best_seed_ ^ 0xd1b54a32d192ed03ULL);
     CreaseForest forest(topo_, best_parent_);
     const Net found = build_net(mesh_, topo_, best_parent_);
@@ -658,8 +661,7 @@ class Search {
     auto [far_a, far_b] = farthest_faces(found);
     std::vector<int> creases;
     int since_improvement = 0;
-    while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) &&
-           since_improvement++ < o_.print.fit_attempts) {
+    while (Clock::now() < until && !(cancel_ && cancel_->cancelled()) && since_improvement++ < o_.print.fit_attempts) {
       // Mostly a crease on the tree path between the two faces that stick out furthest (the
       // swap re-routes what lies between them), sometimes any crease.
       creases = forest.path_edges(far_a, far_b);
@@ -688,8 +690,8 @@ class Search {
     res.one_piece_scale = one_piece_scale(res.net);
     if (res.one_piece_scale >= o_.print.scale) return;
     int cuts = 0;
-    const std::vector<int> parent =
-        split_to_fit(res.net.parent, [&](const std::vector<int>& faces) { return fits_page(res.net, faces); }, &cuts);
+    const std::vector<int> parent = split_to_fit(
+        res.net.parent, [&](const std::vector<int>& faces) { return fits_page(res.net, faces); }, &cuts);
     res.fit_pieces = cuts;
     res.net = build_net(mesh_, topo_, parent);
   }
@@ -705,9 +707,9 @@ class Search {
   // the two together take no longer than polishing alone did.
   void polish(Clock::time_point since) {
     if (o_.polish_seconds <= 0) return;
-    const auto until = std::min(since + std::chrono::duration_cast<Clock::duration>(
-                                                   std::chrono::duration<double>(o_.polish_seconds)),
-                                deadline_);
+    const auto until =
+        std::min(since + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o_.polish_seconds)),
+                 deadline_);
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
     CreaseForest forest(topo_, best_parent_);
     double best_ratio = net_quality(build_net(mesh_, topo_, best_parent_), topo_).hull_area_ratio;

@@ -61,24 +61,24 @@ struct UnfoldOptions {
   // > 0: also stop after this many nets evaluated (all workers). With jobs = 1 and no polishing
   // a count budget makes the result depend only on the seed, not on the machine's speed.
   std::int64_t max_evaluations = 0;
-  int jobs = 2;                    // worker threads
-  int start_candidates = 8;        // trees tried for each (re)start
-  int screening_samples = 24;      // samples of the cheap collision count used as fitness
-  int stall_moves = 300;           // restart after this many moves without improvement
+  int jobs = 2;                // worker threads
+  int start_candidates = 8;    // trees tried for each (re)start
+  int screening_samples = 24;  // samples of the cheap collision count used as fitness
+  int stall_moves = 300;       // restart after this many moves without improvement
   // After success, first: swaps that keep the net certified free and turn its narrow slits
   // (cut-tree leaves with no room for a glue tab, slit_leaves.hpp) into wide ones, for at
   // most this long (0: keep the slits the search left, and let polishing add more).
   double slit_seconds = 0.5;
-  int slit_tries = 12;             // ... trying at most this many swaps per slit and round
-  int slit_sideways_moves = 12;    // ... and at most this many swaps in a row that only move a narrow slit elsewhere
-  SlitOptions slits;               // the tab a slit must take
+  int slit_tries = 12;           // ... trying at most this many swaps per slit and round
+  int slit_sideways_moves = 12;  // ... and at most this many swaps in a row that only move a narrow slit elsewhere
+  SlitOptions slits;             // the tab a slit must take
   // Then: swaps that keep the net free, add no narrow slit and raise its hull-area ratio, until
   // this long after the search ended (the time widening took counts).
   double polish_seconds = 1.0;
-  int polish_attempts = 200;       // ... stopping after this many swaps in a row that do not
-  int max_pieces = 1;              // > 1: when no single net is found, split the best one into at most this many pieces
-  CertifyOptions certify;          // the certified check's tolerances
-  PrintFit print;                  // the printed size: nets whose pieces fit the page
+  int polish_attempts = 200;  // ... stopping after this many swaps in a row that do not
+  int max_pieces = 1;         // > 1: when no single net is found, split the best one into at most this many pieces
+  CertifyOptions certify;     // the certified check's tolerances
+  PrintFit print;             // the printed size: nets whose pieces fit the page
 };
 
 enum class UnfoldStatus { Found, NotFound, Cancelled };
@@ -86,8 +86,8 @@ const char* to_string(UnfoldStatus s);
 
 struct UnfoldResult {
   UnfoldStatus status = UnfoldStatus::NotFound;
-  Net net;                       // the certified net, or the best one found (fewest collisions)
-  PathVerdict verdict;           // certified verdict of `net` on options.path
+  Net net;              // the certified net, or the best one found (fewest collisions)
+  PathVerdict verdict;  // certified verdict of `net` on options.path
   double seconds = 0;
   std::int64_t evaluations = 0;  // nets evaluated, all workers
   std::int64_t restarts = 0;
@@ -106,7 +106,7 @@ struct UnfoldResult {
 };
 
 // `mesh` must be a closed 2-manifold (several components become several pieces).
-UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options,
-                         const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress = {},
+                         const CancelToken* cancel = nullptr);
 
 }  // namespace foldkit

@@ -28,12 +28,12 @@ using namespace foldkit::plotter;
 namespace {
 
 int failures = 0;
-#define CHECK(cond)                                                         \
-  do {                                                                      \
-    if (!(cond)) {                                                          \
+#define CHECK(cond)                                                                 \
+  do {                                                                              \
+    if (!(cond)) {                                                                  \
       std::fprintf(stderr, "%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                           \
-    }                                                                       \
+      ++failures;                                                                   \
+    }                                                                               \
   } while (0)
 
 // Real Cameo 3 device + configuration descriptors (../shared/docs/plotters.md).
@@ -50,11 +50,11 @@ struct FakeUsbPlotter {
     UMockdevIoctlData* urb;
     UMockdevIoctlData* buffer;
   };
-  std::deque<InUrb> waiting_in;              // IN URBs waiting for a reply
-  std::string unread;                        // replies not yet handed to an IN URB
-  std::optional<std::size_t> vanish_after;   // accept this many OUT bytes, then -ENODEV
+  std::deque<InUrb> waiting_in;             // IN URBs waiting for a reply
+  std::string unread;                       // replies not yet handed to an IN URB
+  std::optional<std::size_t> vanish_after;  // accept this many OUT bytes, then -ENODEV
   std::size_t out_bytes = 0;
-  bool mute = false;                         // swallow every reply (a plotter that hangs)
+  bool mute = false;  // swallow every reply (a plotter that hangs)
   int submits = 0, discards = 0;
   bool vanished = false;
 
@@ -103,9 +103,7 @@ gboolean handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer 
     case USBDEVFS_CLAIMINTERFACE:
     case USBDEVFS_RELEASEINTERFACE:
     case USBDEVFS_SETINTERFACE:
-    case USBDEVFS_CLEAR_HALT:
-      umockdev_ioctl_client_complete(client, 0, 0);
-      return TRUE;
+    case USBDEVFS_CLEAR_HALT: umockdev_ioctl_client_complete(client, 0, 0); return TRUE;
     case USBDEVFS_SUBMITURB: {
       if (fake.vanished) {
         umockdev_ioctl_client_complete(client, -1, ENODEV);
@@ -113,8 +111,8 @@ gboolean handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer 
       }
       UMockdevIoctlData* urb_data = umockdev_ioctl_data_resolve(arg, 0, sizeof(usbdevfs_urb), nullptr);
       auto* urb = reinterpret_cast<usbdevfs_urb*>(urb_data->data);
-      UMockdevIoctlData* buffer = umockdev_ioctl_data_resolve(
-          urb_data, G_STRUCT_OFFSET(usbdevfs_urb, buffer), static_cast<gsize>(urb->buffer_length), nullptr);
+      UMockdevIoctlData* buffer = umockdev_ioctl_data_resolve(urb_data, G_STRUCT_OFFSET(usbdevfs_urb, buffer),
+                                                              static_cast<gsize>(urb->buffer_length), nullptr);
       ++fake.submits;
       if (urb->type != USBDEVFS_URB_TYPE_BULK) {
         umockdev_ioctl_data_unref(buffer);
@@ -180,8 +178,7 @@ gboolean handle_ioctl(UMockdevIoctlBase*, UMockdevIoctlClient* client, gpointer 
       umockdev_ioctl_client_complete(client, -1, EINVAL);
       return TRUE;
     }
-    default:
-      return FALSE;
+    default: return FALSE;
   }
 }
 
@@ -210,20 +207,21 @@ bool add_cameo3(Testbed& t, FakeUsbPlotter& fake) {
     return false;
   }
   const std::string description = std::string(
-      "P: /devices/pci0000:00/0000:00:14.0/usb1/1-1\n"
-      "N: bus/usb/001/002\n"
-      "E: SUBSYSTEM=usb\n"
-      "E: DEVTYPE=usb_device\n"
-      "E: DEVNAME=/dev/bus/usb/001/002\n"
-      "E: BUSNUM=001\n"
-      "E: DEVNUM=002\n"
-      "A: busnum=1\\n\n"
-      "A: devnum=2\\n\n"
-      "A: idVendor=0b4d\\n\n"
-      "A: idProduct=112f\\n\n"
-      "A: speed=12\\n\n"
-      "A: bConfigurationValue=1\\n\n"
-      "H: descriptors=") + kCameo3Descriptors + "\n";
+                                      "P: /devices/pci0000:00/0000:00:14.0/usb1/1-1\n"
+                                      "N: bus/usb/001/002\n"
+                                      "E: SUBSYSTEM=usb\n"
+                                      "E: DEVTYPE=usb_device\n"
+                                      "E: DEVNAME=/dev/bus/usb/001/002\n"
+                                      "E: BUSNUM=001\n"
+                                      "E: DEVNUM=002\n"
+                                      "A: busnum=1\\n\n"
+                                      "A: devnum=2\\n\n"
+                                      "A: idVendor=0b4d\\n\n"
+                                      "A: idProduct=112f\\n\n"
+                                      "A: speed=12\\n\n"
+                                      "A: bConfigurationValue=1\\n\n"
+                                      "H: descriptors=") +
+                                  kCameo3Descriptors + "\n";
   if (!umockdev_testbed_add_from_string(t.bed, description.c_str(), &error)) {
     std::fprintf(stderr, "add_from_string: %s\n", error ? error->message : "?");
     return false;
@@ -329,10 +327,11 @@ void test_unplugged_plotter_names_the_path() {
   for (const auto& s : first.strokes) points += s.points.size() - 1;
   for (const auto& s : second.strokes) points += s.points.size() - 1;
   for (const auto& s : whole.strokes) whole_points += s.points.size() - 1;
-  std::printf("umockdev: resumed at byte %zu of %zu (%zu bytes sent after replug); %zu + %zu strokes, %zu segments "
-              "(whole job: %zu)\n",
-              delivered, job.bytes.size(), resumed.job.bytes.size(), first.strokes.size(), second.strokes.size(),
-              points, whole_points);
+  std::printf(
+      "umockdev: resumed at byte %zu of %zu (%zu bytes sent after replug); %zu + %zu strokes, %zu segments "
+      "(whole job: %zu)\n",
+      delivered, job.bytes.size(), resumed.job.bytes.size(), first.strokes.size(), second.strokes.size(), points,
+      whole_points);
   CHECK(delivered > job.setup_end);
   CHECK(points == whole_points);
   CHECK(second.ended);
@@ -364,8 +363,8 @@ void test_silent_plotter_times_out() {
     CHECK(waited >= 0.25 && waited < 5);
   }
   std::lock_guard<std::mutex> lock(fake.mutex);
-  CHECK(fake.discards >= 1);                 // the timeout went through libusb's URB discard
-  CHECK(fake.device.job_bytes().empty());    // nothing of the job was sent
+  CHECK(fake.discards >= 1);               // the timeout went through libusb's URB discard
+  CHECK(fake.device.job_bytes().empty());  // nothing of the job was sent
 }
 
 // Asking for a model that is not there names what is.

@@ -19,7 +19,6 @@ struct BladeOffsetOptions {
 
 // `stroke` is a polyline (loops explicit). Returns the path for the holder axis. Zero-length
 // segments are skipped; fewer than two distinct points come back unchanged.
-std::vector<Vec2> compensate_blade_offset(const std::vector<Vec2>& stroke,
-                                          const BladeOffsetOptions& options);
+std::vector<Vec2> compensate_blade_offset(const std::vector<Vec2>& stroke, const BladeOffsetOptions& options);
 
 }  // namespace foldkit::plotter

@@ -19,10 +19,10 @@ const char* to_string(ToolKind k);
 // tool change between them.
 struct ToolSetting {
   ToolKind kind = ToolKind::Blade;
-  int holder = 1;        // 1 left, 2 right
-  int force = 14;        // Silhouette force 1..33
-  int speed = 5;         // Silhouette speed
-  int depth = 0;         // AutoBlade depth, 0 = do not set
+  int holder = 1;  // 1 left, 2 right
+  int force = 14;  // Silhouette force 1..33
+  int speed = 5;   // Silhouette speed
+  int depth = 0;   // AutoBlade depth, 0 = do not set
   // What sits in `holder` (material `tools`, `foldkit cut --tool1/--tool2`): decides the GPGL
   // tool sequence (knife offset or not) and whether an AutoBlade depth `TF` is sent at all.
   HolderTool tool = HolderTool::AutoBlade;
@@ -38,12 +38,12 @@ struct CutPath {
   std::vector<Vec2> points;  // mm, origin top-left of the sheet, y down
   ToolSetting tool;
   int passes = 1;
-  int source_path = 0;       // index of the path in the layout page (for error messages)
+  int source_path = 0;  // index of the path in the layout page (for error messages)
 };
 
 struct CutJob {
-  int page_number = 0;       // position of the page in the layout (0-based)
-  int page_index = 0;        // the page's "index" field
+  int page_number = 0;  // position of the page in the layout (0-based)
+  int page_index = 0;   // the page's "index" field
   double width_mm = 0, height_mm = 0;
   bool registration_marks = false;
   std::string material;
@@ -51,9 +51,9 @@ struct CutJob {
 };
 
 struct CutJobOptions {
-  bool score = true;   // include score (crease) paths
+  bool score = true;         // include score (crease) paths
   bool flat_creases = true;  // include creases the layout marks "flat" (barely folded)
-  bool draw = false;   // include draw paths (needs a pen in material.pen_holder)
+  bool draw = false;         // include draw paths (needs a pen in material.pen_holder)
 };
 
 // Turns page `page_number` (0-based position) of `layout` into a cut job with the tool

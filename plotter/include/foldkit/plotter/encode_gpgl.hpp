@@ -34,9 +34,9 @@ struct RegistrationMarks {
 };
 
 struct GpglOptions {
-  int mat = -1;               // `TG` code; -1: the model's standard or long mat by sheet length
+  int mat = -1;  // `TG` code; -1: the model's standard or long mat by sheet length
   JobEnd end = JobEnd::Home;
-  RegistrationMarks marks;    // used when the job's page has registration_marks
+  RegistrationMarks marks;  // used when the job's page has registration_marks
   // Coordinate pairs per `D`. 1: no capture and no reference driver sends more (Silhouette
   // Studio uses its binary `BE` form instead), and a firmware that honoured only the first pair
   // would cut chords. More is an experiment for a machine where it is confirmed (none is).
@@ -47,7 +47,6 @@ struct GpglOptions {
 // model's cut area, and UsageError if a tool setting is outside the model's ranges (speed,
 // force, holder) or a cut path's holder holds no blade. Nothing is returned, so nothing can be
 // sent, unless every point fits.
-EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model,
-                       const GpglOptions& options = {});
+EncodedJob encode_gpgl(const PlannedJob& job, const SilhouetteModel& model, const GpglOptions& options = {});
 
 }  // namespace foldkit::plotter

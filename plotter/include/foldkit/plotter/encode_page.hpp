@@ -17,7 +17,7 @@ struct PageEncoding {
   // Planning; its blade_offset_mm is set here: Silhouette firmware compensates the drag knife
   // itself (0), HPGL cutters need it done by the planner (blade_offset_mm below).
   PlanOptions plan;
-  double blade_offset_mm = -1;             // HPGL drag-knife offset; < 0: the material's
+  double blade_offset_mm = -1;  // HPGL drag-knife offset; < 0: the material's
   GpglOptions gpgl;
   HpglOptions hpgl;
 };

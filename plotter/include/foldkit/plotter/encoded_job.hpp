@@ -25,7 +25,7 @@ struct PathSpan {
 struct EncodedJob {
   Protocol protocol = Protocol::Gpgl;
   std::string bytes;
-  std::vector<PathSpan> spans;     // in byte order
+  std::vector<PathSpan> spans;  // in byte order
   int page_number = 0, page_index = 0;
   // [0, setup_end): set-up (mat, cut area, registration-mark search; HPGL `IN;`), re-sent by a
   // resumed job. [end_begin, size): end of job, which lifts the tool and parks it; the sender

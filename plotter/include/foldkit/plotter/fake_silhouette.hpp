@@ -25,12 +25,12 @@ struct SilhouetteModel;
 
 struct FakeSilhouetteOptions {
   std::string fg_reply = "CAMEO 3 V1.60    ";  // `FG` answer, without the ETX
-  int busy_polls = 0;        // answer "1" (moving) to this many status polls before "0"
+  int busy_polls = 0;                          // answer "1" (moving) to this many status polls before "0"
   // Answers to the status polls after the busy ones, one character each ("3" paused, "2" no
   // media, "1" moving, "0" ready), then idle_status for good.
   std::string status_script;
   char idle_status = gpgl::kStatusReady;  // gpgl::kStatusNoMedia simulates "no media loaded"
-  bool marks_found = true;   // registration search answers "    0" (found) or "    1"
+  bool marks_found = true;                // registration search answers "    0" (found) or "    1"
   // The machine (defaults: a Cameo 3 with an AutoBlade in holder 1).
   int tool_holders = 2;
   int speed_max = 10;

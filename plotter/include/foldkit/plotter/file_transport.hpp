@@ -27,10 +27,10 @@ class FileTransport : public Transport {
 
  private:
   std::string path_;
-  int fd_ = -1;            // devices only
+  int fd_ = -1;  // devices only
   bool readable_ = false;
   bool tty_ = false;
-  std::string buffer_;     // plain files only
+  std::string buffer_;  // plain files only
 };
 
 }  // namespace foldkit::plotter

@@ -26,14 +26,14 @@ struct LayoutPath {
 };
 
 struct LayoutPage {
-  int index = 0;                     // "index" from the file
+  int index = 0;  // "index" from the file
   double width_mm = 0, height_mm = 0;
   std::vector<LayoutPath> paths;
-  bool registration_marks = false;   // print-and-cut marks were printed on this page
+  bool registration_marks = false;  // print-and-cut marks were printed on this page
 };
 
 struct LayoutDocument {
-  std::string model;                 // for titles; may be empty
+  std::string model;  // for titles; may be empty
   std::vector<LayoutPage> pages;
 };
 

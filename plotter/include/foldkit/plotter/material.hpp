@@ -39,8 +39,8 @@ struct Material {
   int cut_force = 14, cut_speed = 5, cut_passes = 1;
   ScoreMethod score_method = ScoreMethod::Tool;
   int score_holder = 2, score_force = 10, score_speed = 5;  // Tool / LowForce
-  double dash_mm = 2.0, gap_mm = 1.0;                         // Perforate
-  int pen_holder = 2, pen_force = 10, pen_speed = 5;          // draw paths
+  double dash_mm = 2.0, gap_mm = 1.0;                       // Perforate
+  int pen_holder = 2, pen_force = 10, pen_speed = 5;        // draw paths
   // What holders 1 and 2 hold (JSON "tools": {"1": "autoblade", "2": "scoring-tool"}).
   std::array<HolderTool, 2> holder_tools{HolderTool::AutoBlade, HolderTool::ScoringTool};
   // HPGL cutters: force (FS) in hpgl_force_unit (JSON "force_unit": "grams" with
@@ -58,8 +58,7 @@ Material parse_material(const std::string& json_text, const std::string& where);
 // the first existing of $FOLDKIT_TEMPLATES, each of `extra_candidates` (e.g. the installed
 // share/foldkit/templates next to the executable), FOLDKIT_SOURCE_DIR/templates and the
 // install prefix's share/foldkit/templates. Throws InputError when none exists.
-std::string find_templates_dir(const std::string& explicit_dir,
-                               const std::vector<std::string>& extra_candidates = {});
+std::string find_templates_dir(const std::string& explicit_dir, const std::vector<std::string>& extra_candidates = {});
 
 // Loads `<templates>/materials/<name>.json`. Throws InputError naming the known materials
 // when there is no such file.

@@ -13,7 +13,7 @@ namespace foldkit::plotter {
 struct MockTransportOptions {
   FakeSilhouetteOptions device;
   std::optional<std::size_t> vanish_after_bytes;  // accept this many bytes, then disconnect
-  std::chrono::milliseconds write_delay{0};        // per write, like a plotter that is cutting
+  std::chrono::milliseconds write_delay{0};       // per write, like a plotter that is cutting
 };
 
 class MockTransport : public Transport {

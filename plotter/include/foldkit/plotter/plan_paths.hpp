@@ -16,12 +16,12 @@
 namespace foldkit::plotter {
 
 struct PlanOptions {
-  bool optimise_order = true;   // false: keep layout order (still applies overcut/offset)
-  double overcut_mm = 0.5;      // on closed cuts; 0 = none
-  double blade_offset_mm = 0;   // drag-knife compensation; 0 = none (Silhouette firmware does it)
+  bool optimise_order = true;       // false: keep layout order (still applies overcut/offset)
+  double overcut_mm = 0.5;          // on closed cuts; 0 = none
+  double blade_offset_mm = 0;       // drag-knife compensation; 0 = none (Silhouette firmware does it)
   double corner_threshold_deg = 5;  // turns sharper than this get a swivel arc
-  double arc_step_deg = 15;     // chord angle of swivel arcs
-  Vec2 start_mm{0, 0};          // where the tool is before the job
+  double arc_step_deg = 15;         // chord angle of swivel arcs
+  Vec2 start_mm{0, 0};              // where the tool is before the job
 };
 
 // One stroke: move to points.front(), tool down, through every point. Loops are explicit
@@ -29,7 +29,7 @@ struct PlanOptions {
 struct PlannedPath {
   PathOp op = PathOp::Cut;
   ScoreKind kind = ScoreKind::None;
-  bool closed = false;       // came from a closed path
+  bool closed = false;  // came from a closed path
   std::vector<Vec2> points;
   ToolSetting tool;
   int passes = 1;

@@ -13,9 +13,9 @@ namespace foldkit::plotter {
 
 struct CutPreviewOptions {
   double width_mm = 210, height_mm = 297;  // the sheet
-  Vec2 origin_mm{0, 0};     // added to stroke points (jobs with registration marks are relative to the mark)
-  double px_per_mm = 4;     // PNG resolution
-  std::string title;        // drawn at the top left if not empty
+  Vec2 origin_mm{0, 0};  // added to stroke points (jobs with registration marks are relative to the mark)
+  double px_per_mm = 4;  // PNG resolution
+  std::string title;     // drawn at the top left if not empty
 };
 
 // Writes `path` atomically as SVG (.svg, sized in mm) or PNG (.png). Throws UsageError for any

@@ -20,8 +20,8 @@ namespace foldkit::plotter {
 
 struct SendOptions {
   std::size_t chunk_bytes = 1024;
-  bool init = true;          // GPGL: send ESC 0x04 first (devices only)
-  bool query_model = true;   // GPGL: ask `FG` and report it (readable devices only)
+  bool init = true;         // GPGL: send ESC 0x04 first (devices only)
+  bool query_model = true;  // GPGL: ask `FG` and report it (readable devices only)
   std::chrono::milliseconds status_timeout{5000};
   std::chrono::milliseconds fg_timeout{10000};
   std::chrono::milliseconds marks_timeout{40000};
@@ -48,7 +48,7 @@ struct SendResult {
   int chunks = 0;
   int status_polls = 0;
   int stale_replies_dropped = 0;  // replies drained before a status poll
-  std::string device_model;  // `FG` answer, trimmed; empty if not asked
+  std::string device_model;       // `FG` answer, trimmed; empty if not asked
 };
 
 // `delivered`: job bytes up to the end of the last command the device received whole; the job
@@ -56,8 +56,8 @@ struct SendResult {
 // end-of-job commands lifted the tool and parked it (unless `park_failed`).
 class SendError : public DeviceError {
  public:
-  SendError(const std::string& what, std::size_t bytes_sent, std::optional<PathSpan> path,
-            std::size_t delivered = 0, bool cancelled = false)
+  SendError(const std::string& what, std::size_t bytes_sent, std::optional<PathSpan> path, std::size_t delivered = 0,
+            bool cancelled = false)
       : DeviceError(what), bytes_sent_(bytes_sent), path_(std::move(path)), delivered_(delivered),
         cancelled_(cancelled) {}
   std::size_t bytes_sent() const { return bytes_sent_; }

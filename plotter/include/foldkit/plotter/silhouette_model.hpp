@@ -26,20 +26,20 @@ enum class GpglDialect {
 };
 
 struct SilhouetteModel {
-  std::string key;            // CLI name, e.g. "cameo3"
-  std::string name;           // e.g. "Silhouette Cameo 3"
+  std::string key;   // CLI name, e.g. "cameo3"
+  std::string name;  // e.g. "Silhouette Cameo 3"
   std::uint16_t vendor_id = 0x0b4d;
   std::uint16_t product_id = 0;
-  std::string fg_prefix;      // what `FG` answers starts with, e.g. "CAMEO 3"
+  std::string fg_prefix;  // what `FG` answers starts with, e.g. "CAMEO 3"
   int tool_holders = 1;
-  bool autoblade = false;     // holder 1 can take an AutoBlade (`TF depth,1`)
-  int speed_max = 10;         // speeds are 1..speed_max
-  int force_max = 33;         // forces are 1..force_max
-  int mat_small = 1;          // `TG` code of the machine's standard mat
-  int mat_long = 2;           // `TG` code of the long mat (0 if none)
+  bool autoblade = false;              // holder 1 can take an AutoBlade (`TF depth,1`)
+  int speed_max = 10;                  // speeds are 1..speed_max
+  int force_max = 33;                  // forces are 1..force_max
+  int mat_small = 1;                   // `TG` code of the machine's standard mat
+  int mat_long = 2;                    // `TG` code of the long mat (0 if none)
   double mat_small_length_mm = 304.8;  // feed length the standard mat covers
-  double cut_width_mm = 304.8;  // along the carriage
-  double cut_length_mm = 3000;  // along the feed (rolls / long mats)
+  double cut_width_mm = 304.8;         // along the carriage
+  double cut_length_mm = 3000;         // along the feed (rolls / long mats)
   GpglDialect dialect = GpglDialect::Cameo3;
   // False where neither a capture nor a reference driver confirms the row's width, mats or
   // identity: `foldkit plotters --models` says so and docs/plotters.md lists what is missing.

@@ -20,17 +20,17 @@ inline constexpr std::string_view kInitialize = "\x1b\x04";
 
 // The first byte of the answer to a status query.
 inline constexpr char kStatusReady = '0';
-inline constexpr char kStatusMoving = '1';    // busy cutting
-inline constexpr char kStatusNoMedia = '2';   // no sheet loaded
-inline constexpr char kStatusPaused = '3';    // the pause button was pressed
-inline constexpr char kStatusCancelled = '4'; // after power-up, or a job cancelled on the machine
+inline constexpr char kStatusMoving = '1';     // busy cutting
+inline constexpr char kStatusNoMedia = '2';    // no sheet loaded
+inline constexpr char kStatusPaused = '3';     // the pause button was pressed
+inline constexpr char kStatusCancelled = '4';  // after power-up, or a job cancelled on the machine
 
 // Commands (without their arguments and ETX).
-inline constexpr std::string_view kModelQuery = "FG";           // answers the model and firmware
-inline constexpr std::string_view kMarksAutoSearch = "TB123";   // optical registration-mark search
-inline constexpr std::string_view kMarksManualSearch = "TB23,"; // manual (positioned) mark search
-inline constexpr std::string_view kHome = "H";                  // older dialects' end of job
-inline constexpr std::string_view kFeedOut = "SO0";             // feed the sheet out past the job
+inline constexpr std::string_view kModelQuery = "FG";            // answers the model and firmware
+inline constexpr std::string_view kMarksAutoSearch = "TB123";    // optical registration-mark search
+inline constexpr std::string_view kMarksManualSearch = "TB23,";  // manual (positioned) mark search
+inline constexpr std::string_view kHome = "H";                   // older dialects' end of job
+inline constexpr std::string_view kFeedOut = "SO0";              // feed the sheet out past the job
 // The answer to a mark search: a space-padded number, 0 when the marks were found.
 inline constexpr std::string_view kMarksFoundAnswer = "    0\x03";
 inline constexpr std::string_view kMarksMissingAnswer = "    1\x03";

@@ -29,9 +29,9 @@ class WriteError : public DeviceError {
 
 struct TransportStatus {
   bool connected = true;
-  bool can_read = false;     // replies (status, FG) can be read back
-  bool plain_file = false;   // a job file, not a device: gets the job bytes only, no escapes
-  std::string description;   // e.g. "USB 001:004 Silhouette Cameo 3", "file out.gpgl"
+  bool can_read = false;    // replies (status, FG) can be read back
+  bool plain_file = false;  // a job file, not a device: gets the job bytes only, no escapes
+  std::string description;  // e.g. "USB 001:004 Silhouette Cameo 3", "file out.gpgl"
 };
 
 class Transport {

@@ -31,9 +31,9 @@ std::vector<UsbDeviceInfo> list_usb_plotters();
 int usb_device_count();
 
 struct UsbOptions {
-  std::string model = "auto";        // a model key, or "auto": the first known plotter
+  std::string model = "auto";  // a model key, or "auto": the first known plotter
   std::chrono::milliseconds write_timeout{5000};
-  int write_retries = 3;             // timeouts with nothing transferred before giving up
+  int write_retries = 3;  // timeouts with nothing transferred before giving up
 };
 
 class UsbTransport : public Transport {
