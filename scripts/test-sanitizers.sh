@@ -5,15 +5,19 @@
 # suite (test executables and the foldkit binaries they run) made a sanitizer report.
 # Usage: [FOLDKIT_ASAN_JOBS=N] scripts/test-sanitizers.sh [ctest args...]
 #   FOLDKIT_ASAN_JOBS: parallel compile jobs and parallel tests (default: nproc).
+#   FOLDKIT_WERROR=ON|OFF (CI: .ci/run sets ON): compiler warnings are errors in this build too,
+#   as in scripts/build.sh; unset, the option keeps the build directory's setting (OFF in a new one).
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD_DIR="${FOLDKIT_ASAN_BUILD_DIR:-$ROOT/build-asan}"
 JOBS="${FOLDKIT_ASAN_JOBS:-$(nproc)}"
+WERROR=()
+if [[ -n "${FOLDKIT_WERROR:-}" ]]; then WERROR=(-DFOLDKIT_WERROR="$FOLDKIT_WERROR"); fi
 
 # -O1 keeps the sanitized suite fast enough for CI; -g1 gives file:line in reports.
 start=$SECONDS
 cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DFOLDKIT_SANITIZE=ON >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DFOLDKIT_SANITIZE=ON "${WERROR[@]}" >/dev/null
 cmake --build "$BUILD_DIR" -j"$JOBS"
 echo "sanitizer job: build took $((SECONDS - start)) s"
 
