@@ -107,8 +107,6 @@ void expect_tab_angles_within(const LayoutResult& L, const Net& net, double max_
     const Vec2 base = c[3] - c[0];
     const double ang_a = std::acos(dot(base, c[1] - c[0]) / (norm(base) * norm(c[1] - c[0])));
     const double ang_b = std::acos(dot(-1.0 * base, c[2] - c[3]) / (norm(base) * norm(c[2] - c[3])));
-    EXPECT_LE(ang_a, max_deg * M_PI / 180 + 1e-9);
-    EXPECT_LE(ang_b, max_deg * M_PI / 180 + 1e-9);
     // Below the corner angle of the face the tab is glued under, at the same mesh vertex.
     const Seam& s = L.seams[t.seam];
     const int other = s.faces[0] == t.face ? s.faces[1] : s.faces[0];
@@ -122,6 +120,14 @@ void expect_tab_angles_within(const LayoutResult& L, const Net& net, double max_
       return 0.0;
     };
     const Vec2 a = L.face_points[t.face][k], b = L.face_points[t.face][(k + 1) % 3];
+    // At most max_deg; steeper (up to 80 degrees) only on a short seam, where even a
+    // near-triangular tab (top 3 % of the edge) at the usual angles is lower than 1 mm.
+    const double usual_a = std::min(max_deg * M_PI / 180, 0.8 * corner_of_other(tf[k]));
+    const double usual_b = std::min(max_deg * M_PI / 180, 0.8 * corner_of_other(tf[(k + 1) % 3]));
+    const bool short_seam = max_tab_height(norm(b - a), usual_a, usual_b, 0.03) < 1.0;
+    const double limit = (short_seam ? 80 : max_deg) * M_PI / 180 + 1e-9;
+    EXPECT_LE(ang_a, limit) << "tab of seam " << s.label;
+    EXPECT_LE(ang_b, limit) << "tab of seam " << s.label;
     const bool full_length = norm(c[0] - a) < 1e-9 && norm(c[3] - b) < 1e-9;
     if (full_length) {
       EXPECT_LT(ang_a, corner_of_other(tf[k]));
@@ -292,8 +298,13 @@ void expect_every_seam_glued(const LayoutResult& L, const Net& net) {
       const Vec2 top_a = st.outline[half == 0 ? 1 : 5], top_b = st.outline[half == 0 ? 2 : 4];
       const double ang_a = std::atan2(std::abs(cross(u, top_a - a)), dot(u, top_a - a));
       const double ang_b = std::atan2(std::abs(cross(u, top_b - b)), -dot(u, top_b - b));
-      EXPECT_LE(ang_a, std::min(M_PI / 4, 0.8 * corner(me.v0)) + 1e-9);
-      EXPECT_LE(ang_b, std::min(M_PI / 4, 0.8 * corner(me.v1)) + 1e-9);
+      // 45 degrees, or up to 80 on a short seam where a 45-degree half would be under 1 mm.
+      const double len = norm(b - a);
+      const bool short_seam =
+          max_tab_height(len, std::min(M_PI / 4, 0.8 * corner(me.v0)), std::min(M_PI / 4, 0.8 * corner(me.v1))) < 1.0;
+      const double cap = short_seam ? 80 * M_PI / 180 : M_PI / 4;
+      EXPECT_LE(ang_a, std::min(cap, 0.8 * corner(me.v0)) + 1e-9);
+      EXPECT_LE(ang_b, std::min(cap, 0.8 * corner(me.v1)) + 1e-9);
       EXPECT_GT(std::abs(cross(u, top_a - a)), 0.5) << "a strip half lower than 0.5 mm";
     }
     // Labels: the seam's text on each half, inside the strip.
@@ -485,6 +496,31 @@ TEST(LayoutNet, FallbackTabsLeaveFewerSeamsUntabbed) {
     without += plain.untabbed_seams;
   }
   EXPECT_LT(with, without);
+}
+
+// A cube printed with 2.4 mm edges: a 45-degree tab on its edges is under 1 mm tall, the smallest
+// tab worth printing; steeper sides, still inside the face each tab is glued under, give every
+// seam a tab. Without fallback tabs (which the steep ones are the last of) seams go untabbed.
+TEST(LayoutNet, ShortSeamsTakeSteepTabs) {
+  const Net net = test::bfs_net("classic/cube.off");
+  LayoutOptions o;
+  o.size = LayoutOptions::Size::Scale;
+  o.size_value = 1.2;  // the cube's side is 2 model units: 2.4 mm
+  const LayoutResult L = layout_net(net, o);
+  // Labels do not fit 2.4 mm faces (they are reported as such); the tabs are what is checked.
+  expect_one_tab_per_seam_or_reported(L);
+  expect_tabs_clear(L);
+  expect_tab_angles_within(L, net, 45);
+  expect_every_seam_glued(L, net);
+  EXPECT_EQ(L.untabbed_seams, 0);
+  int steep = 0;
+  for (const GlueTab& t : L.tabs) {
+    const Vec2 base = t.corners[3] - t.corners[0], side = t.corners[1] - t.corners[0];
+    steep += std::acos(dot(base, side) / (norm(base) * norm(side))) > M_PI / 4 + 1e-6;
+  }
+  EXPECT_GT(steep, 0);
+  o.fallback_tabs = false;
+  EXPECT_GT(layout_net(net, o).untabbed_seams, 0);
 }
 
 // A valid (non-overlapping) net with many small faces: the BFS net of the 320-face sphere.

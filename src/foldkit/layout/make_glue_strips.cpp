@@ -10,6 +10,10 @@ namespace foldkit {
 
 namespace {
 
+// Steepest side angle (rad) of a strip's half on a short seam, as for the tabs' last resort
+// (place_glue_tabs.cpp): within the glue region of the face it goes under.
+constexpr double kSteepStripAngle = 80 * M_PI / 180;
+
 // Mountain or valley as the seam itself: the strip's printed side faces out, under the faces.
 CreaseKind seam_crease_kind(const TriangleMesh& mesh, const Seam& s, const MeshEdge& me) {
   const Vec3 p0 = mesh.vertices[me.v0];
@@ -37,17 +41,24 @@ std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopolo
   for (Seam& s : res.seams) {
     if (s.tab >= 0 || !o.glue_strips || o.tab_width_mm <= 0) continue;
     const MeshEdge& me = topo.edges[s.edge];
-    auto half_angle = [&](int face, int v) {
+    auto half_angle = [&](int face, int v, double cap) {
       for (int i = 0; i < 3; ++i)
-        if (mesh.faces[face][i] == v)
-          return std::min(max_angle, o.tab_corner_fraction * corner_angle(net.flat[face], i));
+        if (mesh.faces[face][i] == v) return std::min(cap, o.tab_corner_fraction * corner_angle(net.flat[face], i));
       return 0.0;
     };
-    const double a0 = half_angle(s.faces[0], me.v0), b0 = half_angle(s.faces[0], me.v1);
-    const double a1 = half_angle(s.faces[1], me.v0), b1 = half_angle(s.faces[1], me.v1);
-    if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) continue;
     const double len = res.scale * norm(mesh.vertices[me.v1] - mesh.vertices[me.v0]);
-    const StripShape shape = glue_strip_shape(len, a0, b0, a1, b1, o.tab_width_mm);
+    double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
+    StripShape shape;
+    // Halves at the tabs' side angles first; on a short seam, where those are lower than the
+    // smallest tab worth printing, steeper ones (still inside each face's glue region).
+    for (double cap : {max_angle, kSteepStripAngle}) {
+      a0 = half_angle(s.faces[0], me.v0, cap), b0 = half_angle(s.faces[0], me.v1, cap);
+      a1 = half_angle(s.faces[1], me.v0, cap), b1 = half_angle(s.faces[1], me.v1, cap);
+      if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) break;
+      shape = glue_strip_shape(len, a0, b0, a1, b1, o.tab_width_mm);
+      if (std::min(shape.height0, shape.height1) >= o.min_tab_mm) break;
+    }
+    if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) continue;
     // A strip whose halves are lower than the smallest tab worth printing would not hold
     // either (and a net printed that small has thousands of such seams to pack).
     if (std::min(shape.height0, shape.height1) < o.min_tab_mm) continue;
