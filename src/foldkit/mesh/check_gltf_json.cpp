@@ -143,22 +143,21 @@ MeshoptView check_meshopt(const Checker& c, const json& e, const std::string& p,
   return v;
 }
 
-}  // namespace
-
-GltfCompression check_gltf_json(const std::string& text, const std::string& where, bool glb,
-                                std::string* tinygltf_json) {
-  GltfCompression out;
-  check_nesting(text, where);
-  json doc;
+// The parsed document; nlohmann's "[json.exception.parse_error.101] " prefix is cut from the
+// message because it means nothing to the user.
+json parse_document(const std::string& text, const std::string& where) {
   try {
-    doc = json::parse(text);
+    return json::parse(text);
   } catch (const json::exception& e) {
     std::string msg = e.what();
     const auto colon = msg.find("] ");
     if (colon != std::string::npos) msg = msg.substr(colon + 2);
     throw InputError(where, "invalid JSON: " + msg);
   }
-  const Checker c(where);
+}
+
+// $.asset says glTF 2.0, and the extension lists are arrays of strings.
+void check_asset(const Checker& c, const json& doc, const std::string& where) {
   c.object(doc, "$");
   if (!doc.contains("asset")) throw InputError(where, "JSON: $.asset is missing (not a glTF 2.0 file)");
   c.object(doc["asset"], "$.asset");
@@ -172,6 +171,9 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
       for (const auto& e : doc[list])
         if (!e.is_string()) c.fail(std::string("$.") + list, "an array of strings", e);
     }
+}
+
+void check_scenes_and_nodes(const Checker& c, const json& doc) {
   c.uint(doc, "scene", "$");
   c.objects(doc, "scenes", "$", [&](const json& s, const std::string& p) { c.uints(s, "nodes", p); });
   c.objects(doc, "nodes", "$", [&](const json& n, const std::string& p) {
@@ -185,8 +187,13 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
     c.numbers(n, "scale", p, 3);
     c.numbers(n, "weights", p);
   });
+}
+
+// The meshes and their primitives; each Draco primitive goes into out.draco. Returns whether a
+// Draco primitive names an indices accessor (without bufferView), which tinygltf refuses.
+bool check_meshes(const Checker& c, const json& doc, const std::string& where, GltfCompression& out) {
   std::uint64_t mesh_index = 0;
-  bool draco_indices = false;  // a Draco primitive names an indices accessor (without bufferView)
+  bool draco_indices = false;
   c.objects(doc, "meshes", "$", [&](const json& m, const std::string& p) {
     std::uint64_t prim_index = 0;
     if (!m.contains("primitives")) throw InputError(where, "JSON: " + p + ".primitives is missing");
@@ -209,6 +216,10 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
     ++mesh_index;
     c.numbers(m, "weights", p);
   });
+  return draco_indices;
+}
+
+void check_accessors(const Checker& c, const json& doc, const std::string& where) {
   c.objects(doc, "accessors", "$", [&](const json& a, const std::string& p) {
     for (const char* k : {"bufferView", "byteOffset", "componentType", "count"}) c.uint(a, k, p);
     c.boolean(a, "normalized", p);
@@ -227,6 +238,11 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
       }
     }
   });
+}
+
+// The bufferViews; each meshopt-compressed one goes into out.meshopt_views (the first of the
+// two extension names wins when a view carries both).
+void check_buffer_views(const Checker& c, const json& doc, const std::string& where, GltfCompression& out) {
   std::uint64_t view_index = 0;
   c.objects(doc, "bufferViews", "$", [&](const json& v, const std::string& p) {
     for (const char* k : {"buffer", "byteOffset", "byteLength", "byteStride", "target"}) c.uint(v, k, p);
@@ -236,6 +252,10 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
           out.meshopt_views[view_index] = check_meshopt(c, v["extensions"][ext], p + ".extensions." + ext, where, ext);
     ++view_index;
   });
+}
+
+// The buffers; a meshopt fallback buffer without data goes into out.fallback_buffers.
+void check_buffers(const Checker& c, const json& doc, bool glb, GltfCompression& out) {
   std::uint64_t buffer_index = 0;
   c.objects(doc, "buffers", "$", [&](const json& b, const std::string& p) {
     c.string(b, "uri", p);
@@ -252,6 +272,11 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
     if (fallback && !b.contains("uri") && !(glb && buffer_index == 0)) out.fallback_buffers.insert(buffer_index);
     ++buffer_index;
   });
+}
+
+// Materials, textures, images and samplers; cameras, skins and animations only need to be
+// arrays of objects, since nothing of them is read.
+void check_appearance(const Checker& c, const json& doc) {
   c.objects(doc, "materials", "$", [&](const json& m, const std::string& p) {
     if (m.contains("pbrMetallicRoughness")) {
       const std::string pp = p + ".pbrMetallicRoughness";
@@ -285,21 +310,42 @@ GltfCompression check_gltf_json(const std::string& text, const std::string& wher
   });
   for (const char* list : {"cameras", "skins", "animations"})
     c.objects(doc, list, "$", [](const json&, const std::string&) {});
+}
+
+// The document rewritten so that tinygltf accepts it: meshopt fallback buffers get one byte of
+// data, and Draco primitives lose their indices accessor.
+std::string patched_for_tinygltf(json& doc, const GltfCompression& out) {
+  for (std::uint64_t b : out.fallback_buffers) {
+    json& buf = doc["buffers"][static_cast<std::size_t>(b)];
+    buf["byteLength"] = 1;
+    buf["uri"] = "data:application/octet-stream;base64,AA==";
+  }
+  // tinygltf refuses an indices accessor without a bufferView, which is how a Draco
+  // primitive's indices are declared; the triangles come from the Draco data anyway.
+  for (const auto& [key, params] : out.draco)
+    doc["meshes"][static_cast<std::size_t>(key.first)]["primitives"][static_cast<std::size_t>(key.second)].erase(
+        "indices");
+  return doc.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+}  // namespace
+
+GltfCompression check_gltf_json(const std::string& text, const std::string& where, bool glb,
+                                std::string* tinygltf_json) {
+  GltfCompression out;
+  check_nesting(text, where);
+  json doc = parse_document(text, where);
+  const Checker c(where);
+  check_asset(c, doc, where);
+  check_scenes_and_nodes(c, doc);
+  const bool draco_indices = check_meshes(c, doc, where, out);
+  check_accessors(c, doc, where);
+  check_buffer_views(c, doc, where, out);
+  check_buffers(c, doc, glb, out);
+  check_appearance(c, doc);
   if (tinygltf_json) {
     tinygltf_json->clear();
-    if (!out.fallback_buffers.empty() || draco_indices) {
-      for (std::uint64_t b : out.fallback_buffers) {
-        json& buf = doc["buffers"][static_cast<std::size_t>(b)];
-        buf["byteLength"] = 1;
-        buf["uri"] = "data:application/octet-stream;base64,AA==";
-      }
-      // tinygltf refuses an indices accessor without a bufferView, which is how a Draco
-      // primitive's indices are declared; the triangles come from the Draco data anyway.
-      for (const auto& [key, params] : out.draco)
-        doc["meshes"][static_cast<std::size_t>(key.first)]["primitives"][static_cast<std::size_t>(key.second)].erase(
-            "indices");
-      *tinygltf_json = doc.dump(-1, ' ', false, json::error_handler_t::replace);
-    }
+    if (!out.fallback_buffers.empty() || draco_indices) *tinygltf_json = patched_for_tinygltf(doc, out);
   }
   return out;
 }
