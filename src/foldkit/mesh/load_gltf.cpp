@@ -638,27 +638,8 @@ class SceneBuilder {
 
   void add_primitive(const tinygltf::Primitive& prim, int mesh_index, int prim_index, const Mat4& world) {
     const std::string name = "primitive " + std::to_string(prim_index) + " of mesh " + std::to_string(mesh_index);
-    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
-        mode == TINYGLTF_MODE_LINE_STRIP)
-      reader_.fail(name + " draws points or lines (mode " + std::to_string(mode) +
-                   "); only triangle meshes can become paper nets");
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-      reader_.fail(name + " has an unknown mode " + std::to_string(mode));
-    static const DracoMesh no_draco;
-    const DracoMesh* dp = &no_draco;
-    const std::pair<std::uint64_t, std::uint64_t> key{static_cast<std::uint64_t>(mesh_index),
-                                                      static_cast<std::uint64_t>(prim_index)};
-    if (const auto d = comp_.draco.find(key); d != comp_.draco.end()) {
-      if (mode != TINYGLTF_MODE_TRIANGLES)
-        reader_.fail(name + " is Draco-compressed but its mode is " + std::to_string(mode) +
-                     " (Draco stores triangle lists)");
-      auto cached = draco_cache_.find(key);  // a mesh used by several nodes is decoded once
-      if (cached == draco_cache_.end())
-        cached = draco_cache_.emplace(key, decode_draco(reader_, d->second, name, opt_)).first;
-      dp = &cached->second;
-    }
-    const DracoMesh& draco = *dp;
+    const int mode = triangle_mode(prim, name);
+    const DracoMesh& draco = decoded_draco(mesh_index, prim_index, mode, name);
     const AttributeReader read_attribute = [&](const std::string& attr, int accessor, const std::string& what,
                                                std::initializer_list<int> types, int& ncomp) {
       if (draco.mesh)
@@ -672,7 +653,48 @@ class SceneBuilder {
     const std::vector<double> pos =
         read_attribute("POSITION", pos_it->second, name + " POSITION", {TINYGLTF_TYPE_VEC3}, nc);
     const std::size_t nv = pos.size() / 3;
-    std::vector<int> corners;  // vertex index per triangle-list corner
+    const std::vector<Face> tris = triangles(corner_indices(prim, draco, name, nv), mode, name);
+    if (mesh.faces.size() + tris.size() > static_cast<std::size_t>(opt_.max_faces))
+      reader_.fail("more than " + std::to_string(opt_.max_faces) + " triangles");
+    if (mesh.vertices.size() + nv > static_cast<std::size_t>(opt_.max_vertices))
+      reader_.fail("more than " + std::to_string(opt_.max_vertices) + " vertices");
+    const Appearance look = appearance(prim, name, nv, read_attribute);
+    append_faces(pos, tris, world, look);
+  }
+
+  // The primitive's mode (TRIANGLES when unset); points, lines and unknown modes are refused.
+  int triangle_mode(const tinygltf::Primitive& prim, const std::string& name) const {
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+        mode == TINYGLTF_MODE_LINE_STRIP)
+      reader_.fail(name + " draws points or lines (mode " + std::to_string(mode) +
+                   "); only triangle meshes can become paper nets");
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
+      reader_.fail(name + " has an unknown mode " + std::to_string(mode));
+    return mode;
+  }
+
+  // The primitive's decoded Draco mesh, or an empty one when it is not Draco-compressed.
+  const DracoMesh& decoded_draco(int mesh_index, int prim_index, int mode, const std::string& name) {
+    static const DracoMesh no_draco;
+    const std::pair<std::uint64_t, std::uint64_t> key{static_cast<std::uint64_t>(mesh_index),
+                                                      static_cast<std::uint64_t>(prim_index)};
+    const auto d = comp_.draco.find(key);
+    if (d == comp_.draco.end()) return no_draco;
+    if (mode != TINYGLTF_MODE_TRIANGLES)
+      reader_.fail(name + " is Draco-compressed but its mode is " + std::to_string(mode) +
+                   " (Draco stores triangle lists)");
+    auto cached = draco_cache_.find(key);  // a mesh used by several nodes is decoded once
+    if (cached == draco_cache_.end())
+      cached = draco_cache_.emplace(key, decode_draco(reader_, d->second, name, opt_)).first;
+    return cached->second;
+  }
+
+  // The vertex index of each corner, in drawing order: the Draco faces, else the indices
+  // accessor, else the vertices themselves.
+  std::vector<int> corner_indices(const tinygltf::Primitive& prim, const DracoMesh& draco, const std::string& name,
+                                  std::size_t nv) {
+    std::vector<int> corners;
     if (draco.mesh) {
       // The triangles are the Draco mesh's faces (the indices accessor only describes them).
       const draco::Mesh& dm = *draco.mesh;
@@ -691,6 +713,7 @@ class SceneBuilder {
           acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
           acc->componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
         reader_.fail(name + ": indices must be unsigned integers");
+      int nc = 0;
       const std::vector<double> idx = reader_.read(prim.indices, name + " indices", {TINYGLTF_TYPE_SCALAR}, nc);
       corners.reserve(idx.size());
       for (std::size_t i = 0; i < idx.size(); ++i) {
@@ -703,6 +726,11 @@ class SceneBuilder {
       corners.resize(nv);
       for (std::size_t i = 0; i < nv; ++i) corners[i] = static_cast<int>(i);
     }
+    return corners;
+  }
+
+  // The triangles of a list, strip (every other one flipped to keep the winding) or fan.
+  std::vector<Face> triangles(const std::vector<int>& corners, int mode, const std::string& name) const {
     std::vector<Face> tris;
     if (mode == TINYGLTF_MODE_TRIANGLES) {
       if (corners.size() % 3 != 0)
@@ -716,70 +744,84 @@ class SceneBuilder {
     } else {
       for (std::size_t i = 1; i + 1 < corners.size(); ++i) tris.push_back({corners[0], corners[i], corners[i + 1]});
     }
-    if (mesh.faces.size() + tris.size() > static_cast<std::size_t>(opt_.max_faces))
-      reader_.fail("more than " + std::to_string(opt_.max_faces) + " triangles");
-    if (mesh.vertices.size() + nv > static_cast<std::size_t>(opt_.max_vertices))
-      reader_.fail("more than " + std::to_string(opt_.max_vertices) + " vertices");
+    return tris;
+  }
 
-    // Colour: material baseColorFactor times the face's average COLOR_0.
+  // What colours a primitive's faces: the material's baseColorFactor, its base-colour texture
+  // (texture index and 2 UVs per vertex) and the COLOR_0 vertex colours (vcomp per vertex).
+  struct Appearance {
     Color base;
+    int texture = -1;
+    std::vector<double> uvs;
+    std::vector<double> vcol;
+    int vcomp = 0;
+  };
+
+  // The primitive's appearance. The first coloured or textured primitive also gives the faces
+  // already in the mesh a (white, untextured) colour and texture slot.
+  Appearance appearance(const tinygltf::Primitive& prim, const std::string& name, std::size_t nv,
+                        const AttributeReader& read_attribute) {
+    Appearance look;
     bool colored = false;
     if (prim.material >= 0) {
       if (prim.material >= static_cast<int>(m_.materials.size()))
         reader_.fail(name + " refers to missing material " + std::to_string(prim.material));
       const auto& f = m_.materials[prim.material].pbrMetallicRoughness.baseColorFactor;
-      if (f.size() == 4) base = Color{float(f[0]), float(f[1]), float(f[2]), float(f[3])};
+      if (f.size() == 4) look.base = Color{float(f[0]), float(f[1]), float(f[2]), float(f[3])};
       colored = true;
     }
     // Base-colour texture: an unreadable one leaves the face in the material colour (a warning).
-    int texture = -1;
-    std::vector<double> uvs;
     if (prim.material >= 0)
-      uvs = texture_coordinates(prim, m_.materials[prim.material], name, nv, texture, read_attribute);
-    if (texture >= 0 && !has_texture_) {
+      look.uvs = texture_coordinates(prim, m_.materials[prim.material], name, nv, look.texture, read_attribute);
+    if (look.texture >= 0 && !has_texture_) {
       mesh.face_texture.assign(mesh.faces.size(), -1);
       mesh.face_uvs.assign(mesh.faces.size(), FaceUv{});
       has_texture_ = true;
     }
-    std::vector<double> vcol;
-    int vcomp = 0;
     const auto col_it = prim.attributes.find("COLOR_0");
     if (col_it != prim.attributes.end()) {
-      vcol =
-          read_attribute("COLOR_0", col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, vcomp);
-      if (vcol.size() / vcomp != nv) reader_.fail(name + ": COLOR_0 count differs from POSITION count");
+      look.vcol = read_attribute("COLOR_0", col_it->second, name + " COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
+                                 look.vcomp);
+      if (look.vcol.size() / look.vcomp != nv) reader_.fail(name + ": COLOR_0 count differs from POSITION count");
       colored = true;
     }
     if (colored && !has_color) {
       mesh.face_colors.assign(mesh.faces.size(), Color{});
       has_color = true;
     }
+    return look;
+  }
 
+  // Adds the primitive's vertices (placed by `world`) and faces, each face coloured by the
+  // material colour times its average COLOR_0, or by its texture.
+  void append_faces(const std::vector<double>& pos, const std::vector<Face>& tris, const Mat4& world,
+                    const Appearance& look) {
+    const std::size_t nv = pos.size() / 3;
     const int offset = static_cast<int>(mesh.vertices.size());
     for (std::size_t i = 0; i < nv; ++i)
       mesh.vertices.push_back(apply(world, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
     const bool mirror = det3(world) < 0;  // a mirroring transform turns CCW into CW
     for (Face t : tris) {
       Color vc;  // the face's average COLOR_0 (white without)
-      if (!vcol.empty()) {
+      if (!look.vcol.empty()) {
         double s[4] = {0, 0, 0, 0};
         for (int v : t)
-          for (int k = 0; k < 4; ++k) s[k] += k < vcomp ? vcol[v * vcomp + k] : 1.0;
+          for (int k = 0; k < 4; ++k) s[k] += k < look.vcomp ? look.vcol[v * look.vcomp + k] : 1.0;
         vc = Color{float(s[0] / 3), float(s[1] / 3), float(s[2] / 3), float(s[3] / 3)};
       }
-      Color c = multiply(base, vc);
+      Color c = multiply(look.base, vc);
       if (mirror) std::swap(t[1], t[2]);
       FaceUv uv{};
-      if (texture >= 0) {
-        for (int k = 0; k < 3; ++k) uv[k] = Vec2{uvs[2 * t[k]], uvs[2 * t[k] + 1]};
+      if (look.texture >= 0) {
+        for (int k = 0; k < 3; ++k) uv[k] = Vec2{look.uvs[2 * t[k]], look.uvs[2 * t[k] + 1]};
         // The texture already holds the material factor; vertex colours multiply in, as in glTF.
-        c = multiply(vc, average_texture_color(*mesh.textures[texture], uv));
+        c = multiply(vc, average_texture_color(*mesh.textures[look.texture], uv));
       }
       mesh.faces.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
       mesh.face_group.push_back(group_);
       if (has_color) mesh.face_colors.push_back(c);
       if (has_texture_) {
-        mesh.face_texture.push_back(texture);
+        mesh.face_texture.push_back(look.texture);
         mesh.face_uvs.push_back(uv);
       }
     }
