@@ -44,84 +44,93 @@ double nice_step(double range, int target) {
   return 10 * p;
 }
 
-void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
+// The plot area in pixels and the data range it shows, with the mapping between them.
+struct PlotFrame {
+  double height, left, right, top, bottom;
+  double ymin, ymax, ystep;  // degrees
+  double xmax, xstep;        // steps
+  double X(double s) const { return left + (right - left) * s / xmax; }
+  double Y(double a) const { return bottom - (bottom - top) * (a - ymin) / (ymax - ymin); }
+};
+
+// Room for the legend when there are hinges and for the title when there is one; the angle
+// range covers every recorded angle and target, always including 0, in whole tick steps.
+PlotFrame plot_frame(const SimulationResult& r, const HingePlotOptions& o) {
+  PlotFrame f;
   const double W = o.width_px, H = o.height_px;
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, o.font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-
-  const std::size_t nh = r.hinge_face.size();
-  const std::size_t shown = std::min<std::size_t>(nh, std::max(o.max_legend_entries, 0));
-  const double legend_w = nh ? 170 : 0;
-  const double left = 70, right = W - 20 - legend_w, top = o.title.empty() ? 25 : 50, bottom = H - 55;
-
-  // Data range: every recorded angle and target, always including 0.
+  const double legend_w = r.hinge_face.size() ? 170 : 0;
+  f.height = H;
+  f.left = 70, f.right = W - 20 - legend_w, f.top = o.title.empty() ? 25 : 50, f.bottom = H - 55;
   double ymin = 0, ymax = 0;
   for (const auto& row : r.angle_deg)
     for (double a : row) ymin = std::min(ymin, a), ymax = std::max(ymax, a);
   for (double t : r.target_deg) ymin = std::min(ymin, t), ymax = std::max(ymax, t);
   if (ymax - ymin < 1) ymax = ymin + 1;
-  const double ystep = nice_step(ymax - ymin, 8);
-  ymin = std::floor(ymin / ystep) * ystep;
-  ymax = std::ceil(ymax / ystep) * ystep;
-  const double xmax = std::max(1, r.steps);
-  const double xstep = nice_step(xmax, 10);
-  auto X = [&](double s) { return left + (right - left) * s / xmax; };
-  auto Y = [&](double a) { return bottom - (bottom - top) * (a - ymin) / (ymax - ymin); };
+  f.ystep = nice_step(ymax - ymin, 8);
+  f.ymin = std::floor(ymin / f.ystep) * f.ystep;
+  f.ymax = std::ceil(ymax / f.ystep) * f.ystep;
+  f.xmax = std::max(1, r.steps);
+  f.xstep = nice_step(f.xmax, 10);
+  return f;
+}
 
-  // Grid, ticks and labels.
+// Grid, ticks and their labels, the frame, the axis labels and the title.
+void draw_axes(cairo_t* cr, const PlotFrame& f, const HingePlotOptions& o) {
   cairo_set_font_size(cr, 12);
   cairo_set_line_width(cr, 1);
   char buf[64];
   cairo_text_extents_t ext;
-  for (double y = ymin; y <= ymax + 1e-9; y += ystep) {
+  for (double y = f.ymin; y <= f.ymax + 1e-9; y += f.ystep) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-    cairo_move_to(cr, left, Y(y));
-    cairo_line_to(cr, right, Y(y));
+    cairo_move_to(cr, f.left, f.Y(y));
+    cairo_line_to(cr, f.right, f.Y(y));
     cairo_stroke(cr);
     std::snprintf(buf, sizeof buf, "%g", std::abs(y) < 1e-9 ? 0.0 : y);
     cairo_text_extents(cr, buf, &ext);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, left - 8 - ext.x_advance, Y(y) + 4);
+    cairo_move_to(cr, f.left - 8 - ext.x_advance, f.Y(y) + 4);
     cairo_show_text(cr, buf);
   }
-  for (double x = 0; x <= xmax + 1e-9; x += xstep) {
+  for (double x = 0; x <= f.xmax + 1e-9; x += f.xstep) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-    cairo_move_to(cr, X(x), top);
-    cairo_line_to(cr, X(x), bottom);
+    cairo_move_to(cr, f.X(x), f.top);
+    cairo_line_to(cr, f.X(x), f.bottom);
     cairo_stroke(cr);
     std::snprintf(buf, sizeof buf, "%g", x);
     cairo_text_extents(cr, buf, &ext);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, X(x) - ext.x_advance / 2, bottom + 18);
+    cairo_move_to(cr, f.X(x) - ext.x_advance / 2, f.bottom + 18);
     cairo_show_text(cr, buf);
   }
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_width(cr, 1.5);
-  cairo_rectangle(cr, left, top, right - left, bottom - top);
+  cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
   cairo_stroke(cr);
   cairo_set_font_size(cr, 14);
   const char* xl = "step";
   cairo_text_extents(cr, xl, &ext);
-  cairo_move_to(cr, (left + right) / 2 - ext.x_advance / 2, H - 15);
+  cairo_move_to(cr, (f.left + f.right) / 2 - ext.x_advance / 2, f.height - 15);
   cairo_show_text(cr, xl);
   const char* yl = "hinge angle (degrees)";
   cairo_text_extents(cr, yl, &ext);
   cairo_save(cr);
-  cairo_move_to(cr, 22, (top + bottom) / 2 + ext.x_advance / 2);
+  cairo_move_to(cr, 22, (f.top + f.bottom) / 2 + ext.x_advance / 2);
   cairo_rotate(cr, -M_PI / 2);
   cairo_show_text(cr, yl);
   cairo_restore(cr);
   if (!o.title.empty()) {
     cairo_set_font_size(cr, 16);
     cairo_text_extents(cr, o.title.c_str(), &ext);
-    cairo_move_to(cr, (left + right) / 2 - ext.x_advance / 2, 30);
+    cairo_move_to(cr, (f.left + f.right) / 2 - ext.x_advance / 2, 30);
     cairo_show_text(cr, o.title.c_str());
   }
+}
 
-  // Targets (dotted) under the curves, then the curves.
+// Targets (dotted) under the curves, then the curves and the first contact, clipped to the frame.
+void draw_curves(cairo_t* cr, const PlotFrame& f, const SimulationResult& r) {
+  const std::size_t nh = r.hinge_face.size();
   cairo_save(cr);
-  cairo_rectangle(cr, left, top, right - left, bottom - top);
+  cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
   cairo_clip(cr);
   const double dots[] = {2, 3};
   for (std::size_t i = 0; i < nh; ++i) {
@@ -129,8 +138,8 @@ void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
     cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.6);
     cairo_set_line_width(cr, 1);
     cairo_set_dash(cr, dots, 2, 0);
-    cairo_move_to(cr, left, Y(r.target_deg[i]));
-    cairo_line_to(cr, right, Y(r.target_deg[i]));
+    cairo_move_to(cr, f.left, f.Y(r.target_deg[i]));
+    cairo_line_to(cr, f.right, f.Y(r.target_deg[i]));
     cairo_stroke(cr);
   }
   cairo_set_dash(cr, nullptr, 0, 0);
@@ -140,8 +149,8 @@ void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
     const Rgb c = line_color(i);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
     for (std::size_t s = 0; s < r.angle_deg.size(); ++s) {
-      if (s == 0) cairo_move_to(cr, X(0), Y(r.angle_deg[0][i]));
-      else cairo_line_to(cr, X(double(s)), Y(r.angle_deg[s][i]));
+      if (s == 0) cairo_move_to(cr, f.X(0), f.Y(r.angle_deg[0][i]));
+      else cairo_line_to(cr, f.X(double(s)), f.Y(r.angle_deg[s][i]));
     }
     cairo_stroke(cr);
   }
@@ -150,17 +159,22 @@ void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
     cairo_set_line_width(cr, 1.5);
     const double dash[] = {6, 4};
     cairo_set_dash(cr, dash, 2, 0);
-    cairo_move_to(cr, X(r.first_contact->step), top);
-    cairo_line_to(cr, X(r.first_contact->step), bottom);
+    cairo_move_to(cr, f.X(r.first_contact->step), f.top);
+    cairo_line_to(cr, f.X(r.first_contact->step), f.bottom);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   }
   cairo_restore(cr);
+}
 
-  // Legend: "face f  target°" per hinge.
+// Legend right of the frame: "face f  target°" for the first `shown` hinges, how many more
+// there are, and the first contact.
+void draw_legend(cairo_t* cr, const PlotFrame& f, const SimulationResult& r, std::size_t shown) {
+  const std::size_t nh = r.hinge_face.size();
+  char buf[64];
   cairo_set_font_size(cr, 11);
-  double ly = top + 10;
-  const double lx = right + 15;
+  double ly = f.top + 10;
+  const double lx = f.right + 15;
   for (std::size_t i = 0; i < shown; ++i, ly += 15) {
     const Rgb c = line_color(i);
     cairo_set_source_rgb(cr, c.r, c.g, c.b);
@@ -187,6 +201,17 @@ void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
     cairo_move_to(cr, lx, ly + 5);
     cairo_show_text(cr, buf);
   }
+}
+
+void draw(cairo_t* cr, const SimulationResult& r, const HingePlotOptions& o) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, o.font.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const PlotFrame f = plot_frame(r, o);
+  draw_axes(cr, f, o);
+  draw_curves(cr, f, r);
+  const std::size_t shown = std::min<std::size_t>(r.hinge_face.size(), std::max(o.max_legend_entries, 0));
+  draw_legend(cr, f, r, shown);
 }
 
 void check(cairo_status_t st, const std::string& path) {
