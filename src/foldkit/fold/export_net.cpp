@@ -126,81 +126,103 @@ std::array<double, 4> quaternion(const double* R) {
   return {x / n, y / n, z / n, w / n};
 }
 
+constexpr double kMetresPerMm = 1e-3;  // glTF is in metres, the net in mm
+
+// The animation's glTF being written: one binary buffer and the arrays that index into it.
+struct AnimationParts {
+  std::string buf;
+  json accessors = json::array(), views = json::array(), meshes = json::array(), nodes = json::array(),
+       samplers = json::array(), channels = json::array();
+
+  int add_view(size_t offset, size_t length) {
+    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}});
+    return static_cast<int>(views.size()) - 1;
+  }
+};
+
+// Geometry: each face its own mesh in mesh coordinates (mm -> m for glTF), double-sided.
+void add_face_meshes(AnimationParts& g, const ArticulatedNet& an, int nf) {
+  const double s = kMetresPerMm;
+  for (int f = 0; f < nf; ++f) {
+    const size_t off = g.buf.size();
+    const Triangle3& t = an.rest[f];
+    Vec3 lo = t[0], hi = t[0];
+    for (const Vec3& p : t) {
+      put_floats(g.buf, {s * p.x, s * p.y, s * p.z});
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    const int view = g.add_view(off, g.buf.size() - off);
+    g.accessors.push_back({{"bufferView", view},
+                           {"componentType", 5126},
+                           {"count", 3},
+                           {"type", "VEC3"},
+                           {"min", {s * lo.x, s * lo.y, s * lo.z}},
+                           {"max", {s * hi.x, s * hi.y, s * hi.z}}});
+    g.meshes.push_back({{"primitives", {{{"attributes", {{"POSITION", g.accessors.size() - 1}}}, {"material", 0}}}}});
+  }
+}
+
+// The keyframe times, evenly from 0 to options.seconds; returns their accessor.
+int add_keyframe_times(AnimationParts& g, const AnimationOptions& options, int frames) {
+  const size_t time_off = g.buf.size();
+  for (int i = 0; i < frames; ++i) put_floats(g.buf, {options.seconds * i / (frames - 1)});
+  g.accessors.push_back({{"bufferView", g.add_view(time_off, g.buf.size() - time_off)},
+                         {"componentType", 5126},
+                         {"count", frames},
+                         {"type", "SCALAR"},
+                         {"min", {0.0}},
+                         {"max", {options.seconds}}});
+  return static_cast<int>(g.accessors.size()) - 1;
+}
+
+// Face f's node, posed as in the first frame, and its rotation and translation tracks over
+// `poses` (one per frame), sampled linearly at the times of `time_accessor`.
+void add_face_tracks(AnimationParts& g, const std::vector<std::vector<Rigid>>& poses, int f, int time_accessor) {
+  const double s = kMetresPerMm;
+  const int frames = static_cast<int>(poses.size());
+  const size_t roff = g.buf.size();
+  for (int i = 0; i < frames; ++i) {
+    const auto q = quaternion(poses[i][f].R);
+    put_floats(g.buf, {q[0], q[1], q[2], q[3]});
+  }
+  g.accessors.push_back({{"bufferView", g.add_view(roff, g.buf.size() - roff)},
+                         {"componentType", 5126},
+                         {"count", frames},
+                         {"type", "VEC4"}});
+  g.samplers.push_back({{"input", time_accessor}, {"output", g.accessors.size() - 1}, {"interpolation", "LINEAR"}});
+  g.channels.push_back({{"sampler", g.samplers.size() - 1}, {"target", {{"node", f}, {"path", "rotation"}}}});
+  const size_t toff = g.buf.size();
+  for (int i = 0; i < frames; ++i) {
+    const Vec3& T = poses[i][f].T;
+    put_floats(g.buf, {s * T.x, s * T.y, s * T.z});
+  }
+  g.accessors.push_back({{"bufferView", g.add_view(toff, g.buf.size() - toff)},
+                         {"componentType", 5126},
+                         {"count", frames},
+                         {"type", "VEC3"}});
+  g.samplers.push_back({{"input", time_accessor}, {"output", g.accessors.size() - 1}, {"interpolation", "LINEAR"}});
+  g.channels.push_back({{"sampler", g.samplers.size() - 1}, {"target", {{"node", f}, {"path", "translation"}}}});
+  const auto q0 = quaternion(poses[0][f].R);
+  const Vec3& T0 = poses[0][f].T;
+  g.nodes.push_back({{"name", "face " + std::to_string(f)},
+                     {"mesh", f},
+                     {"rotation", {q0[0], q0[1], q0[2], q0[3]}},
+                     {"translation", {s * T0.x, s * T0.y, s * T0.z}}});
+}
+
 }  // namespace
 
 std::string net_to_gltf_animation(const Net& net, const AnimationOptions& options) {
   const ArticulatedNet an = make_articulated_net(net, 0);
   const int nf = net.num_faces();
   const int frames = std::max(2, options.frames);
-  std::string buf;
-  json accessors = json::array(), views = json::array(), meshes = json::array(), nodes = json::array();
-  auto add_view = [&](size_t offset, size_t length) {
-    views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", length}});
-    return static_cast<int>(views.size()) - 1;
-  };
-  // Geometry: each face its own mesh in mesh coordinates (mm -> m for glTF), double-sided.
-  const double s = 1e-3;
-  for (int f = 0; f < nf; ++f) {
-    const size_t off = buf.size();
-    const Triangle3& t = an.rest[f];
-    Vec3 lo = t[0], hi = t[0];
-    for (const Vec3& p : t) {
-      put_floats(buf, {s * p.x, s * p.y, s * p.z});
-      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-    }
-    const int view = add_view(off, buf.size() - off);
-    accessors.push_back({{"bufferView", view},
-                         {"componentType", 5126},
-                         {"count", 3},
-                         {"type", "VEC3"},
-                         {"min", {s * lo.x, s * lo.y, s * lo.z}},
-                         {"max", {s * hi.x, s * hi.y, s * hi.z}}});
-    meshes.push_back({{"primitives", {{{"attributes", {{"POSITION", accessors.size() - 1}}}, {"material", 0}}}}});
-  }
-  // Keyframe times.
-  const size_t time_off = buf.size();
-  for (int i = 0; i < frames; ++i) put_floats(buf, {options.seconds * i / (frames - 1)});
-  accessors.push_back({{"bufferView", add_view(time_off, buf.size() - time_off)},
-                       {"componentType", 5126},
-                       {"count", frames},
-                       {"type", "SCALAR"},
-                       {"min", {0.0}},
-                       {"max", {options.seconds}}});
-  const int time_accessor = static_cast<int>(accessors.size()) - 1;
+  AnimationParts g;
+  add_face_meshes(g, an, nf);
+  const int time_accessor = add_keyframe_times(g, options, frames);
   std::vector<std::vector<Rigid>> poses(frames);
   for (int i = 0; i < frames; ++i) an.pose(options.path, static_cast<double>(i) / (frames - 1), poses[i]);
-  json samplers = json::array(), channels = json::array();
-  for (int f = 0; f < nf; ++f) {
-    const size_t roff = buf.size();
-    for (int i = 0; i < frames; ++i) {
-      const auto q = quaternion(poses[i][f].R);
-      put_floats(buf, {q[0], q[1], q[2], q[3]});
-    }
-    accessors.push_back({{"bufferView", add_view(roff, buf.size() - roff)},
-                         {"componentType", 5126},
-                         {"count", frames},
-                         {"type", "VEC4"}});
-    samplers.push_back({{"input", time_accessor}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
-    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", f}, {"path", "rotation"}}}});
-    const size_t toff = buf.size();
-    for (int i = 0; i < frames; ++i) {
-      const Vec3& T = poses[i][f].T;
-      put_floats(buf, {s * T.x, s * T.y, s * T.z});
-    }
-    accessors.push_back({{"bufferView", add_view(toff, buf.size() - toff)},
-                         {"componentType", 5126},
-                         {"count", frames},
-                         {"type", "VEC3"}});
-    samplers.push_back({{"input", time_accessor}, {"output", accessors.size() - 1}, {"interpolation", "LINEAR"}});
-    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", f}, {"path", "translation"}}}});
-    const auto q0 = quaternion(poses[0][f].R);
-    const Vec3& T0 = poses[0][f].T;
-    nodes.push_back({{"name", "face " + std::to_string(f)},
-                     {"mesh", f},
-                     {"rotation", {q0[0], q0[1], q0[2], q0[3]}},
-                     {"translation", {s * T0.x, s * T0.y, s * T0.z}}});
-  }
+  for (int f = 0; f < nf; ++f) add_face_tracks(g, poses, f, time_accessor);
   json material = json::object();
   material["doubleSided"] = true;
   material["pbrMetallicRoughness"] = {{"baseColorFactor", {0.95, 0.9, 0.8, 1.0}}, {"metallicFactor", 0.0}};
@@ -210,16 +232,16 @@ std::string net_to_gltf_animation(const Net& net, const AnimationOptions& option
       {"asset", {{"version", "2.0"}, {"generator", "foldkit"}}},
       {"scene", 0},
       {"scenes", {{{"nodes", scene_nodes}}}},
-      {"nodes", nodes},
-      {"meshes", meshes},
+      {"nodes", g.nodes},
+      {"meshes", g.meshes},
       {"materials", json::array({material})},
-      {"accessors", accessors},
-      {"bufferViews", views},
-      {"buffers", {{{"byteLength", buf.size()}, {"uri", "data:application/octet-stream;base64," + base64(buf)}}}},
+      {"accessors", g.accessors},
+      {"bufferViews", g.views},
+      {"buffers", {{{"byteLength", g.buf.size()}, {"uri", "data:application/octet-stream;base64," + base64(g.buf)}}}},
       {"animations",
        {{{"name", std::string("fold (") + to_string(options.path) + ")"},
-         {"samplers", samplers},
-         {"channels", channels}}}}};
+         {"samplers", g.samplers},
+         {"channels", g.channels}}}}};
   return gltf.dump() + "\n";
 }
 
