@@ -118,45 +118,94 @@ std::pair<int, int> png_pixels(double width_mm, double height_mm, const RenderOp
   }
   return {static_cast<int>(w), static_cast<int>(h)};
 }
+
+// All pages in one PDF, each at its own size, then the instructions page (A4) if asked for.
+void write_pdf(const LayoutResult& L, const RenderOptions& o, const std::string& path) {
+  produce_file_atomic(path, [&](const std::string& tmp) {
+    const LayoutPage& first = L.pages.front();
+    cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), first.width_mm * kPtPerMm, first.height_mm * kPtPerMm);
+    check(s, path);
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, (L.model + " net").c_str());
+    cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "foldkit layout");
+    cairo_t* cr = cairo_create(s);
+    TextureSurfaces textures;  // shared by all pages: each texture is one PDF image
+    for (const LayoutPage& page : L.pages) {
+      cairo_pdf_surface_set_size(s, page.width_mm * kPtPerMm, page.height_mm * kPtPerMm);
+      cairo_save(cr);
+      cairo_scale(cr, kPtPerMm, kPtPerMm);
+      draw_page(cr, L, page, o, false, &textures);
+      cairo_restore(cr);
+      cairo_show_page(cr);
+    }
+    if (o.instructions) {
+      cairo_pdf_surface_set_size(s, kA4WidthPt, kA4HeightPt);
+      draw_instructions(cr, L, o);
+      cairo_show_page(cr);
+    }
+    const cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    const cairo_status_t sst = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS || sst != CAIRO_STATUS_SUCCESS)
+      throw OutputError(path, std::string("cairo: ") + cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : sst));
+  });
+}
+
+// One page as a PNG at o.dpi on a white background.
+void write_png_page(const LayoutResult& L, const LayoutPage& page, const RenderOptions& o, const std::string& out) {
+  produce_file_atomic(out, [&](const std::string& tmp) {
+    if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("dpi must be in (0, 2400]");
+    const double unit = o.dpi / 25.4;  // device units per mm
+    const auto [w, h] = png_pixels(page.width_mm, page.height_mm, o);
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    check(s, out);
+    cairo_t* cr = cairo_create(s);
+    cairo_scale(cr, unit, unit);
+    draw_page(cr, L, page, o, true, nullptr);
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
+    cairo_surface_finish(s);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw OutputError(out, std::string("cairo: ") + cairo_status_to_string(st));
+  });
+}
+
+// The instructions page (A4) as a file of its own, SVG (through Cairo) or PNG.
+void write_instructions_file(const LayoutResult& L, const RenderOptions& o, bool svg, const std::string& out) {
+  produce_file_atomic(out, [&](const std::string& tmp) {
+    const double unit = svg ? 1.0 : o.dpi / 72.0;  // device units per PDF point
+    cairo_surface_t* s = svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
+                             : cairo_image_surface_create(CAIRO_FORMAT_RGB24, png_pixels(210, 297, o).first,
+                                                          png_pixels(210, 297, o).second);
+    check(s, out);
+    cairo_t* cr = cairo_create(s);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_scale(cr, unit, unit);
+    draw_instructions(cr, L, o);
+    cairo_status_t st = cairo_status(cr);
+    cairo_destroy(cr);
+    if (st == CAIRO_STATUS_SUCCESS && !svg) st = cairo_surface_write_to_png(s, tmp.c_str());
+    cairo_surface_finish(s);
+    if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    if (st != CAIRO_STATUS_SUCCESS) throw OutputError(out, std::string("cairo: ") + cairo_status_to_string(st));
+  });
+}
+
 }  // namespace
 
 std::vector<std::string> render_layout(const LayoutResult& L, const RenderOptions& o, const std::string& path) {
   const auto format = format_of(o, path);
   if (L.pages.empty()) throw UsageError("the layout has no pages");
-  std::vector<std::string> written;
   if (format == RenderOptions::Format::Pdf) {
-    produce_file_atomic(path, [&](const std::string& tmp) {
-      const LayoutPage& first = L.pages.front();
-      cairo_surface_t* s = cairo_pdf_surface_create(tmp.c_str(), first.width_mm * kPtPerMm, first.height_mm * kPtPerMm);
-      check(s, path);
-      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_TITLE, (L.model + " net").c_str());
-      cairo_pdf_surface_set_metadata(s, CAIRO_PDF_METADATA_CREATOR, "foldkit layout");
-      cairo_t* cr = cairo_create(s);
-      TextureSurfaces textures;  // shared by all pages: each texture is one PDF image
-      for (const LayoutPage& page : L.pages) {
-        cairo_pdf_surface_set_size(s, page.width_mm * kPtPerMm, page.height_mm * kPtPerMm);
-        cairo_save(cr);
-        cairo_scale(cr, kPtPerMm, kPtPerMm);
-        draw_page(cr, L, page, o, false, &textures);
-        cairo_restore(cr);
-        cairo_show_page(cr);
-      }
-      if (o.instructions) {
-        cairo_pdf_surface_set_size(s, kA4WidthPt, kA4HeightPt);
-        draw_instructions(cr, L, o);
-        cairo_show_page(cr);
-      }
-      const cairo_status_t st = cairo_status(cr);
-      cairo_destroy(cr);
-      cairo_surface_finish(s);
-      const cairo_status_t sst = cairo_surface_status(s);
-      cairo_surface_destroy(s);
-      if (st != CAIRO_STATUS_SUCCESS || sst != CAIRO_STATUS_SUCCESS)
-        throw OutputError(path, std::string("cairo: ") + cairo_status_to_string(st != CAIRO_STATUS_SUCCESS ? st : sst));
-    });
-    written.push_back(path);
-    return written;
+    write_pdf(L, o, path);
+    return {path};
   }
+  std::vector<std::string> written;
   for (const LayoutPage& page : L.pages) {
     const std::string out = page_file_path(path, page.index);
     if (format == RenderOptions::Format::Svg) {
@@ -165,50 +214,14 @@ std::vector<std::string> render_layout(const LayoutResult& L, const RenderOption
       SvgCanvas canvas(page.width_mm, page.height_mm, o.font, page.title);
       draw_layout_page(canvas, L, page, {o.color_faces, o.textures, o.legend});
       write_file_atomic(out, canvas.document());
-      written.push_back(out);
-      continue;
+    } else {
+      write_png_page(L, page, o, out);
     }
-    produce_file_atomic(out, [&](const std::string& tmp) {
-      if (!(o.dpi > 0 && o.dpi <= 2400)) throw UsageError("dpi must be in (0, 2400]");
-      const double unit = o.dpi / 25.4;  // device units per mm
-      const auto [w, h] = png_pixels(page.width_mm, page.height_mm, o);
-      cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-      check(s, out);
-      cairo_t* cr = cairo_create(s);
-      cairo_scale(cr, unit, unit);
-      draw_page(cr, L, page, o, true, nullptr);
-      cairo_status_t st = cairo_status(cr);
-      cairo_destroy(cr);
-      if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_write_to_png(s, tmp.c_str());
-      cairo_surface_finish(s);
-      if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-      cairo_surface_destroy(s);
-      if (st != CAIRO_STATUS_SUCCESS) throw OutputError(out, std::string("cairo: ") + cairo_status_to_string(st));
-    });
     written.push_back(out);
   }
   if (o.instructions) {
     const std::string out = instructions_path(path);
-    produce_file_atomic(out, [&](const std::string& tmp) {
-      const bool svg = format == RenderOptions::Format::Svg;
-      const double unit = svg ? 1.0 : o.dpi / 72.0;  // device units per PDF point
-      cairo_surface_t* s = svg ? cairo_svg_surface_create(tmp.c_str(), kA4WidthPt, kA4HeightPt)
-                               : cairo_image_surface_create(CAIRO_FORMAT_RGB24, png_pixels(210, 297, o).first,
-                                                            png_pixels(210, 297, o).second);
-      check(s, out);
-      cairo_t* cr = cairo_create(s);
-      cairo_set_source_rgb(cr, 1, 1, 1);
-      cairo_paint(cr);
-      cairo_scale(cr, unit, unit);
-      draw_instructions(cr, L, o);
-      cairo_status_t st = cairo_status(cr);
-      cairo_destroy(cr);
-      if (st == CAIRO_STATUS_SUCCESS && !svg) st = cairo_surface_write_to_png(s, tmp.c_str());
-      cairo_surface_finish(s);
-      if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(s);
-      cairo_surface_destroy(s);
-      if (st != CAIRO_STATUS_SUCCESS) throw OutputError(out, std::string("cairo: ") + cairo_status_to_string(st));
-    });
+    write_instructions_file(L, o, format == RenderOptions::Format::Svg, out);
     written.push_back(out);
   }
   return written;
