@@ -267,27 +267,31 @@ void prescan_obj(const std::string& bytes, const std::string& where, const LoadO
   }
 }
 
-// OFF: header "OFF" (maybe with ST/C/N prefixes), then "nv nf ne", then nv vertex lines and
-// nf face lines "n i1 .. in [colour]". OpenMesh's reader loops over whatever counts it reads
-// (a face size of "-2" made it spin for 2^32 rounds, found by fuzz_polygon), so the whole body
-// is checked here line by line: counts, face sizes, indices and coordinates.
-void prescan_off(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
-  std::vector<std::pair<int, std::vector<std::string_view>>> lines;  // (line number, tokens)
-  {
-    size_t pos = 0;
-    int no = 0;
-    while (pos < bytes.size()) {
-      size_t end = bytes.find('\n', pos);
-      if (end == std::string::npos) end = bytes.size();
-      std::string_view line(bytes.data() + pos, end - pos);
-      pos = end + 1;
-      ++no;
-      const auto hash = line.find('#');
-      if (hash != std::string_view::npos) line = line.substr(0, hash);
-      auto tok = split_ws(line);
-      if (!tok.empty()) lines.emplace_back(no, std::move(tok));
-    }
+using OffLines = std::vector<std::pair<int, std::vector<std::string_view>>>;
+
+// The OFF file's non-empty lines, comments cut, as (line number, tokens).
+OffLines off_lines(const std::string& bytes) {
+  OffLines lines;
+  size_t pos = 0;
+  int no = 0;
+  while (pos < bytes.size()) {
+    size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) end = bytes.size();
+    std::string_view line(bytes.data() + pos, end - pos);
+    pos = end + 1;
+    ++no;
+    const auto hash = line.find('#');
+    if (hash != std::string_view::npos) line = line.substr(0, hash);
+    auto tok = split_ws(line);
+    if (!tok.empty()) lines.emplace_back(no, std::move(tok));
   }
+  return lines;
+}
+
+// The vertex and face counts of the OFF header, once the keyword line, the counts line and the
+// number of data lines after them are known to be sound. The data start at lines[2].
+std::pair<long long, long long> check_off_header(const OffLines& lines, const std::string& bytes,
+                                                 const std::string& where, const LoadOptions& opt) {
   if (lines.empty()) throw InputError(where, "not an OFF file (empty)");
   std::vector<std::string_view> head = lines[0].second;
   const std::string magic(head[0]);
@@ -299,7 +303,6 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   if (magic.find('4') != std::string::npos || magic.find('n') != std::string::npos)
     throw InputError(where, "OFF variant '" + magic + "' (4D or n-dimensional) is not supported");
   head.erase(head.begin());
-  size_t next = 1;
   if (!head.empty() && head[0] == "BINARY")
     throw InputError(where, "binary OFF is not supported (use ASCII OFF, PLY or STL)");
   // OpenMesh expects the counts on their own line ("OFF 0 0" on one line made it loop, found
@@ -307,7 +310,7 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   if (!head.empty()) throw InputError(where, "OFF header: the counts must be on the line after 'OFF'");
   if (lines.size() < 2) throw InputError(where, "OFF header: missing vertex/face counts");
   head = lines[1].second;
-  next = 2;
+  const size_t next = 2;
   long long nv, nf, ne;
   if (head.size() != 3 || !parse_long(head[0], nv) || !parse_long(head[1], nf) || !parse_long(head[2], ne) || nv < 0 ||
       nf < 0 || ne < 0)
@@ -323,8 +326,13 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
   if (static_cast<long long>(lines.size() - next) > nv + nf)
     throw InputError(where, "line " + std::to_string(lines[next + nv + nf].first) +
                                 ": data after the last face (counts in the header are wrong?)");
+  return {nv, nf};
+}
+
+// The nv vertex lines from lines[first]: at least 3 coordinates, all numbers.
+void check_off_vertices(const OffLines& lines, size_t first, long long nv, const std::string& where) {
   for (long long i = 0; i < nv; ++i) {
-    const auto& [no, tok] = lines[next + i];
+    const auto& [no, tok] = lines[first + i];
     if (tok.size() < 3) throw InputError(where, "line " + std::to_string(no) + ": vertex needs 3 coordinates");
     for (size_t k = 0; k < tok.size(); ++k) {
       double d;
@@ -333,8 +341,13 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
             where, "line " + std::to_string(no) + ": malformed number '" + std::string(tok[k].substr(0, 40)) + "'");
     }
   }
+}
+
+// The nf face lines from lines[first]: a size of 3..65536, that many indices below nv, then at
+// most a colour.
+void check_off_faces(const OffLines& lines, size_t first, long long nf, long long nv, const std::string& where) {
   for (long long i = 0; i < nf; ++i) {
-    const auto& [no, tok] = lines[next + nv + i];
+    const auto& [no, tok] = lines[first + i];
     long long n;
     // Faces of fewer than 3 corners made OpenMesh's reader spin (fuzz_polygon); they are no
     // polygons anyway.
@@ -363,6 +376,17 @@ void prescan_off(const std::string& bytes, const std::string& where, const LoadO
                                     std::string(tok[k].substr(0, 40)) + "'");
     }
   }
+}
+
+// OFF: header "OFF" (maybe with ST/C/N prefixes), then "nv nf ne", then nv vertex lines and
+// nf face lines "n i1 .. in [colour]". OpenMesh's reader loops over whatever counts it reads
+// (a face size of "-2" made it spin for 2^32 rounds, found by fuzz_polygon), so the whole body
+// is checked here line by line: counts, face sizes, indices and coordinates.
+void prescan_off(const std::string& bytes, const std::string& where, const LoadOptions& opt) {
+  const OffLines lines = off_lines(bytes);
+  const auto [nv, nf] = check_off_header(lines, bytes, where, opt);
+  check_off_vertices(lines, 2, nv, where);
+  check_off_faces(lines, 2 + nv, nf, nv, where);
 }
 
 // PLY: OpenMesh's header parser trusts the header's shape (a "property" before any "element"
@@ -477,13 +501,11 @@ std::mutex& openmesh_mutex() {
   return m;
 }
 
-}  // namespace
-
-TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format, const std::string& where,
-                               const LoadOptions& options) {
-  if (bytes.empty()) throw InputError(where, "file is empty");
+// Checks the file where OpenMesh's reader would trust it (and collects the OBJ groups), and
+// returns the reader options the format needs.
+OMIO::Options prescan(const std::string& bytes, const std::string& format, const std::string& where,
+                      const LoadOptions& options, ObjGroups& groups) {
   OMIO::Options opt;
-  ObjGroups groups;
   if (format == "obj") {
     prescan_obj(bytes, where, options, groups);
   } else if (format == "off") {
@@ -498,8 +520,13 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
   } else {
     throw InputError(where, "unknown mesh format '" + format + "'");
   }
+  return opt;
+}
 
-  SoupImporter importer(static_cast<std::size_t>(options.max_vertices), static_cast<std::size_t>(options.max_faces));
+// Runs OpenMesh's reader into `importer`, its exceptions and failures turned into InputErrors.
+// `opt` is a copy: the reader writes back the options it found in the file, which nothing reads.
+void read_with_openmesh(const std::string& bytes, const std::string& format, const std::string& where,
+                        OMIO::Options opt, SoupImporter& importer) {
   bool ok = false;
   {
     std::lock_guard<std::mutex> lock(openmesh_mutex());
@@ -517,7 +544,31 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
   }
   if (!importer.first_error.empty()) throw InputError(where, importer.first_error);
   if (!ok) throw InputError(where, "OpenMesh could not read this " + format + " file (malformed or truncated)");
+}
 
+// The colour of triangle `t` of polygon `p`: the polygon's own, else the average of its
+// coloured corners (white when none is).
+Color triangle_color(const SoupImporter& importer, std::size_t p, const Face& t) {
+  Color c;
+  if (importer.face_color[p]) {
+    c = *importer.face_color[p];
+  } else {
+    Color sum{0, 0, 0, 0};
+    int n = 0;
+    for (int v : t)
+      if (importer.vertex_color[v]) {
+        const Color& vc = *importer.vertex_color[v];
+        sum.r += vc.r, sum.g += vc.g, sum.b += vc.b, sum.a += vc.a, ++n;
+      }
+    if (n > 0) c = Color{sum.r / n, sum.g / n, sum.b / n, sum.a / n};
+  }
+  return c;
+}
+
+// The triangle mesh of the polygon soup OpenMesh read: each polygon triangulated, with its
+// source polygon, OBJ group and colour.
+TriangleMesh mesh_from_soup(SoupImporter& importer, const ObjGroups& groups, const std::string& where,
+                            const LoadOptions& options) {
   TriangleMesh mesh;
   mesh.vertices = std::move(importer.points);
   bool polygons_split = false;
@@ -537,22 +588,7 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
       mesh.faces.push_back(t);
       mesh.source_face.push_back(static_cast<int>(p));
       if (grouped) mesh.face_group.push_back(groups.face_group[p]);
-      if (colors) {
-        Color c;
-        if (importer.face_color[p]) {
-          c = *importer.face_color[p];
-        } else {
-          Color sum{0, 0, 0, 0};
-          int n = 0;
-          for (int v : t)
-            if (importer.vertex_color[v]) {
-              const Color& vc = *importer.vertex_color[v];
-              sum.r += vc.r, sum.g += vc.g, sum.b += vc.b, sum.a += vc.a, ++n;
-            }
-          if (n > 0) c = Color{sum.r / n, sum.g / n, sum.b / n, sum.a / n};
-        }
-        mesh.face_colors.push_back(c);
-      }
+      if (colors) mesh.face_colors.push_back(triangle_color(importer, p, t));
     }
     if (static_cast<long long>(mesh.faces.size()) > options.max_faces)
       throw InputError(where, "more than " + std::to_string(options.max_faces) + " triangles");
@@ -560,6 +596,18 @@ TriangleMesh load_polygon_file(const std::string& bytes, const std::string& form
   // One triangle per file face, none skipped: the identity map is implied.
   if (!polygons_split && mesh.faces.size() == importer.polygons.size()) mesh.source_face.clear();
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh load_polygon_file(const std::string& bytes, const std::string& format, const std::string& where,
+                               const LoadOptions& options) {
+  if (bytes.empty()) throw InputError(where, "file is empty");
+  ObjGroups groups;
+  const OMIO::Options opt = prescan(bytes, format, where, options, groups);
+  SoupImporter importer(static_cast<std::size_t>(options.max_vertices), static_cast<std::size_t>(options.max_faces));
+  read_with_openmesh(bytes, format, where, opt, importer);
+  return mesh_from_soup(importer, groups, where, options);
 }
 
 }  // namespace foldkit
