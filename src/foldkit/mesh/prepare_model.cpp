@@ -84,9 +84,12 @@ void require_no_self_intersections(const TriangleMesh& mesh, const std::string& 
                                 "closed shell of it)");
 }
 
-PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, const PrepareOptions& options,
-                            const ProgressCallback& progress) {
-  PreparedModel out;
+namespace {
+
+// Welds and orients the raw mesh and picks the part to fold; records the input's report, the
+// parts and the selection's note in `out`.
+TriangleMesh weld_and_select_part(const TriangleMesh& raw, const std::string& where, const PrepareOptions& options,
+                                  const ProgressCallback& progress, PreparedModel& out) {
   report(progress, "prepare", 0.0, "welding and orienting");
   TriangleMesh welded = repair_mesh(raw, options.weld, &out.input);
   if (out.input.faces == 0) throw InputError(where, "no faces left after dropping degenerate triangles");
@@ -98,8 +101,54 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
   if (!default_note.empty()) selection.note = default_note;
   out.parts = selection.chosen;
   if (!selection.note.empty()) out.notes.push_back(selection.note);
+  return std::move(selection.mesh);
+}
+
+// The part wrapped into one closed, outward shell (out.wrap keeps the wrap's figures, not its mesh).
+TriangleMesh wrap_part(const TriangleMesh& part, const std::string& where, const PrepareOptions& options,
+                       const ProgressCallback& progress, PreparedModel& out) {
+  WrapOptions wo = options.wrap;
+  if (options.target_faces > 0) wo.target_faces = options.target_faces;
+  report(progress, "prepare", 0.2, "wrapping " + defects_in(out));
+  out.wrap = wrap_mesh(part, wo, progress);
+  MeshReport shell_report;
+  TriangleMesh mesh = repair_mesh(out.wrap.mesh, options.weld, &shell_report);  // turns each shell outward
+  out.wrap.mesh = TriangleMesh{};
+  if (!shell_report.closed_manifold)
+    throw InputError(where, "wrapping did not give a closed 2-manifold (" + shell_report.first_problem +
+                                "); try a larger wrap alpha");
+  out.wrapped = true;
+  return mesh;
+}
+
+// Simplifies `mesh` to the target face count when it has more; a note says so when no further
+// collapse was safe before the target.
+void simplify_to_target(TriangleMesh& mesh, const PrepareOptions& options, const ProgressCallback& progress,
+                        PreparedModel& out) {
+  if (!(options.target_faces > 0 && mesh.num_faces() > options.target_faces)) return;
+  SimplifyOptions so = options.simplify;
+  so.target_faces = options.target_faces;
+  so.measure_shape_error = false;  // measured by prepare_model, against the part rather than the wrap
+  report(progress, "prepare", 0.6,
+         "simplifying " + std::to_string(mesh.num_faces()) + " faces to " + std::to_string(options.target_faces));
+  SimplifyResult sr = simplify_mesh(mesh, so, progress);
+  out.simplified = true;
+  out.reached_target = sr.reached_target;
+  const int before = mesh.num_faces();
+  mesh = std::move(sr.mesh);
+  if (!sr.reached_target)
+    out.notes.push_back("simplified " + std::to_string(before) + " faces to " + std::to_string(mesh.num_faces()) +
+                        ", not " + std::to_string(options.target_faces) +
+                        ": every further collapse would make faces cross or break the surface");
+}
+
+}  // namespace
+
+PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, const PrepareOptions& options,
+                            const ProgressCallback& progress) {
+  PreparedModel out;
   // Kept as chosen: the reference of the shape error at the end.
-  TriangleMesh& part = selection.mesh;
+  TriangleMesh part = weld_and_select_part(raw, where, options, progress, out);
   part.name = raw.name;
   out.part = analyze_mesh(part);
 
@@ -111,40 +160,8 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
     require_no_self_intersections(part, where);
   }
   const bool wrap = options.repair == RepairMode::Wrap || (options.repair == RepairMode::Auto && !one_clean_shell);
-
-  TriangleMesh mesh;
-  if (wrap) {
-    WrapOptions wo = options.wrap;
-    if (options.target_faces > 0) wo.target_faces = options.target_faces;
-    report(progress, "prepare", 0.2, "wrapping " + defects_in(out));
-    out.wrap = wrap_mesh(part, wo, progress);
-    MeshReport shell_report;
-    mesh = repair_mesh(out.wrap.mesh, options.weld, &shell_report);  // turns each shell outward
-    out.wrap.mesh = TriangleMesh{};
-    if (!shell_report.closed_manifold)
-      throw InputError(where, "wrapping did not give a closed 2-manifold (" + shell_report.first_problem +
-                                  "); try a larger wrap alpha");
-    out.wrapped = true;
-  } else {
-    mesh = part;
-  }
-
-  if (options.target_faces > 0 && mesh.num_faces() > options.target_faces) {
-    SimplifyOptions so = options.simplify;
-    so.target_faces = options.target_faces;
-    so.measure_shape_error = false;  // measured below, against the part rather than the wrap
-    report(progress, "prepare", 0.6,
-           "simplifying " + std::to_string(mesh.num_faces()) + " faces to " + std::to_string(options.target_faces));
-    SimplifyResult sr = simplify_mesh(mesh, so, progress);
-    out.simplified = true;
-    out.reached_target = sr.reached_target;
-    const int before = mesh.num_faces();
-    mesh = std::move(sr.mesh);
-    if (!sr.reached_target)
-      out.notes.push_back("simplified " + std::to_string(before) + " faces to " + std::to_string(mesh.num_faces()) +
-                          ", not " + std::to_string(options.target_faces) +
-                          ": every further collapse would make faces cross or break the surface");
-  }
+  TriangleMesh mesh = wrap ? wrap_part(part, where, options, progress, out) : part;
+  simplify_to_target(mesh, options, progress, out);
 
   // What every folding stage relies on, checked on the mesh as handed on.
   report(progress, "prepare", 0.9, "checking the result");
