@@ -46,8 +46,10 @@ void draw_legend(Canvas& c, double x, double y, double width) {
          one_line ? Vec2{x + 95, y + 0.9} : Vec2{x, y + 4.2}, 0, 2.6, kText, false, false, {{"role", "legend"}});
 }
 
-void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, const PageStyle& style) {
-  // Faces (colours), then glue tabs shaded so the glue area is obvious.
+namespace {
+
+// Faces (colours), with their textures over the flat colours.
+void draw_faces(Canvas& c, const LayoutResult& L, const LayoutPage& page, const PageStyle& style) {
   const bool colors = style.color_faces && L.face_colors.size() == L.face_points.size();
   for (std::size_t f = 0; colors && f < L.face_points.size(); ++f) {
     if (L.face_page[f] != page.index) continue;
@@ -66,6 +68,10 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.fill_textured_triangle(CanvasLayer::Print, L.face_points[f], *L.textures[t], L.face_uvs[f],
                              {{"face", std::to_string(f)}, {"texture", std::to_string(t)}});
   }
+}
+
+// Glue tabs and glue strips, shaded so the glue area is obvious.
+void draw_glue_areas(Canvas& c, const LayoutResult& L, const LayoutPage& page) {
   for (const GlueTab& t : L.tabs) {
     if (t.page != page.index) continue;
     c.fill_polygon(CanvasLayer::Print, {t.corners.begin(), t.corners.end()}, kTabFill,
@@ -77,7 +83,10 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.fill_polygon(CanvasLayer::Print, st.outline, kTabFill,
                    {{"strip", std::to_string(k)}, {"strip-seam", std::to_string(st.seam)}});
   }
+}
 
+// Fold lines first, then cut and printed outlines over them.
+void draw_paths(Canvas& c, const LayoutPage& page) {
   for (const LayoutPath& p : page.paths) {
     if (p.op != PathOp::Score) continue;
     CanvasTags tags{{"kind", p.kind == CreaseKind::Mountain ? "mountain" : "valley"},
@@ -95,6 +104,10 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.stroke_polyline(cut ? CanvasLayer::Cut : CanvasLayer::Print, p.points, p.closed,
                       {kCut, cut ? kCutWidth : kScoreWidth, {}}, tags);
   }
+}
+
+// Seam labels, glue order numbers (blue), strip and page references, and planned fold steps (green).
+void draw_labels(Canvas& c, const LayoutPage& page) {
   for (const LayoutLabel& l : page.labels) {
     if (l.role == LayoutLabel::Role::FoldStep) {
       c.text(CanvasLayer::Print, l.text, l.pos, 0, l.size_mm, kStepText, true, false,
@@ -113,15 +126,24 @@ void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, 
     c.text(CanvasLayer::Print, l.text, l.pos, l.angle_deg, l.size_mm, blue ? kOrderText : kText, true, l.underline,
            tags);
   }
+}
 
-  if (page.marks) {
-    // Printed, never cut: the plotter's sensor looks for them.
-    const RegistrationMarks& m = *page.marks;
-    c.fill_polygon(CanvasLayer::Print, {m.square.begin(), m.square.end()}, kCut, {{"registration", "square"}});
-    for (const auto& br : m.brackets)
-      c.stroke_polyline(CanvasLayer::Print, {br.begin(), br.end()}, false, {kCut, m.line_mm, {}},
-                        {{"registration", "bracket"}});
-  }
+// Printed, never cut: the plotter's sensor looks for them.
+void draw_registration_marks(Canvas& c, const RegistrationMarks& m) {
+  c.fill_polygon(CanvasLayer::Print, {m.square.begin(), m.square.end()}, kCut, {{"registration", "square"}});
+  for (const auto& br : m.brackets)
+    c.stroke_polyline(CanvasLayer::Print, {br.begin(), br.end()}, false, {kCut, m.line_mm, {}},
+                      {{"registration", "bracket"}});
+}
+
+}  // namespace
+
+void draw_layout_page(Canvas& c, const LayoutResult& L, const LayoutPage& page, const PageStyle& style) {
+  draw_faces(c, L, page, style);
+  draw_glue_areas(c, L, page);
+  draw_paths(c, page);
+  draw_labels(c, page);
+  if (page.marks) draw_registration_marks(c, *page.marks);
 
   // Title and legend in the band above the net.
   const double x = L.content.x0, y = L.content.y0;
