@@ -88,9 +88,26 @@ struct ServeApp::Impl {
 
   explicit Impl(ServeOptions o) : options(std::move(o)), store(options.store) {}
   void routes();
+
+ private:
+  void guard_requests();
+  void model_routes();
+  void job_routes();
+  void job_events_route();
 };
 
+// The routes in the order httplib matches them, then the web page's files.
 void ServeApp::Impl::routes() {
+  guard_requests();
+  model_routes();
+  job_routes();
+  job_events_route();
+  if (!options.web_dir.empty()) http.set_mount_point("/", options.web_dir);
+}
+
+// Worker threads, the upload limit, the refusal of cross-origin writes and the JSON body of
+// every error httplib answers by itself.
+void ServeApp::Impl::guard_requests() {
   const int threads = options.http_threads;
   http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http.set_payload_max_length(options.max_upload_bytes);
@@ -117,7 +134,10 @@ void ServeApp::Impl::routes() {
         send_error(res, res.status, message);
         return httplib::Server::HandlerResponse::Handled;
       }));
+}
 
+// Uploading a model and reading its information and mesh; the options and plotters a job can use.
+void ServeApp::Impl::model_routes() {
   http.Post("/api/models", [this](const httplib::Request& req, httplib::Response& res) {
     guarded(res, [&] {
       const std::string name = req.get_param_value("name");
@@ -153,6 +173,10 @@ void ServeApp::Impl::routes() {
   http.Get("/api/plotters", [](const httplib::Request&, httplib::Response& res) {
     guarded(res, [&] { send_json(res, 200, list_plotters()); });
   });
+}
+
+// Starting, following, cancelling a job and fetching its files.
+void ServeApp::Impl::job_routes() {
   http.Post("/api/jobs", [this](const httplib::Request& req, httplib::Response& res) {
     guarded(res, [&] {
       const nlohmann::json request = nlohmann::json::parse(req.body);
@@ -180,6 +204,9 @@ void ServeApp::Impl::routes() {
       if (req.has_param("download")) res.set_header("Content-Disposition", "attachment; filename=\"" + name + "\"");
     });
   });
+}
+
+void ServeApp::Impl::job_events_route() {
   // Server-sent events: the job's status each time it changes, until it has finished.
   http.Get(R"(/api/jobs/([0-9a-f]{16})/events)", [this](const httplib::Request& req, httplib::Response& res) {
     guarded(res, [&] {
@@ -208,8 +235,6 @@ void ServeApp::Impl::routes() {
       });
     });
   });
-
-  if (!options.web_dir.empty()) http.set_mount_point("/", options.web_dir);
 }
 
 ServeApp::ServeApp(ServeOptions options) : impl_(std::make_unique<Impl>(std::move(options))) { impl_->routes(); }
