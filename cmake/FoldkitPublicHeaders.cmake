@@ -7,6 +7,7 @@ set(FOLDKIT_PUBLIC_HEADERS
   # shared by every stage: exceptions, progress and cancellation
   foldkit/error.hpp
   foldkit/progress.hpp
+  foldkit/stop.hpp
   foldkit/geometry/vec.hpp
   # mesh: load, prepare (repair, part, wrap, simplify), generated shapes
   foldkit/mesh/triangle_mesh.hpp
@@ -36,6 +37,7 @@ set(FOLDKIT_PUBLIC_HEADERS
   # unfold: the certified search
   foldkit/unfold/unfold.hpp
   foldkit/unfold/slit_leaves.hpp
+  foldkit/unfold/unfolder.hpp
   # learn: the founding paper's genetic unfolder
   foldkit/learn/genetic_unfolder.hpp
   # simulate: Bullet hinge simulation

@@ -29,6 +29,7 @@
 #include "foldkit/plotter/material.hpp"
 #include "foldkit/render/render_layout.hpp"
 #include "foldkit/unfold/unfold.hpp"
+#include "foldkit/unfold/unfolder.hpp"
 #include "python_calls.hpp"
 
 namespace foldkit::python {
@@ -282,16 +283,18 @@ PyNet unfold(const PyMesh& mesh, const std::string& path, std::uint64_t seed, do
   if (jobs < 1) throw UsageError("unfold: jobs must be at least 1");
   if (time_limit <= 0) throw UsageError("unfold: time_limit must be positive");
   LongCall call(std::move(progress));
-  UnfoldOptions uo;
+  UnfolderOptions uf;  // the certified search, as `foldkit unfold`
+  UnfoldOptions& uo = uf.common;
   uo.path = fold_path_from_string(path);
   uo.seed = seed;
-  uo.time_limit_seconds = time_limit;
+  uo.stop.seconds = time_limit;
+  uo.stop.budget = max_evaluations;
+  uo.stop.cancel = &call.cancel();
   uo.jobs = jobs;
   uo.max_pieces = max_pieces;
-  uo.max_evaluations = max_evaluations;
   UnfoldResult r = call.run([&] {
     require_no_self_intersections(mesh.mesh, mesh.source.empty() ? mesh.mesh.name : mesh.source);
-    return unfold_mesh(mesh.mesh, uo, call.progress_callback(), &call.cancel());
+    return foldkit::unfold(mesh.mesh, uf, call.progress_callback());
   });
   PyNet out;
   out.net = std::move(r.net);
@@ -299,7 +302,7 @@ PyNet unfold(const PyMesh& mesh, const std::string& path, std::uint64_t seed, do
   out.net.generator = "python: foldkit.unfold";
   out.net.seed = seed;
   out.net.verdicts[path] = r.verdict;
-  out.status = r.status == UnfoldStatus::Found ? "found" : "not_found";
+  out.status = to_string(r.status);  // found, out_of_budget (cancelled raises KeyboardInterrupt)
   out.searched_path = path;
   out.evaluations = r.evaluations;
   out.seconds = r.seconds;
@@ -313,7 +316,7 @@ PyVerdict check(PyNet& net, const std::string& path, py::object progress) {
   else paths = {to_string(fold_path_from_string(path))};
   LongCall call(std::move(progress));
   CertifyOptions co;
-  co.cancel = &call.cancel();
+  co.stop.cancel = &call.cancel();
   PyVerdict out{path, {}};
   call.run([&] {
     for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -335,7 +338,7 @@ PyLayout layout(const PyNet& net, const std::string& paper, double height_mm, py
   lo.size_value = height_mm;
   lo.net_name = net.net.mesh.name;
   lo.progress = call.progress_callback();
-  lo.cancel = &call.cancel();
+  lo.stop.cancel = &call.cancel();
   PyLayout out;
   out.net = std::make_shared<const Net>(net.net);
   out.layout = call.run([&] { return layout_net(*out.net, lo); });
@@ -353,7 +356,7 @@ py::dict kit(const std::string& toml_path, const std::string& out_dir, int jobs,
   o.templates_dir = root;
   o.seed = seed;
   o.jobs = jobs;
-  o.cancel = &call.cancel();
+  o.stop.cancel = &call.cancel();
   o.progress = [&call](const KitProgress& e) { call.report(e.name + ": " + e.stage, e.fraction, e.message); };
   const KitResult r = call.run([&] { return make_kit(spec, o); });
   py::list models;
@@ -534,13 +537,18 @@ PYBIND11_MODULE(foldkit, m) {
       "load", &load, py::arg("path"), py::kw_only(), py::arg("unit") = "auto", py::arg("part") = "",
       py::arg("repair") = "auto", py::arg("faces") = 0, py::arg("progress") = py::none(),
       "Load a model (glTF/GLB, OBJ, OFF, PLY, STL) in mm, repaired into one closed shell (faces > 0: simplified too)");
-  m.def("unfold", &unfold, py::arg("mesh"), py::kw_only(), py::arg("path") = "linear", py::arg("seed") = 1,
-        py::arg("time_limit") = 60.0, py::arg("jobs") = 2, py::arg("max_pieces") = 1, py::arg("max_evaluations") = 0,
+  // Defaults: the library's (UnfoldOptions, KitOptions), not restated.
+  const UnfoldOptions uo;
+  const KitOptions ko;
+  m.def("unfold", &foldkit::python::unfold, py::arg("mesh"), py::kw_only(), py::arg("path") = to_string(uo.path),
+        py::arg("seed") = uo.seed, py::arg("time_limit") = uo.stop.seconds, py::arg("jobs") = uo.jobs,
+        py::arg("max_pieces") = uo.max_pieces, py::arg("max_evaluations") = uo.stop.budget,
         py::arg("progress") = py::none(), "Search for a net whose folding path is certified collision-free");
   m.def("layout", &layout, py::arg("net"), py::kw_only(), py::arg("paper") = "a4", py::arg("height_mm") = 100.0,
         py::arg("progress") = py::none(), "Sheets with glue tabs, labels and fold lines, the model height_mm tall");
-  m.def("kit", &kit, py::arg("toml_path"), py::arg("out_dir"), py::kw_only(), py::arg("jobs") = 1, py::arg("seed") = 1,
-        py::arg("progress") = py::none(), "A whole lesson kit (docs/kits.md) into out_dir; returns its summary");
+  m.def("kit", &kit, py::arg("toml_path"), py::arg("out_dir"), py::kw_only(), py::arg("jobs") = ko.jobs,
+        py::arg("seed") = ko.seed, py::arg("progress") = py::none(),
+        "A whole lesson kit (docs/kits.md) into out_dir; returns its summary");
   m.def("simple_net", &simple_net, py::arg("mesh"), py::kw_only(), py::arg("tree") = "bfs", py::arg("seed") = 1,
         "A net from one spanning tree (bfs, dfs, random, steepest-edge), not checked: the baseline");
   m.def("read_net", &read_net, py::arg("path"), "Read a net file (docs/net-format.md)");

@@ -14,7 +14,7 @@ foldkit_area_library(foldkit_ompl_deps ${CMAKE_CURRENT_SOURCE_DIR}/none
   ${OMPL_LIBRARIES} Boost::filesystem Boost::serialization Boost::system)
 target_include_directories(foldkit_ompl_deps SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
 foldkit_area_library(foldkit_unfold ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/unfold
-  foldkit_fold foldkit_layout Eigen3::Eigen TBB::tbb)  # layout: print_box, split_to_fit for nets that fit the page
+  foldkit_fold foldkit_layout foldkit_learn Eigen3::Eigen TBB::tbb)  # layout: print_box, split_to_fit for nets that fit the page; learn: the genetic unfolder (unfolder.hpp)
 # The founding paper's method (genetic unfolder, net features, CMA-ES learning, planner APPT).
 foldkit_area_library(foldkit_learn ${CMAKE_CURRENT_SOURCE_DIR}/foldkit/learn
   foldkit_fold Eigen3::Eigen TBB::tbb)

@@ -10,7 +10,7 @@
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/render/render_layout.hpp"
-#include "foldkit/unfold/unfold.hpp"
+#include "foldkit/unfold/unfolder.hpp"
 
 int main(int argc, char** argv) try {
   if (argc < 3) return std::fprintf(stderr, "usage: %s MODEL OUT.pdf [FACES]\n", argv[0]), 2;
@@ -20,12 +20,12 @@ int main(int argc, char** argv) try {
   const foldkit::PreparedModel model = foldkit::prepare_model(raw, argv[1], prepare);
   std::printf("loaded %d faces, folding %d\n", model.input.faces, model.mesh.num_faces());
 
-  foldkit::UnfoldOptions unfold;  // certified search for a linearly foldable net
-  unfold.time_limit_seconds = 60;
-  const foldkit::UnfoldResult found = foldkit::unfold_mesh(model.mesh, unfold);
+  foldkit::UnfolderOptions unfold;                 // the certified search for a linearly foldable net
+  unfold.common.stop = foldkit::Stop::limits(60);  // seconds (and .budget: nets, .cancel: a CancelToken)
+  const foldkit::UnfoldResult found = foldkit::unfold(model.mesh, unfold);
   std::printf("unfold: %s after %lld nets\n", foldkit::to_string(found.status),
               static_cast<long long>(found.evaluations));
-  if (found.status != foldkit::UnfoldStatus::Found) return 3;
+  if (found.status != foldkit::Outcome::Found) return 3;
 
   for (foldkit::FoldPath path : {foldkit::FoldPath::Linear, foldkit::FoldPath::Uniform}) {
     const foldkit::PathVerdict v = foldkit::certify_path(found.net, path).verdict;

@@ -19,9 +19,9 @@ namespace fs = std::filesystem;
 
 struct CorpusArgs {
   std::string models, only, json_out;
-  int faces = 200, max_pieces = 8, jobs = 2;
-  double time_limit = 60;
-  std::uint64_t seed = 1;
+  int faces = 200, max_pieces = 8, jobs = UnfoldOptions{}.jobs;  // faces and pieces: make's choice
+  double time_limit = UnfoldOptions{}.stop.seconds;
+  std::uint64_t seed = UnfoldOptions{}.seed;
 };
 
 struct CorpusModel {
@@ -91,15 +91,16 @@ void run_corpus(const CorpusArgs& a, CommandContext& ctx) {
       UnfoldOptions uo;
       uo.seed = a.seed;
       uo.jobs = a.jobs;
-      uo.time_limit_seconds = a.time_limit;
-      UnfoldResult u = unfold_mesh(p.mesh, uo, {}, ctx.cancel);
+      uo.stop.seconds = a.time_limit;
+      uo.stop.cancel = ctx.cancel;
+      UnfoldResult u = unfold_mesh(p.mesh, uo);
       double unfold_s = u.seconds;
-      if (u.status != UnfoldStatus::Found && a.max_pieces > 1 && !ctx.cancel->requested()) {
+      if (u.status != Outcome::Found && a.max_pieces > 1 && !ctx.cancel->requested()) {
         uo.max_pieces = a.max_pieces;  // the fewest pieces that each fold, as `unfold --max-pieces`
-        u = unfold_mesh(p.mesh, uo, {}, ctx.cancel);
+        u = unfold_mesh(p.mesh, uo);
         unfold_s += u.seconds;
       }
-      const bool found = u.status == UnfoldStatus::Found;
+      const bool found = u.status == Outcome::Found;
       found_single += found && !u.split_into_pieces;
       const std::string verdict = found ? std::string("certified ") + to_string(u.verdict.status) : "not found";
       std::printf("%-32s %7d %-40s %-8s %5d %8.2f%% %6.1f %7.1f %8.1f %6d %-14s\n", m.rel.c_str(), raw.num_faces(),

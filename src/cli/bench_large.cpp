@@ -45,14 +45,15 @@ RunOutcome unfold_once(const TriangleMesh& mesh, const BenchLargeArgs& a, std::u
   UnfoldOptions o;
   o.seed = seed;
   o.jobs = a.jobs;
-  o.time_limit_seconds = a.time_limit;
+  o.stop.seconds = a.time_limit;
+  o.stop.budget = a.max_evaluations;
+  o.stop.cancel = ctx.cancel;
   o.slit_seconds = a.widen_slits;
-  o.max_evaluations = a.max_evaluations;
   o.path = fold_path_from_string(a.path);
-  const UnfoldResult r = unfold_mesh(mesh, o, {}, ctx.cancel);
+  const UnfoldResult r = unfold_mesh(mesh, o);
   RunOutcome out;
   // unfold_mesh's verdict is a fresh full certified check of the final net.
-  out.found = r.status == UnfoldStatus::Found && r.verdict.status == PathVerdict::Status::Free;
+  out.found = r.status == Outcome::Found && r.verdict.status == PathVerdict::Status::Free;
   out.seconds = r.seconds;
   out.evaluations = r.evaluations;
   out.restarts = r.restarts;

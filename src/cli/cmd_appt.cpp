@@ -17,11 +17,12 @@ namespace {
 struct ApptArgs {
   ModelPrepArgs prep;
   std::string model, params, unit = "auto", path = "linear";
-  int nets = 40, plans = 10, population = 400, generations = -1;
-  int learn_unfolders = 8, learn_iterations = 10, jobs = 0;
+  // The measurement's flags bind to ApptOptions (its defaults, and its genetic and plan
+  // options'); the bounded learning run without --params has appt's own, smaller settings.
+  ApptOptions o;
+  int learn_unfolders = 8, learn_iterations = 10;
   std::string motion_check = "certified";
-  double learn_time = 120, plan_time = 10, resolution = PlanOptions{}.resolution_rad;
-  std::uint64_t seed = 1;
+  double learn_time = 120;
   bool json = false;
 };
 
@@ -42,9 +43,9 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
   auto* cmd =
       app.add_subcommand("appt", "Average path planning time: arbitrary vs optimised nets (the paper's Table 2)");
   cmd->add_option("MODEL", a->model, "Model file")->required();
-  cmd->add_option("--nets", a->nets, "Nets per kind")->capture_default_str();
-  cmd->add_option("--plans", a->plans, "Plans per net")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed")->capture_default_str();
+  cmd->add_option("--nets", a->o.nets, "Nets per kind")->capture_default_str();
+  cmd->add_option("--plans", a->o.plans, "Plans per net")->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Seed")->capture_default_str();
   cmd->add_option("--params", a->params, "Learned fitness parameters for the optimised nets (learn --params-out)");
   cmd->add_option("--path", a->path, "Path the learning optimises when --params is not given")
       ->check(CLI::IsMember({"linear", "uniform"}))
@@ -55,17 +56,18 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   cmd->add_option("--learn-time-limit", a->learn_time, "Without --params: learning time limit (s)")
       ->capture_default_str();
-  cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
-  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
+  cmd->add_option("--population", a->o.genetic.population, "Genetic unfolder population")->capture_default_str();
+  cmd->add_option("--generations", a->o.genetic.generations,
+                  "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
       ->capture_default_str();
-  cmd->add_option("--plan-time-limit", a->plan_time, "Time limit per plan (s); timeouts count at the limit")
+  cmd->add_option("--plan-time-limit", a->o.plan.stop.seconds, "Time limit per plan (s); timeouts count at the limit")
       ->capture_default_str();
   cmd->add_option("--motion-check", a->motion_check,
                   "Planner motion validator: certified (every segment proven free) or sampled")
       ->check(CLI::IsMember({"certified", "sampled"}))
       ->capture_default_str();
-  cmd->add_option("--resolution", a->resolution, "Sampled motion check: step (rad)")->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "Threads of the genetic unfolders (0: all cores); planning is serial")
+  cmd->add_option("--resolution", a->o.plan.resolution_rad, "Sampled motion check: step (rad)")->capture_default_str();
+  cmd->add_option("--jobs", a->o.genetic.threads, "Threads of the genetic unfolders (0: all cores); planning is serial")
       ->capture_default_str();
   cmd->add_option("--unit", a->unit,
                   "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
@@ -74,17 +76,9 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
     TriangleMesh mesh = load_closed_model(a->model, a->unit, a->prep);
-    ApptOptions o;
-    o.nets = a->nets;
-    o.plans = a->plans;
-    o.seed = a->seed;
-    o.genetic.population = a->population;
-    o.genetic.generations = a->generations;
-    o.plan.time_limit_s = a->plan_time;
-    o.plan.resolution_rad = a->resolution;
+    ApptOptions o = a->o;
     o.plan.motion_check = motion_check_from_string(a->motion_check);
-    o.genetic.threads = a->jobs;
-    o.cancel = ctx.cancel;
+    o.stop.cancel = ctx.cancel;
     std::string params_source = a->params;
     if (!a->params.empty()) {
       o.optimised = params_from_json(read_file(a->params), a->params);
@@ -93,11 +87,11 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
       lo.path = fold_path_from_string(a->path);
       lo.unfolders = a->learn_unfolders;
       lo.iterations = a->learn_iterations;
-      lo.time_limit_s = a->learn_time;
+      lo.stop.seconds = a->learn_time;
       lo.genetic = o.genetic;
-      lo.seed = a->seed;
-      lo.cancel = ctx.cancel;
-      lo.threads = a->jobs;
+      lo.seed = a->o.seed;
+      lo.stop.cancel = ctx.cancel;
+      lo.threads = a->o.genetic.threads;
       const LearnResult lr = learn_unfolder(mesh, lo, stderr_progress(ctx));
       o.optimised = lr.full.best_params;
       params_source = std::string("learned here (") + to_string(lr.full.status) + ", " +
@@ -109,10 +103,10 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
     nlohmann::json j = {{"model", a->model},
                         {"faces", mesh.num_faces()},
                         {"dof", r.dof},
-                        {"seed", a->seed},
-                        {"nets", a->nets},
-                        {"plans", a->plans},
-                        {"plan_time_limit_s", a->plan_time},
+                        {"seed", a->o.seed},
+                        {"nets", a->o.nets},
+                        {"plans", a->o.plans},
+                        {"plan_time_limit_s", a->o.plan.stop.seconds},
                         {"motion_check", a->motion_check},
                         {"params", params_source},
                         {"target", target},
@@ -124,7 +118,7 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
     } else {
       std::printf(
           "APPT of %s (%d faces), %d nets x %d plans, planner RRTConnect (%s motion check), limit %.1f s per plan\n",
-          mesh.name.c_str(), mesh.num_faces(), a->nets, a->plans, a->motion_check.c_str(), a->plan_time);
+          mesh.name.c_str(), mesh.num_faces(), a->o.nets, a->o.plans, a->motion_check.c_str(), a->o.plan.stop.seconds);
       std::printf("| model | DoF | arbitrary APPT (s) | optimised APPT (s) | speed-up |\n|---|---|---|---|---|\n");
       std::printf("| %s | %d | %.4f | %.4f | %.1fx |\n", mesh.name.c_str(), r.dof, r.arbitrary.appt_s,
                   r.optimised.appt_s, r.speedup);
@@ -134,7 +128,7 @@ CommandRegistrar reg(48, [](CLI::App& app, CommandContext& ctx) {
                     row->mean_foldability);
       std::printf("  optimised targets from %s\n", params_source.c_str());
     }
-    if (r.cancelled) ctx.exit_code = kInterrupted;
+    if (r.outcome == Outcome::Cancelled) ctx.exit_code = kInterrupted;
   });
 });
 

@@ -84,8 +84,8 @@ double thread_cpu_seconds() {
 }
 
 struct BenchArgs {
-  int seeds = 10, jobs = 2;
-  double time_limit = 60, widen_slits = UnfoldOptions{}.slit_seconds;
+  int seeds = 10, jobs = UnfoldOptions{}.jobs;  // the library's defaults, not restated
+  double time_limit = UnfoldOptions{}.stop.seconds, widen_slits = UnfoldOptions{}.slit_seconds;
   std::string models, only, path = "linear", json_out, save_nets;
   int repeats = 5;
   bool large = false;  // bench unfold --large
@@ -104,11 +104,12 @@ void bench_unfold(const BenchArgs& a, CommandContext& ctx) {
       UnfoldOptions o;
       o.seed = static_cast<std::uint64_t>(s);
       o.jobs = a.jobs;
-      o.time_limit_seconds = a.time_limit;
+      o.stop.seconds = a.time_limit;
+      o.stop.cancel = ctx.cancel;
       o.slit_seconds = a.widen_slits;
       o.path = fold_path_from_string(a.path);
-      const UnfoldResult r = unfold_mesh(bm.mesh, o, {}, ctx.cancel);
-      const bool found = r.status == UnfoldStatus::Found;
+      const UnfoldResult r = unfold_mesh(bm.mesh, o);
+      const bool found = r.status == Outcome::Found;
       ok += found;
       times.push_back(r.seconds);
       if (found) hull.push_back(r.net.quality.at("hull_area_ratio"));
@@ -147,9 +148,10 @@ Net bench_net(const TriangleMesh& mesh, CommandContext& ctx) {
   UnfoldOptions o;
   o.seed = 1;
   o.jobs = 1;
-  o.time_limit_seconds = 120;
+  o.stop = Stop::limits(120);
+  o.stop.cancel = ctx.cancel;
   o.polish_seconds = 0;
-  return unfold_mesh(mesh, o, {}, ctx.cancel).net;
+  return unfold_mesh(mesh, o).net;
 }
 
 void bench_check(const BenchArgs& a, CommandContext& ctx) {

@@ -39,7 +39,7 @@ CommandRegistrar reg(40, [](CLI::App& app, CommandContext& ctx) {
     o.contact_tolerance_relative = a->tolerance;
     o.face_shrink_relative = a->shrink;
     o.stop_at_first_collision = !a->all_pairs;
-    o.cancel = ctx.cancel;
+    o.stop.cancel = ctx.cancel;
     std::vector<FoldPath> paths;
     if (a->path != "uniform") paths.push_back(FoldPath::Linear);
     if (a->path != "linear") paths.push_back(FoldPath::Uniform);

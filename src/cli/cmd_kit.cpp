@@ -21,17 +21,11 @@
 namespace foldkit::cli {
 namespace {
 
+// The flags bind to the library's KitOptions fields: their defaults are defined there once.
 struct KitArgs {
   std::string kit, out;
-  int jobs = 1;
-  std::uint64_t seed = 1;
-  std::string unfolder = "search";
-  std::string device = "cameo3";
-  std::int64_t max_nets = 20000;
-  double time_limit = 120;
-  int max_pieces = 1;
-  int population = 400;
-  int generations = -1;
+  std::string unfolder = to_string(KitOptions{}.unfolder);
+  KitOptions o;
 };
 
 // Progress on stderr. On a terminal: one bar per model (its stage and the search's detail)
@@ -142,20 +136,12 @@ void run_kit(const KitArgs& a, CommandContext& ctx) {
   const std::string material = root + "/materials/" + kit.material + ".json";
   if (!std::filesystem::exists(material))
     throw InputError(a.kit, "material \"" + kit.material + "\" not found (looked for " + material + ")");
-  KitOptions o;
+  KitOptions o = a.o;
   o.output_dir = a.out;
   o.paper_templates_dir = root + "/paper";
   o.templates_dir = root;
-  o.device = a.device;
-  o.seed = a.seed;
-  o.jobs = a.jobs;
-  o.unfolder = a.unfolder == "genetic" ? KitUnfolder::Genetic : KitUnfolder::Search;
-  o.max_nets = a.max_nets;
-  o.time_limit_seconds = a.time_limit;
-  o.max_pieces = a.max_pieces;
-  o.population = a.population;
-  o.generations = a.generations;
-  o.cancel = ctx.cancel;
+  o.unfolder = unfold_method_from_string(a.unfolder);
+  o.stop.cancel = ctx.cancel;
   auto view = std::make_shared<KitProgressView>(kit, ctx.stderr_is_terminal);
   o.progress = [view](const KitProgress& e) { view->update(e); };
   const KitResult r = make_kit(kit, o);
@@ -185,33 +171,34 @@ CommandRegistrar reg(90, [](CLI::App& app, CommandContext& ctx) {
   auto* cmd = app.add_subcommand("kit", "Make a lesson kit: every model of KIT.toml unfolded, laid out and rendered");
   cmd->add_option("KIT", a->kit, "Kit file (TOML, see docs/kits.md; templates/kits/*.toml)")->required();
   cmd->add_option("-o,--output", a->out, "Folder for the sheets, nets, layouts and report.json")->required();
-  cmd->add_option("--jobs", a->jobs, "Models made in parallel")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Kit seed; a model without its own seed gets one derived from it")
+  cmd->add_option("--jobs", a->o.jobs, "Models made in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--seed", a->o.seed, "Kit seed; a model without its own seed gets one derived from it")
       ->capture_default_str();
   cmd->add_option("--unfolder", a->unfolder,
                   "search: foldkit's linear-foldability search; genetic: the paper's plain genetic unfolder")
       ->check(CLI::IsMember({"search", "genetic"}))
       ->capture_default_str();
-  cmd->add_option("--max-nets", a->max_nets,
+  cmd->add_option("--max-nets", a->o.stop.budget,
                   "Search budget per model, in nets tried, when no linearly foldable net is found (the same "
                   "seed then gives the same net on any machine)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit,
+  cmd->add_option("--time-limit", a->o.stop.seconds,
                   "Safety limit in seconds per model search; when it ends a search first the result can differ "
                   "between runs")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--max-pieces", a->max_pieces,
+  cmd->add_option("--max-pieces", a->o.max_pieces,
                   "Search: split a net that does not fold linearly into at most N pieces")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  cmd->add_option("--device", a->device, "Silhouette model for the per-page GPGL jobs (see foldkit cut --list-devices)")
+  cmd->add_option("--device", a->o.device,
+                  "Silhouette model for the per-page GPGL jobs (see foldkit cut --list-devices)")
       ->capture_default_str();
-  cmd->add_option("--population", a->population, "Genetic unfolder population")
+  cmd->add_option("--population", a->o.genetic.population, "Genetic unfolder population")
       ->check(CLI::Range(2, 100000))
       ->capture_default_str();
-  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: its default)")
+  cmd->add_option("--generations", a->o.genetic.generations, "Genetic unfolder generations (-1: its default)")
       ->capture_default_str();
   CommandContext* c = &ctx;
   cmd->callback([a, c] { run_kit(*a, *c); });

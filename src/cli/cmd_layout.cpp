@@ -24,10 +24,10 @@ namespace {
 struct LayoutArgs {
   std::string net, out, layout_path, labels = "letters";
   PrintSizeArgs size;
-  double margin = 10, tab_width = 5, flat_crease_deg = 2, dpi = 150, rotation_step = 5;
+  LayoutOptions lo;                  // --margin, --tab-width, --flat-crease-deg, --rotation-step, --gap
+  double dpi = RenderOptions{}.dpi;  // bind to the library's fields and defaults
   bool hide_flat = false, color = false, no_color = false, marks = false, instructions = false,
        no_fallback_tabs = false, one_per_page = false, no_glue_strips = false;
-  double gap = 2;
 };
 
 CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
@@ -39,16 +39,17 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                   "it, heart.net.json -> heart.pdf)");
   cmd->add_option("--layout", a->layout_path, "Layout file to write (default: OUT.layout.json beside OUT)");
   add_print_size_options(cmd, a->size, " (default: the size the net was searched for, else the largest that fits)");
-  add_length_option(cmd, "--margin", a->margin, "Margin on every side")->capture_default_str();
-  add_length_option(cmd, "--tab-width", a->tab_width, "Glue tab width at print size; 0: no tabs")
+  add_length_option(cmd, "--margin", a->lo.margin_mm, "Margin on every side")->capture_default_str();
+  add_length_option(cmd, "--tab-width", a->lo.tab_width_mm, "Glue tab width at print size; 0: no tabs")
       ->capture_default_str();
-  cmd->add_option("--flat-crease-deg", a->flat_crease_deg, "Creases flatter than this are drawn lightly")
+  cmd->add_option("--flat-crease-deg", a->lo.flat_crease_deg, "Creases flatter than this are drawn lightly")
       ->capture_default_str();
   cmd->add_flag("--hide-flat-creases", a->hide_flat, "Leave flat creases out");
   cmd->add_option("--labels", a->labels, "Seam labels: letters (A, B, .. with the glue order number) or numbers")
       ->check(CLI::IsMember({"letters", "numbers"}))
       ->capture_default_str();
-  cmd->add_option("--rotation-step", a->rotation_step, "Rotations (deg) tried for the best fit")->capture_default_str();
+  cmd->add_option("--rotation-step", a->lo.rotation_step_deg, "Rotations (deg) tried for the best fit")
+      ->capture_default_str();
   cmd->add_option("--dpi", a->dpi, "PNG resolution")->capture_default_str();
   auto* col = cmd->add_flag("--color", a->color, "Fill faces with the model's colours (the default when it has them)");
   cmd->add_flag("--no-color", a->no_color, "Line art only: no face colours")->excludes(col);
@@ -61,7 +62,7 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                 "Only full-length trapezoid tabs (no shorter or triangular tabs where those do not fit)");
   cmd->add_flag("--one-piece-per-page", a->one_per_page,
                 "Each piece on a page of its own (default: pieces share pages when they fit)");
-  add_length_option(cmd, "--gap", a->gap, "Paper kept between pieces that share a page, for the blade")
+  add_length_option(cmd, "--gap", a->lo.pack_gap_mm, "Paper kept between pieces that share a page, for the blade")
       ->capture_default_str();
   cmd->add_flag("--no-glue-strips", a->no_glue_strips,
                 "No separate glue strips for seams that take no tab (they are then left to tape)");
@@ -71,7 +72,7 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
       a->out = output_stem(a->net) + ".pdf";
       std::cerr << "no -o given: writing the sheets to " << a->out << "\n";
     }
-    LayoutOptions lo;
+    LayoutOptions lo = a->lo;
     if (use_searched_print_size(net.extras_json, cmd->count("--paper") > 0, a->size))
       std::cerr << "no size given: laying the net out at the size unfold searched it for ("
                 << (a->size.height > 0  ? "height "
@@ -80,20 +81,15 @@ CommandRegistrar reg(60, [](CLI::App& app, CommandContext& ctx) {
                 << std::max({a->size.height, a->size.width, a->size.scale}) << (a->size.scale > 0 ? "" : " mm") << ", "
                 << a->size.paper << ")\n";
     apply_print_size(a->size, lo);
-    lo.margin_mm = a->margin;
-    lo.tab_width_mm = a->tab_width;
-    lo.flat_crease_deg = a->flat_crease_deg;
     lo.hide_flat_creases = a->hide_flat;
     lo.labels = a->labels == "numbers" ? LabelStyle::Numbers : LabelStyle::Letters;
-    lo.rotation_step_deg = a->rotation_step;
     lo.registration_marks = a->marks;
     lo.fallback_tabs = !a->no_fallback_tabs;
     lo.glue_strips = !a->no_glue_strips;
     lo.one_piece_per_page = a->one_per_page;
-    if (!(a->gap >= 0)) throw UsageError("--gap must be >= 0");
-    lo.pack_gap_mm = a->gap;
+    if (!(lo.pack_gap_mm >= 0)) throw UsageError("--gap must be >= 0");
     lo.net_name = std::filesystem::path(a->net).filename().string();
-    lo.cancel = ctx.cancel;
+    lo.stop.cancel = ctx.cancel;
     lo.progress = stderr_progress(ctx);
     // Ctrl-C: layout_net throws Cancelled (there is no partial layout worth writing), exit 130.
     const LayoutResult layout = layout_net(net, lo);

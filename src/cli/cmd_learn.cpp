@@ -19,10 +19,8 @@ namespace {
 
 struct LearnArgs {
   ModelPrepArgs prep;
-  std::string model, out, params_out, init, path = "linear", unit = "auto";
-  int unfolders = 40, iterations = 50, population = 400, generations = -1, jobs = 0, transfer = 0;
-  std::uint64_t seed = 1;
-  double time_limit = 0, sigma = LearnOptions{}.initial_sigma;
+  std::string model, out, params_out, init, path = to_string(LearnOptions{}.path), unit = "auto";
+  LearnOptions o;  // the flags bind to its fields: their defaults are the library's
 };
 
 nlohmann::json stage_json(const LearnStage& s) {
@@ -64,36 +62,29 @@ CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--path", a->path, "Folding path the evaluator checks: linear or uniform")
       ->check(CLI::IsMember({"linear", "uniform"}))
       ->capture_default_str();
-  cmd->add_option("--unfolders", a->unfolders, "Enhanced unfolders per iteration (CMA-ES population)")
+  cmd->add_option("--unfolders", a->o.unfolders, "Enhanced unfolders per iteration (CMA-ES population)")
       ->capture_default_str();
-  cmd->add_option("--iterations", a->iterations, "CMA-ES iterations per stage")->capture_default_str();
-  cmd->add_option("--population", a->population, "Genetic unfolder population")->capture_default_str();
-  cmd->add_option("--generations", a->generations, "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
+  cmd->add_option("--iterations", a->o.iterations, "CMA-ES iterations per stage")->capture_default_str();
+  cmd->add_option("--population", a->o.genetic.population, "Genetic unfolder population")->capture_default_str();
+  cmd->add_option("--generations", a->o.genetic.generations,
+                  "Genetic unfolder generations (-1: 200 under 50 faces, else 300)")
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of every random choice")->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit, "Stop after this many seconds (0: no limit)")->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "Unfolders run in parallel (0: all cores)")->capture_default_str();
-  cmd->add_option("--transfer-from-faces", a->transfer,
+  cmd->add_option("--seed", a->o.seed, "Seed of every random choice")->capture_default_str();
+  cmd->add_option("--time-limit", a->o.stop.seconds, "Stop after this many seconds (0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", a->o.threads, "Unfolders run in parallel (0: all cores)")->capture_default_str();
+  cmd->add_option("--transfer-from-faces", a->o.transfer_from_faces,
                   "Learn on the model simplified to N faces first (transfer learning)");
-  cmd->add_option("--sigma", a->sigma, "Initial CMA-ES step size")->capture_default_str();
+  cmd->add_option("--sigma", a->o.initial_sigma, "Initial CMA-ES step size")->capture_default_str();
   cmd->add_option("--unit", a->unit,
                   "What one model unit is: auto (m for glTF/GLB, mm for the other formats), mm, cm, m, in")
       ->capture_default_str();
   add_model_prep_options(cmd, a->prep);
   cmd->callback([a, &ctx]() {
     TriangleMesh mesh = load_closed_model(a->model, a->unit, a->prep);
-    LearnOptions o;
+    LearnOptions o = a->o;
     o.path = fold_path_from_string(a->path);
-    o.unfolders = a->unfolders;
-    o.iterations = a->iterations;
-    o.genetic.population = a->population;
-    o.genetic.generations = a->generations;
-    o.seed = a->seed;
-    o.time_limit_s = a->time_limit;
-    o.threads = a->jobs;
-    o.transfer_from_faces = a->transfer;
-    o.initial_sigma = a->sigma;
-    o.cancel = ctx.cancel;
+    o.stop.cancel = ctx.cancel;
     if (!a->init.empty()) o.init = params_from_json(read_file(a->init), a->init);
     const LearnResult r = learn_unfolder(mesh, o, stderr_progress(ctx));
     const LearnStage& s = r.full;
@@ -105,19 +96,20 @@ CommandRegistrar reg(46, [](CLI::App& app, CommandContext& ctx) {
     Net net = s.best_net;
     net.source = a->model;
     net.generator =
-        "learn --path " + a->path + (a->transfer > 0 ? " --transfer-from-faces " + std::to_string(a->transfer) : "");
-    net.seed = a->seed;
+        "learn --path " + a->path +
+        (a->o.transfer_from_faces > 0 ? " --transfer-from-faces " + std::to_string(a->o.transfer_from_faces) : "");
+    net.seed = a->o.seed;
     const MeshTopology topo = build_topology(net.mesh, a->model);
     const NetFeatures f = compute_net_features(net, topo);
     for (int k = 0; k < kNumFitnessFeatures; ++k) net.quality[fitness_feature_name(k)] = f.fitness[k];
     net.quality["cut_length_mm"] = f.cut_length_mm;
     net.quality["learn_seconds"] = r.seconds;
-    nlohmann::json learn = {{"seed", a->seed},
+    nlohmann::json learn = {{"seed", a->o.seed},
                             {"path", a->path},
-                            {"unfolders", a->unfolders},
-                            {"iterations", a->iterations},
-                            {"population", a->population},
-                            {"generations", a->generations},
+                            {"unfolders", a->o.unfolders},
+                            {"iterations", a->o.iterations},
+                            {"population", a->o.genetic.population},
+                            {"generations", a->o.genetic.generations},
                             {"seconds", r.seconds},
                             {"full", stage_json(s)}};
     if (r.transfer) learn["transfer"] = stage_json(*r.transfer);

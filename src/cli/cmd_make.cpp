@@ -16,6 +16,7 @@
 #include "command_registry.hpp"
 #include "file_kind.hpp"
 #include "foldkit/error.hpp"
+#include "foldkit/kit/make_kit.hpp"
 #include "foldkit/kit/make_kit_model.hpp"
 #include "foldkit/layout/paper_size.hpp"
 #include "foldkit/plotter/material.hpp"
@@ -28,15 +29,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The flags bind to the library's fields (a one-model kit: KitSpec, KitModel, KitModelOptions),
+// so their defaults are defined there once: 200 faces (small enough to cut and glue in an hour,
+// enough to look like the model), 100 mm, A4, the kit's material, budget and time limit. Only
+// --max-pieces has make's own default (8: a newcomer gets a foldable net rather than none).
 struct MakeArgs {
-  std::string model, out, paper = "A4", unit = "auto", repair = "auto", part, device = "cameo3",
-                          material = "card-160gsm";
-  int faces = 200;  // small enough to cut and glue in an hour, enough to look like the model
-  double height_mm = 100;
-  int max_pieces = 8;
-  std::uint64_t seed = 1;
-  std::int64_t max_nets = 20000;
-  double time_limit = 120;
+  MakeArgs() { o.max_pieces = 8; }
+  std::string model, out;
+  std::string device = KitOptions{}.device;
+  KitSpec kit;
+  KitModel m;
+  KitModelOptions o;
 };
 
 // OUT.pdf: -o as given (a folder gets MODEL's name in it), or MODEL's name beside MODEL.
@@ -84,34 +87,23 @@ void run_make(const MakeArgs& a, CommandContext& ctx) {
     throw OutputError(dir.string(), "cannot create the output folder");
 
   const std::string root = templates_root();
-  KitSpec kit;
+  KitSpec kit = a.kit;
   kit.path = a.model;
   kit.title = name;
-  kit.paper = a.paper;
-  kit.material = a.material;
-  KitModel model;
+  KitModel model = a.m;
   model.name = name;
   model.mesh = model.mesh_path = a.model;
-  model.unit = a.unit;
-  model.height_mm = a.height_mm;
-  model.faces = a.faces;
-  model.part = a.part;
-  model.repair = a.repair;
-  model.seed = a.seed;
+  model.seed = a.o.seed;
 
-  KitModelOptions o;
+  KitModelOptions o = a.o;
   o.output_dir = dir.string();
-  o.paper = paper_from_spec(a.paper, root + "/paper");
-  o.seed = a.seed;
-  o.max_nets = a.max_nets;
-  o.time_limit_seconds = a.time_limit;
-  o.max_pieces = a.max_pieces;
-  o.material = plotter::load_material(plotter::find_templates_dir(root), a.material);
+  o.paper = paper_from_spec(kit.paper, root + "/paper");
+  o.material = plotter::load_material(plotter::find_templates_dir(root), kit.material);
   o.device = plotter::find_silhouette_model(a.device);
   if (!o.device)
     throw UsageError("--device " + a.device + " is not a known Silhouette model (foldkit cut --list-devices)");
   o.instructions_page = true;
-  o.cancel = ctx.cancel;
+  o.stop.cancel = ctx.cancel;
   o.progress = one_bar(ctx);
 
   const KitModelResult r = make_kit_model(kit, model, o);
@@ -131,7 +123,7 @@ void run_make(const MakeArgs& a, CommandContext& ctx) {
   if (r.input_faces != r.faces) std::printf(" (simplified from %d)", r.input_faces);
   if (r.wrapped) std::printf(", wrapped into one closed shell");
   std::printf(", %d piece%s on %d page%s of %s, %.0f mm tall\n", r.pieces, r.pieces == 1 ? "" : "s", r.pages,
-              r.pages == 1 ? "" : "s", o.paper.name.c_str(), a.height_mm);
+              r.pages == 1 ? "" : "s", o.paper.name.c_str(), model.height_mm);
   std::printf("folding all creases at once (linear path): %s; uniform path: %s\n", verdict_text(r.linear),
               verdict_text(r.uniform));
   std::printf("files (seed %llu: the same seed gives the same files):\n", static_cast<unsigned long long>(r.seed));
@@ -153,7 +145,7 @@ void run_make(const MakeArgs& a, CommandContext& ctx) {
     std::printf(
         "no linearly foldable net in %d piece%s: try a larger --max-pieces, fewer --faces, or "
         "`foldkit plan %s` for a step-by-step folding\n",
-        a.max_pieces, a.max_pieces == 1 ? "" : "s", r.files.front().c_str());
+        o.max_pieces, o.max_pieces == 1 ? "" : "s", r.files.front().c_str());
     ctx.exit_code = kCollides;
   }
 }
@@ -166,34 +158,36 @@ CommandRegistrar reg(5, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("-o,--output", a->out,
                   "The PDF to write (or a folder); the net, layout, SVGs and plotter jobs go beside it "
                   "(default: MODEL's name beside MODEL, e.g. heart.obj -> heart.pdf)");
-  cmd->add_option("--faces", a->faces, "Simplify to this many faces when the model has more")
+  cmd->add_option("--faces", a->m.faces, "Simplify to this many faces when the model has more")
       ->check(CLI::Range(4, 100000))
       ->capture_default_str();
-  add_length_option(cmd, "--height", a->height_mm, "Height of the folded model")
+  add_length_option(cmd, "--height", a->m.height_mm, "Height of the folded model")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--paper", a->paper, "Paper: A4, Letter, A3 (any case) or WxH (210x297, 8.5x11in)")
+  cmd->add_option("--paper", a->kit.paper, "Paper: A4, Letter, A3 (any case) or WxH (210x297, 8.5x11in)")
       ->capture_default_str();
-  cmd->add_option("--max-pieces", a->max_pieces,
+  cmd->add_option("--max-pieces", a->o.max_pieces,
                   "When no single net folds linearly, split it into the fewest pieces that do, at most this many")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the search: the same seed gives the same files")->capture_default_str();
-  cmd->add_option("--max-nets", a->max_nets,
+  cmd->add_option("--seed", a->o.seed, "Seed of the search: the same seed gives the same files")->capture_default_str();
+  cmd->add_option("--max-nets", a->o.stop.budget,
                   "Search budget in nets tried (keeps the result independent of the machine)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}))
       ->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit, "Safety limit of the search in seconds")
+  cmd->add_option("--time-limit", a->o.stop.seconds, "Safety limit of the search in seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--unit", a->unit, "What one model unit is: auto (m for glTF/GLB, mm otherwise), mm, cm, m, in")
+  cmd->add_option("--unit", a->m.unit, "What one model unit is: auto (m for glTF/GLB, mm otherwise), mm, cm, m, in")
       ->check(CLI::IsMember({"auto", "mm", "cm", "m", "in"}))
       ->capture_default_str();
-  cmd->add_option("--repair", a->repair, "auto: wrap a model that is not one closed shell; wrap: always; none: refuse")
+  cmd->add_option("--repair", a->m.repair,
+                  "auto: wrap a model that is not one closed shell; wrap: always; none: refuse")
       ->check(CLI::IsMember({"auto", "wrap", "none"}))
       ->capture_default_str();
-  cmd->add_option("--part", a->part, "What to fold: all, largest, or a part's index or name (foldkit info lists them)");
-  cmd->add_option("--material", a->material, "Material of the plotter jobs (templates/materials)")
+  cmd->add_option("--part", a->m.part,
+                  "What to fold: all, largest, or a part's index or name (foldkit info lists them)");
+  cmd->add_option("--material", a->kit.material, "Material of the plotter jobs (templates/materials)")
       ->capture_default_str();
   cmd->add_option("--device", a->device, "Silhouette model of the GPGL jobs (foldkit cut --list-devices)")
       ->capture_default_str();

@@ -25,7 +25,7 @@ CommandRegistrar reg(47, [](CLI::App& app, CommandContext& ctx) {
       "plan", "Plan a collision-free folding motion (OMPL RRTConnect) and the foldability f* = T_check/T_plan");
   cmd->add_option("NET", a->net, "Net file (JSON)")->required();
   cmd->add_option("-o,--output", a->out, "Net file to write (default: update NET in place)");
-  cmd->add_option("--time-limit", a->o.time_limit_s, "Planner time limit (s)")->capture_default_str();
+  cmd->add_option("--time-limit", a->o.stop.seconds, "Planner time limit (s)")->capture_default_str();
   cmd->add_option("--motion-check", a->motion_check,
                   "Motion validator: certified (every segment proven free) or sampled")
       ->check(CLI::IsMember({"certified", "sampled"}))
@@ -38,7 +38,7 @@ CommandRegistrar reg(47, [](CLI::App& app, CommandContext& ctx) {
     Net net = read_net_file(a->net);
     PlanOptions o = a->o;
     o.motion_check = motion_check_from_string(a->motion_check);
-    o.cancel = ctx.cancel;
+    o.stop.cancel = ctx.cancel;
     const PlanResult r = plan_folding(net, o);
     nlohmann::json extras = nlohmann::json::parse(net.extras_json.empty() ? "{}" : net.extras_json);
     extras["plan"] = {{"status", to_string(r.status)},

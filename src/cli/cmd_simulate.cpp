@@ -78,7 +78,7 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
     SimulateOptions o = a->o;
     o.control = fold_path_from_string(a->control);
     o.solver = sim_solver_from_string(a->solver);
-    o.cancel = ctx.cancel;
+    o.stop.cancel = ctx.cancel;
     o.progress = stderr_progress(ctx);
     const SimulationResult r = simulate_net(net, o);
     const std::string base = output_base(a->out);
@@ -95,7 +95,7 @@ CommandRegistrar reg(80, [](CLI::App& app, CommandContext& ctx) {
                   r.first_contact->face_b, r.first_contact->step, r.contacts.size());
     else std::printf("no contact\n");
     std::printf("wrote %s.{svg,png,gltf,json}\n", base.c_str());
-    if (r.status == SimulationResult::Status::Cancelled) ctx.exit_code = kInterrupted;
+    if (r.status == Outcome::Cancelled) ctx.exit_code = kInterrupted;
     else if (!r.reached_folded || r.first_contact) ctx.exit_code = kCollides;
   });
 });

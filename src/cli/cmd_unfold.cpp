@@ -9,6 +9,7 @@
 #include "foldkit/unfold/print_fit_for.hpp"
 #include "foldkit/net/net_file.hpp"
 #include "foldkit/unfold/unfold.hpp"
+#include "foldkit/unfold/unfolder.hpp"
 #include "model_input.hpp"
 #include "print_size_options.hpp"
 
@@ -34,11 +35,11 @@ nlohmann::json prepare_json(const PreparedModel& p, const ModelPrepArgs& args) {
           {"notes", p.notes}};
 }
 
+// The search's flags bind to the library's UnfoldOptions fields (its defaults, defined once).
 struct UnfoldArgs {
-  std::string model, out, path = "linear", unit = "auto";
-  int faces = 0, jobs = 2, max_pieces = 1, slit_pieces = PrintFit{}.slit_extra_pieces;
-  std::uint64_t seed = 1;
-  double time_limit = 60, polish = UnfoldOptions{}.polish_seconds, slits = UnfoldOptions{}.slit_seconds;
+  std::string model, out, path = to_string(UnfoldOptions{}.path), unit = "auto";
+  int faces = 0, slit_pieces = PrintFit{}.slit_extra_pieces;
+  UnfoldOptions o;
   ModelPrepArgs prep;
   PrintSizeArgs size;
 };
@@ -69,16 +70,17 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--path", a->path, "Folding path to certify: linear or uniform")
       ->check(CLI::IsMember({"linear", "uniform"}))
       ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of the search (worker j uses seed+j)")->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit, "Seconds; the best net so far is written when it runs out")
+  cmd->add_option("--seed", a->o.seed, "Seed of the search (worker j uses seed+j)")->capture_default_str();
+  cmd->add_option("--time-limit", a->o.stop.seconds, "Seconds; the best net so far is written when it runs out")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  cmd->add_option("--jobs", a->jobs, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
-  cmd->add_option("--max-pieces", a->max_pieces, "When no single net folds, split into at most this many pieces")
+  cmd->add_option("--jobs", a->o.jobs, "Worker threads")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd->add_option("--max-pieces", a->o.max_pieces, "When no single net folds, split into at most this many pieces")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--polish", a->polish, "Seconds spent making a found net more compact")->capture_default_str();
-  cmd->add_option("--widen-slits", a->slits,
+  cmd->add_option("--polish", a->o.polish_seconds, "Seconds spent making a found net more compact")
+      ->capture_default_str();
+  cmd->add_option("--widen-slits", a->o.slit_seconds,
                   "Seconds spent re-cutting a found net so that every seam has room for a glue tab (0: off)")
       ->capture_default_str();
   cmd->add_option("--unit", a->unit,
@@ -98,21 +100,18 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     PreparedModel prepared = load_model_for_folding(a->model, a->unit, a->prep, a->faces, ctx);
     const int input_faces = prepared.input.faces;
     TriangleMesh mesh = std::move(prepared.mesh);
-    UnfoldOptions o;
+    UnfolderOptions uf;  // the certified search (unfolder.hpp's Search method)
+    UnfoldOptions& o = uf.common;
+    o = a->o;
     o.path = fold_path_from_string(a->path);
-    o.seed = a->seed;
-    o.time_limit_seconds = a->time_limit;
-    o.jobs = a->jobs;
-    o.max_pieces = a->max_pieces;
-    o.polish_seconds = a->polish;
-    o.slit_seconds = a->slits;
+    o.stop.cancel = ctx.cancel;
     LayoutOptions lo;  // the layout's own margins, title band and tabs: its print box is ours
     if (a->size.given()) {
       apply_print_size(a->size, lo);
       o.print = print_fit_for(mesh, lo);
       o.print.slit_extra_pieces = a->slit_pieces;
     }
-    UnfoldResult r = unfold_mesh(mesh, o, stderr_progress(ctx), ctx.cancel);
+    UnfoldResult r = unfold(mesh, uf, stderr_progress(ctx));
     if (ctx.stderr_is_terminal) std::fprintf(stderr, "\n");
     r.net.source = a->model;
     r.net.generator = "unfold";
@@ -120,8 +119,8 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
                               {{"status", to_string(r.status)},
                                {"path", a->path},
                                {"seconds", r.seconds},
-                               {"time_limit", a->time_limit},
-                               {"jobs", a->jobs},
+                               {"time_limit", o.stop.seconds},
+                               {"jobs", o.jobs},
                                {"evaluations", r.evaluations},
                                {"restarts", r.restarts},
                                {"winning_seed", r.winning_seed},
@@ -135,13 +134,13 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
     r.net.extras_json = extras.dump();
     write_net_file(a->out, r.net);
     const auto& q = r.net.quality;
-    if (r.status == UnfoldStatus::Found && r.split_into_pieces) {
+    if (r.status == Outcome::Found && r.split_into_pieces) {
       std::printf(
           "%s: no single %s-foldable net found in %.1f s; the best net is split into %d pieces that each "
           "fold %sly (%lld nets, seed %llu)\n",
           a->out.c_str(), a->path.c_str(), r.seconds, r.pieces, a->path.c_str(), static_cast<long long>(r.evaluations),
           static_cast<unsigned long long>(r.winning_seed));
-    } else if (r.status == UnfoldStatus::Found) {
+    } else if (r.status == Outcome::Found) {
       std::printf(
           "%s: %s-foldable net of %d faces in %d piece(s), found in %.2f s (%lld nets, seed %llu); "
           "hull-area ratio %.3f, cut length %.0f mm, %d narrow slit(s)\n",
@@ -154,11 +153,11 @@ CommandRegistrar reg(50, [](CLI::App& app, CommandContext& ctx) {
           "pair(s), first faces %d and %d at t = %.3f.%s\n",
           a->out.c_str(), a->path.c_str(), r.seconds, static_cast<long long>(r.evaluations), r.best_colliding_pairs,
           r.verdict.face_a, r.verdict.face_b, r.verdict.time,
-          a->max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold,");
-      if (a->max_pieces <= 1)
+          o.max_pieces > 1 ? "" : " Try --max-pieces K to split it into pieces that each fold,");
+      if (o.max_pieces <= 1)
         std::printf("or `foldkit plan %s` for a planned (step-by-step) folding sequence of this net.\n",
                     a->out.c_str());
-      ctx.exit_code = r.status == UnfoldStatus::Cancelled ? kInterrupted : kCollides;
+      ctx.exit_code = r.status == Outcome::Cancelled ? kInterrupted : kCollides;
     }
     if (a->size.given()) {
       // What the size means for the sheets, and the largest size that prints in one piece, in

@@ -13,7 +13,6 @@
 
 #include "command_registry.hpp"
 #include "file_kind.hpp"
-#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 
 namespace foldkit::cli {

@@ -267,17 +267,19 @@ std::string JobStore::submit(const nlohmann::json& in) {
                                        [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; }))
     throw UsageError("\"material\" must be a name from templates/materials");
   plotter::load_material(options_.templates_dir, material);  // throws InputError for an unknown one
-  r["device"] = text(in, "device", "cameo3");
+  // Defaults: the library's (KitOptions, KitSpec, KitModel), not restated here.
+  const KitOptions kit_defaults;
+  r["device"] = text(in, "device", kit_defaults.device);
   if (!plotter::find_silhouette_model(r["device"]))
     throw UsageError("\"device\" " + r["device"].get<std::string>() + " is not a known Silhouette model");
-  r["path"] = text(in, "path", "linear");
+  r["path"] = text(in, "path", to_string(kit_defaults.path));
   if (r["path"] != "linear" && r["path"] != "uniform") throw UsageError("\"path\" must be linear or uniform");
-  r["seed"] = number<std::uint64_t>(in, "seed", 1, 0, 1ull << 53);
+  r["seed"] = number<std::uint64_t>(in, "seed", kit_defaults.seed, 0, 1ull << 53);
   r["time_limit"] =
       number<double>(in, "time_limit", options_.job_time_limit_seconds, 1, options_.job_time_limit_seconds);
-  r["max_nets"] = number<std::int64_t>(in, "max_nets", 20000, 1, 1000000);
-  r["max_pieces"] = number<int>(in, "max_pieces", 1, 1, 50);
-  r["copies"] = number<int>(in, "copies", 1, 1, 100);
+  r["max_nets"] = number<std::int64_t>(in, "max_nets", kit_defaults.stop.budget, 1, 1000000);
+  r["max_pieces"] = number<int>(in, "max_pieces", kit_defaults.max_pieces, 1, 50);
+  r["copies"] = number<int>(in, "copies", KitSpec{}.copies, 1, 100);
   r["title"] = text(in, "title", "");
   r["audience"] = text(in, "audience", "");
   r["description"] = text(in, "description", "");
@@ -287,11 +289,13 @@ std::string JobStore::submit(const nlohmann::json& in) {
     nlohmann::json e;
     e["model"] = text(m, "model", "");
     model_path(e["model"]);  // throws NotFound
-    e["faces"] = number<int>(m, "faces", number<int>(in, "faces", 200, 4, 5000), 4, 5000);
-    e["height_mm"] = number<double>(m, "height_mm", number<double>(in, "height_mm", 100, 5, 3000), 5, 3000);
-    e["copies"] = number<int>(m, "copies", 1, 1, 100);
-    e["part"] = text(m, "part", text(in, "part", ""));
-    e["repair"] = text(m, "repair", text(in, "repair", "auto"));
+    const KitModel defaults;
+    e["faces"] = number<int>(m, "faces", number<int>(in, "faces", defaults.faces, 4, 5000), 4, 5000);
+    e["height_mm"] =
+        number<double>(m, "height_mm", number<double>(in, "height_mm", defaults.height_mm, 5, 3000), 5, 3000);
+    e["copies"] = number<int>(m, "copies", defaults.copies, 1, 100);
+    e["part"] = text(m, "part", text(in, "part", defaults.part));
+    e["repair"] = text(m, "repair", text(in, "repair", defaults.repair));
     if (e["repair"] != "auto" && e["repair"] != "wrap" && e["repair"] != "none")
       throw UsageError("\"repair\" must be auto, wrap or none");
     return e;
@@ -474,11 +478,11 @@ void JobStore::run(Job& job) {
   ko.device = r["device"];
   ko.seed = r["seed"];
   ko.jobs = 1;
-  ko.max_nets = r["max_nets"];
-  ko.time_limit_seconds = time_limit;
+  ko.stop.budget = r["max_nets"];
+  ko.stop.seconds = time_limit;
   ko.max_pieces = r["max_pieces"];
   ko.path = fold_path_from_string(r["path"]);
-  ko.cancel = &job.cancel;
+  ko.stop.cancel = &job.cancel;
   ko.progress = [&](const KitProgress& e) {
     {
       std::lock_guard<std::mutex> lock(mutex_);

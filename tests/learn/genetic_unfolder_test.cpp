@@ -93,10 +93,10 @@ TEST(GeneticUnfolder, CancelStopsEarly) {
   CancelToken cancel;
   cancel.request();
   GeneticOptions o = small_options(1);
-  o.cancel = &cancel;
+  o.stop.cancel = &cancel;
   o.generations = 1000;
   const GeneticResult r = genetic_unfold(mesh, topo, o);
-  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(r.outcome, Outcome::Cancelled);
   EXPECT_EQ(r.generations_run, 0);
 }
 

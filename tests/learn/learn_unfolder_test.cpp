@@ -120,7 +120,7 @@ TEST(LearnUnfolder, TimeLimitIsHonoured) {
   o.iterations = 50;
   o.genetic.population = 200;
   o.genetic.generations = 300;
-  o.time_limit_s = 1.0;
+  o.stop.seconds = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
   const LearnResult r = learn_unfolder(m, o);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -136,7 +136,7 @@ TEST(MeasureAppt, CountsPlansAndRatio) {
   o.genetic.population = 30;
   o.genetic.generations = 10;
   o.genetic.threads = 1;
-  o.plan.time_limit_s = 5;
+  o.plan.stop.seconds = 5;
   const ApptResult r = measure_appt(m, o);
   EXPECT_EQ(r.dof, 7);
   EXPECT_EQ(r.arbitrary.nets + r.arbitrary.unfold_failures, 2);

@@ -72,7 +72,7 @@ TEST(PlanFolding, RrtConnectFindsAValidatedPath) {
   const Net net = tetra_star();
   PlanOptions o;
   o.try_straight_line = false;
-  o.time_limit_s = 20;
+  o.stop.seconds = 20;
   const PlanResult r = plan_folding(net, o);
   ASSERT_EQ(r.status, PlanResult::Status::Planned) << r.note;
   EXPECT_TRUE(r.note.empty()) << r.note;
@@ -98,7 +98,7 @@ TEST(PlanFolding, CertifiedPlansAreFreeBetweenKeyframes) {
     const ConfigurationChecker c(net);
     if (c.flat_overlaps() || certify_path(net, FoldPath::Linear).verdict.status == PathVerdict::Status::Free) continue;
     PlanOptions o;
-    o.time_limit_s = 20;
+    o.stop.seconds = 20;
     o.seed = seed;
     const PlanResult r = plan_folding(net, o);
     if (r.status != PlanResult::Status::Planned) continue;

@@ -241,9 +241,9 @@ def test_long_calls_release_the_gil():
     counter = threading.Thread(target=count)
     counter.start()
     try:
-        net = foldkit.unfold(big, time_limit=1.5, jobs=1)  # no net in 1.5 s: runs to the limit
+        net = foldkit.unfold(big, time_limit=1.5, jobs=1)  # at most 1.5 s (the search may now finish first)
     finally:
         done.set()
         counter.join()
-    assert net.status == "not_found"
+    assert net.status in ("found", "out_of_budget")  # the shared Outcome words (foldkit/stop.hpp)
     assert len(ticks) > 50  # the other thread ran while unfold did (~150 ticks in 1.5 s)

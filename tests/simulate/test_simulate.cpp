@@ -51,9 +51,9 @@ Net certified_net(const std::string& model, double unit_mm, FoldPath path) {
   uo.path = path;
   uo.jobs = 1;
   uo.polish_seconds = 0;
-  uo.time_limit_seconds = 60;
+  uo.stop.seconds = 60;
   const UnfoldResult u = unfold_mesh(load_mesh(model, lo), uo);
-  EXPECT_EQ(u.status, UnfoldStatus::Found);
+  EXPECT_EQ(u.status, Outcome::Found);
   return u.net;
 }
 
@@ -90,7 +90,7 @@ TEST(Simulate, CertifiedFreeNetReachesFoldedStateWithoutContact) {
   ASSERT_EQ(certify_path(net, FoldPath::Uniform).verdict.status, PathVerdict::Status::Free);
   SimulateOptions o;
   const SimulationResult r = simulate_net(net, o);
-  EXPECT_EQ(r.status, SimulationResult::Status::Completed);
+  EXPECT_EQ(r.status, Outcome::Found);
   EXPECT_EQ(r.steps, o.steps);
   EXPECT_EQ(r.hinge_face.size(), 27u);
   ASSERT_EQ(r.angle_deg.size(), std::size_t(o.steps + 1));

@@ -37,7 +37,7 @@ UnfoldOptions fitted(const TriangleMesh& mesh, const LayoutOptions& lo, std::uin
   UnfoldOptions o;
   o.seed = seed;
   o.jobs = 1;
-  o.time_limit_seconds = 300;
+  o.stop.seconds = 300;
   o.polish_seconds = 0;
   o.slit_seconds = 300;
   o.print.fit_seconds = 300;
@@ -70,10 +70,10 @@ TEST(PrintFit, SlitsAreJudgedByATabOfTheGivenHeightOnPaper) {
   o.slit_seconds = 0;
   o.print.fit_seconds = 0;  // only the slit count matters here
   const UnfoldResult tall = unfold_mesh(mesh, o);
-  ASSERT_EQ(tall.status, UnfoldStatus::Found);
+  ASSERT_EQ(tall.status, Outcome::Found);
   o.print.slit_tab_mm = 1e-9;
   const UnfoldResult tiny = unfold_mesh(mesh, o);
-  ASSERT_EQ(tiny.status, UnfoldStatus::Found);
+  ASSERT_EQ(tiny.status, Outcome::Found);
   EXPECT_GT(tall.narrow_slits, 0);
   EXPECT_LT(tiny.narrow_slits, tall.narrow_slits);
 }
@@ -86,7 +86,7 @@ TEST(PrintFit, EveryPieceFitsThePageAndTheNetStaysCertified) {
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const UnfoldOptions o = fitted(mesh, lo, seed);
       const UnfoldResult r = unfold_mesh(mesh, o);
-      ASSERT_EQ(r.status, UnfoldStatus::Found) << height << " mm, seed " << seed;
+      ASSERT_EQ(r.status, Outcome::Found) << height << " mm, seed " << seed;
       EXPECT_EQ(certify_path(r.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
       expect_every_piece_fits(r, o);
       EXPECT_GT(r.one_piece_scale, 0);
@@ -130,14 +130,14 @@ TEST(PrintFit, WeighingSlitsInTheSearchLeavesFewerNarrowSlits) {
     UnfoldOptions o = fitted(mesh, lo, seed);
     o.print.slit_search_nets = 600;
     const UnfoldResult r = unfold_mesh(mesh, o);
-    ASSERT_EQ(r.status, UnfoldStatus::Found) << "seed " << seed;
+    ASSERT_EQ(r.status, Outcome::Found) << "seed " << seed;
     EXPECT_EQ(certify_path(r.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
     expect_every_piece_fits(r, o);
     UnfoldOptions before = o;
     before.print.slit_weight = 0;
     before.print.slit_extra_pieces = 0;
     const UnfoldResult b = unfold_mesh(mesh, before);
-    ASSERT_EQ(b.status, UnfoldStatus::Found) << "seed " << seed;
+    ASSERT_EQ(b.status, Outcome::Found) << "seed " << seed;
     EXPECT_LE(r.pieces, b.pieces + 1) << "seed " << seed;
     weighed += r.narrow_slits;
     after_only += b.narrow_slits;

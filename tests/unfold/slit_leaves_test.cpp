@@ -111,11 +111,11 @@ TEST(Unfold, WideningSlitsLeavesFewerNarrowSlitsAndKeepsTheNetCertified) {
     UnfoldOptions o;
     o.seed = seed;
     o.jobs = 1;
-    o.time_limit_seconds = 30;
+    o.stop.seconds = 30;
     o.slit_seconds = 2;
     o.polish_seconds = 0.2;
     const UnfoldResult r = unfold_mesh(mesh, o);
-    if (r.status != UnfoldStatus::Found) continue;
+    if (r.status != Outcome::Found) continue;
     ++found;
     EXPECT_EQ(certify_path(r.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
     EXPECT_LE(r.narrow_slits, r.narrow_slits_found);

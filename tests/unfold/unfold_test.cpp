@@ -17,7 +17,7 @@ namespace {
 
 // The search's claim is re-checked independently of its own bookkeeping.
 void expect_certified(const UnfoldResult& r, FoldPath path) {
-  ASSERT_EQ(r.status, UnfoldStatus::Found);
+  ASSERT_EQ(r.status, Outcome::Found);
   EXPECT_EQ(certify_path(r.net, path).verdict.status, PathVerdict::Status::Free);
   EXPECT_EQ(r.net.verdicts.at(to_string(path)).status, PathVerdict::Status::Free);
   EXPECT_GT(r.net.quality.at("hull_area_ratio"), 0.0);
@@ -30,10 +30,10 @@ int successes(const TriangleMesh& mesh, FoldPath path, int seeds, double limit) 
     o.seed = s;
     o.jobs = 1;
     o.path = path;
-    o.time_limit_seconds = limit;
+    o.stop.seconds = limit;
     o.polish_seconds = 0.2;
     const UnfoldResult r = unfold_mesh(mesh, o);
-    if (r.status == UnfoldStatus::Found) {
+    if (r.status == Outcome::Found) {
       ++ok;
       expect_certified(r, path);
       EXPECT_EQ(r.net.seed, static_cast<std::uint64_t>(s));
@@ -66,18 +66,18 @@ TEST(Unfold, StarEndsAtTheTimeLimitWithItsBestNetAndThenSplitsIntoFoldablePieces
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
   const TriangleMesh mesh = prepare_closed_mesh(load_mesh(path), path);
   UnfoldOptions o;
-  o.time_limit_seconds = 1.5;
+  o.stop.seconds = 1.5;
   const auto t0 = std::chrono::steady_clock::now();
   const UnfoldResult single = unfold_mesh(mesh, o);
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(took, 4.0);
-  EXPECT_EQ(single.status, UnfoldStatus::NotFound);
+  EXPECT_EQ(single.status, Outcome::OutOfBudget);
   EXPECT_EQ(single.verdict.status, PathVerdict::Status::Collides);
   EXPECT_GT(single.best_colliding_pairs, 0);
   EXPECT_EQ(single.pieces, 1);
   o.max_pieces = 8;
   const UnfoldResult pieces = unfold_mesh(mesh, o);
-  EXPECT_EQ(pieces.status, UnfoldStatus::Found);
+  EXPECT_EQ(pieces.status, Outcome::Found);
   EXPECT_GT(pieces.pieces, 1);
   EXPECT_LE(pieces.pieces, 8);
   EXPECT_EQ(certify_path(pieces.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
@@ -87,8 +87,9 @@ TEST(Unfold, CancelStopsTheSearchAtOnce) {
   CancelToken cancel;
   cancel.request();
   UnfoldOptions o;
-  const UnfoldResult r = unfold_mesh(test::l_prism_mesh(), o, {}, &cancel);
-  EXPECT_EQ(r.status, UnfoldStatus::Cancelled);
+  o.stop.cancel = &cancel;
+  const UnfoldResult r = unfold_mesh(test::l_prism_mesh(), o);
+  EXPECT_EQ(r.status, Outcome::Cancelled);
   EXPECT_EQ(r.net.num_faces(), 28);  // still a whole (BFS) net to write
 }
 

@@ -92,6 +92,7 @@ class Certifier {
       if (res.verdict.note.empty() && !unknown_note_.empty()) res.verdict.note = unknown_note_;
     } else if (!unknown_note_.empty()) {
       res.verdict.status = PathVerdict::Status::Unknown;
+      res.verdict.stopped = unknown_outcome_;
       res.verdict.note = unknown_note_;
       res.verdict.face_a = unknown_pair_.first;
       res.verdict.face_b = unknown_pair_.second;
@@ -656,21 +657,28 @@ class Certifier {
   }
 
   // Counts one more interval starting at t; false (verdict Unknown) when the check is
-  // cancelled (polled only if `poll_cancel`) or the interval budget is spent.
+  // cancelled or past its time limit (polled only if `poll_cancel`) or the interval budget
+  // (options.stop.budget) is spent.
   bool take_interval(double t, bool poll_cancel) {
-    if (poll_cancel && o_.cancel && o_.cancel->cancelled()) {
-      set_unknown("cancelled", -1, -1, t);
+    if (poll_cancel && o_.stop.cancelled()) {
+      set_unknown("cancelled", -1, -1, t, foldkit::Outcome::Cancelled);
       return false;
     }
-    if (++intervals_ > o_.max_intervals) {
-      set_unknown("interval limit reached", -1, -1, t);
+    if (poll_cancel && timed_ && std::chrono::steady_clock::now() >= deadline_) {
+      set_unknown("time limit reached", -1, -1, t, foldkit::Outcome::OutOfBudget);
+      return false;
+    }
+    ++intervals_;
+    if (o_.stop.out_of_budget(intervals_ - 1)) {
+      set_unknown("interval limit reached", -1, -1, t, foldkit::Outcome::OutOfBudget);
       return false;
     }
     return true;
   }
 
-  void set_unknown(const char* why, int a, int b, double t) {
+  void set_unknown(const char* why, int a, int b, double t, foldkit::Outcome outcome = foldkit::Outcome::NotFound) {
     if (!unknown_note_.empty()) return;
+    unknown_outcome_ = outcome;
     unknown_note_ = why;
     unknown_pair_ = {a, b};
     unknown_time_ = t;
@@ -680,6 +688,9 @@ class Certifier {
   const ArticulatedNet& an_;
   FoldPath path_;
   const CertifyOptions& o_;
+  bool timed_ = o_.stop.has_time_limit();
+  std::chrono::steady_clock::time_point deadline_ = o_.stop.deadline_from(std::chrono::steady_clock::now());
+  foldkit::Outcome unknown_outcome_ = foldkit::Outcome::NotFound;
   int n_ = 0;
   double tol_ = 0, margin_ = 0;
   std::vector<double> theta_sum_, lambda_sum_, speed_;

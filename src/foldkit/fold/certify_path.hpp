@@ -10,6 +10,7 @@
 #include "foldkit/fold/articulated_net.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
@@ -32,8 +33,9 @@ struct CertifyOptions {
   // Resolution limit: an interval shorter than this that still cannot be certified ends the
   // check with status Unknown (never Free).
   double min_interval = 1e-9;
-  std::int64_t max_intervals = 50'000'000;  // Unknown beyond this
-  const CancelToken* cancel = nullptr;      // Unknown when cancelled
+  // budget: certified time intervals (Unknown, out of budget, beyond it); seconds / deadline:
+  // Unknown (out of budget) past them; cancel: Unknown (cancelled). The verdict's `stopped` says which.
+  Stop stop = Stop::limits(0, 50'000'000);
 };
 
 struct Collision {

@@ -52,18 +52,11 @@ KitResult make_kit(const KitSpec& kit, const KitOptions& options) {
       // Seeds depend only on the kit seed and the model's position, so --jobs never changes
       // the output.
       mo.seed = model.seed ? *model.seed : mix_seed(options.seed, i);
-      mo.unfolder = options.unfolder;
-      mo.max_nets = options.max_nets;
-      mo.time_limit_seconds = options.time_limit_seconds;
-      mo.max_pieces = options.max_pieces;
-      mo.path = options.path;
-      mo.population = options.population;
-      mo.generations = options.generations;
+      static_cast<KitUnfolding&>(mo) = options;  // unfolder, stop, pieces, path, genetic settings
       mo.unfold_threads = jobs > 1 ? 1 : 0;
       mo.index = static_cast<int>(i);
       mo.material = material;
       mo.device = device;
-      mo.cancel = options.cancel;
       mo.progress = progress;
       try {
         result.models[i] = make_kit_model(kit, model, mo);

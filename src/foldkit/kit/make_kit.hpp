@@ -11,23 +11,15 @@
 
 namespace foldkit {
 
-struct KitOptions {
+struct KitOptions : KitUnfolding {  // per model, as KitModelOptions: the unfolder, the search's Stop
+                                    // (budget: nets; seconds: a safety net only; cancel: the whole kit)
   std::string output_dir;           // created if missing
   std::string paper_templates_dir;  // templates/paper, for the kit's paper name
   std::string templates_dir;        // templates root, for the kit's material (materials/<name>.json)
   std::string device = "cameo3";    // Silhouette model key for the GPGL jobs (plotter/silhouette_model)
   std::uint64_t seed = 1;           // models without their own seed get mix_seed(seed, index)
   int jobs = 1;                     // models made in parallel; each unfolds serially when > 1
-  KitUnfolder unfolder = KitUnfolder::Search;
-  std::int64_t max_nets =
-      20000;  // search: per model, the budget (nets evaluated) when no linearly foldable net is found
-  double time_limit_seconds = 120;   // search: per model, a safety net only (see KitModelOptions)
-  int max_pieces = 1;                // search: split a net with no linear fold into at most this many
-  FoldPath path = FoldPath::Linear;  // search: the folding path the nets are certified for
-  int population = 400;              // genetic unfolder
-  int generations = -1;              // -1: the unfolder's default
-  const CancelToken* cancel = nullptr;
-  KitProgressCallback progress;  // called from worker threads, serialised by make_kit
+  KitProgressCallback progress;     // called from worker threads, serialised by make_kit
 };
 
 struct KitResult {

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/fold/certify_path.hpp"
 #include "foldkit/io/atomic_file.hpp"
@@ -79,61 +78,54 @@ PreparedModel load_and_prepare(const KitModel& model, const KitModelOptions& opt
   return simplified;
 }
 
-// The certified search for a net whose folding along options.path is collision-free and whose
-// pieces fit the kit's paper. Sets *failure when the net it found overlaps itself.
-Net unfold_by_search(const TriangleMesh& mesh, const KitModel& model, const KitModelOptions& options, KitModelResult& r,
-                     std::string* failure) {
-  UnfoldOptions uo;
-  uo.path = options.path;
+// The net, by the kit's unfolder (unfold/unfolder.hpp, one call for both). The search looks for
+// a net whose folding along options.path is certified collision-free and whose pieces fit the
+// kit's paper; the genetic unfolder for any overlap-free net (it does not target foldability).
+// Sets *failure when the net overlaps itself.
+Net unfold_model(const TriangleMesh& mesh, const KitModel& model, const KitModelOptions& options, KitModelResult& r,
+                 std::string* failure) {
+  const bool search = options.unfolder == UnfoldMethod::Search;
+  UnfolderOptions uf;
+  uf.method = options.unfolder;
+  uf.genetic = options.genetic;
+  UnfoldOptions& uo = uf.common;
   uo.seed = options.seed;
-  uo.time_limit_seconds = options.time_limit_seconds;
-  uo.max_evaluations = options.max_nets;
-  uo.jobs = 1;
+  uo.stop = options.stop;
+  if (!search) uo.stop = Stop{}, uo.stop.cancel = options.stop.cancel;  // the generations bound it
+  uo.jobs = search ? 1 : options.unfold_threads;
+  uo.path = options.path;
   uo.polish_seconds = 0;
   // Widening slits ends by its own move counts long before this cap, so the kit's nets
   // stay the same from run to run however loaded the machine is.
-  uo.slit_seconds = std::max(options.time_limit_seconds, 30.0);
+  uo.slit_seconds = std::max(options.stop.seconds, 30.0);
   uo.max_pieces = options.max_pieces;
   // Nets whose pieces fit the kit's paper at the model's height (the layout below uses the
   // same box); fitting too ends by its move counts, not the clock.
-  uo.print = print_fit_for(mesh, kit_layout_options(options, model));
+  if (search) uo.print = print_fit_for(mesh, kit_layout_options(options, model));
   uo.print.fit_seconds = uo.slit_seconds;
-  const ProgressCallback search_progress = [&](const ProgressEvent& e) {
+  const ProgressCallback unfold_progress = [&](const ProgressEvent& e) {
     step(options, model, 0.2 + 0.4 * std::max(0.0, e.fraction), "unfold", e.message);
   };
-  const UnfoldResult u = unfold_mesh(mesh, uo, search_progress, options.cancel);
-  if (u.status == UnfoldStatus::Cancelled) throw Cancelled(model.name);
-  r.nets_evaluated = u.evaluations;
-  r.search_out_of_time = u.out_of_time;
-  r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
-  (options.path == FoldPath::Uniform ? r.uniform : r.linear) = u.verdict;
-  const auto overlaps = flat_overlaps(u.net);
-  r.valid_net = overlaps.empty();
-  if (!r.valid_net)
-    *failure = "no overlap-free net found in " + std::to_string(u.evaluations) + " nets (" +
-               std::to_string(overlaps.size()) + " overlapping face pairs)";
+  const UnfoldResult u = unfold(mesh, uf, search ? unfold_progress : ProgressCallback{});
+  if (u.status == Outcome::Cancelled) throw Cancelled(model.name);
+  if (search) {
+    r.nets_evaluated = u.evaluations;
+    r.search_out_of_time = u.out_of_time;
+    r.unfolder = std::string("search (unfold/unfold_mesh, ") + to_string(options.path) + " path)";
+    (options.path == FoldPath::Uniform ? r.uniform : r.linear) = u.verdict;
+    const auto overlaps = flat_overlaps(u.net);
+    r.valid_net = overlaps.empty();
+    if (!r.valid_net)
+      *failure = "no overlap-free net found in " + std::to_string(u.evaluations) + " nets (" +
+                 std::to_string(overlaps.size()) + " overlapping face pairs)";
+  } else {
+    r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
+    r.valid_net = u.status == Outcome::Found;
+    if (!r.valid_net)
+      *failure = "no overlap-free net found (" + std::to_string(u.best_colliding_pairs) +
+                 " overlapping face pairs in the best net after " + std::to_string(u.generations) + " generations)";
+  }
   return u.net;
-}
-
-// The genetic unfolder: any overlap-free net (it does not target foldability). Sets *failure
-// when it found none.
-Net unfold_genetic(const TriangleMesh& mesh, const MeshTopology& topo, const KitModel& model,
-                   const KitModelOptions& options, KitModelResult& r, std::string* failure) {
-  GeneticOptions go;
-  go.population = options.population;
-  go.generations = options.generations;
-  go.stop_when_valid = true;
-  go.seed = options.seed;
-  go.threads = options.unfold_threads;
-  go.cancel = options.cancel;
-  GeneticResult g = genetic_unfold(mesh, topo, go);
-  if (g.cancelled) throw Cancelled(model.name);
-  r.unfolder = "genetic (learn/genetic_unfolder, stop at first valid net)";
-  r.valid_net = g.valid;
-  if (!r.valid_net)
-    *failure = "no overlap-free net found (" + std::to_string(g.overlaps) +
-               " overlapping face pairs in the best net after " + std::to_string(g.generations_run) + " generations)";
-  return std::move(g.net);
 }
 
 // The search certified its own path; the other one (both for the genetic unfolder) is
@@ -141,8 +133,8 @@ Net unfold_genetic(const TriangleMesh& mesh, const MeshTopology& topo, const Kit
 void certify_paths(Net& net, const KitModel& model, const KitModelOptions& options, KitModelResult& r) {
   step(options, model, 0.6, "certify");
   CertifyOptions co;
-  co.cancel = options.cancel;
-  const bool searched = options.unfolder == KitUnfolder::Search;
+  co.stop.cancel = options.stop.cancel;
+  const bool searched = options.unfolder == UnfoldMethod::Search;
   if (!searched || options.path != FoldPath::Linear) r.linear = certify_path(net, FoldPath::Linear, co).verdict;
   if (!searched || options.path != FoldPath::Uniform) r.uniform = certify_path(net, FoldPath::Uniform, co).verdict;
   net.verdicts["linear"] = r.linear;
@@ -155,7 +147,7 @@ void lay_out_and_write(const Net& net, const KitModel& model, const KitModelOpti
   const std::filesystem::path dir(options.output_dir);
   step(options, model, 0.8, "layout");
   LayoutOptions lo = kit_layout_options(options, model);
-  lo.cancel = options.cancel;
+  lo.stop.cancel = options.stop.cancel;
   const LayoutResult layout = layout_net(net, lo);
   r.pieces = static_cast<int>(layout.pieces.size());
   r.pages = static_cast<int>(layout.pages.size());
@@ -193,13 +185,11 @@ KitModelResult make_kit_model(const KitSpec& kit, const KitModel& model, const K
   r.copies = kit.copies * model.copies;
   try {
     const PreparedModel simplified = load_and_prepare(model, options, r);
-    const MeshTopology topo = build_topology(simplified.mesh, model.mesh_path);
+    build_topology(simplified.mesh, model.mesh_path);  // a mesh it cannot take fails here, naming the file
 
     step(options, model, 0.2, "unfold");
     std::string unfold_failure;
-    Net net = options.unfolder == KitUnfolder::Search
-                  ? unfold_by_search(simplified.mesh, model, options, r, &unfold_failure)
-                  : unfold_genetic(simplified.mesh, topo, model, options, r, &unfold_failure);
+    Net net = unfold_model(simplified.mesh, model, options, r, &unfold_failure);
     net.source = model.mesh_path;
     net.generator = "kit: " + r.unfolder;
     net.seed = options.seed;

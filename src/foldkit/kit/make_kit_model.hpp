@@ -4,10 +4,10 @@
 // <dir>/<name>.net.json, <name>.layout.json, <name>.pdf, one SVG per page (<name>.svg,
 // <name>-2.svg, ...) and per page the plotter jobs <name>-p<N>.gpgl and .hpgl.
 //
-// Unfolding: foldkit's search for a certified linearly foldable net (unfold_mesh,
-// src/foldkit/unfold/) by default; or the founding paper's plain genetic unfolder
-// (learn/genetic_unfolder), which only looks for an overlap-free net, as a baseline. Either
-// way the verdicts are the certified checker's.
+// Unfolding (unfold/unfolder.hpp's unfold(), one call for both methods): foldkit's search for a
+// certified linearly foldable net by default; or the founding paper's plain genetic unfolder,
+// which only looks for an overlap-free net, as a baseline. Either way the verdicts are the
+// certified checker's.
 #pragma once
 
 #include <cstdint>
@@ -24,10 +24,10 @@
 #include "foldkit/plotter/material.hpp"
 #include "foldkit/plotter/silhouette_model.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
+#include "foldkit/unfold/unfolder.hpp"
 
 namespace foldkit {
-
-enum class KitUnfolder { Search, Genetic };
 
 // Where one model of a kit has got to (the CLI draws a bar per model from these).
 struct KitProgress {
@@ -39,28 +39,33 @@ struct KitProgress {
 };
 using KitProgressCallback = std::function<void(const KitProgress&)>;
 
-struct KitModelOptions {
-  std::string output_dir;  // must exist
-  PaperSize paper;         // resolved from the kit's paper spec
-  std::uint64_t seed = 1;  // unfolding seed (the kit's model seed, or one derived for it)
-  KitUnfolder unfolder = KitUnfolder::Search;
-  // Search (unfold_mesh): one worker, no time-boxed polishing and a budget counted in nets
-  // evaluated, so that the net depends only on the seed (several workers race, and polishing
-  // and time limits stop on the clock). The time limit is a safety net: it only ends a search
-  // on a machine too slow to evaluate max_nets nets in time, and the report then says so.
-  std::int64_t max_nets = 20000;
-  double time_limit_seconds = 120;
-  int max_pieces = 1;                                // > 1: split a net with no linear fold into at most this many
-  FoldPath path = FoldPath::Linear;                  // search: the folding path the net's certificate is for
-  int population = 400;                              // genetic unfolder (the paper's values)
-  int generations = -1;                              // -1: 200 under 50 faces, 300 otherwise
+// How a kit unfolds its models, shared by KitModelOptions and KitOptions (make_kit.hpp), so the
+// defaults of `foldkit kit`, `foldkit make`, serve's jobs and the Python module are defined here once.
+struct KitUnfolding {
+  UnfoldMethod unfolder = UnfoldMethod::Search;
+  // The search: one worker, no time-boxed polishing and a budget counted in nets evaluated
+  // (stop.budget, `--max-nets`), so that the net depends only on the seed (several workers race,
+  // and polishing and time limits stop on the clock). The time limit (stop.seconds) is a safety
+  // net: it only ends a search on a machine too slow to evaluate the budget in time, and the
+  // report then says so. stop.cancel: Ctrl-C, for every stage of the model (throws Cancelled).
+  // The genetic unfolder takes only stop.cancel (its generations bound it).
+  Stop stop = Stop::limits(120, 20000);
+  int max_pieces = 1;                // > 1: split a net with no linear fold into at most this many
+  FoldPath path = FoldPath::Linear;  // search: the folding path the net's certificate is for
+  // The genetic unfolder's settings (population, generations: the paper's values by default).
+  GeneticOptions genetic;
+};
+
+struct KitModelOptions : KitUnfolding {
+  std::string output_dir;                            // must exist
+  PaperSize paper;                                   // resolved from the kit's paper spec
+  std::uint64_t seed = 1;                            // unfolding seed (the kit's model seed, or one derived for it)
   int unfold_threads = 0;                            // genetic: 0 all cores, 1 serial (when models run in parallel)
   plotter::Material material;                        // the kit's material, for the plotter jobs
   const plotter::SilhouetteModel* device = nullptr;  // GPGL jobs for this machine; nullptr: cameo3
   std::string font = "DejaVu Sans";
   bool instructions_page = false;  // <name>.pdf ends with the storyboard page (foldkit make; the kit has its own)
   int index = 0;                   // the model's place in the kit, passed back in progress events
-  const CancelToken* cancel = nullptr;
   KitProgressCallback progress;
 };
 

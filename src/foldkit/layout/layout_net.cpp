@@ -8,7 +8,6 @@
 #include <tuple>
 #include <utility>
 
-#include "foldkit/cancelled.hpp"
 #include "foldkit/error.hpp"
 #include "foldkit/layout/assemble_pages.hpp"
 #include "foldkit/layout/best_rotation.hpp"
@@ -43,9 +42,9 @@ double model_extent(const TriangleMesh& mesh, int axis) {
 
 namespace {
 
-// Ctrl-C (options.cancel) ends the layout with Cancelled: there is no partial layout worth returning.
+// Ctrl-C (options.stop.cancel) ends the layout with Cancelled: there is no partial layout worth returning.
 void check_cancel(const LayoutOptions& o) {
-  if (o.cancel && o.cancel->cancelled()) throw Cancelled("layout");
+  if (o.stop.cancelled()) throw Cancelled("layout");
 }
 
 void check_input(const Net& net, const LayoutOptions& o) {

@@ -8,6 +8,7 @@
 #include "foldkit/layout/layout_result.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
@@ -55,7 +56,7 @@ struct LayoutOptions {
 
   std::string net_name;  // recorded as "net" in the layout file
   ProgressCallback progress;
-  const CancelToken* cancel = nullptr;
+  Stop stop;  // stop.cancel: throws Cancelled (no partial layout); no time limit or budget
 };
 
 // Throws UsageError when the options are impossible (size <= 0, a face larger than the page).

@@ -8,7 +8,7 @@ FoldabilityScore score_foldability(const Net& net, FoldPath path, const Foldabil
   CertifyOptions co;
   co.stop_at_first_collision = false;
   co.max_colliding_pairs = o.max_colliding_pairs;
-  co.cancel = o.cancel;
+  co.stop = o.stop;
   const CertifyResult r = certify_path(net, path, co);
   FoldabilityScore s;
   s.verdict = r.verdict;

@@ -7,14 +7,15 @@
 #pragma once
 
 #include "foldkit/fold/articulated_net.hpp"
+#include "foldkit/fold/certify_path.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
 
 namespace foldkit {
 
 struct FoldabilityScoreOptions {
-  int max_colliding_pairs = 500;  // stop counting after this many pairs (bounds the check's time)
-  const CancelToken* cancel = nullptr;
+  int max_colliding_pairs = 500;      // stop counting after this many pairs (bounds the check's time)
+  Stop stop = CertifyOptions{}.stop;  // the certified check's (budget: intervals)
 };
 
 struct FoldabilityScore {

@@ -68,6 +68,8 @@ void for_each_index(int n, int threads, tbb::task_arena* arena, const F& f) {
 GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo, const GeneticOptions& o,
                              const ValidNetScore& valid_score, const ProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
+  const bool timed = o.stop.has_time_limit();
+  const auto deadline = o.stop.deadline_from(start);
   if (o.population < 2) throw UsageError("genetic unfolder: population must be at least 2");
   if (o.tournament < 1) throw UsageError("genetic unfolder: tournament size must be at least 1");
   if (mesh.num_faces() < 2) throw UsageError("genetic unfolder: the mesh needs at least 2 faces");
@@ -103,8 +105,12 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
   int g = 0;
   for (; g < generations; ++g) {
     if (o.stop_when_valid && is_valid(pop[best])) break;
-    if ((o.cancel && o.cancel->cancelled()) || (o.deadline && std::chrono::steady_clock::now() >= *o.deadline)) {
-      res.cancelled = true;
+    if (o.stop.cancelled()) {
+      res.outcome = Outcome::Cancelled;
+      break;
+    }
+    if ((timed && std::chrono::steady_clock::now() >= deadline) || o.stop.out_of_budget(res.evaluations)) {
+      res.outcome = Outcome::OutOfBudget;
       break;
     }
     next[0] = pop[best];  // elitism
@@ -150,6 +156,7 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
   res.overlaps = b.overlaps;
   res.local_overlaps = b.local;
   res.valid = is_valid(b);
+  if (!res.stopped()) res.outcome = res.valid ? Outcome::Found : Outcome::NotFound;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return res;
 }

@@ -24,6 +24,7 @@
 #include "foldkit/mesh/mesh_topology.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
@@ -39,8 +40,9 @@ struct GeneticOptions {
   bool stop_when_valid = false;         // stop at the first generation whose best net is valid
   std::uint64_t seed = 1;
   int threads = 0;  // evaluation threads; 0 = all cores, 1 = serial (no TBB)
-  const CancelToken* cancel = nullptr;
-  std::optional<std::chrono::steady_clock::time_point> deadline;  // stop (cancelled) after this
+  // Checked before each generation: cancel (Cancelled), seconds / deadline and budget (nets
+  // evaluated) (OutOfBudget). No limit by default: the generations bound it.
+  Stop stop;
 };
 
 // Score of a valid (non-overlapping) net; the enhanced unfolder passes β + f̂(features).
@@ -58,7 +60,10 @@ struct GeneticResult {
   int first_valid_generation = -1;  // -1: never valid
   std::int64_t evaluations = 0;
   double seconds = 0;
-  bool cancelled = false;
+  // Found: the best net is valid; NotFound: the generations ran out without one; Cancelled /
+  // OutOfBudget: options.stop ended it (the best net so far, valid or not).
+  Outcome outcome = Outcome::NotFound;
+  bool stopped() const { return outcome == Outcome::Cancelled || outcome == Outcome::OutOfBudget; }
 };
 
 int default_generations(int faces);  // 200 under 50 faces, 300 otherwise

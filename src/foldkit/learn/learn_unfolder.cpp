@@ -65,7 +65,7 @@ LearnStage learn_stage(const TriangleMesh& mesh, const std::string& label, const
   co.sigma = o.initial_sigma;
   co.seed = mix_seed(o.seed, 1000 + stage_index);
   CmaEs cma(x0, co);
-  auto stopped = [&] { return (o.cancel && o.cancel->cancelled()) || (deadline && Clock::now() >= *deadline); };
+  auto stopped = [&] { return o.stop.cancelled() || (deadline && Clock::now() >= *deadline); };
   for (int it = 0; it < o.iterations; ++it) {
     if (stopped()) {
       st.status = LearnStage::Status::Cancelled;
@@ -79,15 +79,16 @@ LearnStage learn_stage(const TriangleMesh& mesh, const std::string& label, const
         GeneticOptions go = o.genetic;
         go.seed = mix_seed(mix_seed(o.seed, 100 * stage_index + 1), std::uint64_t(it) * 100000 + k);
         go.threads = 1;  // parallel over unfolders instead
-        go.cancel = o.cancel;
-        go.deadline = deadline;
+        go.stop = Stop{};
+        go.stop.cancel = o.stop.cancel;
+        go.stop.deadline = deadline;
         go.stop_when_valid = false;
         out[k].seed = go.seed;
         out[k].ga = enhanced_unfold(mesh, topo, params_of(cand[k]), go);
-        if (out[k].ga.cancelled && !out[k].ga.valid) return;  // ran out of time before a result
+        if (out[k].ga.stopped() && !out[k].ga.valid) return;  // ran out of time before a result
         FoldabilityScoreOptions so;
         so.max_colliding_pairs = o.max_colliding_pairs;
-        so.cancel = o.cancel;
+        so.stop.cancel = o.stop.cancel;
         out[k].score = score_foldability(out[k].ga.net, o.path, so);
         out[k].evaluated = true;
       });
@@ -154,10 +155,9 @@ LearnResult learn_unfolder(const TriangleMesh& mesh, const LearnOptions& o, cons
   const auto start = Clock::now();
   if (o.unfolders < 2) throw UsageError("learn: at least 2 unfolders per iteration");
   if (o.iterations < 1) throw UsageError("learn: at least 1 iteration");
-  if (o.time_limit_s < 0) throw UsageError("learn: negative time limit");
+  if (o.stop.seconds < 0) throw UsageError("learn: negative time limit");
   std::optional<Clock::time_point> deadline;
-  if (o.time_limit_s > 0)
-    deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit_s));
+  if (o.stop.has_time_limit()) deadline = o.stop.deadline_from(start);
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   LearnResult res;
   HypothesisParams init = o.init.value_or(HypothesisParams{});
@@ -171,8 +171,8 @@ LearnResult learn_unfolder(const TriangleMesh& mesh, const LearnOptions& o, cons
     simple.name = mesh.name + "-" + std::to_string(simple.num_faces());
     std::optional<Clock::time_point> d1 = deadline;
     if (deadline)
-      d1 = start + std::chrono::duration_cast<Clock::duration>(
-                       std::chrono::duration<double>(o.time_limit_s * o.transfer_time_fraction));
+      d1 = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*deadline - start) *
+                                                               o.transfer_time_fraction);
     GeneticOptions g = o.genetic;
     LearnOptions o1 = o;
     o1.genetic = g;
@@ -182,7 +182,7 @@ LearnResult learn_unfolder(const TriangleMesh& mesh, const LearnOptions& o, cons
   }
   res.full = learn_stage(mesh, "full", o, init, deadline, 2, arena, progress);
   // A stage stopped by the time limit (not by the user) ran out of budget.
-  const bool user = o.cancel && o.cancel->requested();
+  const bool user = o.stop.requested();
   for (LearnStage* s : {&res.full, res.transfer ? &*res.transfer : nullptr})
     if (s && s->status == LearnStage::Status::Cancelled && !user && deadline)
       s->status = LearnStage::Status::BudgetExhausted;

@@ -23,18 +23,17 @@ struct LearnOptions {
   FoldPath path = FoldPath::Linear;
   int unfolders = 40;   // K: enhanced unfolders per iteration (= CMA-ES population λ)
   int iterations = 50;  // CMA-ES iterations per stage
-  // Unfolder settings (population 400, 200/300 generations by default); seed, threads, cancel
-  // and deadline are set by the learner.
+  // Unfolder settings (population 400, 200/300 generations by default); seed, threads and stop
+  // are set by the learner.
   GeneticOptions genetic;
   std::uint64_t seed = 1;
   double initial_sigma = 0.25;           // CMA-ES step size in target space ([0,1]^4)
   std::optional<HypothesisParams> init;  // start of the search; default all targets 0.5
   int transfer_from_faces = 0;           // > 0: learn on the mesh simplified to N faces first
-  double transfer_time_fraction = 0.5;   // share of time_limit_s the simplified stage may use
-  double time_limit_s = 0;               // 0: no limit
+  double transfer_time_fraction = 0.5;   // share of the time limit the simplified stage may use
   int threads = 0;                       // unfolders run in parallel; 0 = all cores
   int max_colliding_pairs = 500;         // evaluator's pair-count limit
-  const CancelToken* cancel = nullptr;
+  Stop stop;                             // seconds / deadline (0: no limit) and cancel; budget unused
 };
 
 struct LearnIteration {
@@ -60,6 +59,12 @@ struct LearnStage {
   std::int64_t evaluator_calls = 0;
   double evaluator_seconds = 0;  // summed certify time
   double seconds = 0;
+  // In the shared words (foldkit/stop.hpp): Foldable is Found, BudgetExhausted OutOfBudget.
+  Outcome outcome() const {
+    return status == Status::Foldable    ? Outcome::Found
+           : status == Status::Cancelled ? Outcome::Cancelled
+                                         : Outcome::OutOfBudget;
+  }
 };
 const char* to_string(LearnStage::Status s);
 

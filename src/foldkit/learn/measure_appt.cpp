@@ -14,10 +14,10 @@ ApptResult measure_appt(const TriangleMesh& mesh, const ApptOptions& o, const Pr
     row.kind = optimised ? "optimised" : "arbitrary";
     double sum_t = 0, sum_f = 0;
     for (int i = 0; i < o.nets; ++i) {
-      if (o.cancel && o.cancel->cancelled()) return res.cancelled = true, void();
+      if (o.stop.cancelled()) return res.outcome = Outcome::Cancelled, void();
       GeneticOptions g = o.genetic;
       g.seed = mix_seed(mix_seed(o.seed, optimised ? 2 : 1), i);
-      g.cancel = o.cancel;
+      g.stop.cancel = o.stop.cancel;
       g.stop_when_valid = !optimised;  // an arbitrary valid net: the first one found
       const GeneticResult r = optimised ? enhanced_unfold(mesh, topo, o.optimised, g) : genetic_unfold(mesh, topo, g);
       row.unfold_seconds += r.seconds;
@@ -27,15 +27,15 @@ ApptResult measure_appt(const TriangleMesh& mesh, const ApptOptions& o, const Pr
       }
       ++row.nets;
       for (int j = 0; j < o.plans; ++j) {
-        if (o.cancel && o.cancel->cancelled()) return res.cancelled = true, void();
+        if (o.stop.cancelled()) return res.outcome = Outcome::Cancelled, void();
         PlanOptions po = o.plan;
         po.seed = mix_seed(g.seed, j);
-        po.cancel = o.cancel;
+        po.stop.cancel = o.stop.cancel;
         const PlanResult p = plan_folding(r.net, po);
         ++row.plans;
         if (p.status == PlanResult::Status::Timeout) ++row.timeouts;
         if (p.status == PlanResult::Status::StraightLine) ++row.straight_line;
-        sum_t += p.solved() ? p.plan_seconds : o.plan.time_limit_s;
+        sum_t += p.solved() ? p.plan_seconds : o.plan.stop.seconds;
         sum_f += p.foldability;
       }
       report(progress, "appt", double(i + 1) / o.nets,
@@ -46,7 +46,7 @@ ApptResult measure_appt(const TriangleMesh& mesh, const ApptOptions& o, const Pr
     row.mean_foldability = row.plans ? sum_f / row.plans : 0;
   };
   run(false, res.arbitrary);
-  if (!res.cancelled) run(true, res.optimised);
+  if (res.outcome != Outcome::Cancelled) run(true, res.optimised);
   res.speedup = res.optimised.appt_s > 0 ? res.arbitrary.appt_s / res.optimised.appt_s : 0;
   return res;
 }

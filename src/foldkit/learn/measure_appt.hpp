@@ -19,9 +19,9 @@ struct ApptOptions {
   int plans = 10;
   std::uint64_t seed = 1;
   GeneticOptions genetic;      // unfolder settings for both kinds (seed, stop_when_valid set here)
-  PlanOptions plan;            // per plan; a timed-out plan counts with the time limit
+  PlanOptions plan;            // per plan (plan.stop.seconds); a timed-out plan counts with the time limit
   HypothesisParams optimised;  // learned targets for the optimised nets
-  const CancelToken* cancel = nullptr;
+  Stop stop;                   // cancel: checked before each net and plan (and passed to them)
 };
 
 struct ApptRow {
@@ -39,8 +39,8 @@ struct ApptRow {
 struct ApptResult {
   int dof = 0;  // hinges = faces - 1
   ApptRow arbitrary, optimised;
-  double speedup = 0;  // arbitrary.appt_s / optimised.appt_s
-  bool cancelled = false;
+  double speedup = 0;                // arbitrary.appt_s / optimised.appt_s
+  Outcome outcome = Outcome::Found;  // Found: measured; Cancelled: options.stop ended it (rows so far)
 };
 
 ApptResult measure_appt(const TriangleMesh& mesh, const ApptOptions& options, const ProgressCallback& progress = {});

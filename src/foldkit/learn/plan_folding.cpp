@@ -185,10 +185,12 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
     res.check_seconds = res.plan_seconds;
     frames = {state_values(start.get()), state_values(goal.get())};
   } else {
-    const double remaining = o.time_limit_s - std::chrono::duration<double>(Clock::now() - t0).count();
-    ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(std::max(0.0, remaining));
-    if (o.cancel) {
-      const CancelToken* c = o.cancel;
+    const double remaining = std::chrono::duration<double>(o.stop.deadline_from(t0) - Clock::now()).count();
+    ob::PlannerTerminationCondition ptc = o.stop.has_time_limit()
+                                              ? ob::timedPlannerTerminationCondition(std::max(0.0, remaining))
+                                              : ob::plannerNonTerminatingCondition();
+    if (o.stop.cancel) {
+      const CancelToken* c = o.stop.cancel;
       ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([c] { return c->cancelled(); }));
     }
     const ob::PlannerStatus st = ss.solve(ptc);
@@ -210,7 +212,9 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
       for (std::size_t i = 0; i < path.getStateCount(); ++i) frames.push_back(state_values(path.getState(i)));
     } else {
       res.status = PlanResult::Status::Timeout;
-      res.note = o.cancel && o.cancel->cancelled() ? "cancelled" : "no path within the time limit";
+      const bool cancelled = o.stop.cancelled();
+      res.outcome = cancelled ? Outcome::Cancelled : Outcome::OutOfBudget;
+      res.note = cancelled ? "cancelled" : "no path within the time limit";
     }
   }
   res.keyframes = std::move(frames);
@@ -219,6 +223,7 @@ PlanResult plan_folding(const Net& net, const PlanOptions& o) {
   res.segments_unknown = unknown.load();
   res.foldability = res.solved() && res.plan_seconds > 0 ? std::min(1.0, res.check_seconds / res.plan_seconds) : 0.0;
   if (res.status == PlanResult::Status::StraightLine) res.foldability = 1.0;
+  if (res.solved()) res.outcome = Outcome::Found;
   return res;
 }
 

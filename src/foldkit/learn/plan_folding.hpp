@@ -17,13 +17,13 @@
 
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
 struct PlanOptions {
   enum class MotionCheck { Certified, Sampled };
   MotionCheck motion_check = MotionCheck::Certified;
-  double time_limit_s = 10;                    // planner time per plan
   double resolution_rad = 0.01;                // Sampled: motion-validation step (L2 norm over hinge angles)
   std::int64_t max_segment_tests = 2'000'000;  // Certified: a segment needing more is rejected
   double shrink_relative = 1e-4;               // face shrink (configuration_checker.hpp)
@@ -32,7 +32,8 @@ struct PlanOptions {
   bool simplify = true;  // shortcut the found path (after timing; not in T_plan)
   double simplify_time_s = 1.0;
   std::uint64_t seed = 1;  // OMPL's global RNG seed, set before every plan
-  const CancelToken* cancel = nullptr;
+  // Planner time per plan (seconds / deadline; 0: until cancelled) and cancel; budget unused.
+  Stop stop = Stop::limits(10);
 };
 
 struct PlanResult {
@@ -46,6 +47,9 @@ struct PlanResult {
   std::int64_t validity_checks = 0;                         // state checks (Sampled) or segment pair tests (Certified)
   std::int64_t segments_checked = 0, segments_unknown = 0;  // Certified: motions, and those over budget
   std::string note;
+  // In the shared words: Found when solved, NotFound for an invalid net, Cancelled or
+  // OutOfBudget (the time limit) for a timeout.
+  Outcome outcome = Outcome::NotFound;
   bool solved() const { return status == Status::StraightLine || status == Status::Planned; }
 };
 const char* to_string(PlanResult::Status s);

@@ -12,6 +12,7 @@
 
 #include "foldkit/geometry/vec.hpp"
 #include "foldkit/mesh/triangle_mesh.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
@@ -28,6 +29,15 @@ struct PathVerdict {
   double seconds = 0;          // wall time of the check
   std::int64_t intervals = 0;  // certificate size: time intervals the proof used
   std::string note;            // e.g. "flat layout overlaps", "interval limit reached"
+  // Unknown because the check's Stop ended it: Cancelled or OutOfBudget (NotFound: at the
+  // resolution limit, or not said). Not written to net files.
+  Outcome stopped = Outcome::NotFound;
+  // In the shared words (foldkit/stop.hpp): Found when decided (Free or Collides), `stopped`
+  // when Unknown, NotFound when not checked.
+  Outcome outcome() const {
+    if (status == Status::Free || status == Status::Collides) return Outcome::Found;
+    return status == Status::Unknown ? stopped : Outcome::NotFound;
+  }
 };
 
 const char* to_string(PathVerdict::Status s);

@@ -21,10 +21,6 @@
 
 namespace foldkit {
 
-const char* to_string(SimulationResult::Status s) {
-  return s == SimulationResult::Status::Completed ? "completed" : "cancelled";
-}
-
 const char* to_string(SimSolver s) { return s == SimSolver::Exact ? "exact" : "iterative"; }
 
 SimSolver sim_solver_from_string(const std::string& s) {
@@ -221,6 +217,8 @@ class FoldSimulation {
 
   const Net& net_;
   const SimulateOptions& o_;
+  bool timed_ = o_.stop.has_time_limit();
+  std::chrono::steady_clock::time_point deadline_ = o_.stop.deadline_from(std::chrono::steady_clock::now());
   const int nf_;
   const std::vector<Vec3>& V_;
   const ArticulatedNet an_;
@@ -563,8 +561,12 @@ SimulationResult FoldSimulation::run() {
   detect_contacts(0);
   const int report_every = std::max(1, o_.steps / 50);
   for (int s = 1; s <= o_.steps; ++s) {
-    if (o_.cancel && o_.cancel->cancelled()) {
-      res_.status = SimulationResult::Status::Cancelled;
+    if (o_.stop.cancelled()) {
+      res_.status = Outcome::Cancelled;
+      break;
+    }
+    if (timed_ && std::chrono::steady_clock::now() >= deadline_) {
+      res_.status = Outcome::OutOfBudget;
       break;
     }
     step(s);
@@ -587,8 +589,7 @@ void FoldSimulation::finish() {
   const std::vector<double>& last = res_.angle_deg.back();
   for (std::size_t i = 0; i < hinges_.size(); ++i)
     res_.max_angle_error_deg = std::max(res_.max_angle_error_deg, std::abs(last[i] - res_.target_deg[i]));
-  res_.reached_folded =
-      res_.status == SimulationResult::Status::Completed && res_.max_angle_error_deg <= o_.angle_tolerance_deg;
+  res_.reached_folded = res_.status == Outcome::Found && res_.max_angle_error_deg <= o_.angle_tolerance_deg;
   res_.max_vertex_error_mm = max_vertex_offset_mm();
 }
 

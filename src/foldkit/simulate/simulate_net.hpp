@@ -13,6 +13,7 @@
 #include "foldkit/fold/articulated_net.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit {
 
@@ -63,7 +64,7 @@ struct SimulateOptions {
   double ignore_radius_mm = -1;
   int keyframe_every = 5;  // one animation keyframe every this many steps
   ProgressCallback progress;
-  const CancelToken* cancel = nullptr;
+  Stop stop;  // checked before each step: cancel (Cancelled), seconds / deadline (OutOfBudget); budget unused
 };
 
 struct SimContact {
@@ -74,8 +75,9 @@ struct SimContact {
 };
 
 struct SimulationResult {
-  enum class Status { Completed, Cancelled };
-  Status status = Status::Completed;
+  // Found: every step simulated (whether or not it reached the folded state); Cancelled /
+  // OutOfBudget: options.stop ended it (the steps so far). The summary file says "completed" for Found.
+  Outcome status = Outcome::Found;
   int steps = 0;  // steps simulated
   double time_step_s = 0;
   // Hinges: one per non-root face, in face order; angles in the net's fold convention.
@@ -103,8 +105,6 @@ struct SimulationResult {
   int solver_fallbacks = 0;
   double seconds = 0;  // wall time
 };
-
-const char* to_string(SimulationResult::Status s);
 
 // Throws InputError when the net has no faces or its hinges cannot be built.
 SimulationResult simulate_net(const Net& net, const SimulateOptions& options = {});

@@ -11,7 +11,7 @@ std::string simulation_summary_json(const std::string& net_path, const Net& net,
   j["net"] = net_path;
   j["faces"] = net.num_faces();
   j["hinges"] = r.hinge_face.size();
-  j["status"] = to_string(r.status);
+  j["status"] = r.status == Outcome::Found ? "completed" : to_string(r.status);  // the file's word since 0.1
   j["reached_folded"] = r.reached_folded;
   j["angle_tolerance_deg"] = o.angle_tolerance_deg;
   j["max_angle_error_deg"] = r.max_angle_error_deg;

@@ -25,15 +25,6 @@
 
 namespace foldkit {
 
-const char* to_string(UnfoldStatus s) {
-  switch (s) {
-    case UnfoldStatus::Found: return "found";
-    case UnfoldStatus::NotFound: return "not_found";
-    case UnfoldStatus::Cancelled: return "cancelled";
-  }
-  return "not_found";
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -92,13 +83,13 @@ struct Evaluation {
 
 class Search {
  public:
-  Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress, const CancelToken* cancel)
+  Search(const TriangleMesh& mesh, const UnfoldOptions& o, const ProgressCallback& progress)
       : mesh_(mesh), topo_(build_topology(mesh)), slits_(mesh, topo_, slit_options(o)), o_(o), progress_(progress),
-        cancel_(cancel) {
+        cancel_(o.stop.cancel) {
     start_ = Clock::now();
-    // With pieces allowed, keep half of the budget for splitting the best net.
-    const double single = o.max_pieces > 1 ? 0.5 * o.time_limit_seconds : o.time_limit_seconds;
-    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(single));
+    // With pieces allowed, keep half of the time for splitting the best net.
+    const Clock::time_point end = o.stop.deadline_from(start_);
+    deadline_ = end == Clock::time_point::max() || o.max_pieces <= 1 ? end : start_ + (end - start_) / 2;
   }
 
   UnfoldResult run() {
@@ -111,11 +102,10 @@ class Search {
       search_in_more_pieces();
       fit_to_page();
       polish(post_search);
-      res.status = UnfoldStatus::Found;
+      res.status = Outcome::Found;
     } else {
       const bool timed_out = Clock::now() >= deadline_;
-      res.status =
-          cancelled() && !timed_out && !out_of_evaluations() ? UnfoldStatus::Cancelled : UnfoldStatus::NotFound;
+      res.status = cancelled() && !timed_out && !out_of_evaluations() ? Outcome::Cancelled : Outcome::OutOfBudget;
       res.out_of_time = timed_out && !out_of_evaluations();
     }
     res.evaluations = searched_;  // the searches' nets, not the re-cuts after them
@@ -130,16 +120,16 @@ class Search {
     if (fitting()) split_to_fit_page(res);
     // The verdict written into the net is always a fresh certified check of the final net.
     CertifyOptions co = o_.certify;
-    co.cancel = nullptr;
+    co.stop.cancel = nullptr;
     co.stop_at_first_collision = false;
     co.max_colliding_pairs = 1000;
     const CertifyResult cr = certify_path(res.net, o_.path, co);
     res.verdict = cr.verdict;
     res.best_colliding_pairs = cr.verdict.colliding_pairs;
-    if (res.status == UnfoldStatus::Found && cr.verdict.status != PathVerdict::Status::Free)
-      res.status = UnfoldStatus::NotFound;  // cannot happen unless options differ; never claim
-    if (res.status != UnfoldStatus::Found && cr.verdict.status == PathVerdict::Status::Free) {
-      res.status = UnfoldStatus::Found;  // pieces made it free
+    if (res.status == Outcome::Found && cr.verdict.status != PathVerdict::Status::Free)
+      res.status = Outcome::NotFound;  // cannot happen unless options differ; never claim
+    if (res.status != Outcome::Found && cr.verdict.status == PathVerdict::Status::Free) {
+      res.status = Outcome::Found;  // pieces made it free
       res.split_into_pieces = true;
     }
     res.pieces = static_cast<int>(res.net.roots().size());
@@ -203,7 +193,7 @@ class Search {
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool cancelled() const { return (cancel_ && cancel_->cancelled()) || Clock::now() >= deadline_; }
-  bool out_of_evaluations() const { return o_.max_evaluations > 0 && evaluations_.load() >= o_.max_evaluations; }
+  bool out_of_evaluations() const { return o_.stop.out_of_budget(evaluations_.load()); }
   bool stop() const { return found_.load() || cancelled() || out_of_evaluations() || out_of_slit_search(); }
   // With slits weighed, a certified net was found and the search for one without narrow slits
   // has had its nets.
@@ -285,7 +275,7 @@ class Search {
       return ev;
     }
     CertifyOptions co = o_.certify;
-    co.cancel = cancel_;
+    co.stop.cancel = cancel_;
     const ArticulatedNet an = articulated_net_for(net, co);
     co.stop_at_first_collision = false;
     // Sampled collisions score their count: bound + 1 of them settle a rejection.
@@ -391,9 +381,9 @@ class Search {
       std::snprintf(msg, sizeof msg, "nets %lld, restarts %lld, best %s %d, %.1f s",
                     static_cast<long long>(evaluations_.load()), static_cast<long long>(restarts_.load()),
                     best_score_ >= 500 ? "flat overlaps" : "colliding pairs", best_pairs_, elapsed());
-      double frac = o_.time_limit_seconds > 0 ? std::min(1.0, elapsed() / o_.time_limit_seconds) : -1;
-      if (o_.max_evaluations > 0)
-        frac = std::max(frac, std::min(1.0, static_cast<double>(evaluations_.load()) / o_.max_evaluations));
+      double frac = o_.stop.seconds > 0 ? std::min(1.0, elapsed() / o_.stop.seconds) : -1;
+      if (o_.stop.budget > 0)
+        frac = std::max(frac, std::min(1.0, static_cast<double>(evaluations_.load()) / o_.stop.budget));
       progress_(ProgressEvent{"unfold", found_ ? 1.0 : frac, msg});
     }
   }
@@ -889,9 +879,8 @@ class Search {
 
 }  // namespace
 
-UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress,
-                         const CancelToken* cancel) {
-  Search search(mesh, options, progress, cancel);
+UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress) {
+  Search search(mesh, options, progress);
   UnfoldResult res = search.run();
   const MeshTopology topo = build_topology(mesh);
   res.net.quality = net_quality(res.net, topo).as_map();

@@ -17,6 +17,7 @@
 #include "foldkit/mesh/triangle_mesh.hpp"
 #include "foldkit/net/net.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 #include "foldkit/unfold/slit_leaves.hpp"
 
 namespace foldkit {
@@ -57,10 +58,11 @@ struct PrintFit {
 struct UnfoldOptions {
   FoldPath path = FoldPath::Linear;
   std::uint64_t seed = 1;
-  double time_limit_seconds = 60;  // the best net so far is returned when it runs out
+  // stop.seconds: the time limit (the best net so far is returned when it runs out); stop.budget
   // > 0: also stop after this many nets evaluated (all workers). With jobs = 1 and no polishing
   // a count budget makes the result depend only on the seed, not on the machine's speed.
-  std::int64_t max_evaluations = 0;
+  // stop.cancel: Ctrl-C (status Cancelled, the best net so far).
+  Stop stop = Stop::limits(60);
   int jobs = 2;                // worker threads
   int start_candidates = 8;    // trees tried for each (re)start
   int screening_samples = 24;  // samples of the cheap collision count used as fitness
@@ -81,11 +83,10 @@ struct UnfoldOptions {
   PrintFit print;             // the printed size: nets whose pieces fit the page
 };
 
-enum class UnfoldStatus { Found, NotFound, Cancelled };
-const char* to_string(UnfoldStatus s);
-
 struct UnfoldResult {
-  UnfoldStatus status = UnfoldStatus::NotFound;
+  // Found: a certified net; OutOfBudget: the time limit or stop.budget ended the search first;
+  // Cancelled: stop.cancel did. Otherwise `net` is the best net found (fewest collisions).
+  Outcome status = Outcome::NotFound;
   Net net;              // the certified net, or the best one found (fewest collisions)
   PathVerdict verdict;  // certified verdict of `net` on options.path
   double seconds = 0;
@@ -94,10 +95,11 @@ struct UnfoldResult {
   std::uint64_t winning_seed = 0;  // worker seed that produced `net` (reproduce with --jobs 1)
   int best_colliding_pairs = 0;    // of `net` (0 when found)
   int pieces = 1;
+  int generations = 0;             // unfolder.hpp's Genetic method: generations run
   int narrow_slits = 0;            // of `net`: cut-tree leaves too narrow for a tab (slit_leaves.hpp)
   int narrow_slits_found = 0;      // ... of the net the search found, before the slits were widened
   bool split_into_pieces = false;  // no single net was found; `net` is the best one cut into pieces
-  bool out_of_time = false;        // the time limit (not the evaluation budget) ended a search that found nothing
+  bool out_of_time = false;        // OutOfBudget: the time limit, not stop.budget, ended it (not reproducible)
   // With options.print: the largest scale (printed mm per model unit) at which every piece of
   // the net, before it was split to fit, fits the box (the whole net, when it is one piece), and
   // the pieces that splitting to fit added (0 when the net fits as it is).
@@ -106,7 +108,7 @@ struct UnfoldResult {
 };
 
 // `mesh` must be a closed 2-manifold (several components become several pieces).
-UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress = {},
-                         const CancelToken* cancel = nullptr);
+// (unfolder.hpp's unfold() runs this or the genetic unfolder behind one call.)
+UnfoldResult unfold_mesh(const TriangleMesh& mesh, const UnfoldOptions& options, const ProgressCallback& progress = {});
 
 }  // namespace foldkit
