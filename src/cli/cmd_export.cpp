@@ -13,8 +13,8 @@ namespace {
 
 struct ExportArgs {
   std::string net, out, path = "linear";
-  int frames = 60;
-  double seconds = 4;
+  int frames = AnimationOptions{}.frames;  // the library's defaults
+  double seconds = AnimationOptions{}.seconds;
 };
 
 CommandRegistrar reg(55, [](CLI::App& app, CommandContext& ctx) {

@@ -21,6 +21,7 @@
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/render/draw_mesh_view.hpp"
 #include "model_input.hpp"
@@ -34,7 +35,7 @@ struct SimplifyArgs {
   std::string model, output;
   std::string unit = "auto";
   int faces = 0;
-  double min_angle = 10.0;
+  double min_angle = SimplifyOptions{}.min_angle_deg;  // the library's default
   bool json = false;
   std::string preview;
   ModelPrepArgs prep;

@@ -12,8 +12,8 @@
 namespace foldkit::cli {
 
 struct PrintSizeArgs {
-  double height = 0, width = 0, scale = 0;  // mm of the folded model (height, width) or mm per model mm
-  std::string up = "y", paper = "A4";
+  double height = 0, width = 0, scale = 0;         // mm of the folded model (height, width) or mm per model mm
+  std::string up = "y", paper = PaperSize{}.name;  // the library's default paper
   bool given() const { return height > 0 || width > 0 || scale > 0; }
 };
 
