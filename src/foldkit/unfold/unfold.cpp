@@ -29,9 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The search's screening doubles its samples at most this many times (24 -> 192).
-constexpr int kMaxScreeningDoublings = 3;
-
 // With a print size, a slit must take a tab of print.slit_tab_mm on paper.
 SlitOptions slit_options(const UnfoldOptions& o) {
   SlitOptions so = o.slits;
@@ -63,9 +60,6 @@ struct Evaluation {
   // Screening sample indices where this net collided, most collisions first: a neighbouring
   // net (one swap away) is screened there first, so a worse one is rejected after few poses.
   std::vector<int> hot_samples;
-  int samples = 0;  // the screening's sample count (hot_samples and `sampled` are on its grid)
-  // Sampled free, but the certified check found a collision between the samples.
-  bool missed = false;
   // For incremental screening of its neighbours: the tree, and (when `sampled_exact`) every
   // pair the screening found colliding, with the uniform path's top hinge angle it posed with.
   std::vector<int> parent;
@@ -210,8 +204,8 @@ class Search {
   // the net's crease flags when the caller has them). A net whose slits alone exceed `bound` is
   // not evaluated (score: a lower bound).
   Evaluation evaluate_with_slits(const std::vector<int>& parent, double bound, const Evaluation* near,
-                                 const std::vector<char>* creases = nullptr, int samples = 0) {
-    if (!slit_aware()) return evaluate(parent, bound, near, samples);
+                                 const std::vector<char>* creases = nullptr) {
+    if (!slit_aware()) return evaluate(parent, bound, near);
     const int narrow =
         creases ? slits_.count_narrow(*creases) : slits_.count_narrow(CreaseForest(topo_, parent).creases());
     const double slit_score = o_.print.slit_weight * narrow;
@@ -220,7 +214,7 @@ class Search {
       ev.score = slit_score;
       ev.truncated = true;
     } else {
-      ev = evaluate(parent, bound - slit_score, near, samples);
+      ev = evaluate(parent, bound - slit_score, near);
       ev.score += slit_score;
     }
     ev.narrow = narrow;
@@ -232,10 +226,8 @@ class Search {
   // flat and sampled counts stop early (issue 19: most moves of a search at 1,000 faces are
   // rejected, and a rejection needs only bound + 1 pairs). The certified check is never cut.
   // `near`: the evaluation of a net one swap away, whose collision times are screened first.
-  // `samples`: the screening's sample count (0: options.screening_samples).
   Evaluation evaluate(const std::vector<int>& parent, double bound = std::numeric_limits<double>::infinity(),
-                      const Evaluation* near = nullptr, int samples = 0) {
-    if (samples <= 0) samples = o_.screening_samples;
+                      const Evaluation* near = nullptr) {
     ++evaluations_;
     Evaluation ev;
     ev.parent = parent;
@@ -283,19 +275,18 @@ class Search {
     co.max_colliding_pairs = capped ? static_cast<int>(std::floor(bound)) + 1 : std::numeric_limits<int>::max();
     SampleOrder order;
     order.flat_known_free = true;  // just tested above, with the same options
-    if (near && near->samples == samples) order.first = near->hot_samples;
+    if (near) order.first = near->hot_samples;
     // Incremental screening of a neighbour (certify_path.hpp SampleOrder): only pairs across
     // the swap are posed and tested; the neighbour's collisions within one side still count.
     std::vector<int> group;
-    if (near && near->sampled_exact && near->samples == samples && near->parent.size() == parent.size() &&
+    if (near && near->sampled_exact && near->parent.size() == parent.size() &&
         (o_.path == FoldPath::Linear || near->max_abs_theta == an.max_abs_theta)) {
       group = screening_groups(mesh_, vertex_faces_, near->parent, an);
       order.group = &group;
       for (const Collision& c : near->sampled)
         if (group[c.face_a] >= 0 && group[c.face_a] == group[c.face_b]) order.known.push_back(c);
     }
-    const CertifyResult sampled = sample_path(net, an, o_.path, samples, co, order);
-    ev.samples = samples;
+    const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co, order);
     ev.max_abs_theta = an.max_abs_theta;
     ev.sampled = sampled.collisions;
     if (!sampled.collisions.empty()) {
@@ -308,7 +299,7 @@ class Search {
       ev.sampled_exact = !ev.truncated;
       std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
       for (const Collision& c : sampled.collisions) {
-        const int k = static_cast<int>(std::lround(c.time * samples));
+        const int k = static_cast<int>(std::lround(c.time * o_.screening_samples));
         auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
         if (it == hits.end()) hits.emplace_back(1, k);
         else ++it->first;
@@ -329,7 +320,6 @@ class Search {
     }
     // Sampling missed it: a thin collision between samples (or an uncertifiable contact).
     if (cert.verdict.face_a >= 0) ev.conflicts.emplace_back(cert.verdict.face_a, cert.verdict.face_b);
-    ev.missed = cert.verdict.status == PathVerdict::Status::Collides;
     ev.colliding_pairs = 1;
     ev.score = 0.5;
     return ev;
@@ -337,7 +327,7 @@ class Search {
 
   // The best of a few candidate trees, and its evaluation (exact: only candidates that beat the
   // best so far are counted in full).
-  std::vector<int> start_tree(std::mt19937_64& rng, std::uint64_t worker_seed, Evaluation& best_ev, int samples) {
+  std::vector<int> start_tree(std::mt19937_64& rng, std::uint64_t worker_seed, Evaluation& best_ev) {
     std::vector<int> best;
     double best_score = std::numeric_limits<double>::infinity();
     for (int i = 0; i < std::max(1, o_.start_candidates) && !stop(); ++i) {
@@ -347,8 +337,7 @@ class Search {
       std::vector<int> parent = spanning_tree(mesh_, topo_, so);
       for (int k = 0; k < extra_pieces_; ++k) cut_in_halves(parent, rng);
       // Taken only when strictly better: a score equal to the best needs no exact count.
-      Evaluation ev = evaluate_with_slits(parent, std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev,
-                                          nullptr, samples);
+      Evaluation ev = evaluate_with_slits(parent, std::nextafter(best_score, -1.0), best.empty() ? nullptr : &best_ev);
       consider(parent, ev, worker_seed);
       if (ev.score < best_score) best_score = ev.score, best = parent, best_ev = std::move(ev);
       if (best_ev.done()) break;
@@ -390,25 +379,13 @@ class Search {
 
   void worker(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    // The screening's samples: doubled (up to kMaxScreeningDoublings times) each time the
-    // certified check finds a collision that every sample missed (issue 19: at 2,000 faces a
-    // search reached sampled-free nets within seconds, then spent its minute on certified checks
-    // of neighbours that collided between the samples). Kept across restarts: it is the mesh's.
-    int samples = o_.screening_samples;
-    const int max_samples = o_.screening_samples << kMaxScreeningDoublings;
     while (!stop()) {
       ++restarts_;
       Evaluation cur;
-      std::vector<int> start = start_tree(rng, seed, cur, samples);
+      std::vector<int> start = start_tree(rng, seed, cur);
       if (start.empty() || stop()) return;
       CreaseForest forest(topo_, start);
-      while (cur.missed && samples < max_samples && !stop()) {
-        samples *= 2;
-        cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr, &forest.creases(),
-                                  samples);
-        consider(forest.parent(), cur, seed);
-      }
-      int stall = 0, flat_misses = 0;
+      int stall = 0;
       double best_here = cur.score;
       while (!stop() && !cur.done() && stall < o_.stall_moves) {
         // A collision to re-route around, or (with slits weighed: when none is left, else one
@@ -421,32 +398,11 @@ class Search {
           continue;
         }
         // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
-        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next.creases(), samples);
+        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next.creases());
         consider(next.parent(), ev, seed);
-        if (ev.missed && samples < max_samples) {
-          // Both nets screened again on the finer grid; their scores there are compared.
-          while (ev.missed && samples < max_samples && !stop()) {
-            samples *= 2;
-            cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr,
-                                      &forest.creases(), samples);
-            consider(forest.parent(), cur, seed);
-            ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next.creases(), samples);
-            consider(next.parent(), ev, seed);
-          }
-          best_here = cur.score;
-          stall = 0;
-        }
         if (ev.score <= cur.score) {
           forest = std::move(next);
           cur = std::move(ev);
-          flat_misses = 0;
-        } else if (cur.flat.empty() && !ev.flat.empty() && ++flat_misses < o_.stall_moves) {
-          // Past the flat phase, a move that lands its side on the rest of the layout was no
-          // move on the path at all (at 1,000 faces most random reconnections do): it does
-          // not count towards the stall limit, up to stall_moves of them in a row.
-          continue;
-        } else {
-          flat_misses = 0;
         }
         if (cur.score < best_here) {
           best_here = cur.score;
