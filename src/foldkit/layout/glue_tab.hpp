@@ -4,11 +4,18 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "foldkit/geometry/vec.hpp"
 
 namespace foldkit {
+
+// Steepest side angle (rad, from the edge) of a tab or a glue strip's half on a short seam,
+// where one at LayoutOptions::tab_max_angle_deg would be lower than the smallest tab worth
+// printing (still within the glue region of the face it goes under). A 45-degree trapezoid on
+// a 1.6 mm edge is 0.7 mm tall; at 80 degrees it is a 1.6 mm wide strip up to the full height.
+constexpr double kShortSeamSideAngle = 80 * M_PI / 180;
 
 // Corner angle (rad) at corner `i` of triangle t.
 double corner_angle(const std::array<Vec2, 3>& t, int i);

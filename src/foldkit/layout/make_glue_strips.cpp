@@ -10,10 +10,6 @@ namespace foldkit {
 
 namespace {
 
-// Steepest side angle (rad) of a strip's half on a short seam, as for the tabs' last resort
-// (place_glue_tabs.cpp): within the glue region of the face it goes under.
-constexpr double kSteepStripAngle = 80 * M_PI / 180;
-
 // Mountain or valley as the seam itself: the strip's printed side faces out, under the faces.
 CreaseKind seam_crease_kind(const TriangleMesh& mesh, const Seam& s, const MeshEdge& me) {
   const Vec3 p0 = mesh.vertices[me.v0];
@@ -41,24 +37,25 @@ std::vector<std::vector<Vec2>> make_glue_strips(const Net& net, const MeshTopolo
   for (Seam& s : res.seams) {
     if (s.tab >= 0 || !o.glue_strips || o.tab_width_mm <= 0) continue;
     const MeshEdge& me = topo.edges[s.edge];
-    auto half_angle = [&](int face, int v, double cap) {
+    // The glue region's angle at each end of each half: a fraction of the face's corner.
+    auto region = [&](int face, int v) {
       for (int i = 0; i < 3; ++i)
-        if (mesh.faces[face][i] == v) return std::min(cap, o.tab_corner_fraction * corner_angle(net.flat[face], i));
+        if (mesh.faces[face][i] == v) return o.tab_corner_fraction * corner_angle(net.flat[face], i);
       return 0.0;
     };
+    const double r0a = region(s.faces[0], me.v0), r0b = region(s.faces[0], me.v1);
+    const double r1a = region(s.faces[1], me.v0), r1b = region(s.faces[1], me.v1);
+    if (!(r0a > 0 && r0b > 0 && r1a > 0 && r1b > 0)) continue;
     const double len = res.scale * norm(mesh.vertices[me.v1] - mesh.vertices[me.v0]);
     double a0 = 0, b0 = 0, a1 = 0, b1 = 0;
     StripShape shape;
     // Halves at the tabs' side angles first; on a short seam, where those are lower than the
     // smallest tab worth printing, steeper ones (still inside each face's glue region).
-    for (double cap : {max_angle, kSteepStripAngle}) {
-      a0 = half_angle(s.faces[0], me.v0, cap), b0 = half_angle(s.faces[0], me.v1, cap);
-      a1 = half_angle(s.faces[1], me.v0, cap), b1 = half_angle(s.faces[1], me.v1, cap);
-      if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) break;
+    for (double cap : {max_angle, kShortSeamSideAngle}) {
+      a0 = std::min(cap, r0a), b0 = std::min(cap, r0b), a1 = std::min(cap, r1a), b1 = std::min(cap, r1b);
       shape = glue_strip_shape(len, a0, b0, a1, b1, o.tab_width_mm);
       if (std::min(shape.height0, shape.height1) >= o.min_tab_mm) break;
     }
-    if (!(a0 > 0 && b0 > 0 && a1 > 0 && b1 > 0)) continue;
     // A strip whose halves are lower than the smallest tab worth printing would not hold
     // either (and a net printed that small has thousands of such seams to pack).
     if (std::min(shape.height0, shape.height1) < o.min_tab_mm) continue;

@@ -25,11 +25,6 @@ constexpr double kFallbackAngleFractions[] = {1.0, 0.6, 0.35, 0.15};
 constexpr int kSpanSteps = 10;
 // Repair pass: candidates tried per untabbed seam that only one earlier tab is in the way of.
 constexpr int kRepairTries = 40;
-// Last resort on short seams: side angles up to this (rad, still within the glue region of the
-// face the tab goes under) instead of LayoutOptions::tab_max_angle_deg. A 45-degree trapezoid
-// on a 1.6 mm edge is 0.7 mm tall, below the smallest tab worth printing; at 80 degrees it
-// is a 1.6 mm wide strip up to the full tab height.
-constexpr double kSteepTabAngle = 80 * M_PI / 180;
 
 struct Box2 {
   double x0, y0, x1, y1;
@@ -80,6 +75,11 @@ struct Candidate {
   bool reduced;  // smaller than the full tab
   double area;
 };
+
+// A smaller-than-full tab on side `side`, its area from its base, top and height.
+Candidate reduced_candidate(const std::array<Vec2, 4>& c, double h, int side) {
+  return {c, h, side, true, 0.5 * h * (norm(c[3] - c[0]) + norm(c[2] - c[1]))};
+}
 
 // The greedy placement and its repair pass, with the tabs chosen so far.
 class TabPlacer {
@@ -222,8 +222,7 @@ std::vector<Candidate> TabPlacer::fallback_candidates(const Seam& s) const {
       if (!inside_glue_region(a, b, inside, c[1], sd.region_a, sd.region_b) ||
           !inside_glue_region(a, b, inside, c[2], sd.region_a, sd.region_b))
         return;
-      const double base = norm(c[3] - c[0]), top = norm(c[2] - c[1]);
-      out.push_back({c, h, si, true, 0.5 * h * (base + top)});
+      out.push_back(reduced_candidate(c, h, si));
     };
     for (double frac : {1.0, 0.7, 0.45, 0.25, 0.0}) {
       const double h_full = frac > 0 ? o_.tab_width_mm * frac : o_.min_tab_mm;
@@ -255,7 +254,7 @@ std::vector<Candidate> TabPlacer::fallback_candidates(const Seam& s) const {
   return out;
 }
 
-// Whole-edge tabs with sides steeper than tab_max_angle_deg (up to kSteepTabAngle, within the
+// Whole-edge tabs with sides steeper than tab_max_angle_deg (up to kShortSeamSideAngle, within the
 // glue region), largest first, on short seams only: where even the near-triangular tab at the
 // usual angles is lower than min_tab_mm. Tried after the fallbacks, so no seam that had a tab
 // changes.
@@ -263,7 +262,7 @@ std::vector<Candidate> TabPlacer::steep_candidates(const Seam& s) const {
   std::vector<Candidate> out;
   for (int si = 0; si < 2; ++si) {
     const SeamSide& sd = sides_[s.index][si];
-    const double aa = std::min(kSteepTabAngle, sd.region_a), ab = std::min(kSteepTabAngle, sd.region_b);
+    const double aa = std::min(kShortSeamSideAngle, sd.region_a), ab = std::min(kShortSeamSideAngle, sd.region_b);
     if (!(aa > sd.angle_a || ab > sd.angle_b) || !(aa > 0 && ab > 0)) continue;  // nothing steeper than tried
     const auto& pts = res_.face_points[sd.face];
     const Vec2 a = pts[sd.k], b = pts[(sd.k + 1) % 3], inside = pts[(sd.k + 2) % 3];
@@ -275,9 +274,7 @@ std::vector<Candidate> TabPlacer::steep_candidates(const Seam& s) const {
         const double wanted = frac > 0 ? o_.tab_width_mm * frac : o_.min_tab_mm;
         const double h = std::min(wanted, max_tab_height(len, aa, ab, top));
         if (h < o_.min_tab_mm) continue;
-        const std::array<Vec2, 4> c = tab_trapezoid(a, b, inside, h, aa, ab);
-        const double base = norm(c[3] - c[0]), top_len = norm(c[2] - c[1]);
-        out.push_back({c, h, si, true, 0.5 * h * (base + top_len)});
+        out.push_back(reduced_candidate(tab_trapezoid(a, b, inside, h, aa, ab), h, si));
       }
   }
   std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.area > y.area; });
