@@ -27,8 +27,9 @@ std::string describe(const PathSpan& s) {
 class Session {
  public:
   Session(Transport& t, const EncodedJob& job, const SendOptions& o, SendResult& r, const ProgressCallback& progress,
-          const CancelToken* cancel, bool plain_file)
-      : t_(t), job_(job), o_(o), r_(r), progress_(progress), cancel_(cancel), plain_file_(plain_file) {}
+          bool plain_file)
+      : t_(t), job_(job), o_(o), r_(r), progress_(progress), plain_file_(plain_file),
+        deadline_(o.stop.deadline_from(Stop::Clock::now())) {}
 
   std::size_t delivered() const { return delivered_; }
   void set_delivered(std::size_t d) {
@@ -64,18 +65,20 @@ class Session {
   }
   [[noreturn]] void fail(const std::string& what, std::size_t at) const { fail(what, at, at); }
 
-  // Stops for a cancel request: the chunks sent so far end on whole commands, so the end-of-job
-  // commands (tool up, home) can follow directly.
-  void check_cancel(std::size_t at) {
-    if (!cancel_ || !cancel_->cancelled()) return;
-    if (plain_file_) fail("interrupted; nothing written", at, at, true);
-    std::string what = "interrupted: tool lifted and parked";
+  // Stops for a cancel request or at the time limit: the chunks sent so far end on whole
+  // commands, so the end-of-job commands (tool up, home) can follow directly.
+  void check_stop(std::size_t at) {
+    const bool cancelled = o_.stop.cancelled();
+    if (!cancelled && Stop::Clock::now() < deadline_) return;
+    const std::string why = cancelled ? "interrupted" : "stopped at the time limit";
+    if (plain_file_) fail(why + "; nothing written", at, at, cancelled);
+    std::string what = why + ": tool lifted and parked";
     try {
       t_.write(job_.park_commands());
     } catch (const DeviceError& e) {
-      what = std::string("interrupted; lifting the tool failed: ") + e.what();
+      what = why + "; lifting the tool failed: " + e.what();
     }
-    fail(what, at, at, true);
+    fail(what, at, at, cancelled);
   }
 
   // `at`: offset of `bytes` in the job (escapes and queries: the next job byte).
@@ -146,7 +149,7 @@ class Session {
     char state = 0;
     Clock::time_point since{};
     while (true) {
-      check_cancel(at);
+      check_stop(at);
       if (o_.drain_stale_replies) drain_stale(at);
       write(gpgl::kStatusQuery, at);
       ++r_.status_polls;
@@ -202,8 +205,8 @@ class Session {
   const SendOptions& o_;
   SendResult& r_;
   const ProgressCallback& progress_;
-  const CancelToken* cancel_;
   bool plain_file_;
+  Stop::Clock::time_point deadline_;  // of the time limit; time_point::max() when there is none
   std::size_t delivered_ = 0;
   std::string pending_;  // bytes read past the last reply's ETX
 };
@@ -252,10 +255,10 @@ std::string position(const EncodedJob& job, std::size_t sent) {
 }  // namespace
 
 SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptions& options,
-                    const ProgressCallback& progress, const CancelToken* cancel) {
+                    const ProgressCallback& progress) {
   SendResult result;
   const TransportStatus status = transport.status();
-  Session s(transport, job, options, result, progress, cancel, status.plain_file);
+  Session s(transport, job, options, result, progress, status.plain_file);
   const bool is_gpgl = job.protocol == Protocol::Gpgl;
   const bool readable = status.can_read;
   const std::string stage = "send page " + std::to_string(job.page_number + 1);
@@ -273,7 +276,7 @@ SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptio
     }
   }
   for (const Chunk& c : chunks_of(job.bytes, is_gpgl ? gpgl::kEtx : ';', options.chunk_bytes)) {
-    s.check_cancel(c.begin);
+    s.check_stop(c.begin);
     if (is_gpgl && readable && result.chunks > 0) s.wait_ready(false, c.begin);
     s.write(std::string_view(job.bytes).substr(c.begin, c.end - c.begin), c.begin, true);
     result.bytes_sent = c.end;

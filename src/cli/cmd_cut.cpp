@@ -269,6 +269,7 @@ class CutSender {
     so_.media_timeout = std::chrono::milliseconds(static_cast<long>(a.wait_media_s * 1000));
     so_.pause_timeout = std::chrono::milliseconds(static_cast<long>(a.pause_timeout_s * 1000));
     so_.ready_timeout = std::chrono::milliseconds(static_cast<long>(a.busy_timeout_s * 1000));
+    so_.stop.cancel = ctx_.cancel;
   }
 
   void send_all() {
@@ -360,7 +361,7 @@ class CutSender {
     Transport& transport = *c_.transport;
     const std::size_t mock_before = c_.mock ? c_.mock->device().job_bytes().size() : 0;
     try {
-      const SendResult r = send_job(transport, resumed.job, so_, stderr_progress(ctx_), ctx_.cancel);
+      const SendResult r = send_job(transport, resumed.job, so_, stderr_progress(ctx_));
       std::cout << "sent page " << page + 1 << " to " << transport.status().description << " (" << r.bytes_sent
                 << " bytes in " << r.chunks << " chunks"
                 << (r.device_model.empty() ? "" : ", plotter says \"" + r.device_model + "\"") << ")\n";

@@ -574,8 +574,10 @@ void JobStore::run_cut(Job& job) {
       }
       changed_.notify_all();
     };
+    Stop stop;
+    stop.cancel = &job.cancel;
     const CutOutcome outcome =
-        send_page_to_plotter(read_file(layout_path), page - 1, r["plotter"], material, progress, &job.cancel);
+        send_page_to_plotter(read_file(layout_path), page - 1, r["plotter"], material, progress, stop);
     message = "page " + std::to_string(page) + " cut on the " + outcome.device + ": " +
               std::to_string(outcome.bytes_sent) + " bytes in " + std::to_string(outcome.chunks) + " chunks";
   } catch (const std::exception& e) {

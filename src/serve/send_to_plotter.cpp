@@ -35,7 +35,7 @@ nlohmann::json list_plotters() {
 }
 
 CutOutcome send_page_to_plotter(const std::string& layout_json, int page, const std::string& device,
-                                const Material& material, const ProgressCallback& progress, const CancelToken* cancel) {
+                                const Material& material, const ProgressCallback& progress, const Stop& stop) {
   const LayoutDocument layout = parse_layout(layout_json, "layout");
   if (page < 0 || page >= static_cast<int>(layout.pages.size()))
     throw UsageError("the layout has " + std::to_string(layout.pages.size()) + " page(s), not page " +
@@ -44,6 +44,7 @@ CutOutcome send_page_to_plotter(const std::string& layout_json, int page, const 
   const SilhouetteModel* model = find_silhouette_model("cameo3");
   CutOutcome outcome;
   SendOptions send;
+  send.stop = stop;
   if (device == "usb") {
     auto usb = std::make_unique<UsbTransport>(UsbOptions{});
     model = &usb->model();
@@ -64,7 +65,7 @@ CutOutcome send_page_to_plotter(const std::string& layout_json, int page, const 
     throw UsageError("\"device\" must be mock or usb");
   }
   const EncodedJob job = encode_gpgl(plan_paths(cut_job_from_layout(layout, page, material)), *model);
-  const SendResult r = send_job(*transport, job, send, progress, cancel);
+  const SendResult r = send_job(*transport, job, send, progress);
   outcome.bytes_sent = r.bytes_sent;
   outcome.chunks = r.chunks;
   return outcome;

@@ -10,6 +10,7 @@
 
 #include "foldkit/plotter/material.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit::serve {
 
@@ -27,7 +28,6 @@ struct CutOutcome {
 // "usb"), GPGL with `material`'s settings. Throws UsageError / InputError for a bad page or a
 // job that does not fit, plotter::DeviceError for a machine that fails or is not there.
 CutOutcome send_page_to_plotter(const std::string& layout_json, int page, const std::string& device,
-                                const plotter::Material& material, const ProgressCallback& progress,
-                                const CancelToken* cancel);
+                                const plotter::Material& material, const ProgressCallback& progress, const Stop& stop);
 
 }  // namespace foldkit::serve

@@ -146,7 +146,9 @@ TEST(SendJob, CancelLiftsTheToolAndParks) {
     if (e.stage.starts_with("send") && ++chunks == 3) cancel.request();
   };
   try {
-    send_job(t, job, fast(), stop_after_three, &cancel);
+    SendOptions o = fast();
+    o.stop.cancel = &cancel;
+    send_job(t, job, o, stop_after_three);
     FAIL();
   } catch (const SendError& e) {
     EXPECT_TRUE(e.cancelled());
@@ -160,6 +162,34 @@ TEST(SendJob, CancelLiftsTheToolAndParks) {
     EXPECT_EQ(d.commands.back(), "TB50,0");
     EXPECT_EQ(d.commands[d.commands.size() - 4], "M0,0");
   }
+}
+
+// A time limit (an unattended cut must not run past it) stops between chunks the same way a
+// cancel does: the tool lifted and parked, with cancelled() false.
+TEST(SendJob, TimeLimitLiftsTheToolAndParks) {
+  const EncodedJob job = encode_gpgl(grid_plan(), *find_silhouette_model("cameo3"));
+  MockTransportOptions mo;
+  mo.write_delay = std::chrono::milliseconds(20);
+  MockTransport t(mo);
+  SendOptions o = fast();
+  o.stop.seconds = 0.5;
+  try {
+    send_job(t, job, o);
+    FAIL() << "the whole job went out within the time limit";
+  } catch (const SendError& e) {
+    EXPECT_FALSE(e.cancelled());
+    EXPECT_THAT(e.what(), HasSubstr("stopped at the time limit: tool lifted and parked"));
+    EXPECT_GT(e.delivered(), 0u);
+    EXPECT_LT(e.delivered(), job.end_begin);
+    EXPECT_EQ(t.device().job_bytes(), job.bytes.substr(0, e.delivered()) + job.park_commands());
+    EXPECT_TRUE(t.device().decoded().ended);
+  }
+  // Without a limit the same job goes out whole.
+  MockTransport whole(mo);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_GT(send_job(whole, job, fast()).chunks, 10);
+  EXPECT_GT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(1000));
+  EXPECT_EQ(whole.device().job_bytes(), job.bytes);
 }
 
 TEST(SendJob, WaitsForAPausedPlotterThenGivesUp) {

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <optional>
 #include <vector>
 
 #include "foldkit/error.hpp"
@@ -62,15 +62,60 @@ std::string preset_names(const std::string& templates_dir) {
   return list;
 }
 
+// A "WxH[unit]" paper size split into its words: digits with an optional fraction, an x, the
+// same again, then letters, with spaces allowed around each. Hand-scanned rather than a
+// std::regex: this is the only regex in the tree, and GCC 12's -O1 sanitizer build reports false
+// -Wmaybe-uninitialized warnings inside libstdc++'s regex executor.
+struct SizeSpecWords {
+  std::string width, height, unit;
+};
+
+std::optional<SizeSpecWords> scan_size_spec(const std::string& spec) {
+  std::size_t i = 0;
+  const auto skip_spaces = [&] {
+    while (i < spec.size() && std::isspace(static_cast<unsigned char>(spec[i]))) ++i;
+  };
+  const auto take_while = [&](auto accept) {
+    const std::size_t start = i;
+    while (i < spec.size() && accept(static_cast<unsigned char>(spec[i]))) ++i;
+    return spec.substr(start, i - start);
+  };
+  const auto is_digit = [](unsigned char c) { return std::isdigit(c) != 0; };
+  const auto take_number = [&]() -> std::optional<std::string> {
+    std::string number = take_while(is_digit);
+    if (number.empty()) return std::nullopt;
+    if (i < spec.size() && spec[i] == '.') {
+      ++i;
+      number += "." + take_while(is_digit);
+    }
+    return number;
+  };
+  SizeSpecWords words;
+  skip_spaces();
+  const auto width = take_number();
+  if (!width) return std::nullopt;
+  skip_spaces();
+  if (i >= spec.size() || (spec[i] != 'x' && spec[i] != 'X')) return std::nullopt;
+  ++i;
+  skip_spaces();
+  const auto height = take_number();
+  if (!height) return std::nullopt;
+  skip_spaces();
+  words.unit = take_while([](unsigned char c) { return std::isalpha(c) != 0; });
+  skip_spaces();
+  if (i != spec.size()) return std::nullopt;
+  words.width = *width;
+  words.height = *height;
+  return words;
+}
+
 }  // namespace
 
 PaperSize paper_from_spec(const std::string& spec, const std::string& templates_dir) {
-  static const std::regex size_re(R"(^\s*([0-9]+(?:\.[0-9]*)?)\s*[xX]\s*([0-9]+(?:\.[0-9]*)?)\s*([a-zA-Z]*)\s*$)");
-  std::smatch m;
-  if (std::regex_match(spec, m, size_re)) {
-    const double unit = paper_unit_mm(m[3].str());
-    if (unit == 0) throw UsageError("paper: unknown unit '" + m[3].str() + "' in " + spec + " (mm, cm or in)");
-    PaperSize p{spec, std::stod(m[1].str()) * unit, std::stod(m[2].str()) * unit};
+  if (const auto size = scan_size_spec(spec)) {
+    const double unit = paper_unit_mm(size->unit);
+    if (unit == 0) throw UsageError("paper: unknown unit '" + size->unit + "' in " + spec + " (mm, cm or in)");
+    PaperSize p{spec, std::stod(size->width) * unit, std::stod(size->height) * unit};
     if (!(p.width_mm > 0 && p.height_mm > 0)) throw UsageError("paper: size must be positive: " + spec);
     return p;
   }

@@ -2,8 +2,8 @@
 // at most 1 KiB each ending on an ETX, polling status (ESC 0x05 -> "0"+ETX) before each chunk
 // (stale replies drained first); a registration-mark search waits for its answer. HPGL: plain chunked writes.
 // On failure throws SendError saying how far it got and which layout path was interrupted.
-// Cancelling (Ctrl-C) stops between chunks and sends the job's end-of-job commands, which lift
-// the tool and park it.
+// Stopping (SendOptions::stop: Ctrl-C's token, or a time limit) happens between chunks and sends
+// the job's end-of-job commands, which lift the tool and park it.
 #pragma once
 
 #include <chrono>
@@ -15,6 +15,7 @@
 #include "foldkit/plotter/encoded_job.hpp"
 #include "foldkit/plotter/transport.hpp"
 #include "foldkit/progress.hpp"
+#include "foldkit/stop.hpp"
 
 namespace foldkit::plotter {
 
@@ -41,6 +42,11 @@ struct SendOptions {
   // Called after every chunk with the end of the last command the device received whole,
   // so a caller can keep a resume point (SendError::delivered() after a failure).
   std::function<void(std::size_t delivered)> on_delivered;
+  // The cancel token (Ctrl-C, a closed client) and an optional time limit for the whole send
+  // (seconds from its start and/or a deadline; default none: a cut takes as long as the
+  // machine needs). Checked before each chunk; either one parks the tool and throws SendError
+  // (cancelled() true for the token). The budget is not used: a job is sent whole or stopped.
+  Stop stop;
 };
 
 struct SendResult {
@@ -53,7 +59,8 @@ struct SendResult {
 
 // `delivered`: job bytes up to the end of the last command the device received whole; the job
 // can go on from there (resume_job.hpp). `cancelled`: stopped by the cancel token, after the
-// end-of-job commands lifted the tool and parked it (unless `park_failed`).
+// end-of-job commands lifted the tool and parked it (unless lifting failed, which the message
+// says). A send stopped by its time limit parks the same way, with cancelled() false.
 class SendError : public DeviceError {
  public:
   SendError(const std::string& what, std::size_t bytes_sent, std::optional<PathSpan> path, std::size_t delivered = 0,
@@ -75,6 +82,6 @@ class SendError : public DeviceError {
 // Progress: one event per chunk (stage "send page N", the path reached), and stage
 // "plotter" events while it waits for a paused machine or for media.
 SendResult send_job(Transport& transport, const EncodedJob& job, const SendOptions& options = {},
-                    const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+                    const ProgressCallback& progress = {});
 
 }  // namespace foldkit::plotter
