@@ -56,8 +56,12 @@ DeviceSpec parse_device_spec(const std::string& spec) {
     d.kind = DeviceSpec::Usb;
     if (spec.size() > 4) {
       d.usb_model = spec.substr(4);
-      if (!find_silhouette_model(d.usb_model))
-        throw UsageError("device " + spec + ": unknown model \"" + d.usb_model + "\" (see foldkit plotters --models)");
+      if (!find_silhouette_model(d.usb_model)) {
+        // The known keys themselves, not a CLI command: the library's messages name no flags.
+        std::string known;
+        for (const SilhouetteModel& m : silhouette_models()) known += (known.empty() ? "" : ", ") + m.key;
+        throw UsageError("device " + spec + ": unknown model \"" + d.usb_model + "\" (known: " + known + ")");
+      }
     }
   } else if (spec == "mock" || spec.rfind("mock:", 0) == 0) {
     d = parse_mock(spec);
