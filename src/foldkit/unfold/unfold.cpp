@@ -20,6 +20,7 @@
 #include "foldkit/net/flat_overlap.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
+#include "foldkit/unfold/leafless_halves.hpp"
 #include "foldkit/unfold/net_quality.hpp"
 #include "foldkit/unfold/swap_sides.hpp"
 
@@ -93,7 +94,10 @@ class Search {
       res.narrow_slits_found = slits_.count_narrow(CreaseForest(topo_, best_parent_).creases());
       const auto post_search = Clock::now();
       widen_slits();
-      search_in_more_pieces();
+      // The pieces the net found first takes on the page: what more pieces are weighed against.
+      const int base_pieces = slit_aware() ? page_fit(build_net(mesh_, topo_, best_parent_)).pieces : 0;
+      search_in_more_pieces(base_pieces);
+      try_leafless_halves(base_pieces);
       fit_to_page();
       polish(post_search);
       res.status = Outcome::Found;
@@ -158,9 +162,8 @@ class Search {
   // a leaf's tab). A search's net is kept when it leaves fewer narrow slits and needs at most k
   // more pieces, once split to fit the page, than the net found first; the pieces fold on their
   // own, certified like one net.
-  void search_in_more_pieces() {
+  void search_in_more_pieces(int base_pieces) {
     if (!slit_aware() || cancelled()) return;
-    const int base_pieces = page_fit(build_net(mesh_, topo_, best_parent_)).pieces;
     for (int k = 1; k <= o_.print.slit_extra_pieces && !cancelled(); ++k) {
       const std::vector<int> before = best_parent_;
       const std::uint64_t before_seed = best_seed_;
@@ -182,6 +185,28 @@ class Search {
         best_parent_ = before;
         best_seed_ = before_seed;
       }
+    }
+  }
+
+  // Narrow slits left after the searches: two-piece nets whose cut edges are one cycle through
+  // every vertex have no slit at all (leafless_halves.hpp). Their halves take no swap (each
+  // half's faces form a tree already), so each is a candidate as it is: the first that is
+  // overlap-free and certified, and fits the page in at most slit_extra_pieces more pieces
+  // than the net found, replaces it.
+  void try_leafless_halves(int base_pieces) {
+    if (!slit_aware() || cancelled() || o_.print.leafless_nets <= 0) return;
+    if (slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) == 0) return;
+    const int most_pieces = base_pieces + o_.print.slit_extra_pieces;
+    std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
+    for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled(); ++i) {
+      const std::vector<int> halves = leafless_halves(mesh_, topo_, rng);
+      if (halves.empty()) return;  // not a sphere, or growths keep stranding a vertex
+      // Bound 0: a flat overlap or a sampled collision rejects it at the first one found.
+      const Evaluation ev = evaluate(halves, 0);
+      if (!ev.certified_free) continue;
+      if (page_fit(build_net(mesh_, topo_, halves)).pieces > most_pieces) continue;
+      best_parent_ = halves;
+      return;
     }
   }
 

@@ -53,6 +53,11 @@ struct PrintFit {
   // fit the page. 0: never. (2 made the stomach slit-free in 3 pieces, but left the heart,
   // liver and sphere as they were at twice the time.)
   int slit_extra_pieces = 1;
+  // Narrow slits still left after that: up to this many random two-piece nets cut along one
+  // cycle through every vertex (leafless_halves.hpp: no cut edge ends at a leaf, so no slit at
+  // all), the first certified one taken when it needs at most slit_extra_pieces more pieces once
+  // split to fit the page than the net found. 0: never.
+  std::int64_t leafless_nets = 1500;
 };
 
 struct UnfoldOptions {
