@@ -407,14 +407,11 @@ PyNet read_net(const std::string& path) {
   return out;
 }
 
-}  // namespace
-}  // namespace foldkit::python
+// ---- the module's parts --------------------------------------------------------------------
+// PYBIND11_MODULE binds them in this order: a class is bound before the methods and functions
+// whose signatures name it, so that their docstrings show its Python name.
 
-PYBIND11_MODULE(foldkit, m) {
-  using namespace foldkit;
-  using namespace foldkit::python;
-  m.doc() = "foldkit: certified linearly foldable paper nets (docs/python.md)";
-  m.attr("__version__") = FOLDKIT_VERSION;
+void bind_errors_and_records(py::module_& m) {
   // Library errors as Python exceptions: bad files and meshes, bad options, unwritable outputs.
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<UsageError>(m, "UsageError", PyExc_ValueError);
@@ -424,7 +421,9 @@ PYBIND11_MODULE(foldkit, m) {
   auto namedtuple = py::module_::import("collections").attr("namedtuple");
   m.attr("Progress") = namedtuple("Progress", "stage fraction message");
   m.attr("Collision") = namedtuple("Collision", "path face_a face_b t");
+}
 
+void bind_mesh(py::module_& m) {
   py::class_<PyMesh>(m, "Mesh", "A closed triangle mesh in mm, prepared for unfolding (foldkit.load)")
       .def(py::init(&mesh_from_numpy), py::arg("vertices"), py::arg("faces"), py::arg("repair") = "auto",
            py::arg("name") = "mesh",
@@ -441,7 +440,9 @@ PYBIND11_MODULE(foldkit, m) {
       .def("__repr__", [](const PyMesh& m) {
         return "<foldkit.Mesh " + m.mesh.name + ": " + std::to_string(m.mesh.num_faces()) + " faces>";
       });
+}
 
+void bind_verdict(py::module_& m) {
   py::class_<PyVerdict>(m, "Verdict", "The certified checker's verdict on one folding path or both")
       .def_readonly("path", &PyVerdict::path)
       .def_property_readonly("free", &PyVerdict::free, "True only when every checked path is proven collision-free")
@@ -464,7 +465,9 @@ PYBIND11_MODULE(foldkit, m) {
           "Size of the certificate: time intervals the proofs used")
       .def("__bool__", &PyVerdict::free)
       .def("__repr__", &PyVerdict::repr);
+}
 
+void bind_net(py::module_& m) {
   py::class_<PyNet>(m, "Net", "A net: the cut tree, fold angles and flat layout of a mesh")
       .def_property_readonly(
           "faces", [](const PyNet& n) { return faces_array(n.net.mesh); }, "(m, 3) int32: the 3D faces")
@@ -514,7 +517,9 @@ PYBIND11_MODULE(foldkit, m) {
         return "<foldkit.Net " + n.net.mesh.name + ": " + std::to_string(n.net.num_faces()) + " faces, " +
                std::to_string(n.net.roots().size()) + " piece(s), " + n.status + ">";
       });
+}
 
+void bind_layout(py::module_& m) {
   py::class_<PyLayout>(m, "Layout", "Printable sheets of a net (foldkit.layout)")
       .def_property_readonly("pages", [](const PyLayout& l) { return static_cast<int>(l.layout.pages.size()); })
       .def_property_readonly("pieces", [](const PyLayout& l) { return static_cast<int>(l.layout.pieces.size()); })
@@ -532,7 +537,10 @@ PYBIND11_MODULE(foldkit, m) {
       .def("__repr__", [](const PyLayout& l) {
         return "<foldkit.Layout " + std::to_string(l.layout.pages.size()) + " page(s) of " + l.layout.paper.name + ">";
       });
+}
 
+// The module-level functions: load, unfold, layout, kit, simple_net, read_net.
+void bind_functions(py::module_& m) {
   m.def(
       "load", &load, py::arg("path"), py::kw_only(), py::arg("unit") = "auto", py::arg("part") = "",
       py::arg("repair") = "auto", py::arg("faces") = 0, py::arg("progress") = py::none(),
@@ -552,4 +560,19 @@ PYBIND11_MODULE(foldkit, m) {
   m.def("simple_net", &simple_net, py::arg("mesh"), py::kw_only(), py::arg("tree") = "bfs", py::arg("seed") = 1,
         "A net from one spanning tree (bfs, dfs, random, steepest-edge), not checked: the baseline");
   m.def("read_net", &read_net, py::arg("path"), "Read a net file (docs/net-format.md)");
+}
+
+}  // namespace
+}  // namespace foldkit::python
+
+PYBIND11_MODULE(foldkit, m) {
+  using namespace foldkit::python;
+  m.doc() = "foldkit: certified linearly foldable paper nets (docs/python.md)";
+  m.attr("__version__") = FOLDKIT_VERSION;
+  bind_errors_and_records(m);
+  bind_mesh(m);
+  bind_verdict(m);
+  bind_net(m);
+  bind_layout(m);
+  bind_functions(m);
 }
