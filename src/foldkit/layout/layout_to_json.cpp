@@ -41,6 +41,90 @@ json path_json(const LayoutPath& p) {
   j["points"] = std::move(pts);
   return j;
 }
+
+json label_json(const LayoutLabel& l) {
+  json jl = {{"text", l.text},
+             {"x", r6(l.pos.x)},
+             {"y", r6(l.pos.y)},
+             {"angle_deg", r6(l.angle_deg)},
+             {"size_mm", r6(l.size_mm)},
+             {"role", role_name(l.role)},
+             {"underline", l.underline},
+             {"seam", l.seam},
+             {"face", l.face}};
+  if (l.strip >= 0) jl["strip"] = l.strip;
+  return jl;
+}
+
+json registration_json(const RegistrationMarks& m) {
+  json brackets = json::array();
+  for (const auto& br : m.brackets) {
+    json pts = json::array();
+    for (const Vec2& q : br) pts.push_back(point(q));
+    brackets.push_back(std::move(pts));
+  }
+  json square = json::array();
+  for (const Vec2& q : m.square) square.push_back(point(q));
+  return {{"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},       {"width_mm", r6(m.width_mm)},
+          {"height_mm", r6(m.height_mm)}, {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
+          {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},  {"brackets", std::move(brackets)}};
+}
+
+json page_json(const LayoutPage& pg) {
+  json page;
+  page["index"] = pg.index;
+  page["width_mm"] = pg.width_mm;
+  page["height_mm"] = pg.height_mm;
+  page["pieces"] = pg.pieces;
+  page["strips"] = pg.strips;
+  page["title"] = pg.title;
+  json paths = json::array();
+  for (const LayoutPath& p : pg.paths) paths.push_back(path_json(p));
+  page["paths"] = std::move(paths);
+  json labels = json::array();
+  for (const LayoutLabel& l : pg.labels) labels.push_back(label_json(l));
+  page["labels"] = std::move(labels);
+  page["registration_marks"] = pg.marks.has_value();
+  if (pg.marks) page["registration"] = registration_json(*pg.marks);
+  return page;
+}
+
+json seam_json(const Seam& s) {
+  json js = {{"label", s.label}, {"edge", s.edge},   {"faces", s.faces},
+             {"order", s.order}, {"pages", s.pages}, {"between_pieces", s.between_pieces}};
+  js["tab_on_face"] = s.tab_on_face >= 0 ? json(s.tab_on_face) : json(nullptr);
+  js["strip"] = s.strip >= 0 ? json(s.strip) : json(nullptr);
+  return js;
+}
+
+json tab_json(const GlueTab& t) {
+  json c = json::array();
+  for (const Vec2& p : t.corners) c.push_back(point(p));
+  return {
+      {"seam", t.seam},         {"face", t.face}, {"edge", t.edge}, {"page", t.page}, {"height_mm", r6(t.height_mm)},
+      {"corners", std::move(c)}};
+}
+
+json strip_json(const GlueStrip& st) {
+  json outline = json::array();
+  for (const Vec2& p : st.outline) outline.push_back(point(p));
+  return {{"seam", st.seam},
+          {"edge", st.edge},
+          {"page", st.page},
+          {"faces", st.faces},
+          {"height_mm", {r6(st.height_mm[0]), r6(st.height_mm[1])}},
+          {"outline", std::move(outline)},
+          {"fold", {point(st.fold[0]), point(st.fold[1])}},
+          {"kind", st.kind == CreaseKind::Mountain ? "mountain" : "valley"}};
+}
+
+// One JSON array of `items`, each made by `make`.
+template <class T, class F>
+json array_of(const std::vector<T>& items, F make) {
+  json a = json::array();
+  for (const T& item : items) a.push_back(make(item));
+  return a;
+}
 }  // namespace
 
 std::string layout_to_json(const LayoutResult& L) {
@@ -63,92 +147,14 @@ std::string layout_to_json(const LayoutResult& L) {
   if (L.planned) j["fold_order"] = "planned";
   j["tabs_moved"] = L.tabs_moved;
   j["tabs_reduced"] = L.tabs_reduced;
-  json pieces = json::array();
-  for (const PlacedPiece& p : L.pieces)
-    pieces.push_back(
-        {{"index", p.index}, {"root", p.root}, {"page", p.page}, {"rotation_deg", p.rotation_deg}, {"faces", p.faces}});
-  j["pieces"] = std::move(pieces);
-  json pages = json::array();
-  for (const LayoutPage& pg : L.pages) {
-    json page;
-    page["index"] = pg.index;
-    page["width_mm"] = pg.width_mm;
-    page["height_mm"] = pg.height_mm;
-    page["pieces"] = pg.pieces;
-    page["strips"] = pg.strips;
-    page["title"] = pg.title;
-    json paths = json::array();
-    for (const LayoutPath& p : pg.paths) paths.push_back(path_json(p));
-    page["paths"] = std::move(paths);
-    json labels = json::array();
-    for (const LayoutLabel& l : pg.labels) {
-      json jl = {{"text", l.text},
-                 {"x", r6(l.pos.x)},
-                 {"y", r6(l.pos.y)},
-                 {"angle_deg", r6(l.angle_deg)},
-                 {"size_mm", r6(l.size_mm)},
-                 {"role", role_name(l.role)},
-                 {"underline", l.underline},
-                 {"seam", l.seam},
-                 {"face", l.face}};
-      if (l.strip >= 0) jl["strip"] = l.strip;
-      labels.push_back(std::move(jl));
-    }
-    page["labels"] = std::move(labels);
-    page["registration_marks"] = pg.marks.has_value();
-    if (pg.marks) {
-      const RegistrationMarks& m = *pg.marks;
-      json brackets = json::array();
-      for (const auto& br : m.brackets) {
-        json pts = json::array();
-        for (const Vec2& q : br) pts.push_back(point(q));
-        brackets.push_back(std::move(pts));
-      }
-      json square = json::array();
-      for (const Vec2& q : m.square) square.push_back(point(q));
-      page["registration"] = {
-          {"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},       {"width_mm", r6(m.width_mm)},
-          {"height_mm", r6(m.height_mm)}, {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
-          {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},  {"brackets", std::move(brackets)}};
-    }
-    pages.push_back(std::move(page));
-  }
-  j["pages"] = std::move(pages);
-  json seams = json::array();
-  for (const Seam& s : L.seams) {
-    json js = {{"label", s.label}, {"edge", s.edge},   {"faces", s.faces},
-               {"order", s.order}, {"pages", s.pages}, {"between_pieces", s.between_pieces}};
-    js["tab_on_face"] = s.tab_on_face >= 0 ? json(s.tab_on_face) : json(nullptr);
-    js["strip"] = s.strip >= 0 ? json(s.strip) : json(nullptr);
-    seams.push_back(std::move(js));
-  }
-  j["seams"] = std::move(seams);
-  json tabs = json::array();
-  for (const GlueTab& t : L.tabs) {
-    json c = json::array();
-    for (const Vec2& p : t.corners) c.push_back(point(p));
-    tabs.push_back({{"seam", t.seam},
-                    {"face", t.face},
-                    {"edge", t.edge},
-                    {"page", t.page},
-                    {"height_mm", r6(t.height_mm)},
-                    {"corners", std::move(c)}});
-  }
-  j["tabs"] = std::move(tabs);
-  json strips = json::array();
-  for (const GlueStrip& st : L.strips) {
-    json outline = json::array();
-    for (const Vec2& p : st.outline) outline.push_back(point(p));
-    strips.push_back({{"seam", st.seam},
-                      {"edge", st.edge},
-                      {"page", st.page},
-                      {"faces", st.faces},
-                      {"height_mm", {r6(st.height_mm[0]), r6(st.height_mm[1])}},
-                      {"outline", std::move(outline)},
-                      {"fold", {point(st.fold[0]), point(st.fold[1])}},
-                      {"kind", st.kind == CreaseKind::Mountain ? "mountain" : "valley"}});
-  }
-  j["strips"] = std::move(strips);
+  j["pieces"] = array_of(L.pieces, [](const PlacedPiece& p) -> json {
+    return {
+        {"index", p.index}, {"root", p.root}, {"page", p.page}, {"rotation_deg", p.rotation_deg}, {"faces", p.faces}};
+  });
+  j["pages"] = array_of(L.pages, page_json);
+  j["seams"] = array_of(L.seams, seam_json);
+  j["tabs"] = array_of(L.tabs, tab_json);
+  j["strips"] = array_of(L.strips, strip_json);
   j["warnings"] = L.warnings;
   j["seed"] = L.seed ? json(*L.seed) : json(nullptr);
   return j.dump(1) + "\n";
