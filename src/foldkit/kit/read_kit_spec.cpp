@@ -116,24 +116,17 @@ void check_unit(const KitReader& r, const toml::table& t, const std::string& uni
     r.fail(t.get("unit"), context + "unit must be one of auto, mm, cm, m, in (got '" + unit + "')");
 }
 
-}  // namespace
-
-KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
-  const KitReader r(path);
-  toml::table root;
+toml::table parse_toml(const std::string& text, const std::string& path) {
   try {
-    root = toml::parse(text, path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(path + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column),
                      "not valid TOML: " + std::string(e.description()));
   }
-  r.only_keys(
-      root,
-      {"format", "version", "title", "description", "audience", "paper", "material", "copies", "defaults", "models"},
-      "");
+}
 
-  KitSpec kit;
-  kit.path = path;
+// The top-level keys other than [defaults] and [[models]].
+void read_kit_fields(const KitReader& r, const toml::table& root, KitSpec& kit) {
   if (auto format = r.string(root, "format", ""); format && *format != "foldkit-kit")
     r.fail(root.get("format"), "format must be \"foldkit-kit\" (got \"" + *format + "\")");
   r.integer(root, "version", 1, 1, "");  // only version 1 exists
@@ -152,8 +145,10 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
     r.fail(root.get("material"),
            "material must be a template name such as \"card-160gsm\" (got \"" + kit.material + "\")");
   kit.copies = static_cast<int>(r.integer(root, "copies", 1, 1000, "").value_or(1));
+}
 
-  // [defaults] fill in what a model leaves out.
+// [defaults] fill in what a model leaves out.
+KitModel read_defaults(const KitReader& r, const toml::table& root) {
   KitModel defaults;
   if (const toml::node* node = root.get("defaults")) {
     const toml::table* t = node->as_table();
@@ -165,44 +160,72 @@ KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
     defaults.faces = static_cast<int>(r.integer(*t, "faces", 4, 1'000'000, "defaults.").value_or(defaults.faces));
     defaults.copies = static_cast<int>(r.integer(*t, "copies", 1, 1000, "defaults.").value_or(defaults.copies));
   }
+  return defaults;
+}
 
+// The [[models]] sections: a non-empty array of tables.
+const toml::array& models_array(const KitReader& r, const toml::table& root) {
   const toml::node* models_node = root.get("models");
   if (!models_node) r.fail(nullptr, "no models: add at least one [[models]] table");
   const toml::array* models = models_node->as_array();
   if (models && models->empty()) r.fail(models_node, "no models: add at least one [[models]] table");
   if (!models || !models->is_array_of_tables())
     r.fail(models_node, "models must be an array of tables ([[models]] sections)");
+  return *models;
+}
 
+// One [[models]] table over the defaults; `context` ("models[i].") prefixes its messages,
+// `names` holds the earlier models' names, `base` is the kit file's folder (mesh paths are
+// relative to it).
+KitModel read_model(const KitReader& r, const toml::table& t, const std::string& context, const KitModel& defaults,
+                    const std::filesystem::path& base, std::set<std::string>& names) {
+  r.only_keys(t, {"name", "mesh", "unit", "height_mm", "faces", "copies", "seed", "part", "repair"}, context);
+  KitModel m = defaults;
+  m.name = r.string(t, "name", context).value_or("");
+  if (m.name.empty()) r.fail(&t, context + "name is missing or empty");
+  if (!is_identifier(m.name))
+    r.fail(t.get("name"),
+           context + "name \"" + m.name + "\" may only use letters, digits, '-' and '_' (it names output files)");
+  if (!names.insert(m.name).second)
+    r.fail(t.get("name"), context + "name \"" + m.name + "\" is used by an earlier model");
+  m.mesh = r.string(t, "mesh", context).value_or("");
+  if (m.mesh.empty()) r.fail(&t, context + "mesh is missing or empty (model \"" + m.name + "\")");
+  const std::filesystem::path mesh(m.mesh);
+  m.mesh_path = (mesh.is_absolute() ? mesh : (base / mesh).lexically_normal()).string();
+  m.unit = r.string(t, "unit", context).value_or(m.unit);
+  check_unit(r, t, m.unit, context);
+  m.height_mm = r.number(t, "height_mm", 0, 5000, context).value_or(m.height_mm);
+  m.faces = static_cast<int>(r.integer(t, "faces", 4, 1'000'000, context).value_or(m.faces));
+  m.copies = static_cast<int>(r.integer(t, "copies", 1, 1000, context).value_or(m.copies));
+  m.part = r.string(t, "part", context).value_or(m.part);
+  m.repair = r.string(t, "repair", context).value_or(m.repair);
+  if (m.repair != "auto" && m.repair != "wrap" && m.repair != "none")
+    r.fail(t.get("repair"), context + "repair must be one of auto, wrap, none (got '" + m.repair + "')");
+  if (auto seed = r.integer(t, "seed", 0, std::numeric_limits<std::int64_t>::max(), context))
+    m.seed = static_cast<std::uint64_t>(*seed);
+  return m;
+}
+
+}  // namespace
+
+KitSpec parse_kit_spec(const std::string& text, const std::string& path) {
+  const KitReader r(path);
+  const toml::table root = parse_toml(text, path);
+  r.only_keys(
+      root,
+      {"format", "version", "title", "description", "audience", "paper", "material", "copies", "defaults", "models"},
+      "");
+
+  KitSpec kit;
+  kit.path = path;
+  read_kit_fields(r, root, kit);
+  const KitModel defaults = read_defaults(r, root);
+  const toml::array& models = models_array(r, root);
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   std::set<std::string> names;
-  for (std::size_t i = 0; i < models->size(); ++i) {
-    const toml::table& t = *models->get(i)->as_table();
+  for (std::size_t i = 0; i < models.size(); ++i) {
     const std::string context = "models[" + std::to_string(i + 1) + "].";
-    r.only_keys(t, {"name", "mesh", "unit", "height_mm", "faces", "copies", "seed", "part", "repair"}, context);
-    KitModel m = defaults;
-    m.name = r.string(t, "name", context).value_or("");
-    if (m.name.empty()) r.fail(&t, context + "name is missing or empty");
-    if (!is_identifier(m.name))
-      r.fail(t.get("name"),
-             context + "name \"" + m.name + "\" may only use letters, digits, '-' and '_' (it names output files)");
-    if (!names.insert(m.name).second)
-      r.fail(t.get("name"), context + "name \"" + m.name + "\" is used by an earlier model");
-    m.mesh = r.string(t, "mesh", context).value_or("");
-    if (m.mesh.empty()) r.fail(&t, context + "mesh is missing or empty (model \"" + m.name + "\")");
-    const std::filesystem::path mesh(m.mesh);
-    m.mesh_path = (mesh.is_absolute() ? mesh : (base / mesh).lexically_normal()).string();
-    m.unit = r.string(t, "unit", context).value_or(m.unit);
-    check_unit(r, t, m.unit, context);
-    m.height_mm = r.number(t, "height_mm", 0, 5000, context).value_or(m.height_mm);
-    m.faces = static_cast<int>(r.integer(t, "faces", 4, 1'000'000, context).value_or(m.faces));
-    m.copies = static_cast<int>(r.integer(t, "copies", 1, 1000, context).value_or(m.copies));
-    m.part = r.string(t, "part", context).value_or(m.part);
-    m.repair = r.string(t, "repair", context).value_or(m.repair);
-    if (m.repair != "auto" && m.repair != "wrap" && m.repair != "none")
-      r.fail(t.get("repair"), context + "repair must be one of auto, wrap, none (got '" + m.repair + "')");
-    if (auto seed = r.integer(t, "seed", 0, std::numeric_limits<std::int64_t>::max(), context))
-      m.seed = static_cast<std::uint64_t>(*seed);
-    kit.models.push_back(std::move(m));
+    kit.models.push_back(read_model(r, *models.get(i)->as_table(), context, defaults, base, names));
   }
   return kit;
 }
