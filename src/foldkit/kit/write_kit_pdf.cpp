@@ -169,15 +169,21 @@ std::string page_range(int first, int count) {
   return count <= 1 ? std::to_string(first) : std::to_string(first) + "-" + std::to_string(first + count - 1);
 }
 
-void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, const std::vector<KitModelResult>& models,
-                  const PagePlan& plan, const KitPdfOptions& o) {
-  cairo_pdf_surface_set_size(surface, kW, kH);
-  Writer w{cr, o.font, 20 * kMm};
-  w.text(20 * kMm, 18, "Teacher's page", true);
-  w.y += 6;
-  int sheets = 0;
-  for (const auto& m : models)
-    if (made(m)) sheets += static_cast<int>(m.layout->pages.size()) * m.copies;
+// The plotter jobs of a model's sheets (<model>-p<sheet>), a long list shortened to its ends.
+std::string plotter_jobs(const KitModelResult& m, int pages) {
+  std::string jobs = made(m) ? "" : "-";
+  for (int p = 1; made(m) && p <= pages; ++p) {
+    if (p > 1 && pages > 3) {  // a long list as a range
+      jobs += " ... " + m.name + "-p" + std::to_string(pages);
+      break;
+    }
+    jobs += (p > 1 ? ", " : "") + m.name + "-p" + std::to_string(p);
+  }
+  return jobs;
+}
+
+// How to print or cut the sheets, and the table of each model's pages, copies and jobs.
+void printing_section(Writer& w, const KitSpec& kit, const std::vector<KitModelResult>& models, const PagePlan& plan) {
   w.text(20 * kMm, 12, "Printing and cutting", true);
   w.paragraph(25 * kMm, 9,
               "For " + std::string(kit.copies == 1 ? "one kit" : std::to_string(kit.copies) + " kits") +
@@ -198,25 +204,18 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
     const KitModelResult& m = models[i];
     y0 = w.y;
     const int pages = made(m) ? static_cast<int>(m.layout->pages.size()) : 0;
-    std::string jobs = made(m) ? "" : "-";
-    for (int p = 1; made(m) && p <= pages; ++p) {
-      if (p > 1 && pages > 3) {  // a long list as a range
-        jobs += " ... " + m.name + "-p" + std::to_string(pages);
-        break;
-      }
-      jobs += (p > 1 ? ", " : "") + m.name + "-p" + std::to_string(p);
-    }
     const std::string cells[] = {m.name, made(m) ? page_range(plan.first_sheet[i], pages) : "not made",
                                  made(m) ? "x " + std::to_string(m.copies) : "-", std::to_string(pages * m.copies),
-                                 jobs};
+                                 plotter_jobs(m, pages)};
     for (int c = 0; c < 5; ++c) {
       w.y = y0;
       w.text(cols[c] * kMm, 9, cells[c]);
     }
   }
-  w.y += 2;
-  w.text(25 * kMm, 10, "in all: " + std::to_string(sheets) + " sheets", true);
-  // Seams without a glue tab on the net: each has a small glue strip (same label) on a sheet.
+}
+
+// Seams without a glue tab on the net: each has a small glue strip (same label) on a sheet.
+void glue_strip_note(Writer& w, const std::vector<KitModelResult>& models) {
   std::string strips;
   int untabbed = 0;
   for (const auto& m : models)
@@ -230,12 +229,16 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
                                   ". Each has a glue strip on the sheets (a small grey piece with the seam's label): "
                                   "cut it out, fold it on its line and glue it under both edges of that seam.",
               kW - 45 * kMm);
-  w.y += 10;
+}
+
+void materials_section(Writer& w, const KitSpec& kit, int sheets) {
   w.text(20 * kMm, 12, "Materials", true);
   w.text(25 * kMm, 10, "- " + std::to_string(sheets) + " sheets of " + kit.paper + " " + kit.material);
   w.text(25 * kMm, 10, "- scissors and glue, or a cutting plotter with the .gpgl / .hpgl jobs");
   w.text(25 * kMm, 10, "- a blunt knife or empty ballpoint pen and a ruler to crease the fold lines");
-  w.y += 10;
+}
+
+void time_estimate_section(Writer& w, const std::vector<KitModelResult>& models, const KitPdfOptions& o) {
   w.text(20 * kMm, 12, "Time estimate", true);
   w.text(25 * kMm, 9,
          "per copy: " + fmt("%.1f", o.minutes_base) + " min + " + fmt("%.1f", o.minutes_per_seam) + " min per seam");
@@ -250,6 +253,25 @@ void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, con
   }
   w.y += 4;
   w.text(25 * kMm, 11, "total for the kit: " + fmt("%.0f", total) + " min (" + fmt("%.1f", total / 60) + " h)", true);
+}
+
+void teacher_page(cairo_t* cr, cairo_surface_t* surface, const KitSpec& kit, const std::vector<KitModelResult>& models,
+                  const PagePlan& plan, const KitPdfOptions& o) {
+  cairo_pdf_surface_set_size(surface, kW, kH);
+  Writer w{cr, o.font, 20 * kMm};
+  w.text(20 * kMm, 18, "Teacher's page", true);
+  w.y += 6;
+  int sheets = 0;
+  for (const auto& m : models)
+    if (made(m)) sheets += static_cast<int>(m.layout->pages.size()) * m.copies;
+  printing_section(w, kit, models, plan);
+  w.y += 2;
+  w.text(25 * kMm, 10, "in all: " + std::to_string(sheets) + " sheets", true);
+  glue_strip_note(w, models);
+  w.y += 10;
+  materials_section(w, kit, sheets);
+  w.y += 10;
+  time_estimate_section(w, models, o);
 }
 
 }  // namespace
