@@ -117,6 +117,189 @@ std::string storyboard_svg(const Net& net, const std::string& title, FoldPath pa
   return out;
 }
 
+// ---- submit's steps: the request normalised, every option filled in ----------------------------
+
+// The options every job kind has (kind, paper, material, device, limits, texts), checked.
+// Defaults: the library's (KitOptions, KitSpec), not restated here.
+nlohmann::json common_request(const nlohmann::json& in, const StoreOptions& options) {
+  nlohmann::json r;
+  r["kind"] = text(in, "kind", "net");
+  if (r["kind"] != "net" && r["kind"] != "kit" && r["kind"] != "cut")
+    throw UsageError("\"kind\" must be \"net\", \"kit\" or \"cut\"");
+  r["paper"] = text(in, "paper", "A4");
+  paper_from_spec(r["paper"], (fs::path(options.templates_dir) / "paper").string());  // throws UsageError
+  r["material"] = text(in, "material", "card-160gsm");
+  const std::string material = r["material"];
+  if (material.empty() || !std::all_of(material.begin(), material.end(),
+                                       [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; }))
+    throw UsageError("\"material\" must be a name from templates/materials");
+  plotter::load_material(options.templates_dir, material);  // throws InputError for an unknown one
+  const KitOptions kit_defaults;
+  r["device"] = text(in, "device", kit_defaults.device);
+  if (!plotter::find_silhouette_model(r["device"]))
+    throw UsageError("\"device\" " + r["device"].get<std::string>() + " is not a known Silhouette model");
+  r["path"] = text(in, "path", to_string(kit_defaults.path));
+  if (r["path"] != "linear" && r["path"] != "uniform") throw UsageError("\"path\" must be linear or uniform");
+  r["seed"] = number<std::uint64_t>(in, "seed", kit_defaults.seed, 0, 1ull << 53);
+  r["time_limit"] = number<double>(in, "time_limit", options.job_time_limit_seconds, 1, options.job_time_limit_seconds);
+  r["max_nets"] = number<std::int64_t>(in, "max_nets", kit_defaults.stop.budget, 1, 1000000);
+  r["max_pieces"] = number<int>(in, "max_pieces", kit_defaults.max_pieces, 1, 50);
+  r["copies"] = number<int>(in, "copies", KitSpec{}.copies, 1, 100);
+  r["title"] = text(in, "title", "");
+  r["audience"] = text(in, "audience", "");
+  r["description"] = text(in, "description", "");
+  return r;
+}
+
+// One model of a net or kit job: its own options over the job's (`in`), over KitModel's.
+nlohmann::json model_entry(const nlohmann::json& in, const nlohmann::json& m, const JobStore& store) {
+  if (!m.is_object()) throw UsageError("each model must be an object with a \"model\" id");
+  nlohmann::json e;
+  e["model"] = text(m, "model", "");
+  store.model_path(e["model"]);  // throws NotFound
+  const KitModel defaults;
+  e["faces"] = number<int>(m, "faces", number<int>(in, "faces", defaults.faces, 4, 5000), 4, 5000);
+  e["height_mm"] =
+      number<double>(m, "height_mm", number<double>(in, "height_mm", defaults.height_mm, 5, 3000), 5, 3000);
+  e["copies"] = number<int>(m, "copies", defaults.copies, 1, 100);
+  e["part"] = text(m, "part", text(in, "part", defaults.part));
+  e["repair"] = text(m, "repair", text(in, "repair", defaults.repair));
+  if (e["repair"] != "auto" && e["repair"] != "wrap" && e["repair"] != "none")
+    throw UsageError("\"repair\" must be auto, wrap or none");
+  return e;
+}
+
+// A kit job's "models": a list of 1 to 24 model entries.
+nlohmann::json kit_models(const nlohmann::json& in, const JobStore& store) {
+  if (!in.contains("models") || !in["models"].is_array() || in["models"].empty())
+    throw UsageError("a kit job needs \"models\": a list of {\"model\": id, ...}");
+  if (in["models"].size() > 24) throw UsageError("a kit takes at most 24 models");
+  nlohmann::json models = nlohmann::json::array();
+  for (const auto& m : in["models"]) models.push_back(model_entry(in, m, store));
+  return models;
+}
+
+// A cut job's layout file: the one asked for, else the source job's first; it must be one of
+// the finished source job's files.
+std::string cut_layout(const nlohmann::json& in, const std::string& source_id, JobState source_state,
+                       const std::vector<std::string>& source_files) {
+  if (source_state != JobState::Done)
+    throw UsageError("job " + source_id + " has no sheets yet (it is " + to_string(source_state) + ")");
+  std::string layout = text(in, "layout", "");
+  for (const std::string& f : source_files)
+    if (layout.empty() && f.size() > 12 && f.ends_with(".layout.json")) layout = f;
+  if (std::find(source_files.begin(), source_files.end(), layout) == source_files.end() ||
+      !layout.ends_with(".layout.json"))
+    throw UsageError("job " + source_id + " has no layout file " + layout);
+  return layout;
+}
+
+// ---- run's steps: a net or kit job is a make_kit run ---------------------------------------------
+
+// A kit model's name: the upload's (name.txt beside the model), made unique among `names`.
+std::string unique_model_name(const std::string& mesh_path, std::vector<std::string>& names) {
+  std::string base = "model";
+  std::ifstream name_file(fs::path(mesh_path).parent_path() / "name.txt");
+  std::getline(name_file, base);
+  if (base.empty()) base = "model";
+  std::string name = base;
+  for (int n = 2; std::find(names.begin(), names.end(), name) != names.end(); ++n)
+    name = base + "-" + std::to_string(n);
+  names.push_back(name);
+  return name;
+}
+
+// The kit the request describes (its job.json standing in for the kit file).
+KitSpec kit_for_request(const nlohmann::json& r, const std::string& job_dir, const JobStore& store) {
+  KitSpec kit;
+  kit.paper = r["paper"];
+  kit.material = r["material"];
+  kit.copies = r["copies"];
+  kit.audience = r["audience"];
+  kit.description = r["description"];
+  std::vector<std::string> names;
+  for (const auto& m : r["models"]) {
+    KitModel km;
+    km.mesh_path = store.model_path(m["model"]);
+    km.name = unique_model_name(km.mesh_path, names);
+    km.mesh = fs::path(km.mesh_path).filename().string();
+    km.faces = m["faces"];
+    km.height_mm = m["height_mm"];
+    km.copies = m["copies"];
+    km.part = m["part"];
+    km.repair = m["repair"];
+    kit.models.push_back(km);
+  }
+  kit.title = r["title"].get<std::string>().empty() ? kit.models.front().name : r["title"].get<std::string>();
+  kit.path = (fs::path(job_dir) / "job.json").string();
+  return kit;
+}
+
+// make_kit's options for the request: one thread per job (the workers are the parallelism).
+KitOptions kit_options_for_request(const nlohmann::json& r, const std::string& job_dir, const StoreOptions& options,
+                                   double time_limit, CancelToken* cancel) {
+  KitOptions ko;
+  ko.output_dir = job_dir;
+  ko.templates_dir = options.templates_dir;
+  ko.paper_templates_dir = (fs::path(options.templates_dir) / "paper").string();
+  ko.device = r["device"];
+  ko.seed = r["seed"];
+  ko.jobs = 1;
+  ko.stop.budget = r["max_nets"];
+  ko.stop.seconds = time_limit;
+  ko.max_pieces = r["max_pieces"];
+  ko.path = fold_path_from_string(r["path"]);
+  ko.stop.cancel = cancel;
+  return ko;
+}
+
+// The folding animation and the crease pattern, for the page's slider and the downloads.
+void write_viewer_files(const KitResult& result, const std::string& job_dir, FoldPath path) {
+  for (const KitModelResult& m : result.models) {
+    if (!m.net) continue;
+    AnimationOptions animation;
+    animation.path = path;
+    write_file_atomic((fs::path(job_dir) / (m.name + ".gltf")).string(), net_to_gltf_animation(*m.net, animation));
+    write_file_atomic((fs::path(job_dir) / (m.name + ".fold")).string(), net_to_fold(*m.net));
+    if (m.valid_net)
+      write_file_atomic((fs::path(job_dir) / (m.name + "-storyboard.svg")).string(),
+                        storyboard_svg(*m.net, "How " + m.name + " folds", path));
+  }
+}
+
+// How a job ended, as finish() records it.
+struct JobEnd {
+  JobState state = JobState::Done;
+  std::string error, message = "done";
+  nlohmann::json models = nlohmann::json::array(), verdict = nlohmann::json::object();
+};
+
+// A finished kit: the report's models and the first one's verdicts; failed when no model could
+// be made, done with a note when some could not.
+void read_kit_outcome(const KitResult& result, const std::string& job_dir, JobEnd& end) {
+  const nlohmann::json report = nlohmann::json::parse(read_file((fs::path(job_dir) / "report.json").string()));
+  end.models = report.value("models", nlohmann::json::array());
+  if (!end.models.empty() && end.models[0].contains("verdicts")) end.verdict = end.models[0]["verdicts"];
+  int failed = 0;
+  for (const KitModelResult& m : result.models)
+    if (!m.error.empty()) {
+      ++failed;
+      if (end.error.empty()) end.error = m.error;
+    }
+  if (failed == static_cast<int>(result.models.size())) end.state = JobState::Failed;
+  else if (failed > 0) end.message = "done; " + std::to_string(failed) + " model(s) could not be made: " + end.error;
+}
+
+// Replace the server's folder in messages: clients only ever see the job's own file names.
+void hide_server_paths(JobEnd& end, const std::string& job_dir, const std::vector<KitModel>& models) {
+  replace_all(end.error, job_dir + "/", "");
+  replace_all(end.message, job_dir + "/", "");
+  for (const auto& m : models) {
+    replace_all(end.error, m.mesh_path, m.name);
+    replace_all(end.message, m.mesh_path, m.name);
+  }
+}
+
 }  // namespace
 
 std::string new_id() {
@@ -255,51 +438,7 @@ std::string JobStore::model_path(const std::string& id) const {
 
 std::string JobStore::submit(const nlohmann::json& in) {
   if (!in.is_object()) throw UsageError("the job must be a JSON object");
-  nlohmann::json r;
-  r["kind"] = text(in, "kind", "net");
-  if (r["kind"] != "net" && r["kind"] != "kit" && r["kind"] != "cut")
-    throw UsageError("\"kind\" must be \"net\", \"kit\" or \"cut\"");
-  r["paper"] = text(in, "paper", "A4");
-  paper_from_spec(r["paper"], (fs::path(options_.templates_dir) / "paper").string());  // throws UsageError
-  r["material"] = text(in, "material", "card-160gsm");
-  const std::string material = r["material"];
-  if (material.empty() || !std::all_of(material.begin(), material.end(),
-                                       [](unsigned char c) { return std::isalnum(c) || c == '-' || c == '_'; }))
-    throw UsageError("\"material\" must be a name from templates/materials");
-  plotter::load_material(options_.templates_dir, material);  // throws InputError for an unknown one
-  // Defaults: the library's (KitOptions, KitSpec, KitModel), not restated here.
-  const KitOptions kit_defaults;
-  r["device"] = text(in, "device", kit_defaults.device);
-  if (!plotter::find_silhouette_model(r["device"]))
-    throw UsageError("\"device\" " + r["device"].get<std::string>() + " is not a known Silhouette model");
-  r["path"] = text(in, "path", to_string(kit_defaults.path));
-  if (r["path"] != "linear" && r["path"] != "uniform") throw UsageError("\"path\" must be linear or uniform");
-  r["seed"] = number<std::uint64_t>(in, "seed", kit_defaults.seed, 0, 1ull << 53);
-  r["time_limit"] =
-      number<double>(in, "time_limit", options_.job_time_limit_seconds, 1, options_.job_time_limit_seconds);
-  r["max_nets"] = number<std::int64_t>(in, "max_nets", kit_defaults.stop.budget, 1, 1000000);
-  r["max_pieces"] = number<int>(in, "max_pieces", kit_defaults.max_pieces, 1, 50);
-  r["copies"] = number<int>(in, "copies", KitSpec{}.copies, 1, 100);
-  r["title"] = text(in, "title", "");
-  r["audience"] = text(in, "audience", "");
-  r["description"] = text(in, "description", "");
-
-  auto model_entry = [&](const nlohmann::json& m) {
-    if (!m.is_object()) throw UsageError("each model must be an object with a \"model\" id");
-    nlohmann::json e;
-    e["model"] = text(m, "model", "");
-    model_path(e["model"]);  // throws NotFound
-    const KitModel defaults;
-    e["faces"] = number<int>(m, "faces", number<int>(in, "faces", defaults.faces, 4, 5000), 4, 5000);
-    e["height_mm"] =
-        number<double>(m, "height_mm", number<double>(in, "height_mm", defaults.height_mm, 5, 3000), 5, 3000);
-    e["copies"] = number<int>(m, "copies", defaults.copies, 1, 100);
-    e["part"] = text(m, "part", text(in, "part", defaults.part));
-    e["repair"] = text(m, "repair", text(in, "repair", defaults.repair));
-    if (e["repair"] != "auto" && e["repair"] != "wrap" && e["repair"] != "none")
-      throw UsageError("\"repair\" must be auto, wrap or none");
-    return e;
-  };
+  nlohmann::json r = common_request(in, options_);
   r["models"] = nlohmann::json::array();
   if (r["kind"] == "cut") {
     // One page of a finished job's layout, to a plotter (the page's "send to plotter" panel).
@@ -309,22 +448,11 @@ std::string JobStore::submit(const nlohmann::json& in) {
     if (r["plotter"] != "mock" && r["plotter"] != "usb") throw UsageError("\"plotter\" must be mock or usb");
     std::lock_guard<std::mutex> lock(mutex_);
     const auto source = find(r["job"]);
-    if (source->state != JobState::Done)
-      throw UsageError("job " + source->id + " has no sheets yet (it is " + to_string(source->state) + ")");
-    std::string layout = text(in, "layout", "");
-    for (const std::string& f : source->files)
-      if (layout.empty() && f.size() > 12 && f.ends_with(".layout.json")) layout = f;
-    if (std::find(source->files.begin(), source->files.end(), layout) == source->files.end() ||
-        !layout.ends_with(".layout.json"))
-      throw UsageError("job " + source->id + " has no layout file " + layout);
-    r["layout"] = layout;
+    r["layout"] = cut_layout(in, source->id, source->state, source->files);
   } else if (r["kind"] == "net") {
-    r["models"].push_back(model_entry(in));
+    r["models"].push_back(model_entry(in, in, *this));
   } else {
-    if (!in.contains("models") || !in["models"].is_array() || in["models"].empty())
-      throw UsageError("a kit job needs \"models\": a list of {\"model\": id, ...}");
-    if (in["models"].size() > 24) throw UsageError("a kit takes at most 24 models");
-    for (const auto& m : in["models"]) r["models"].push_back(model_entry(m));
+    r["models"] = kit_models(in, *this);
   }
 
   auto job = std::make_shared<Job>();
@@ -441,48 +569,9 @@ void JobStore::run(Job& job) {
   job.cancel.set_deadline(std::chrono::steady_clock::now() +
                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                               std::chrono::duration<double>(time_limit * 1.5 + 5)));
-  KitSpec kit;
-  kit.paper = r["paper"];
-  kit.material = r["material"];
-  kit.copies = r["copies"];
-  kit.audience = r["audience"];
-  kit.description = r["description"];
-  std::vector<std::string> names;
-  for (const auto& m : r["models"]) {
-    KitModel km;
-    km.mesh_path = model_path(m["model"]);
-    std::string base = "model";
-    std::ifstream name_file(fs::path(km.mesh_path).parent_path() / "name.txt");
-    std::getline(name_file, base);
-    if (base.empty()) base = "model";
-    km.name = base;
-    for (int n = 2; std::find(names.begin(), names.end(), km.name) != names.end(); ++n)
-      km.name = base + "-" + std::to_string(n);
-    names.push_back(km.name);
-    km.mesh = fs::path(km.mesh_path).filename().string();
-    km.faces = m["faces"];
-    km.height_mm = m["height_mm"];
-    km.copies = m["copies"];
-    km.part = m["part"];
-    km.repair = m["repair"];
-    kit.models.push_back(km);
-  }
-  kit.title = r["title"].get<std::string>().empty() ? kit.models.front().name : r["title"].get<std::string>();
-  kit.path = (fs::path(job.dir) / "job.json").string();
-
+  const KitSpec kit = kit_for_request(r, job.dir, *this);
   std::vector<double> fractions(kit.models.size(), 0.0);
-  KitOptions ko;
-  ko.output_dir = job.dir;
-  ko.templates_dir = options_.templates_dir;
-  ko.paper_templates_dir = (fs::path(options_.templates_dir) / "paper").string();
-  ko.device = r["device"];
-  ko.seed = r["seed"];
-  ko.jobs = 1;
-  ko.stop.budget = r["max_nets"];
-  ko.stop.seconds = time_limit;
-  ko.max_pieces = r["max_pieces"];
-  ko.path = fold_path_from_string(r["path"]);
-  ko.stop.cancel = &job.cancel;
+  KitOptions ko = kit_options_for_request(r, job.dir, options_, time_limit, &job.cancel);
   ko.progress = [&](const KitProgress& e) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -498,54 +587,25 @@ void JobStore::run(Job& job) {
     changed_.notify_all();
   };
 
-  JobState state = JobState::Done;
-  std::string error, message = "done";
-  nlohmann::json models = nlohmann::json::array(), verdict = nlohmann::json::object();
+  JobEnd end;
   try {
     const KitResult result = make_kit(kit, ko);
-    // The folding animation and the crease pattern, for the page's slider and the downloads.
-    for (const KitModelResult& m : result.models) {
-      if (!m.net) continue;
-      AnimationOptions animation;
-      animation.path = ko.path;
-      write_file_atomic((fs::path(job.dir) / (m.name + ".gltf")).string(), net_to_gltf_animation(*m.net, animation));
-      write_file_atomic((fs::path(job.dir) / (m.name + ".fold")).string(), net_to_fold(*m.net));
-      if (m.valid_net)
-        write_file_atomic((fs::path(job.dir) / (m.name + "-storyboard.svg")).string(),
-                          storyboard_svg(*m.net, "How " + m.name + " folds", ko.path));
-    }
-    const nlohmann::json report = nlohmann::json::parse(read_file((fs::path(job.dir) / "report.json").string()));
-    models = report.value("models", nlohmann::json::array());
-    if (!models.empty() && models[0].contains("verdicts")) verdict = models[0]["verdicts"];
-    int failed = 0;
-    for (const KitModelResult& m : result.models)
-      if (!m.error.empty()) {
-        ++failed;
-        if (error.empty()) error = m.error;
-      }
-    if (failed == static_cast<int>(result.models.size())) state = JobState::Failed;
-    else if (failed > 0) message = "done; " + std::to_string(failed) + " model(s) could not be made: " + error;
+    write_viewer_files(result, job.dir, ko.path);
+    read_kit_outcome(result, job.dir, end);
   } catch (const std::exception& e) {
-    state = JobState::Failed;
-    error = e.what();
+    end.state = JobState::Failed;
+    end.error = e.what();
   }
   if (job.cancel.requested()) {
-    state = JobState::Cancelled;
-    message = "cancelled";
+    end.state = JobState::Cancelled;
+    end.message = "cancelled";
   } else if (job.cancel.cancelled()) {
-    state = JobState::Failed;
-    error = "ran out of time (the job time limit is " + std::to_string(static_cast<int>(time_limit)) + " s)";
+    end.state = JobState::Failed;
+    end.error = "ran out of time (the job time limit is " + std::to_string(static_cast<int>(time_limit)) + " s)";
   }
-  if (state == JobState::Failed) message = error;
-  // Replace the server's folder in messages: clients only ever see the job's own file names.
-  replace_all(error, job.dir + "/", "");
-  replace_all(message, job.dir + "/", "");
-  for (const auto& m : kit.models) {
-    replace_all(error, m.mesh_path, m.name);
-    replace_all(message, m.mesh_path, m.name);
-  }
-
-  finish(job, state, message, error, models, verdict);
+  if (end.state == JobState::Failed) end.message = end.error;
+  hide_server_paths(end, job.dir, kit.models);
+  finish(job, end.state, end.message, end.error, end.models, end.verdict);
 }
 
 void JobStore::run_cut(Job& job) {
