@@ -200,24 +200,17 @@ std::vector<double> positions(double room, double step) {
   return out;
 }
 
-}  // namespace
-
-PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) {
-  PackResult res;
-  res.placements.resize(items.size());
-  if (!(o.width > 0 && o.height > 0)) throw UsageError("packing: the region is empty");
+// The rotations to try: multiples of the step below 360 degrees (only 0 without a valid step).
+std::vector<double> rotation_angles(const PackOptions& o) {
   const double step = o.rotation_step_deg > 0 && o.rotation_step_deg < 360 ? o.rotation_step_deg : 360;
   std::vector<double> rotations;
   for (double r = 0; r < 360 - 1e-9; r += step) rotations.push_back(r);
+  return rotations;
+}
 
-  std::vector<double> area(items.size(), 0);
-  double total = 0;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    for (const auto& p : items[i].polygons) area[i] += polygon_area(p);
-    total += area[i];
-  }
-  // Own-page items first, in their order (their page numbers follow the input), then the
-  // rest largest first.
+// Own-page items first, in their order (their page numbers follow the input), then the
+// rest largest first.
+std::vector<int> packing_order(const std::vector<PackItem>& items, const std::vector<double>& area) {
   std::vector<int> order(items.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -225,87 +218,133 @@ PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) 
     if (items[a].own_page) return a < b;
     return area[a] > area[b];
   });
+  return order;
+}
 
-  std::vector<PageState> pages;
-  std::vector<bool> page_has_own;
-  std::vector<std::vector<int>> on_page;
-  // Two bounds that keep packing thousands of small items (the glue strips of a detailed net)
-  // near-linear instead of scanning every full page for each: items come largest first, so
-  // a page where kClosingFailures items in a row found no room is closed to the rest, and the
-  // scan of a page starts a row above where its last item went (rows further up were full for
-  // an item at least as large).
-  constexpr int kClosingFailures = 16;
+// The item at each rotation at which it fits the region.
+std::vector<Shape> fitting_shapes(const PackItem& item, const std::vector<double>& rotations, const PackOptions& o) {
+  std::vector<Shape> shapes;
+  for (double r : rotations) {
+    Shape s = make_shape(item, r, o.gap_mm);
+    if (s.w <= o.width + 1e-9 && s.h <= o.height + 1e-9) shapes.push_back(std::move(s));
+  }
+  if (shapes.empty()) throw UsageError("packing: a piece does not fit the printable area at any rotation");
+  return shapes;
+}
+
+// The pages so far. Two bounds keep packing thousands of small items (the glue strips of a
+// detailed net) near-linear instead of scanning every full page for each: items come largest
+// first, so a page where kClosingFailures items in a row found no room is closed to the rest,
+// and the scan of a page starts a row above where its last item went (rows further up were
+// full for an item at least as large).
+struct Pages {
+  static constexpr int kClosingFailures = 16;
+  std::vector<PageState> state;
+  std::vector<bool> has_own;
+  std::vector<std::vector<int>> items;
   std::vector<int> failures_in_a_row;
   std::vector<double> resume_y;
-  for (int i : order) {
-    const PackItem& item = items[i];
-    std::vector<Shape> shapes;
-    for (double r : rotations) {
-      Shape s = make_shape(item, r, o.gap_mm);
-      if (s.w <= o.width + 1e-9 && s.h <= o.height + 1e-9) shapes.push_back(std::move(s));
+
+  int size() const { return static_cast<int>(state.size()); }
+  int open(double width, double height) {
+    state.emplace_back(width, height);
+    has_own.push_back(false);
+    items.emplace_back();
+    failures_in_a_row.push_back(0);
+    resume_y.push_back(0);
+    return size() - 1;
+  }
+  // Puts item i, shape s at offset t, on page p.
+  void place(int p, int i, bool own_page, const Shape& s, Vec2 t) {
+    state[p].add(s, t);
+    failures_in_a_row[p] = 0;
+    resume_y[p] = std::max(0.0, t.y - s.h);
+    has_own[p] = has_own[p] || own_page;
+    items[p].push_back(i);
+  }
+};
+
+// The best place on page p for one of `shapes`: lowest bottom edge, then leftmost right edge,
+// scanning rows from top to bottom. False when none fits (best_shape, best_t are left alone).
+bool best_place_on_page(const Pages& pages, int p, const std::vector<Shape>& shapes, const PackOptions& o,
+                        int& best_shape, Vec2& best_t) {
+  bool placed = false;
+  double best_score = std::numeric_limits<double>::infinity(), best_x = best_score;
+  for (int si = 0; si < static_cast<int>(shapes.size()); ++si) {
+    const Shape& s = shapes[si];
+    int hint = -1;
+    bool found = false;
+    for (double y : positions(o.height - s.h, o.grid_mm)) {
+      if (y < pages.resume_y[p]) continue;
+      if (y + s.h >= best_score - 1e-9) break;
+      for (double x : positions(o.width - s.w, o.grid_mm))
+        if (pages.state[p].free(s, {x, y}, hint)) {
+          const double score = y + s.h;
+          if (score < best_score - 1e-9 || (score < best_score + 1e-9 && x + s.w < best_x)) {
+            best_score = score, best_x = x + s.w;
+            best_shape = si, best_t = {x, y};
+            placed = true;
+          }
+          found = true;
+          break;
+        }
+      if (found) break;
     }
-    if (shapes.empty()) throw UsageError("packing: a piece does not fit the printable area at any rotation");
+  }
+  return placed;
+}
+
+// Centres each page's items as a group in the region.
+void centre_pages(const std::vector<PackItem>& items, const std::vector<std::vector<int>>& on_page,
+                  const PackOptions& o, PackResult& res) {
+  for (std::size_t p = 0; p < on_page.size(); ++p) {
+    Box b;
+    for (int i : on_page[p])
+      for (const auto& poly : items[i].polygons)
+        for (const Vec2& q : poly) b.add(rotate_deg(q, res.placements[i].rotation_deg) + res.placements[i].offset);
+    const Vec2 t{(o.width - (b.x1 - b.x0)) / 2 - b.x0, (o.height - (b.y1 - b.y0)) / 2 - b.y0};
+    for (int i : on_page[p]) res.placements[i].offset = res.placements[i].offset + t;
+  }
+}
+
+}  // namespace
+
+PackResult pack_items(const std::vector<PackItem>& items, const PackOptions& o) {
+  PackResult res;
+  res.placements.resize(items.size());
+  if (!(o.width > 0 && o.height > 0)) throw UsageError("packing: the region is empty");
+  const std::vector<double> rotations = rotation_angles(o);
+
+  std::vector<double> area(items.size(), 0);
+  double total = 0;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    for (const auto& p : items[i].polygons) area[i] += polygon_area(p);
+    total += area[i];
+  }
+
+  Pages pages;
+  for (int i : packing_order(items, area)) {
+    const PackItem& item = items[i];
+    const std::vector<Shape> shapes = fitting_shapes(item, rotations, o);
     int page = -1, best_shape = -1;
     Vec2 best_t;
-    const int first = item.own_page ? static_cast<int>(pages.size()) : 0;
-    for (int p = first; p < static_cast<int>(pages.size()) && page < 0; ++p) {
-      if (item.own_page && page_has_own[p]) continue;
-      if (failures_in_a_row[p] >= kClosingFailures) continue;
-      double best_score = std::numeric_limits<double>::infinity(), best_x = best_score;
-      for (int si = 0; si < static_cast<int>(shapes.size()); ++si) {
-        const Shape& s = shapes[si];
-        int hint = -1;
-        bool found = false;
-        for (double y : positions(o.height - s.h, o.grid_mm)) {
-          if (y < resume_y[p]) continue;
-          if (y + s.h >= best_score - 1e-9) break;
-          for (double x : positions(o.width - s.w, o.grid_mm))
-            if (pages[p].free(s, {x, y}, hint)) {
-              const double score = y + s.h;
-              if (score < best_score - 1e-9 || (score < best_score + 1e-9 && x + s.w < best_x)) {
-                best_score = score, best_x = x + s.w;
-                best_shape = si, best_t = {x, y};
-              }
-              found = true;
-              break;
-            }
-          if (found) break;
-        }
-      }
-      if (best_shape >= 0) {
-        page = p;
-      } else {
-        ++failures_in_a_row[p];
-      }
+    for (int p = item.own_page ? pages.size() : 0; p < pages.size() && page < 0; ++p) {
+      if (item.own_page && pages.has_own[p]) continue;
+      if (pages.failures_in_a_row[p] >= Pages::kClosingFailures) continue;
+      if (best_place_on_page(pages, p, shapes, o, best_shape, best_t)) page = p;
+      else ++pages.failures_in_a_row[p];
     }
     if (page < 0) {
-      page = static_cast<int>(pages.size());
-      pages.emplace_back(o.width, o.height);
-      page_has_own.push_back(false);
-      on_page.emplace_back();
-      failures_in_a_row.push_back(0);
-      resume_y.push_back(0);
+      page = pages.open(o.width, o.height);
       best_shape = 0;  // an empty page: the item as it comes, at the top left
       best_t = {0, 0};
     }
     const Shape& s = shapes[best_shape];
-    pages[page].add(s, best_t);
-    failures_in_a_row[page] = 0;
-    resume_y[page] = std::max(0.0, best_t.y - s.h);
-    page_has_own[page] = page_has_own[page] || item.own_page;
-    on_page[page].push_back(i);
+    pages.place(page, i, item.own_page, s, best_t);
     res.placements[i] = {page, s.rotation, s.shift + best_t};
   }
-  if (o.centre)
-    for (std::size_t p = 0; p < on_page.size(); ++p) {
-      Box b;
-      for (int i : on_page[p])
-        for (const auto& poly : items[i].polygons)
-          for (const Vec2& q : poly) b.add(rotate_deg(q, res.placements[i].rotation_deg) + res.placements[i].offset);
-      const Vec2 t{(o.width - (b.x1 - b.x0)) / 2 - b.x0, (o.height - (b.y1 - b.y0)) / 2 - b.y0};
-      for (int i : on_page[p]) res.placements[i].offset = res.placements[i].offset + t;
-    }
-  res.pages = static_cast<int>(pages.size());
+  if (o.centre) centre_pages(items, pages.items, o, res);
+  res.pages = pages.size();
   int own = 0;
   for (const PackItem& it : items) own += it.own_page;
   res.lower_bound = std::max(own, static_cast<int>(std::ceil(total / (o.width * o.height) - 1e-9)));
