@@ -468,39 +468,19 @@ class Certifier {
   // speed bound. Pairs already proven apart up to `t1` are left out. Returns false when there
   // are too many candidates (the caller takes a shorter interval).
   bool broad_phase(double h, double t1, std::vector<int>& out, size_t limit) {
-    boxes_.resize(n_);
     double lo_c[3] = {kInfinity, kInfinity, kInfinity}, hi_c[3] = {-kInfinity, -kInfinity, -kInfinity};
+    bound_face_boxes(h, lo_c, hi_c);
+    fill_sweep(lo_c, hi_c);
+    return sweep_pairs(t1, out, limit);
+  }
+
+  // boxes_: each face's box over the interval, as floats rounded outwards; lo_c / hi_c: the
+  // range of the box centres along each axis.
+  void bound_face_boxes(double h, double (&lo_c)[3], double (&hi_c)[3]) {
+    boxes_.resize(n_);
     for (int f = 0; f < n_; ++f) {
-      const Triangle3 t = transform(world_[f], an_.rest[f]);
-      const double chain = speed_[f] * h;
       double lo[3] = {kInfinity, kInfinity, kInfinity}, hi[3] = {-kInfinity, -kInfinity, -kInfinity};
-      if (rates_constant_) {
-        // Swept along each axis corner by corner: a corner's coordinate stays within |v_k| h +
-        // quad h^2 of its midpoint value (v its exact velocity, quad the acceleration term of
-        // the Taylor bound), and within the chain bound. A rigid motion keeps every point of
-        // the face a fixed blend of its corners, so the corners' hull holds the whole face.
-        // Twists, rate sums and speed bounds are relative to the piece's root, which stays fixed.
-        const Vec3 w = omega_[f], c = v0_[f];
-        const double quad = theta_sum_[f] * speed_[f] * h * h;
-        for (const Vec3& q : t) {
-          const Vec3 v = cross(w, q) + c;
-          const double d[3] = {std::min(chain, std::abs(v.x) * h + quad), std::min(chain, std::abs(v.y) * h + quad),
-                               std::min(chain, std::abs(v.z) * h + quad)};
-          const double x[3] = {q.x, q.y, q.z};
-          for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], x[k] - d[k]);
-            hi[k] = std::max(hi[k], x[k] + d[k]);
-          }
-        }
-      } else {
-        for (const Vec3& q : t) {
-          const double x[3] = {q.x, q.y, q.z};
-          for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], x[k] - chain);
-            hi[k] = std::max(hi[k], x[k] + chain);
-          }
-        }
-      }
+      swept_bounds(f, h, lo, hi);
       const double r = tol_ + margin_;
       BoxF& B = boxes_[f];
       for (int k = 0; k < 3; ++k) {
@@ -514,8 +494,44 @@ class Certifier {
         hi_c[k] = std::max(hi_c[k], c);
       }
     }
-    // Sweep along the axis the boxes spread most on: folding flattens and stretches the net
-    // along different axes over time.
+  }
+
+  // Widens lo / hi to hold face f everywhere on the interval (h its half length).
+  void swept_bounds(int f, double h, double (&lo)[3], double (&hi)[3]) const {
+    const Triangle3 t = transform(world_[f], an_.rest[f]);
+    const double chain = speed_[f] * h;
+    if (rates_constant_) {
+      // Swept along each axis corner by corner: a corner's coordinate stays within |v_k| h +
+      // quad h^2 of its midpoint value (v its exact velocity, quad the acceleration term of
+      // the Taylor bound), and within the chain bound. A rigid motion keeps every point of
+      // the face a fixed blend of its corners, so the corners' hull holds the whole face.
+      // Twists, rate sums and speed bounds are relative to the piece's root, which stays fixed.
+      const Vec3 w = omega_[f], c = v0_[f];
+      const double quad = theta_sum_[f] * speed_[f] * h * h;
+      for (const Vec3& q : t) {
+        const Vec3 v = cross(w, q) + c;
+        const double d[3] = {std::min(chain, std::abs(v.x) * h + quad), std::min(chain, std::abs(v.y) * h + quad),
+                             std::min(chain, std::abs(v.z) * h + quad)};
+        const double x[3] = {q.x, q.y, q.z};
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k] - d[k]);
+          hi[k] = std::max(hi[k], x[k] + d[k]);
+        }
+      }
+    } else {
+      for (const Vec3& q : t) {
+        const double x[3] = {q.x, q.y, q.z};
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k] - chain);
+          hi[k] = std::max(hi[k], x[k] + chain);
+        }
+      }
+    }
+  }
+
+  // sweep_: the boxes sorted along the axis the boxes spread most on (folding flattens and
+  // stretches the net along different axes over time).
+  void fill_sweep(const double (&lo_c)[3], const double (&hi_c)[3]) {
     int ax = 0;
     for (int k = 1; k < 3; ++k)
       if (hi_c[k] - lo_c[k] > hi_c[ax] - lo_c[ax]) ax = k;
@@ -529,6 +545,11 @@ class Certifier {
       sweep_[f] = {B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f};
     }
     std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
+  }
+
+  // The sweep over sweep_: the pairs whose boxes overlap and that are not proven apart up to
+  // t1 go to `out`; false when more than `limit` general pairs do.
+  bool sweep_pairs(double t1, std::vector<int>& out, size_t limit) {
     // Box overlaps go through a short queue: each one's table slot is prefetched when it is
     // found and looked up a few overlaps later, so the cache misses of the (large) pair table
     // overlap with the sweep instead of stalling it.
