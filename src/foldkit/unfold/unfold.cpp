@@ -232,6 +232,19 @@ class Search {
     Evaluation ev;
     ev.parent = parent;
     const Net net = build_net(mesh_, topo_, parent, 10.0, &fold_angles_);
+    if (score_flat_overlaps(net, parent, bound, near, ev)) return ev;
+    CertifyOptions co = o_.certify;
+    co.stop.cancel = cancel_;
+    const ArticulatedNet an = articulated_net_for(net, co);
+    if (score_sampled_collisions(net, an, parent, bound, near, co, ev)) return ev;
+    certify_unsampled(net, an, co, ev);
+    return ev;
+  }
+
+  // evaluate()'s first step: the net's flat overlaps into ev; true when there are any (ev is
+  // then scored).
+  bool score_flat_overlaps(const Net& net, const std::vector<int>& parent, double bound, const Evaluation* near,
+                           Evaluation& ev) {
     // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken. Counted
     // in full otherwise: a cap (it was 200) makes every start tree of a 2,000-face mesh, with
     // more overlaps than that, score the same, and the search a random walk.
@@ -239,8 +252,22 @@ class Search {
     const bool flat_capped = flat_room < 1e8;
     FlatOverlapOptions fo;
     fo.max_pairs = flat_capped ? std::max(1, static_cast<int>(flat_room) + 1) : std::numeric_limits<int>::max();
-    // One swap from `near`, whose flat overlaps are known: only the pairs across the swap's two
-    // sides can have changed (swap_sides.hpp), near's pairs within a side still overlap.
+    const std::vector<std::pair<int, int>> overlaps = flat_overlaps_near(net, parent, near, fo);
+    ev.flat = overlaps;
+    ev.flat_exact = !(flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs);
+    if (overlaps.empty()) return false;
+    ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
+    ev.conflicts = overlaps;
+    ev.colliding_pairs = static_cast<int>(overlaps.size());
+    ev.truncated = flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs;
+    return true;
+  }
+
+  // The net's flat overlaps, at most fo.max_pairs. One swap from `near`, whose flat overlaps are
+  // known: only the pairs across the swap's two sides can have changed (swap_sides.hpp), near's
+  // pairs within a side still overlap.
+  std::vector<std::pair<int, int>> flat_overlaps_near(const Net& net, const std::vector<int>& parent,
+                                                      const Evaluation* near, const FlatOverlapOptions& fo) const {
     const std::vector<int> side = near && near->flat_exact ? swap_sides(near->parent, parent) : std::vector<int>{};
     std::vector<std::pair<int, int>> overlaps;
     if (side.empty()) {
@@ -257,18 +284,13 @@ class Search {
         overlaps.resize(fo.max_pairs);
       }
     }
-    ev.flat = overlaps;
-    ev.flat_exact = !(flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs);
-    if (!overlaps.empty()) {
-      ev.score = 1000.0 * static_cast<double>(overlaps.size()) + 500;
-      ev.conflicts = overlaps;
-      ev.colliding_pairs = static_cast<int>(overlaps.size());
-      ev.truncated = flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs;
-      return ev;
-    }
-    CertifyOptions co = o_.certify;
-    co.stop.cancel = cancel_;
-    const ArticulatedNet an = articulated_net_for(net, co);
+    return overlaps;
+  }
+
+  // evaluate()'s second step, the screening: collisions at sampled poses of the path into ev;
+  // true when there are any (ev is then scored).
+  bool score_sampled_collisions(const Net& net, const ArticulatedNet& an, const std::vector<int>& parent, double bound,
+                                const Evaluation* near, CertifyOptions& co, Evaluation& ev) {
     co.stop_at_first_collision = false;
     // Sampled collisions score their count: bound + 1 of them settle a rejection.
     const bool capped = bound < 1e9;
@@ -289,26 +311,37 @@ class Search {
     const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co, order);
     ev.max_abs_theta = an.max_abs_theta;
     ev.sampled = sampled.collisions;
-    if (!sampled.collisions.empty()) {
-      for (const Collision& c : sampled.collisions) ev.conflicts.emplace_back(c.face_a, c.face_b);
-      // Canonical order: the sampling order must not steer the search's random picks.
-      std::sort(ev.conflicts.begin(), ev.conflicts.end());
-      ev.colliding_pairs = static_cast<int>(sampled.collisions.size());
-      ev.score = static_cast<double>(ev.colliding_pairs);
-      ev.truncated = capped && ev.colliding_pairs >= co.max_colliding_pairs;
-      ev.sampled_exact = !ev.truncated;
-      std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
-      for (const Collision& c : sampled.collisions) {
-        const int k = static_cast<int>(std::lround(c.time * o_.screening_samples));
-        auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
-        if (it == hits.end()) hits.emplace_back(1, k);
-        else ++it->first;
-      }
-      std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-      for (const auto& h : hits) ev.hot_samples.push_back(h.second);
-      return ev;
+    if (sampled.collisions.empty()) {
+      ev.sampled_exact = true;  // no sampled collision at all
+      return false;
     }
-    ev.sampled_exact = true;  // no sampled collision at all
+    for (const Collision& c : sampled.collisions) ev.conflicts.emplace_back(c.face_a, c.face_b);
+    // Canonical order: the sampling order must not steer the search's random picks.
+    std::sort(ev.conflicts.begin(), ev.conflicts.end());
+    ev.colliding_pairs = static_cast<int>(sampled.collisions.size());
+    ev.score = static_cast<double>(ev.colliding_pairs);
+    ev.truncated = capped && ev.colliding_pairs >= co.max_colliding_pairs;
+    ev.sampled_exact = !ev.truncated;
+    rank_hot_samples(sampled.collisions, ev.hot_samples);
+    return true;
+  }
+
+  // Appends the sample indices of `collisions` to `hot`, those with the most collisions first.
+  void rank_hot_samples(const std::vector<Collision>& collisions, std::vector<int>& hot) const {
+    std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
+    for (const Collision& c : collisions) {
+      const int k = static_cast<int>(std::lround(c.time * o_.screening_samples));
+      auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
+      if (it == hits.end()) hits.emplace_back(1, k);
+      else ++it->first;
+    }
+    std::sort(hits.begin(), hits.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& h : hits) hot.push_back(h.second);
+  }
+
+  // evaluate()'s last step, for a net no sampled pose collides in: the certified check, which
+  // stops at the first collision.
+  void certify_unsampled(const Net& net, const ArticulatedNet& an, CertifyOptions& co, Evaluation& ev) {
     co.stop_at_first_collision = true;
     co.max_colliding_pairs = std::numeric_limits<int>::max();
     const CertifyResult cert = certify_path(net, an, o_.path, co);
@@ -316,13 +349,12 @@ class Search {
     if (cert.verdict.status == PathVerdict::Status::Free) {
       ev.certified_free = true;
       ev.score = 0;
-      return ev;
+      return;
     }
     // Sampling missed it: a thin collision between samples (or an uncertifiable contact).
     if (cert.verdict.face_a >= 0) ev.conflicts.emplace_back(cert.verdict.face_a, cert.verdict.face_b);
     ev.colliding_pairs = 1;
     ev.score = 0.5;
-    return ev;
   }
 
   // The best of a few candidate trees, and its evaluation (exact: only candidates that beat the
