@@ -51,6 +51,70 @@ struct UnfolderOutcome {
   std::uint64_t seed = 0;
 };
 
+// One CMA-ES iteration's unfolders, in parallel in `arena`: each candidate's genetic unfolder
+// run (seeded by stage, iteration and candidate) and its net's foldability score.
+std::vector<UnfolderOutcome> run_unfolders(const TriangleMesh& mesh, const MeshTopology& topo, const LearnOptions& o,
+                                           const std::vector<std::vector<double>>& cand, int it, int stage_index,
+                                           std::optional<Clock::time_point> deadline, tbb::task_arena& arena) {
+  std::vector<UnfolderOutcome> out(cand.size());
+  arena.execute([&] {
+    tbb::parallel_for(0, static_cast<int>(cand.size()), [&](int k) {
+      GeneticOptions go = o.genetic;
+      go.seed = mix_seed(mix_seed(o.seed, 100 * stage_index + 1), std::uint64_t(it) * 100000 + k);
+      go.threads = 1;  // parallel over unfolders instead
+      go.stop = Stop{};
+      go.stop.cancel = o.stop.cancel;
+      go.stop.deadline = deadline;
+      go.stop_when_valid = false;
+      out[k].seed = go.seed;
+      out[k].ga = enhanced_unfold(mesh, topo, params_of(cand[k]), go);
+      if (out[k].ga.stopped() && !out[k].ga.valid) return;  // ran out of time before a result
+      FoldabilityScoreOptions so;
+      so.max_colliding_pairs = o.max_colliding_pairs;
+      so.stop.cancel = o.stop.cancel;
+      out[k].score = score_foldability(out[k].ga.net, o.path, so);
+      out[k].evaluated = true;
+    });
+  });
+  return out;
+}
+
+// Scores iteration `it`'s unfolders: CMA-ES costs (lower is better) into `costs`, the
+// iteration's figures into `rec`, the stage's best net and counts into `st`. Returns how many
+// were evaluated.
+int tally_unfolders(const std::vector<UnfolderOutcome>& out, const std::vector<std::vector<double>>& cand,
+                    const LearnOptions& o, int it, std::vector<double>& costs, LearnIteration& rec, LearnStage& st) {
+  double sum = 0;
+  int counted = 0;
+  for (size_t k = 0; k < cand.size(); ++k) {
+    const UnfolderOutcome& u = out[k];
+    double score = u.evaluated ? u.score.score : 0.0;
+    // Targets outside [0,1] act as their clamped value; the penalty keeps the mean inside.
+    double pen = 0;
+    for (int j = 0; j < kNumFitnessFeatures; ++j) pen += std::pow(cand[k][j] - std::clamp(cand[k][j], 0.0, 1.0), 2);
+    costs[k] = -score + pen;
+    if (!u.evaluated) continue;
+    ++st.evaluator_calls;
+    st.evaluator_seconds += u.score.verdict.seconds;
+    ++counted;
+    sum += score;
+    rec.best_score = std::max(rec.best_score, score);
+    rec.valid_nets += u.ga.valid ? 1 : 0;
+    rec.foldable_nets += u.score.verdict.status == PathVerdict::Status::Free ? 1 : 0;
+    if (score > st.best_score) {
+      st.best_score = score;
+      st.best_net = u.ga.net;
+      st.best_net.verdicts[to_string(o.path)] = u.score.verdict;
+      st.best_iteration = it;
+      st.best_unfolder = static_cast<int>(k);
+      st.best_seed = u.seed;
+      st.best_params = params_of(cand[k]);
+    }
+  }
+  rec.mean_score = counted > 0 ? sum / counted : 0;
+  return counted;
+}
+
 LearnStage learn_stage(const TriangleMesh& mesh, const std::string& label, const LearnOptions& o,
                        const HypothesisParams& init, std::optional<Clock::time_point> deadline, int stage_index,
                        tbb::task_arena& arena, const ProgressCallback& progress) {
@@ -73,58 +137,11 @@ LearnStage learn_stage(const TriangleMesh& mesh, const std::string& label, const
     }
     const auto it_start = Clock::now();
     const auto cand = cma.ask();
-    std::vector<UnfolderOutcome> out(cand.size());
-    arena.execute([&] {
-      tbb::parallel_for(0, static_cast<int>(cand.size()), [&](int k) {
-        GeneticOptions go = o.genetic;
-        go.seed = mix_seed(mix_seed(o.seed, 100 * stage_index + 1), std::uint64_t(it) * 100000 + k);
-        go.threads = 1;  // parallel over unfolders instead
-        go.stop = Stop{};
-        go.stop.cancel = o.stop.cancel;
-        go.stop.deadline = deadline;
-        go.stop_when_valid = false;
-        out[k].seed = go.seed;
-        out[k].ga = enhanced_unfold(mesh, topo, params_of(cand[k]), go);
-        if (out[k].ga.stopped() && !out[k].ga.valid) return;  // ran out of time before a result
-        FoldabilityScoreOptions so;
-        so.max_colliding_pairs = o.max_colliding_pairs;
-        so.stop.cancel = o.stop.cancel;
-        out[k].score = score_foldability(out[k].ga.net, o.path, so);
-        out[k].evaluated = true;
-      });
-    });
+    const std::vector<UnfolderOutcome> out = run_unfolders(mesh, topo, o, cand, it, stage_index, deadline, arena);
     LearnIteration rec;
     rec.iteration = it;
     std::vector<double> costs(cand.size());
-    double sum = 0;
-    int counted = 0;
-    for (size_t k = 0; k < cand.size(); ++k) {
-      const UnfolderOutcome& u = out[k];
-      double score = u.evaluated ? u.score.score : 0.0;
-      // Targets outside [0,1] act as their clamped value; the penalty keeps the mean inside.
-      double pen = 0;
-      for (int j = 0; j < kNumFitnessFeatures; ++j) pen += std::pow(cand[k][j] - std::clamp(cand[k][j], 0.0, 1.0), 2);
-      costs[k] = -score + pen;
-      if (!u.evaluated) continue;
-      ++st.evaluator_calls;
-      st.evaluator_seconds += u.score.verdict.seconds;
-      ++counted;
-      sum += score;
-      rec.best_score = std::max(rec.best_score, score);
-      rec.valid_nets += u.ga.valid ? 1 : 0;
-      rec.foldable_nets += u.score.verdict.status == PathVerdict::Status::Free ? 1 : 0;
-      if (score > st.best_score) {
-        st.best_score = score;
-        st.best_net = u.ga.net;
-        st.best_net.verdicts[to_string(o.path)] = u.score.verdict;
-        st.best_iteration = it;
-        st.best_unfolder = static_cast<int>(k);
-        st.best_seed = u.seed;
-        st.best_params = params_of(cand[k]);
-      }
-    }
-    rec.mean_score = counted > 0 ? sum / counted : 0;
-    const bool complete = counted == static_cast<int>(cand.size());
+    const bool complete = tally_unfolders(out, cand, o, it, costs, rec, st) == static_cast<int>(cand.size());
     if (complete) cma.tell(cand, costs);
     rec.sigma = cma.sigma();
     rec.seconds = std::chrono::duration<double>(Clock::now() - it_start).count();
