@@ -63,6 +63,63 @@ void for_each_index(int n, int threads, tbb::task_arena* arena, const F& f) {
   arena->execute([&] { tbb::parallel_for(0, n, [&](int i) { f(i); }); });
 }
 
+void check_options(const TriangleMesh& mesh, const GeneticOptions& o) {
+  if (o.population < 2) throw UsageError("genetic unfolder: population must be at least 2");
+  if (o.tournament < 1) throw UsageError("genetic unfolder: tournament size must be at least 1");
+  if (mesh.num_faces() < 2) throw UsageError("genetic unfolder: the mesh needs at least 2 faces");
+}
+
+bool is_valid(const Individual& ind) { return ind.overlaps == 0 && ind.local == 0; }
+
+// The fittest individual (the first of equals).
+int best_of(const std::vector<Individual>& p) {
+  int b = 0;
+  for (int i = 1; i < static_cast<int>(p.size()); ++i)
+    if (p[i].fitness > p[b].fitness) b = i;
+  return b;
+}
+
+// Generation 0: random edge weights in [0, 1), individual i seeded by i.
+void random_population(std::vector<Individual>& pop, int ne, const GeneticOptions& o, tbb::task_arena* arena,
+                       const Evaluator& ev) {
+  for_each_index(static_cast<int>(pop.size()), o.threads, arena, [&](int i) {
+    std::mt19937_64 rng(mix_seed(mix_seed(o.seed, 0), i));
+    std::uniform_real_distribution<double> u(0, 1);
+    pop[i].genome.resize(ne);
+    for (double& w : pop[i].genome) w = u(rng);
+    ev.evaluate(pop[i]);
+  });
+}
+
+// Child i of generation g + 1 (seeded by both): a tournament winner of `pop`, crossed over
+// with another one, mutated, evaluated.
+void breed(const std::vector<Individual>& pop, int g, int i, int ne, const GeneticOptions& o, const Evaluator& ev,
+           Individual& child) {
+  const int n = static_cast<int>(pop.size());
+  std::mt19937_64 rng(mix_seed(mix_seed(o.seed, g + 1), i));
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> gauss(0, o.mutation_sigma);
+  auto tournament = [&] {
+    int b = pick(rng);
+    for (int k = 1; k < o.tournament; ++k) {
+      const int c = pick(rng);
+      if (pop[c].fitness > pop[b].fitness) b = c;
+    }
+    return b;
+  };
+  const int a = tournament();
+  child.genome = pop[a].genome;
+  if (u(rng) < o.crossover_rate) {
+    const auto& other = pop[tournament()].genome;
+    for (int e = 0; e < ne; ++e)
+      if (u(rng) < 0.5) child.genome[e] = other[e];
+  }
+  for (int e = 0; e < ne; ++e)
+    if (u(rng) < o.mutation_rate) child.genome[e] += gauss(rng);
+  ev.evaluate(child);
+}
+
 }  // namespace
 
 GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo, const GeneticOptions& o,
@@ -70,9 +127,7 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
   const auto start = std::chrono::steady_clock::now();
   const bool timed = o.stop.has_time_limit();
   const auto deadline = o.stop.deadline_from(start);
-  if (o.population < 2) throw UsageError("genetic unfolder: population must be at least 2");
-  if (o.tournament < 1) throw UsageError("genetic unfolder: tournament size must be at least 1");
-  if (mesh.num_faces() < 2) throw UsageError("genetic unfolder: the mesh needs at least 2 faces");
+  check_options(mesh, o);
   const int generations = o.generations >= 0 ? o.generations : default_generations(mesh.num_faces());
   const int ne = topo.num_edges();
   const int n = o.population;
@@ -85,22 +140,9 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
 
   GeneticResult res;
   std::vector<Individual> pop(n), next(n);
-  for_each_index(n, o.threads, arena.get(), [&](int i) {
-    std::mt19937_64 rng(mix_seed(mix_seed(o.seed, 0), i));
-    std::uniform_real_distribution<double> u(0, 1);
-    pop[i].genome.resize(ne);
-    for (double& w : pop[i].genome) w = u(rng);
-    ev.evaluate(pop[i]);
-  });
+  random_population(pop, ne, o, arena.get(), ev);
   res.evaluations = n;
-  auto best_of = [&](const std::vector<Individual>& p) {
-    int b = 0;
-    for (int i = 1; i < n; ++i)
-      if (p[i].fitness > p[b].fitness) b = i;
-    return b;
-  };
   int best = best_of(pop);
-  auto is_valid = [&](const Individual& ind) { return ind.overlaps == 0 && ind.local == 0; };
   if (is_valid(pop[best])) res.first_valid_generation = 0;
   int g = 0;
   for (; g < generations; ++g) {
@@ -114,32 +156,7 @@ GeneticResult genetic_unfold(const TriangleMesh& mesh, const MeshTopology& topo,
       break;
     }
     next[0] = pop[best];  // elitism
-    for_each_index(n - 1, o.threads, arena.get(), [&](int j) {
-      const int i = j + 1;
-      std::mt19937_64 rng(mix_seed(mix_seed(o.seed, g + 1), i));
-      std::uniform_int_distribution<int> pick(0, n - 1);
-      std::uniform_real_distribution<double> u(0, 1);
-      std::normal_distribution<double> gauss(0, o.mutation_sigma);
-      auto tournament = [&] {
-        int b = pick(rng);
-        for (int k = 1; k < o.tournament; ++k) {
-          const int c = pick(rng);
-          if (pop[c].fitness > pop[b].fitness) b = c;
-        }
-        return b;
-      };
-      Individual& child = next[i];
-      const int a = tournament();
-      child.genome = pop[a].genome;
-      if (u(rng) < o.crossover_rate) {
-        const auto& other = pop[tournament()].genome;
-        for (int e = 0; e < ne; ++e)
-          if (u(rng) < 0.5) child.genome[e] = other[e];
-      }
-      for (int e = 0; e < ne; ++e)
-        if (u(rng) < o.mutation_rate) child.genome[e] += gauss(rng);
-      ev.evaluate(child);
-    });
+    for_each_index(n - 1, o.threads, arena.get(), [&](int j) { breed(pop, g, j + 1, ne, o, ev, next[j + 1]); });
     res.evaluations += n - 1;
     std::swap(pop, next);
     best = best_of(pop);
