@@ -83,6 +83,115 @@ std::vector<std::vector<int>> children_of(const Net& net) {
   return ch;
 }
 
+// Per-crease geodesic length: distance between the flat centroids of face and parent (0 at roots).
+std::vector<double> crease_lengths(const Net& net) {
+  const int nf = net.num_faces();
+  std::vector<double> up_len(nf, 0.0);
+  for (int f = 0; f < nf; ++f)
+    if (net.parent[f] >= 0) up_len[f] = norm(flat_centroid(net.flat[f]) - flat_centroid(net.flat[net.parent[f]]));
+  return up_len;
+}
+
+// Depth (hops and geodesic) from the root of every face; returns the faces in BFS order.
+std::vector<int> bfs_depths(const Net& net, const std::vector<std::vector<int>>& ch, const std::vector<double>& up_len,
+                            std::vector<int>& depth, std::vector<double>& gdepth) {
+  const int nf = net.num_faces();
+  depth.assign(nf, 0);
+  gdepth.assign(nf, 0.0);
+  std::vector<int> order;
+  for (int r : net.roots()) order.push_back(r);
+  for (size_t i = 0; i < order.size(); ++i)
+    for (int c : ch[order[i]]) {
+      depth[c] = depth[order[i]] + 1;
+      gdepth[c] = gdepth[order[i]] + up_len[c];
+      order.push_back(c);
+    }
+  return order;
+}
+
+// Node counts by number of children, average depths and average degree of internal nodes.
+void node_features(const std::vector<std::vector<int>>& ch, const std::vector<int>& depth,
+                   const std::vector<double>& gdepth, NetFeatures& out) {
+  const int nf = static_cast<int>(ch.size());
+  double sum_depth = 0, sum_gdepth = 0;
+  int internal = 0, children_total = 0;
+  for (int f = 0; f < nf; ++f) {
+    sum_depth += depth[f];
+    sum_gdepth += gdepth[f];
+    const int n = static_cast<int>(ch[f].size());
+    if (n == 0) ++out.leaf_nodes;
+    if (n == 1) ++out.one_degree_nodes;
+    if (n == 2) ++out.two_degree_nodes;
+    if (n > 0) ++internal, children_total += n;
+  }
+  out.avg_node_distance = sum_depth / nf;
+  out.avg_node_geodesic_distance = sum_gdepth / nf;
+  out.avg_node_degree = internal > 0 ? double(children_total) / internal : 0;
+}
+
+// Branches: from each leaf up to the nearest ancestor with two or more children (or the root).
+void branch_features(const Net& net, const std::vector<std::vector<int>>& ch, const std::vector<double>& up_len,
+                     NetFeatures& out) {
+  double sum_branch = 0, sum_gbranch = 0;
+  int branches = 0;
+  for (int f = 0; f < net.num_faces(); ++f) {
+    if (!ch[f].empty() || net.parent[f] < 0) continue;
+    int hops = 0;
+    double g = 0;
+    int v = f;
+    while (net.parent[v] >= 0) {
+      g += up_len[v];
+      ++hops;
+      v = net.parent[v];
+      if (ch[v].size() >= 2) break;
+    }
+    sum_branch += hops;
+    sum_gbranch += g;
+    ++branches;
+  }
+  out.avg_branch_length = branches > 0 ? sum_branch / branches : 0;
+  out.avg_geodesic_branch_length = branches > 0 ? sum_gbranch / branches : 0;
+}
+
+// Diameter: longest path (hops) in each tree, by a height pass in reverse BFS order.
+int tree_diameter(const std::vector<std::vector<int>>& ch, const std::vector<int>& order) {
+  int diameter = 0;
+  std::vector<int> height(ch.size(), 0);
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int f = *it;
+    int best1 = -1, best2 = -1;  // two largest child heights + 1
+    for (int c : ch[f]) {
+      const int h = height[c] + 1;
+      if (h > best1) best2 = best1, best1 = h;
+      else if (h > best2) best2 = h;
+    }
+    height[f] = std::max(0, best1);
+    diameter = std::max(diameter, std::max(0, best1) + std::max(0, best2));
+  }
+  return diameter;
+}
+
+// Vertex travel: every net vertex moves from its flat position (pose at t = 0, root fixed at
+// its mesh position) to its mesh position; sum of the straight-line distances.
+double vertex_travel(const Net& net) {
+  const int nf = net.num_faces();
+  const ArticulatedNet an = make_articulated_net(net, 0.0);
+  std::vector<Rigid> pose;
+  an.pose(FoldPath::Linear, 0.0, pose);
+  const std::vector<int> label = net_vertex_labels(net);
+  std::vector<char> seen(3 * nf, 0);
+  double travel = 0;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int l = label[3 * f + k];
+      if (seen[l]) continue;
+      seen[l] = 1;
+      const Vec3 p = net.mesh.vertices[net.mesh.faces[f][k]];
+      travel += norm(pose[f].apply(p) - p);
+    }
+  return travel;
+}
+
 }  // namespace
 
 const char* fitness_feature_name(int k) {
@@ -131,68 +240,13 @@ NetFeatures compute_net_features(const Net& net, const MeshTopology& topo) {
   const int nf = net.num_faces();
   if (nf == 0) return out;
   const auto ch = children_of(net);
-  // Per-crease geodesic length: distance between the flat centroids of face and parent.
-  std::vector<double> up_len(nf, 0.0);
-  for (int f = 0; f < nf; ++f)
-    if (net.parent[f] >= 0) up_len[f] = norm(flat_centroid(net.flat[f]) - flat_centroid(net.flat[net.parent[f]]));
-  // Depth (hops and geodesic) from the root, in BFS order.
-  std::vector<int> depth(nf, 0);
-  std::vector<double> gdepth(nf, 0.0);
-  std::vector<int> order;
-  for (int r : net.roots()) order.push_back(r);
-  for (size_t i = 0; i < order.size(); ++i)
-    for (int c : ch[order[i]]) {
-      depth[c] = depth[order[i]] + 1;
-      gdepth[c] = gdepth[order[i]] + up_len[c];
-      order.push_back(c);
-    }
-  double sum_depth = 0, sum_gdepth = 0;
-  int internal = 0, children_total = 0;
-  for (int f = 0; f < nf; ++f) {
-    sum_depth += depth[f];
-    sum_gdepth += gdepth[f];
-    const int n = static_cast<int>(ch[f].size());
-    if (n == 0) ++out.leaf_nodes;
-    if (n == 1) ++out.one_degree_nodes;
-    if (n == 2) ++out.two_degree_nodes;
-    if (n > 0) ++internal, children_total += n;
-  }
-  out.avg_node_distance = sum_depth / nf;
-  out.avg_node_geodesic_distance = sum_gdepth / nf;
-  out.avg_node_degree = internal > 0 ? double(children_total) / internal : 0;
-  // Branches: from each leaf up to the nearest ancestor with two or more children (or the root).
-  double sum_branch = 0, sum_gbranch = 0;
-  int branches = 0;
-  for (int f = 0; f < nf; ++f) {
-    if (!ch[f].empty() || net.parent[f] < 0) continue;
-    int hops = 0;
-    double g = 0;
-    int v = f;
-    while (net.parent[v] >= 0) {
-      g += up_len[v];
-      ++hops;
-      v = net.parent[v];
-      if (ch[v].size() >= 2) break;
-    }
-    sum_branch += hops;
-    sum_gbranch += g;
-    ++branches;
-  }
-  out.avg_branch_length = branches > 0 ? sum_branch / branches : 0;
-  out.avg_geodesic_branch_length = branches > 0 ? sum_gbranch / branches : 0;
-  // Diameter: longest path (hops) in each tree: height pass in reverse BFS order.
-  std::vector<int> height(nf, 0);
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int f = *it;
-    int best1 = -1, best2 = -1;  // two largest child heights + 1
-    for (int c : ch[f]) {
-      const int h = height[c] + 1;
-      if (h > best1) best2 = best1, best1 = h;
-      else if (h > best2) best2 = h;
-    }
-    height[f] = std::max(0, best1);
-    out.diameter = std::max(out.diameter, std::max(0, best1) + std::max(0, best2));
-  }
+  const std::vector<double> up_len = crease_lengths(net);
+  std::vector<int> depth;
+  std::vector<double> gdepth;
+  const std::vector<int> order = bfs_depths(net, ch, up_len, depth, gdepth);
+  node_features(ch, depth, gdepth, out);
+  branch_features(net, ch, up_len, out);
+  out.diameter = tree_diameter(ch, order);
   // Cuts and areas.
   const CutMeasures cm = cut_measures(net, topo);
   out.cut_length_mm = cm.cut;
@@ -201,21 +255,7 @@ NetFeatures compute_net_features(const Net& net, const MeshTopology& topo) {
   out.border_cut_edges = cm.border_edges;
   out.hull_area_mm2 = hull_area(net);
   for (const auto& t : net.flat) out.net_area_mm2 += triangle_area(t);
-  // Vertex travel: every net vertex moves from its flat position (pose at t = 0, root fixed
-  // at its mesh position) to its mesh position; sum of the straight-line distances.
-  const ArticulatedNet an = make_articulated_net(net, 0.0);
-  std::vector<Rigid> pose;
-  an.pose(FoldPath::Linear, 0.0, pose);
-  const std::vector<int> label = net_vertex_labels(net);
-  std::vector<char> seen(3 * nf, 0);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int l = label[3 * f + k];
-      if (seen[l]) continue;
-      seen[l] = 1;
-      const Vec3 p = net.mesh.vertices[net.mesh.faces[f][k]];
-      out.total_vertex_travel_mm += norm(pose[f].apply(p) - p);
-    }
+  out.total_vertex_travel_mm = vertex_travel(net);
   out.fitness = compute_fitness_features(net, topo);
   return out;
 }
