@@ -54,22 +54,19 @@ std::vector<double> edge_fold_angles(const TriangleMesh& mesh, const MeshTopolog
   return angles;
 }
 
-Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent, double piece_gap_mm,
-              const std::vector<double>* fold_angles) {
-  const int nf = mesh.num_faces();
-  if (static_cast<int>(parent.size()) != nf)
-    throw InputError(
-        "", "parent list has " + std::to_string(parent.size()) + " entries for " + std::to_string(nf) + " faces");
-  Net net;
-  net.mesh = mesh;
-  net.parent = parent;
-  net.parent_edge.assign(nf, -1);
-  net.fold_angle.assign(nf, 0.0);
-  net.flat.assign(nf, FlatTriangle{});
+namespace {
 
-  // Children of each face in one array (child_start[p] .. child_start[p + 1]): a search builds
-  // thousands of nets, and a vector per face was most of build_net's allocations.
-  std::vector<int> child_start(nf + 1, 0), child_list;
+// Children of each face in one array (child_start[p] .. child_start[p + 1]): a search builds
+// thousands of nets, and a vector per face was most of build_net's allocations.
+struct ChildLists {
+  std::vector<int> start, list;
+};
+
+// Checks the parent links and sets the net's crease edges and fold angles; returns the roots and
+// counts each face's children into children.start (offset by one, not yet summed).
+std::vector<int> link_parents(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent,
+                              const std::vector<double>* fold_angles, Net& net, ChildLists& children) {
+  const int nf = mesh.num_faces();
   std::vector<int> roots;
   for (int f = 0; f < nf; ++f) {
     const int p = parent[f];
@@ -84,62 +81,107 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
       throw InputError("", "face " + std::to_string(f) + " and its parent " + std::to_string(p) + " share no edge");
     net.parent_edge[f] = e;
     net.fold_angle[f] = fold_angles ? (*fold_angles)[e] : signed_fold_angle(mesh, p, f);
-    ++child_start[p + 1];
+    ++children.start[p + 1];
   }
+  return roots;
+}
+
+// Sums the counts of link_parents into offsets and fills the children in face order.
+void fill_child_lists(const std::vector<int>& parent, ChildLists& children) {
+  const int nf = static_cast<int>(parent.size());
+  std::vector<int>& child_start = children.start;
   for (int f = 0; f < nf; ++f) child_start[f + 1] += child_start[f];
-  child_list.resize(child_start[nf]);
-  {
-    std::vector<int> fill(child_start.begin(), child_start.end() - 1);
-    for (int f = 0; f < nf; ++f)
-      if (parent[f] >= 0) child_list[fill[parent[f]]++] = f;
+  children.list.resize(child_start[nf]);
+  std::vector<int> fill(child_start.begin(), child_start.end() - 1);
+  for (int f = 0; f < nf; ++f)
+    if (parent[f] >= 0) children.list[fill[parent[f]]++] = f;
+}
+
+// Root frame: u along its first edge, v = n x u, so the flat triangle stays counter-clockwise.
+void place_root(const TriangleMesh& mesh, int r, Net& net) {
+  const auto& t = mesh.faces[r];
+  const Vec3 p0 = mesh.vertices[t[0]];
+  const Vec3 u = normalized(mesh.vertices[t[1]] - p0);
+  const Vec3 v = cross(normal_of(mesh, r), u);
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 d = mesh.vertices[t[k]] - p0;
+    net.flat[r][k] = Vec2{dot(d, u), dot(d, v)};
   }
+}
+
+// Unfolds child c of the placed face p across their shared edge.
+inline void place_child(const TriangleMesh& mesh, const MeshTopology& topo, int p, int c, Net& net) {
+  const int e = net.parent_edge[c];
+  const int kp = local_edge(topo, p, e), kc = local_edge(topo, c, e);
+  const int a = mesh.faces[p][kp], b = mesh.faces[p][(kp + 1) % 3];
+  const int rv = mesh.faces[c][(kc + 2) % 3];
+  const Vec2 A = net.flat[p][kp], B = net.flat[p][(kp + 1) % 3];
+  const Vec3 ab = mesh.vertices[b] - mesh.vertices[a];
+  const Vec3 ar = mesh.vertices[rv] - mesh.vertices[a];
+  const double len3 = norm(ab);
+  const double along = dot(ar, ab) / len3;
+  const double perp = norm(ar - (along / len3) * ab);
+  const Vec2 e2 = (1.0 / norm(B - A)) * (B - A);
+  const Vec2 right{e2.y, -e2.x};  // the child lies right of a->b: left of its own b->a
+  net.flat[c][kc] = B;
+  net.flat[c][(kc + 1) % 3] = A;
+  net.flat[c][(kc + 2) % 3] = A + along * e2 + perp * right;
+}
+
+// Places the faces below the placed root piece[0], breadth first, appending them to `piece`.
+void unfold_piece(const TriangleMesh& mesh, const MeshTopology& topo, const ChildLists& children, Net& net,
+                  std::vector<char>& placed, std::vector<int>& piece) {
+  for (size_t i = 0; i < piece.size(); ++i) {
+    const int p = piece[i];
+    for (int i_c = children.start[p]; i_c < children.start[p + 1]; ++i_c) {
+      const int c = children.list[i_c];
+      if (placed[c]) throw InputError("", "parent links form a cycle at face " + std::to_string(c));
+      place_child(mesh, topo, p, c, net);
+      placed[c] = 1;
+      piece.push_back(c);
+    }
+  }
+}
+
+// Moves the piece to the right of the previous ones (next_x: where the next piece starts).
+void shift_piece(const std::vector<int>& piece, double piece_gap_mm, Net& net, double& next_x) {
+  double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx;
+  for (int f : piece)
+    for (const Vec2& q : net.flat[f])
+      minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
+  for (int f : piece)
+    for (Vec2& q : net.flat[f]) q = Vec2{q.x - minx + next_x, q.y - miny};
+  next_x += (maxx - minx) + piece_gap_mm;
+}
+
+}  // namespace
+
+Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent, double piece_gap_mm,
+              const std::vector<double>* fold_angles) {
+  const int nf = mesh.num_faces();
+  if (static_cast<int>(parent.size()) != nf)
+    throw InputError(
+        "", "parent list has " + std::to_string(parent.size()) + " entries for " + std::to_string(nf) + " faces");
+  Net net;
+  net.mesh = mesh;
+  net.parent = parent;
+  net.parent_edge.assign(nf, -1);
+  net.fold_angle.assign(nf, 0.0);
+  net.flat.assign(nf, FlatTriangle{});
+
+  ChildLists children;
+  children.start.assign(nf + 1, 0);
+  const std::vector<int> roots = link_parents(mesh, topo, parent, fold_angles, net, children);
+  fill_child_lists(parent, children);
 
   std::vector<char> placed(nf, 0);
   double next_x = 0;
   for (int r : roots) {
-    // Root frame: u along its first edge, v = n x u, so the flat triangle stays counter-clockwise.
-    const auto& t = mesh.faces[r];
-    const Vec3 p0 = mesh.vertices[t[0]];
-    const Vec3 u = normalized(mesh.vertices[t[1]] - p0);
-    const Vec3 v = cross(normal_of(mesh, r), u);
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 d = mesh.vertices[t[k]] - p0;
-      net.flat[r][k] = Vec2{dot(d, u), dot(d, v)};
-    }
+    place_root(mesh, r, net);
     placed[r] = 1;
     std::vector<int> piece{r};
-    for (size_t i = 0; i < piece.size(); ++i) {
-      const int p = piece[i];
-      for (int i_c = child_start[p]; i_c < child_start[p + 1]; ++i_c) {
-        const int c = child_list[i_c];
-        if (placed[c]) throw InputError("", "parent links form a cycle at face " + std::to_string(c));
-        const int e = net.parent_edge[c];
-        const int kp = local_edge(topo, p, e), kc = local_edge(topo, c, e);
-        const int a = mesh.faces[p][kp], b = mesh.faces[p][(kp + 1) % 3];
-        const int rv = mesh.faces[c][(kc + 2) % 3];
-        const Vec2 A = net.flat[p][kp], B = net.flat[p][(kp + 1) % 3];
-        const Vec3 ab = mesh.vertices[b] - mesh.vertices[a];
-        const Vec3 ar = mesh.vertices[rv] - mesh.vertices[a];
-        const double len3 = norm(ab);
-        const double along = dot(ar, ab) / len3;
-        const double perp = norm(ar - (along / len3) * ab);
-        const Vec2 e2 = (1.0 / norm(B - A)) * (B - A);
-        const Vec2 right{e2.y, -e2.x};  // the child lies right of a->b: left of its own b->a
-        net.flat[c][kc] = B;
-        net.flat[c][(kc + 1) % 3] = A;
-        net.flat[c][(kc + 2) % 3] = A + along * e2 + perp * right;
-        placed[c] = 1;
-        piece.push_back(c);
-      }
-    }
-    // Place the piece to the right of the previous ones.
-    double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx;
-    for (int f : piece)
-      for (const Vec2& q : net.flat[f])
-        minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
-    for (int f : piece)
-      for (Vec2& q : net.flat[f]) q = Vec2{q.x - minx + next_x, q.y - miny};
-    next_x += (maxx - minx) + piece_gap_mm;
+    unfold_piece(mesh, topo, children, net, placed, piece);
+    shift_piece(piece, piece_gap_mm, net, next_x);
   }
   for (int f = 0; f < nf; ++f)
     if (!placed[f]) throw InputError("", "parent links form a cycle through face " + std::to_string(f));
