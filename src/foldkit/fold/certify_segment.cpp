@@ -10,6 +10,9 @@ namespace foldkit {
 
 namespace {
 
+// A pair's proof that never runs out.
+constexpr double kDone = std::numeric_limits<double>::infinity();
+
 Vec3 rotate(const Rigid& m, Vec3 p) {
   return {m.R[0] * p.x + m.R[1] * p.y + m.R[2] * p.z, m.R[3] * p.x + m.R[4] * p.y + m.R[5] * p.z,
           m.R[6] * p.x + m.R[7] * p.y + m.R[8] * p.z};
@@ -82,15 +85,13 @@ void SegmentCertifier::pose(const double* q0, const double* dq, double s, std::v
   for (int f = 0; f < an_.num_faces; ++f) out[f] = transform(rigid[f], an_.shrunk[f]);
 }
 
-SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) const {
-  SegmentVerdict v;
+// dq: each hinge's rate along the segment; W(f): summed hinge rates from the root down to f;
+// U(f): the same weighted by chain length.
+inline void SegmentCertifier::hinge_rate_sums(const double* q0, const double* q1, std::vector<double>& dq,
+                                              std::vector<double>& W, std::vector<double>& U) const {
   const int n = an_.num_faces, h = num_hinges();
-  thread_local std::vector<double> dq, W, U, proven;
-  thread_local std::vector<Triangle3> tri;
-  thread_local std::vector<Rigid> rigid;
   dq.resize(h);
   for (int i = 0; i < h; ++i) dq[i] = q1[i] - q0[i];
-  // W(f): summed hinge rates from the root down to f; U(f): the same weighted by chain length.
   W.assign(n, 0);
   U.assign(n, 0);
   for (int f : an_.order) {
@@ -100,6 +101,12 @@ SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) con
     W[f] = W[p] + w;
     U[f] = U[p] + w * an_.chain_length[f];
   }
+}
+
+// For each pair: rate, how fast its faces can approach each other (per unit of s), and turn,
+// how fast directions from a shared vertex V can turn.
+inline void SegmentCertifier::pair_speed_bounds(const std::vector<double>& W, const std::vector<double>& U,
+                                                std::vector<double>& rate, std::vector<double>& turn) const {
   auto speed = [&](const Pair& p) {
     auto one = [&](int x, double lever) {
       const double dw = W[x] - W[p.c];
@@ -109,14 +116,54 @@ SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) con
     };
     return one(p.a, p.lever_a) + one(p.b, p.lever_b);
   };
-  std::vector<double> rate(pairs_.size()), turn(pairs_.size());
   for (size_t i = 0; i < pairs_.size(); ++i) {
     const Pair& p = pairs_[i];
     rate[i] = speed(p);
     turn[i] = (W[p.a] - W[p.c]) + (W[p.b] - W[p.c]);  // bound on how fast directions from V turn
   }
+}
 
-  constexpr double kDone = std::numeric_limits<double>::infinity();
+// Tests pair p in the pose at s (rigid, tri): `proven` becomes the s up to which it is proven
+// apart; false, with the collision in v, when it is within the contact tolerance.
+inline bool SegmentCertifier::prove_apart(const Pair& p, double s, const std::vector<Rigid>& rigid,
+                                          const std::vector<Triangle3>& tri, double rate, double turn, double& proven,
+                                          SegmentVerdict& v) const {
+  if (p.shared_vertex >= 0) {
+    const double gap =
+        arc_gap(rotate(rigid[p.a], p.ua), rotate(rigid[p.a], p.wa), rotate(rigid[p.b], p.ub), rotate(rigid[p.b], p.wb));
+    if (gap > 1e-9) {
+      proven = turn > 0 ? s + (gap - 0.5e-9) / turn : kDone;
+      return true;
+    }
+  }
+  // Bounding spheres first; the triangle distance only when they are close.
+  const Vec3 ca = (1.0 / 3.0) * (tri[p.a][0] + tri[p.a][1] + tri[p.a][2]);
+  const Vec3 cb = (1.0 / 3.0) * (tri[p.b][0] + tri[p.b][1] + tri[p.b][2]);
+  double d = norm(ca - cb) - radius_[p.a] - radius_[p.b];
+  if (d <= std::max(tol_, 0.25 * (radius_[p.a] + radius_[p.b]))) {
+    d = triangle_distance(tri[p.a], tri[p.b]);
+    ++v.pair_tests;
+  }
+  if (d <= tol_) {
+    v.status = SegmentVerdict::Status::Collides;
+    v.s = s;
+    v.face_a = p.a;
+    v.face_b = p.b;
+    return false;
+  }
+  proven = rate > 0 ? s + (d - 0.5 * tol_) / rate : kDone;
+  return true;
+}
+
+SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) const {
+  SegmentVerdict v;
+  thread_local std::vector<double> dq, W, U, proven;
+  thread_local std::vector<Triangle3> tri;
+  thread_local std::vector<Rigid> rigid;
+  hinge_rate_sums(q0, q1, dq, W, U);
+  std::vector<double> rate(pairs_.size()), turn(pairs_.size());
+  pair_speed_bounds(W, U, rate, turn);
+
   proven.assign(pairs_.size(), 0.0);
   double s = 0, previous = 0;
   while (true) {
@@ -127,34 +174,7 @@ SegmentVerdict SegmentCertifier::certify(const double* q0, const double* q1) con
     const double window = 0.5 * (s - previous);
     double next = kDone;
     for (size_t i = 0; i < pairs_.size(); ++i) {
-      if (proven[i] <= s + window) {
-        const Pair& p = pairs_[i];
-        if (p.shared_vertex >= 0) {
-          const double gap = arc_gap(rotate(rigid[p.a], p.ua), rotate(rigid[p.a], p.wa), rotate(rigid[p.b], p.ub),
-                                     rotate(rigid[p.b], p.wb));
-          if (gap > 1e-9) {
-            proven[i] = turn[i] > 0 ? s + (gap - 0.5e-9) / turn[i] : kDone;
-            next = std::min(next, proven[i]);
-            continue;
-          }
-        }
-        // Bounding spheres first; the triangle distance only when they are close.
-        const Vec3 ca = (1.0 / 3.0) * (tri[p.a][0] + tri[p.a][1] + tri[p.a][2]);
-        const Vec3 cb = (1.0 / 3.0) * (tri[p.b][0] + tri[p.b][1] + tri[p.b][2]);
-        double d = norm(ca - cb) - radius_[p.a] - radius_[p.b];
-        if (d <= std::max(tol_, 0.25 * (radius_[p.a] + radius_[p.b]))) {
-          d = triangle_distance(tri[p.a], tri[p.b]);
-          ++v.pair_tests;
-        }
-        if (d <= tol_) {
-          v.status = SegmentVerdict::Status::Collides;
-          v.s = s;
-          v.face_a = p.a;
-          v.face_b = p.b;
-          return v;
-        }
-        proven[i] = rate[i] > 0 ? s + (d - 0.5 * tol_) / rate[i] : kDone;
-      }
+      if (proven[i] <= s + window && !prove_apart(pairs_[i], s, rigid, tri, rate[i], turn[i], proven[i], v)) return v;
       next = std::min(next, proven[i]);
     }
     if (next >= 1.0) break;

@@ -62,6 +62,12 @@ class SegmentCertifier {
     Vec3 ua, wa, ub, wb;              // shortened corner arcs at V (unit, rest frame)
   };
   void pose(const double* q0, const double* dq, double s, std::vector<Rigid>& rigid, std::vector<Triangle3>& out) const;
+  void hinge_rate_sums(const double* q0, const double* q1, std::vector<double>& dq, std::vector<double>& W,
+                       std::vector<double>& U) const;
+  void pair_speed_bounds(const std::vector<double>& W, const std::vector<double>& U, std::vector<double>& rate,
+                         std::vector<double>& turn) const;
+  bool prove_apart(const Pair& p, double s, const std::vector<Rigid>& rigid, const std::vector<Triangle3>& tri,
+                   double rate, double turn, double& proven, SegmentVerdict& v) const;
   SegmentCertifyOptions o_;
   ArticulatedNet an_;
   std::vector<int> hinge_face_, hinge_of_face_;
