@@ -86,7 +86,8 @@ std::optional<SizeSpecWords> scan_size_spec(const std::string& spec) {
     if (number.empty()) return std::nullopt;
     if (i < spec.size() && spec[i] == '.') {
       ++i;
-      number += "." + take_while(is_digit);
+      number.push_back('.');  // not "." + ...: GCC 12 warns falsely (-Wrestrict) on that at -O3
+      number += take_while(is_digit);
     }
     return number;
   };

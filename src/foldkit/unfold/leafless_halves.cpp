@@ -1,10 +1,6 @@
 #include "foldkit/unfold/leafless_halves.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-
-#include "foldkit/geometry/vec.hpp"
 
 namespace foldkit {
 namespace {
@@ -12,141 +8,107 @@ namespace {
 // The vertex of face f opposite its local edge k.
 int opposite_vertex(const TriangleMesh& mesh, int f, int k) { return mesh.faces[f][(k + 2) % 3]; }
 
-// Where face g's vertex opposite its shared edge (a, b) lands when g is unfolded about that
-// edge from a face whose third vertex lies at `away` in the plane.
-Vec2 unfold_apex(Vec2 pa, Vec2 pb, Vec2 away, double la, double lb) {
-  const Vec2 ab = pb - pa;
-  const double d = norm(ab);
-  if (!(d > 0)) return pa;
-  const Vec2 u = (1 / d) * ab, n{-u.y, u.x};
-  const double x = (la * la - lb * lb + d * d) / (2 * d);
-  const double y = std::sqrt(std::max(0.0, la * la - x * x));
-  const double side = cross(u, away - pa) >= 0 ? 1 : -1;
-  return pa + x * u + (-side * y) * n;
-}
+// The growth of the first half. Random growth: growing it as a round patch in its own flat
+// layout (of a few random steps, the one landing nearest the first face) was tried and made
+// the other half, the rest, sprawl more (on the sphere at 120 mm its pieces fit up to 80-86 %
+// of the size instead of 90 %).
+class HalfGrowth {
+ public:
+  HalfGrowth(const TriangleMesh& mesh, const MeshTopology& topo, std::mt19937_64& rng)
+      : mesh_(mesh), topo_(topo), rng_(rng), parent_(mesh.faces.size(), -1), in_half_(mesh.faces.size(), 0),
+        vertex_in_(mesh.vertices.size(), 0) {}
 
-// One growth of the first half; its parent links, or empty when a vertex was stranded. Each
-// step takes, of `tournament` random frontier steps, the one whose new vertex lands nearest
-// the first face in the half's flat layout: the half grows as a round patch on the sheet
-// rather than a sprawling coral, so it has a chance to fit a page.
-std::vector<int> grow_half(const TriangleMesh& mesh, const MeshTopology& topo, std::mt19937_64& rng, int tournament,
-                           std::vector<char>& in_half) {
-  const int num_faces = static_cast<int>(mesh.faces.size());
-  const int num_vertices = static_cast<int>(mesh.vertices.size());
-  std::vector<int> parent(num_faces, -1);
-  std::vector<char> vertex_in(num_vertices, 0);
-  std::vector<Vec2> flat(num_vertices);
-  in_half.assign(num_faces, 0);
+  // Its parent links, or empty when a vertex was stranded (no step can reach it).
+  std::vector<int> grow() {
+    add(static_cast<int>(rng_() % mesh_.faces.size()), -1);
+    while (vertices_in_ < static_cast<int>(mesh_.vertices.size()))
+      if (!take_a_step()) return {};
+    return parent_;
+  }
+  const std::vector<char>& in_half() const { return in_half_; }
+
+ private:
   struct Step {
     int face, from;  // the face to glue on, the half's face across the shared edge
   };
-  std::vector<Step> frontier;
-  int vertices_in = 0;
-  const auto push_neighbours = [&](int f) {
+
+  void add(int f, int from) {
+    in_half_[f] = 1;
+    parent_[f] = from;
     for (int k = 0; k < 3; ++k) {
-      const int g = topo.neighbor(f, k);
-      if (!in_half[g]) frontier.push_back({g, f});
+      const int v = mesh_.faces[f][k];
+      if (!vertex_in_[v]) vertex_in_[v] = 1, ++vertices_in_;
     }
-  };
-  // The step's shared edge in g (local index), or -1 when the step is no longer good: g is in
-  // the half, or its third vertex is (then it would share more than the one edge).
-  const auto shared_edge = [&](const Step& s) {
-    if (in_half[s.face]) return -1;
+    for (int k = 0; k < 3; ++k) {
+      const int g = topo_.neighbor(f, k);
+      if (!in_half_[g]) frontier_.push_back({g, f});
+    }
+  }
+  // A step is good while its face is outside the half and brings a new vertex (then it shares
+  // exactly the one edge with the half: its other two edges end at the new vertex). A step that
+  // is not good never becomes good again, so it is dropped.
+  bool good(const Step& s) const {
+    if (in_half_[s.face]) return false;
     for (int k = 0; k < 3; ++k)
-      if (topo.neighbor(s.face, k) == s.from) return vertex_in[opposite_vertex(mesh, s.face, k)] ? -1 : k;
-    return -1;
-  };
-  const auto apex = [&](const Step& s, int k) {
-    const int a = mesh.faces[s.face][k], b = mesh.faces[s.face][(k + 1) % 3], w = opposite_vertex(mesh, s.face, k);
-    int c = -1;
-    for (int i = 0; i < 3; ++i)
-      if (mesh.faces[s.from][i] != a && mesh.faces[s.from][i] != b) c = mesh.faces[s.from][i];
-    return unfold_apex(flat[a], flat[b], flat[c], norm(mesh.vertices[w] - mesh.vertices[a]),
-                       norm(mesh.vertices[w] - mesh.vertices[b]));
-  };
-  const int first = static_cast<int>(rng() % num_faces);
-  {
-    const auto& t = mesh.faces[first];
-    const Vec3 p0 = mesh.vertices[t[0]], p1 = mesh.vertices[t[1]], p2 = mesh.vertices[t[2]];
-    const double l01 = norm(p1 - p0);
-    flat[t[0]] = {0, 0};
-    flat[t[1]] = {l01, 0};
-    const double x = l01 > 0 ? dot(p2 - p0, p1 - p0) / l01 : 0;
-    flat[t[2]] = {x, std::sqrt(std::max(0.0, squared_norm(p2 - p0) - x * x))};
-    for (int v : t) vertex_in[v] = 1;
-    vertices_in = 3;
-    in_half[first] = 1;
-    push_neighbours(first);
+      if (topo_.neighbor(s.face, k) == s.from) return !vertex_in_[opposite_vertex(mesh_, s.face, k)];
+    return false;
   }
-  const Vec2 centre =
-      (1.0 / 3) * (flat[mesh.faces[first][0]] + flat[mesh.faces[first][1]] + flat[mesh.faces[first][2]]);
-  while (vertices_in < num_vertices) {
-    int chosen = -1, chosen_edge = -1;
-    Vec2 chosen_apex;
-    double chosen_distance = std::numeric_limits<double>::infinity();
-    for (int draw = 0; draw < tournament && !frontier.empty();) {
-      const std::size_t i = rng() % frontier.size();
-      const int k = shared_edge(frontier[i]);
-      if (k < 0) {  // never good again: drop it
-        frontier[i] = frontier.back();
-        frontier.pop_back();
-        continue;
-      }
-      ++draw;
-      const Vec2 p = apex(frontier[i], k);
-      const double distance = norm(p - centre);
-      if (distance < chosen_distance)
-        chosen_distance = distance, chosen = static_cast<int>(i), chosen_edge = k, chosen_apex = p;
+  bool take_a_step() {
+    while (!frontier_.empty()) {
+      const std::size_t i = rng_() % frontier_.size();
+      const Step s = frontier_[i];
+      frontier_[i] = frontier_.back();
+      frontier_.pop_back();
+      if (!good(s)) continue;
+      add(s.face, s.from);
+      return true;
     }
-    if (chosen < 0) return {};
-    const Step s = frontier[chosen];
-    frontier[chosen] = frontier.back();
-    frontier.pop_back();
-    in_half[s.face] = 1;
-    parent[s.face] = s.from;
-    const int w = opposite_vertex(mesh, s.face, chosen_edge);
-    vertex_in[w] = 1;
-    flat[w] = chosen_apex;
-    ++vertices_in;
-    push_neighbours(s.face);
+    return false;
   }
-  return parent;
+
+  const TriangleMesh& mesh_;
+  const MeshTopology& topo_;
+  std::mt19937_64& rng_;
+  std::vector<int> parent_;
+  std::vector<char> in_half_, vertex_in_;
+  std::vector<Step> frontier_;
+  int vertices_in_ = 0;
+};
+
+// The other half's faces as a breadth-first tree from its first face (into `parent`); false
+// unless it reaches all of them across exactly one edge each (a disk with every vertex on its
+// rim, as it is when the first half holds every vertex).
+bool link_other_half(const MeshTopology& topo, const std::vector<char>& in_half, std::vector<int>& parent) {
+  const int num_faces = static_cast<int>(in_half.size());
+  const int root = static_cast<int>(std::find(in_half.begin(), in_half.end(), 0) - in_half.begin());
+  if (root >= num_faces) return false;
+  std::vector<char> seen(num_faces, 0);
+  std::vector<int> queue{root};
+  seen[root] = 1;
+  int inner_sides = 0;  // each inner edge of the half, counted from both of its faces
+  for (std::size_t i = 0; i < queue.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int g = topo.neighbor(queue[i], k);
+      if (in_half[g]) continue;
+      ++inner_sides;
+      if (!seen[g]) seen[g] = 1, parent[g] = queue[i], queue.push_back(g);
+    }
+  const int faces = static_cast<int>(std::count(in_half.begin(), in_half.end(), 0));
+  return static_cast<int>(queue.size()) == faces && inner_sides == 2 * (faces - 1);
 }
 
 }  // namespace
 
 std::vector<int> leafless_halves(const TriangleMesh& mesh, const MeshTopology& topo, std::mt19937_64& rng,
-                                 int tournament, int attempts) {
+                                 int attempts) {
   const int num_faces = static_cast<int>(mesh.faces.size());
   const int num_vertices = static_cast<int>(mesh.vertices.size());
   // A sphere's triangulation has 2V - 4 faces; the half grown holds V - 2 of them.
   if (num_faces != 2 * num_vertices - 4 || num_faces < 4) return {};
-  std::vector<char> in_half;
   for (int attempt = 0; attempt < attempts; ++attempt) {
-    std::vector<int> parent = grow_half(mesh, topo, rng, tournament, in_half);
-    if (parent.empty()) continue;
-    // The other half: a breadth-first tree over its own faces, which must reach all of them
-    // across exactly one edge each (it is a disk with every vertex on its rim).
-    int root = -1;
-    for (int f = 0; f < num_faces && root < 0; ++f)
-      if (!in_half[f]) root = f;
-    if (root < 0) continue;
-    std::vector<char> seen(num_faces, 0);
-    std::vector<int> queue{root};
-    seen[root] = 1;
-    int inner_edges = 0;
-    for (std::size_t i = 0; i < queue.size(); ++i) {
-      const int f = queue[i];
-      for (int k = 0; k < 3; ++k) {
-        const int g = topo.neighbor(f, k);
-        if (in_half[g]) continue;
-        ++inner_edges;  // each inner edge of the half counted from both sides
-        if (!seen[g]) seen[g] = 1, parent[g] = f, queue.push_back(g);
-      }
-    }
-    const int other = num_faces - static_cast<int>(std::count(in_half.begin(), in_half.end(), 1));
-    if (static_cast<int>(queue.size()) != other || inner_edges != 2 * (other - 1)) continue;
-    return parent;
+    HalfGrowth growth(mesh, topo, rng);
+    std::vector<int> parent = growth.grow();
+    if (!parent.empty() && link_other_half(topo, growth.in_half(), parent)) return parent;
   }
   return {};
 }

@@ -24,6 +24,6 @@ namespace foldkit {
 // it, until the half holds every vertex; the other half is the rest. Tries up to `attempts`
 // random growths (one can strand a vertex); empty when all fail or the mesh is not a sphere.
 std::vector<int> leafless_halves(const TriangleMesh& mesh, const MeshTopology& topo, std::mt19937_64& rng,
-                                 int tournament = 1, int attempts = 8);
+                                 int attempts = 8);
 
 }  // namespace foldkit
