@@ -58,6 +58,11 @@ endif()
 if(FOLDKIT_SANITIZE)
   target_compile_options(foldkit_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(foldkit_options INTERFACE -fsanitize=address,undefined)
+  # GCC's -Wmaybe-uninitialized is unreliable on sanitizer-instrumented code (its manual says
+  # -fsanitize=address may cause false positives): at -O1 GCC 12 reports CGAL's Epic_converter
+  # and libstdc++ internals here that the plain -O3 build never reports. Only this one warning
+  # is off, and only in the sanitized build, so -Werror can hold for every other warning there.
+  target_compile_options(foldkit_options INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(GNUInstallDirs)

@@ -91,15 +91,15 @@ TEST(KitCommand, HumanOrgansKitFoldsLinearly) {
     EXPECT_TRUE(m["linearly_foldable"].get<bool>()) << m["name"];
     EXPECT_GE(m["faces"].get<int>(), 150) << m["name"];
   }
-  // What the README's kit table promises a teacher, so a search change that costs sheets or
-  // glue tabs fails here (issue 19's reverted screening change took it to 12 sheets and 10
+  // What the README promises a teacher (11 sheets, a tab on every seam), so a search change
+  // that costs sheets or glue tabs fails here (issue 19's reverted screening change took it to 12 sheets and 10
   // untabbed seams). The searches are deterministic but time-limited; at sanitizer speed a
   // model's search may end on the clock with another net, so only the plain build checks this.
 #if !defined(__SANITIZE_ADDRESS__)
   int untabbed = 0;
   for (const auto& m : r["models"]) untabbed += m["untabbed_seams"].get<int>();
   EXPECT_LE(r["sheets_to_print"].get<int>(), 11);
-  EXPECT_LE(untabbed, 1);
+  EXPECT_EQ(untabbed, 0);
 #endif
   fs::remove_all(out);
 }

@@ -190,24 +190,49 @@ class Search {
 
   // Narrow slits left after the searches: two-piece nets whose cut edges are one cycle through
   // every vertex have no slit at all (leafless_halves.hpp). Their halves take no swap (each
-  // half's faces form a tree already), so each is a candidate as it is: the first that is
-  // overlap-free and certified, and fits the page in at most slit_extra_pieces more pieces
-  // than the net found, replaces it.
+  // half's faces form a tree already), so each is a candidate as it is, split where it must be
+  // (split_leafless): the first that is certified and needs at most slit_extra_pieces more
+  // pieces than the net found first replaces it.
   void try_leafless_halves(int base_pieces) {
     if (!slit_aware() || cancelled() || o_.print.leafless_nets <= 0) return;
+    if (mesh_.faces.size() != 2 * mesh_.vertices.size() - 4) return;  // handles: no such cut
     if (slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) == 0) return;
     const int most_pieces = base_pieces + o_.print.slit_extra_pieces;
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
     for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled(); ++i) {
       const std::vector<int> halves = leafless_halves(mesh_, topo_, rng);
-      if (halves.empty()) return;  // not a sphere, or growths keep stranding a vertex
-      // Bound 0: a flat overlap or a sampled collision rejects it at the first one found.
-      const Evaluation ev = evaluate(halves, 0);
-      if (!ev.certified_free) continue;
-      if (page_fit(build_net(mesh_, topo_, halves)).pieces > most_pieces) continue;
-      best_parent_ = halves;
+      if (halves.empty()) continue;  // every growth stranded a vertex
+      const std::vector<int> split = split_leafless(halves, most_pieces);
+      if (split.empty()) continue;
+      // Bound 0: a sampled collision rejects it at the first one found.
+      if (!evaluate(split, 0).certified_free) continue;
+      best_parent_ = split;
       return;
     }
+  }
+  // The halves split into subtrees that each fit the page and hold no flat overlap (both hold
+  // for any part of a set that passes, as split_to_fit needs); empty when that takes more than
+  // `most_pieces`. The cuts are creases whose ends already lie on the cycle: no leaf is made.
+  std::vector<int> split_leafless(const std::vector<int>& halves, int most_pieces) const {
+    const Net net = build_net(mesh_, topo_, halves);
+    std::vector<std::vector<int>> overlapping(net.num_faces());
+    for (const auto& [a, b] : flat_overlaps(net)) overlapping[a].push_back(b), overlapping[b].push_back(a);
+    std::vector<char> in_set(net.num_faces(), 0);
+    const auto overlap_free = [&](const std::vector<int>& faces) {
+      for (int f : faces) in_set[f] = 1;
+      const bool free = std::none_of(faces.begin(), faces.end(), [&](int f) {
+        return std::any_of(overlapping[f].begin(), overlapping[f].end(), [&](int g) { return in_set[g] != 0; });
+      });
+      for (int f : faces) in_set[f] = 0;
+      return free;
+    };
+    // Overlaps first (cheap), so that the page's fit is measured only for pieces that may stay.
+    int apart_cuts = 0, fit_cuts = 0;
+    const std::vector<int> apart = split_to_fit(halves, overlap_free, &apart_cuts);
+    if (2 + apart_cuts > most_pieces) return {};
+    const std::vector<int> fitted = split_to_fit(
+        apart, [&](const std::vector<int>& faces) { return fits_page(net, faces); }, &fit_cuts);
+    return 2 + apart_cuts + fit_cuts > most_pieces ? std::vector<int>{} : fitted;
   }
 
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
