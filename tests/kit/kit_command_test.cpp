@@ -11,6 +11,7 @@
 
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/net/net_file.hpp"
+#include "sanitizer_build.hpp"
 
 namespace fs = std::filesystem;
 using namespace foldkit;
@@ -95,12 +96,12 @@ TEST(KitCommand, HumanOrgansKitFoldsLinearly) {
   // that costs sheets or glue tabs fails here (issue 19's reverted screening change took it to 12 sheets and 10
   // untabbed seams). The searches are deterministic but time-limited; at sanitizer speed a
   // model's search may end on the clock with another net, so only the plain build checks this.
-#if !defined(__SANITIZE_ADDRESS__)
-  int untabbed = 0;
-  for (const auto& m : r["models"]) untabbed += m["untabbed_seams"].get<int>();
-  EXPECT_LE(r["sheets_to_print"].get<int>(), 11);
-  EXPECT_EQ(untabbed, 0);
-#endif
+  if (!test::kSanitizerBuild) {
+    int untabbed = 0;
+    for (const auto& m : r["models"]) untabbed += m["untabbed_seams"].get<int>();
+    EXPECT_LE(r["sheets_to_print"].get<int>(), 11);
+    EXPECT_EQ(untabbed, 0);
+  }
   fs::remove_all(out);
 }
 

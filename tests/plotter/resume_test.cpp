@@ -137,6 +137,19 @@ TEST(ResumeJob, RegistrationMarksAreSearchedAgain) {
   EXPECT_EQ(r.job.bytes.substr(0, job.setup_end), job.bytes.substr(0, job.setup_end));
 }
 
+// A send stopped between chunks (cancel or time limit): the plotter got the job up to there,
+// then the end-of-job commands (tool up, home), and the error says how far it got.
+void expect_stopped_and_parked(const SendError& e, const MockTransport& t, const EncodedJob& job) {
+  EXPECT_THAT(e.what(), HasSubstr("tool lifted and parked"));
+  EXPECT_GT(e.delivered(), 0u);
+  EXPECT_LT(e.delivered(), job.end_begin);
+  EXPECT_EQ(t.device().job_bytes(), job.bytes.substr(0, e.delivered()) + job.park_commands());
+  const DecodedGpgl d = t.device().decoded();
+  EXPECT_TRUE(d.ended);
+  EXPECT_EQ(d.commands.back(), "TB50,0");
+  EXPECT_EQ(d.commands[d.commands.size() - 4], "M0,0");
+}
+
 TEST(SendJob, CancelLiftsTheToolAndParks) {
   const EncodedJob job = encode_gpgl(grid_plan(), *find_silhouette_model("cameo3"));
   MockTransport t;
@@ -152,15 +165,7 @@ TEST(SendJob, CancelLiftsTheToolAndParks) {
     FAIL();
   } catch (const SendError& e) {
     EXPECT_TRUE(e.cancelled());
-    EXPECT_THAT(e.what(), HasSubstr("tool lifted and parked"));
-    EXPECT_GT(e.delivered(), 0u);
-    EXPECT_LT(e.delivered(), job.end_begin);
-    // The plotter got the job up to the cancel, then the end-of-job commands (tool up, home).
-    EXPECT_EQ(t.device().job_bytes(), job.bytes.substr(0, e.delivered()) + job.park_commands());
-    const DecodedGpgl d = t.device().decoded();
-    EXPECT_TRUE(d.ended);
-    EXPECT_EQ(d.commands.back(), "TB50,0");
-    EXPECT_EQ(d.commands[d.commands.size() - 4], "M0,0");
+    expect_stopped_and_parked(e, t, job);
   }
 }
 
@@ -179,10 +184,7 @@ TEST(SendJob, TimeLimitLiftsTheToolAndParks) {
   } catch (const SendError& e) {
     EXPECT_FALSE(e.cancelled());
     EXPECT_THAT(e.what(), HasSubstr("stopped at the time limit: tool lifted and parked"));
-    EXPECT_GT(e.delivered(), 0u);
-    EXPECT_LT(e.delivered(), job.end_begin);
-    EXPECT_EQ(t.device().job_bytes(), job.bytes.substr(0, e.delivered()) + job.park_commands());
-    EXPECT_TRUE(t.device().decoded().ended);
+    expect_stopped_and_parked(e, t, job);
   }
   // Without a limit the same job goes out whole.
   MockTransport whole(mo);

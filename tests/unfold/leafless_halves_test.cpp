@@ -87,6 +87,8 @@ TEST(LeaflessHalves, NoneOnATorus) {
       torus.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
     }
   const MeshTopology topo = build_topology(torus);
+  EXPECT_FALSE(can_cut_into_leafless_halves(torus));
+  EXPECT_TRUE(can_cut_into_leafless_halves(make_icosphere(1)));
   std::mt19937_64 rng(1);
   EXPECT_TRUE(leafless_halves(torus, topo, rng).empty());
 }

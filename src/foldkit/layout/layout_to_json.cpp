@@ -11,6 +11,20 @@ using nlohmann::json;
 // Micrometre precision is plenty for paper and keeps the file readable.
 double r6(double v) { return std::round(v * 1e6) / 1e6; }
 json point(Vec2 p) { return json::array({r6(p.x), r6(p.y)}); }
+// A polyline or polygon (any container of Vec2) as an array of points.
+template <class Points>
+json points_json(const Points& points) {
+  json a = json::array();
+  for (const Vec2& q : points) a.push_back(point(q));
+  return a;
+}
+// One JSON array of `items`, each made by `make`.
+template <class T, class F>
+json array_of(const std::vector<T>& items, F make) {
+  json a = json::array();
+  for (const T& item : items) a.push_back(make(item));
+  return a;
+}
 
 const char* role_name(LayoutLabel::Role r) {
   switch (r) {
@@ -36,9 +50,7 @@ json path_json(const LayoutPath& p) {
   j["closed"] = p.closed;
   j["piece"] = p.piece;
   if (p.strip >= 0) j["strip"] = p.strip;
-  json pts = json::array();
-  for (const Vec2& q : p.points) pts.push_back(point(q));
-  j["points"] = std::move(pts);
+  j["points"] = points_json(p.points);
   return j;
 }
 
@@ -58,16 +70,10 @@ json label_json(const LayoutLabel& l) {
 
 json registration_json(const RegistrationMarks& m) {
   json brackets = json::array();
-  for (const auto& br : m.brackets) {
-    json pts = json::array();
-    for (const Vec2& q : br) pts.push_back(point(q));
-    brackets.push_back(std::move(pts));
-  }
-  json square = json::array();
-  for (const Vec2& q : m.square) square.push_back(point(q));
-  return {{"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},       {"width_mm", r6(m.width_mm)},
-          {"height_mm", r6(m.height_mm)}, {"square_mm", r6(m.square_mm)}, {"bracket_mm", r6(m.bracket_mm)},
-          {"line_mm", r6(m.line_mm)},     {"square", std::move(square)},  {"brackets", std::move(brackets)}};
+  for (const auto& br : m.brackets) brackets.push_back(points_json(br));
+  return {{"left_mm", r6(m.left_mm)},     {"top_mm", r6(m.top_mm)},          {"width_mm", r6(m.width_mm)},
+          {"height_mm", r6(m.height_mm)}, {"square_mm", r6(m.square_mm)},    {"bracket_mm", r6(m.bracket_mm)},
+          {"line_mm", r6(m.line_mm)},     {"square", points_json(m.square)}, {"brackets", std::move(brackets)}};
 }
 
 json page_json(const LayoutPage& pg) {
@@ -78,12 +84,8 @@ json page_json(const LayoutPage& pg) {
   page["pieces"] = pg.pieces;
   page["strips"] = pg.strips;
   page["title"] = pg.title;
-  json paths = json::array();
-  for (const LayoutPath& p : pg.paths) paths.push_back(path_json(p));
-  page["paths"] = std::move(paths);
-  json labels = json::array();
-  for (const LayoutLabel& l : pg.labels) labels.push_back(label_json(l));
-  page["labels"] = std::move(labels);
+  page["paths"] = array_of(pg.paths, path_json);
+  page["labels"] = array_of(pg.labels, label_json);
   page["registration_marks"] = pg.marks.has_value();
   if (pg.marks) page["registration"] = registration_json(*pg.marks);
   return page;
@@ -98,32 +100,23 @@ json seam_json(const Seam& s) {
 }
 
 json tab_json(const GlueTab& t) {
-  json c = json::array();
-  for (const Vec2& p : t.corners) c.push_back(point(p));
-  return {
-      {"seam", t.seam},         {"face", t.face}, {"edge", t.edge}, {"page", t.page}, {"height_mm", r6(t.height_mm)},
-      {"corners", std::move(c)}};
+  return {{"seam", t.seam},
+          {"face", t.face},
+          {"edge", t.edge},
+          {"page", t.page},
+          {"height_mm", r6(t.height_mm)},
+          {"corners", points_json(t.corners)}};
 }
 
 json strip_json(const GlueStrip& st) {
-  json outline = json::array();
-  for (const Vec2& p : st.outline) outline.push_back(point(p));
   return {{"seam", st.seam},
           {"edge", st.edge},
           {"page", st.page},
           {"faces", st.faces},
           {"height_mm", {r6(st.height_mm[0]), r6(st.height_mm[1])}},
-          {"outline", std::move(outline)},
+          {"outline", points_json(st.outline)},
           {"fold", {point(st.fold[0]), point(st.fold[1])}},
           {"kind", st.kind == CreaseKind::Mountain ? "mountain" : "valley"}};
-}
-
-// One JSON array of `items`, each made by `make`.
-template <class T, class F>
-json array_of(const std::vector<T>& items, F make) {
-  json a = json::array();
-  for (const T& item : items) a.push_back(make(item));
-  return a;
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "foldkit/error.hpp"
@@ -91,7 +92,6 @@ std::optional<SizeSpecWords> scan_size_spec(const std::string& spec) {
     }
     return number;
   };
-  SizeSpecWords words;
   skip_spaces();
   const auto width = take_number();
   if (!width) return std::nullopt;
@@ -102,12 +102,10 @@ std::optional<SizeSpecWords> scan_size_spec(const std::string& spec) {
   const auto height = take_number();
   if (!height) return std::nullopt;
   skip_spaces();
-  words.unit = take_while([](unsigned char c) { return std::isalpha(c) != 0; });
+  std::string unit = take_while([](unsigned char c) { return std::isalpha(c) != 0; });
   skip_spaces();
   if (i != spec.size()) return std::nullopt;
-  words.width = *width;
-  words.height = *height;
-  return words;
+  return SizeSpecWords{*width, *height, std::move(unit)};
 }
 
 }  // namespace

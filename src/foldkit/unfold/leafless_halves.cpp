@@ -99,12 +99,14 @@ bool link_other_half(const MeshTopology& topo, const std::vector<char>& in_half,
 
 }  // namespace
 
+bool can_cut_into_leafless_halves(const TriangleMesh& mesh) {
+  const int num_faces = static_cast<int>(mesh.faces.size());
+  return num_faces >= 4 && num_faces == 2 * static_cast<int>(mesh.vertices.size()) - 4;
+}
+
 std::vector<int> leafless_halves(const TriangleMesh& mesh, const MeshTopology& topo, std::mt19937_64& rng,
                                  int attempts) {
-  const int num_faces = static_cast<int>(mesh.faces.size());
-  const int num_vertices = static_cast<int>(mesh.vertices.size());
-  // A sphere's triangulation has 2V - 4 faces; the half grown holds V - 2 of them.
-  if (num_faces != 2 * num_vertices - 4 || num_faces < 4) return {};
+  if (!can_cut_into_leafless_halves(mesh)) return {};
   for (int attempt = 0; attempt < attempts; ++attempt) {
     HalfGrowth growth(mesh, topo, rng);
     std::vector<int> parent = growth.grow();

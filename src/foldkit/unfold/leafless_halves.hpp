@@ -19,6 +19,10 @@
 
 namespace foldkit {
 
+// Whether the mesh can have such a cut at all: a closed triangle mesh with no handle (2V - 4
+// faces, as a sphere's triangulation has). A torus has none: its halves could not be disks.
+bool can_cut_into_leafless_halves(const TriangleMesh& mesh);
+
 // A random such forest (parent per face, -1 at the two roots), grown as one half from a random
 // face: each step glues on a face across the half's boundary whose third vertex is not yet in
 // it, until the half holds every vertex; the other half is the rest. Tries up to `attempts`

@@ -195,7 +195,7 @@ class Search {
   // pieces than the net found first replaces it.
   void try_leafless_halves(int base_pieces) {
     if (!slit_aware() || cancelled() || o_.print.leafless_nets <= 0) return;
-    if (mesh_.faces.size() != 2 * mesh_.vertices.size() - 4) return;  // handles: no such cut
+    if (!can_cut_into_leafless_halves(mesh_)) return;
     if (slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) == 0) return;
     const int most_pieces = base_pieces + o_.print.slit_extra_pieces;
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
