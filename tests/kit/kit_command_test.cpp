@@ -92,15 +92,16 @@ TEST(KitCommand, HumanOrgansKitFoldsLinearly) {
     EXPECT_TRUE(m["linearly_foldable"].get<bool>()) << m["name"];
     EXPECT_GE(m["faces"].get<int>(), 150) << m["name"];
   }
-  // What the README promises a teacher (11 sheets, a tab on every seam), so a search change
+  // What the README promises a teacher (11 sheets, a tab on every seam, 13 pieces), so a search change
   // that costs sheets or glue tabs fails here (issue 19's reverted screening change took it to 12 sheets and 10
   // untabbed seams). The searches are deterministic but time-limited; at sanitizer speed a
   // model's search may end on the clock with another net, so only the plain build checks this.
   if (!test::kSanitizerBuild) {
-    int untabbed = 0;
-    for (const auto& m : r["models"]) untabbed += m["untabbed_seams"].get<int>();
+    int untabbed = 0, pieces = 0;
+    for (const auto& m : r["models"]) untabbed += m["untabbed_seams"].get<int>(), pieces += m["pieces"].get<int>();
     EXPECT_LE(r["sheets_to_print"].get<int>(), 11);
     EXPECT_EQ(untabbed, 0);
+    EXPECT_LE(pieces, 13);  // 15 before the leafless halves were reshaped (the heart: 4 -> 2)
   }
   fs::remove_all(out);
 }

@@ -21,6 +21,7 @@
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "foldkit/unfold/leafless_halves.hpp"
+#include "foldkit/unfold/reshape_halves.hpp"
 #include "foldkit/unfold/net_quality.hpp"
 #include "foldkit/unfold/swap_sides.hpp"
 
@@ -190,25 +191,56 @@ class Search {
 
   // Narrow slits left after the searches: two-piece nets whose cut edges are one cycle through
   // every vertex have no slit at all (leafless_halves.hpp). Their halves take no swap (each
-  // half's faces form a tree already), so each is a candidate as it is, split where it must be
-  // (split_leafless): the first that is certified and needs at most slit_extra_pieces more
-  // pieces than the net found first replaces it.
+  // half's faces form a tree already); each candidate is reshaped towards two pieces that fit
+  // the page (reshaped) and split where it must be (split_leafless). The first that is certified
+  // and needs at most slit_extra_pieces more pieces than the net found first replaces it; when
+  // it needs more than two, candidates in fewer pieces are sought for print.leafless_seconds.
   void try_leafless_halves(int base_pieces) {
     if (!slit_aware() || cancelled() || o_.print.leafless_nets <= 0) return;
     if (!can_cut_into_leafless_halves(mesh_)) return;
     if (slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) == 0) return;
-    const int most_pieces = base_pieces + o_.print.slit_extra_pieces;
+    int most_pieces = base_pieces + o_.print.slit_extra_pieces;
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
-    for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled(); ++i) {
-      const std::vector<int> halves = leafless_halves(mesh_, topo_, rng);
+    auto until = Clock::time_point::max();
+    for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled() && Clock::now() < until; ++i) {
+      std::vector<int> halves = leafless_halves(mesh_, topo_, rng);
       if (halves.empty()) continue;  // every growth stranded a vertex
-      const std::vector<int> split = split_leafless(halves, most_pieces);
+      const std::vector<int> split = split_leafless(reshaped(halves, rng), most_pieces);
       if (split.empty()) continue;
       // Bound 0: a sampled collision rejects it at the first one found.
       if (!evaluate(split, 0).certified_free) continue;
       best_parent_ = split;
-      return;
+      const int pieces = static_cast<int>(std::count(split.begin(), split.end(), -1));
+      if (pieces <= 2) return;  // as few as halves can be
+      if (until == Clock::time_point::max())
+        until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(std::max(0.0, o_.print.leafless_seconds)));
+      most_pieces = pieces - 1;
     }
+  }
+  // The halves after ear moves (reshape_halves.hpp) towards two pieces that each fit the page
+  // and hold no flat overlap. The cost is each half's overshoot of the page (1 when it fits) plus
+  // a quarter for each flat overlap (an overlap costs a cut, as an overshoot does), so 2 is the
+  // goal.
+  std::vector<int> reshaped(const std::vector<int>& halves, std::mt19937_64& rng) const {
+    if (o_.print.reshape_moves <= 0) return halves;
+    const auto cost = [&](const std::vector<int>& forest) {
+      const Net net = build_net(mesh_, topo_, forest, 10.0, &fold_angles_);
+      double c = 0.25 * static_cast<double>(flat_overlaps(net).size());
+      for (const std::vector<int>& faces : faces_by_piece(net)) {
+        const double fit_scale =
+            max_scale_rotation(flat_points(net, faces), box_w(), box_h(), o_.print.rotation_step_deg).scale;
+        c += std::max(1.0, o_.print.scale / fit_scale);
+      }
+      return c;
+    };
+    ReshapeOptions ro;
+    ro.max_moves = o_.print.reshape_moves;
+    ro.stall_moves = std::max(1, o_.print.reshape_moves / 8);
+    ro.goal = 2;
+    ro.stop.cancel = cancel_;
+    ro.stop.deadline = deadline_;
+    return reshape_halves(mesh_, topo_, halves, cost, rng, ro);
   }
   // The halves split into subtrees that each fit the page and hold no flat overlap (both hold
   // for any part of a set that passes, as split_to_fit needs); empty when that takes more than

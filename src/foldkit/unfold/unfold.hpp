@@ -58,6 +58,13 @@ struct PrintFit {
   // all), the first certified one taken when it needs at most slit_extra_pieces more pieces once
   // split to fit the page than the net found. 0: never.
   std::int64_t leafless_nets = 1500;
+  // Each such net first takes up to this many ear moves (reshape_halves.hpp) that bring its
+  // halves closer to fitting the page as two pieces with no flat overlap, stopping after an
+  // eighth of them in a row that do not. 0: taken as grown. (On the organ kit's heart, 3,000
+  // left three pieces where 20,000 reach two.)
+  int reshape_moves = 20000;
+  // When the first net taken needs more than two pieces, nets in fewer are sought for this long.
+  double leafless_seconds = 3;
 };
 
 struct UnfoldOptions {

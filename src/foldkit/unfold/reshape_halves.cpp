@@ -1,0 +1,111 @@
+#include "foldkit/unfold/reshape_halves.hpp"
+
+#include <algorithm>
+
+namespace foldkit {
+namespace {
+
+// The faces marked `side` as a breadth-first tree (into `parent`); false unless it reaches all
+// of them across exactly one edge each (a disk whose faces' adjacency is a tree).
+bool link_half(const MeshTopology& topo, const std::vector<char>& in_half, char side, std::vector<int>& parent) {
+  const int num_faces = static_cast<int>(in_half.size());
+  const int root = static_cast<int>(std::find(in_half.begin(), in_half.end(), side) - in_half.begin());
+  if (root >= num_faces) return false;
+  std::vector<char> seen(num_faces, 0);
+  std::vector<int> queue{root};
+  seen[root] = 1;
+  parent[root] = -1;
+  int inner_sides = 0;  // each inner edge of the half, counted from both of its faces
+  for (std::size_t i = 0; i < queue.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int g = topo.neighbor(queue[i], k);
+      if (in_half[g] != side) continue;
+      ++inner_sides;
+      if (!seen[g]) seen[g] = 1, parent[g] = queue[i], queue.push_back(g);
+    }
+  const int faces = static_cast<int>(std::count(in_half.begin(), in_half.end(), side));
+  return static_cast<int>(queue.size()) == faces && inner_sides == 2 * (faces - 1);
+}
+
+}  // namespace
+
+std::vector<char> first_half_of(const std::vector<int>& halves) {
+  const int n = static_cast<int>(halves.size());
+  const int first_root = static_cast<int>(std::find(halves.begin(), halves.end(), -1) - halves.begin());
+  std::vector<char> in_half(n, 0);
+  for (int f = 0; f < n; ++f) {
+    int up = f;
+    for (int steps = 0; halves[up] >= 0 && steps <= n; ++steps) up = halves[up];
+    in_half[f] = up == first_root;
+  }
+  return in_half;
+}
+
+std::vector<int> halves_forest(const MeshTopology& topo, const std::vector<char>& in_half) {
+  std::vector<int> parent(in_half.size(), -1);
+  if (!link_half(topo, in_half, 1, parent) || !link_half(topo, in_half, 0, parent)) return {};
+  return parent;
+}
+
+EarMoves::EarMoves(const TriangleMesh& mesh, const MeshTopology& topo)
+    : mesh_(mesh), topo_(topo), faces_at_vertex_(mesh.vertices.size()) {
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+    for (int v : mesh.faces[f]) faces_at_vertex_[v].push_back(f);
+}
+
+bool EarMoves::move(std::vector<char>& in_half, std::mt19937_64& rng) const {
+  const int f = static_cast<int>(rng() % mesh_.faces.size());
+  const char side = in_half[f];
+  int inner = -1, inner_edges = 0;
+  for (int k = 0; k < 3; ++k)
+    if (in_half[topo_.neighbor(f, k)] == side) inner = k, ++inner_edges;
+  if (inner_edges != 1) return false;  // the half's only face, or not an ear
+  const int w = mesh_.faces[f][(inner + 2) % 3];
+  // Every other face at w is in the other half; those whose edge opposite w borders this half
+  // (without f) can be traded for f.
+  std::vector<int> trades;
+  for (int g : faces_at_vertex_[w]) {
+    if (g == f) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (mesh_.faces[g][(k + 2) % 3] != w) continue;
+      const int across = topo_.neighbor(g, k);
+      if (across != f && in_half[across] == side) trades.push_back(g);
+    }
+  }
+  if (trades.empty()) return false;
+  const int g = trades[rng() % trades.size()];
+  in_half[f] = static_cast<char>(!side);
+  in_half[g] = side;
+  return true;
+}
+
+std::vector<int> reshape_halves(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& halves,
+                                const std::function<double(const std::vector<int>&)>& cost, std::mt19937_64& rng,
+                                const ReshapeOptions& options, double* final_cost) {
+  const auto until = options.stop.deadline_from(Stop::Clock::now());
+  std::vector<int> kept = halves;
+  double kept_cost = cost(halves);
+  std::vector<char> in_half = first_half_of(halves);
+  const EarMoves ears(mesh, topo);
+  int stalled = 0;
+  for (int m = 0; m < options.max_moves && stalled < options.stall_moves && kept_cost > options.goal; ++m) {
+    if (m % 64 == 0 && (options.stop.cancelled() || Stop::Clock::now() >= until)) break;
+    std::vector<char> next = in_half;
+    if (!ears.move(next, rng)) continue;  // not counted as a stall: no shape was tried
+    std::vector<int> forest = halves_forest(topo, next);
+    if (forest.empty()) continue;  // cannot happen on a sphere's triangulation
+    const double c = cost(forest);
+    if (c > kept_cost) {
+      ++stalled;
+      continue;
+    }
+    stalled = c < kept_cost ? 0 : stalled + 1;
+    in_half = std::move(next);
+    kept = std::move(forest);
+    kept_cost = c;
+  }
+  if (final_cost) *final_cost = kept_cost;
+  return kept;
+}
+
+}  // namespace foldkit
