@@ -191,31 +191,39 @@ class Search {
 
   // Narrow slits left after the searches: two-piece nets whose cut edges are one cycle through
   // every vertex have no slit at all (leafless_halves.hpp). Their halves take no swap (each
-  // half's faces form a tree already); each candidate is reshaped towards two pieces that fit
-  // the page (reshaped) and split where it must be (split_leafless). The first that is certified
-  // and needs at most slit_extra_pieces more pieces than the net found first replaces it; when
-  // it needs more than two, candidates in fewer pieces are sought for print.leafless_seconds.
+  // half's faces form a tree already), so a candidate is tried as it is, split where it must be
+  // (split_leafless); the first print.reshaped_nets are first tried reshaped towards two pieces
+  // that fit the page (reshaped; compact halves fold into one another more often, so the halves
+  // as grown are tried next). The first that is certified and needs at most slit_extra_pieces
+  // more pieces than the net found first replaces it; when it needs more than two, nets in fewer
+  // pieces are sought among the rest of those first print.reshaped_nets.
   void try_leafless_halves(int base_pieces) {
     if (!slit_aware() || cancelled() || o_.print.leafless_nets <= 0) return;
     if (!can_cut_into_leafless_halves(mesh_)) return;
     if (slits_.count_narrow(CreaseForest(topo_, best_parent_).creases()) == 0) return;
     int most_pieces = base_pieces + o_.print.slit_extra_pieces;
     std::mt19937_64 rng(best_seed_ ^ 0x9e3779b97f4a7c15ULL);
-    auto until = Clock::time_point::max();
-    for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled() && Clock::now() < until; ++i) {
-      std::vector<int> halves = leafless_halves(mesh_, topo_, rng);
-      if (halves.empty()) continue;  // every growth stranded a vertex
-      const std::vector<int> split = split_leafless(reshaped(halves, rng), most_pieces);
-      if (split.empty()) continue;
-      // Bound 0: a sampled collision rejects it at the first one found.
-      if (!evaluate(split, 0).certified_free) continue;
-      best_parent_ = split;
-      const int pieces = static_cast<int>(std::count(split.begin(), split.end(), -1));
-      if (pieces <= 2) return;  // as few as halves can be
-      if (until == Clock::time_point::max())
-        until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(std::max(0.0, o_.print.leafless_seconds)));
-      most_pieces = pieces - 1;
+    bool taken = false;
+    for (std::int64_t i = 0; i < o_.print.leafless_nets && !cancelled(); ++i) {
+      // A count, not a time: the same seed gives the same net on any machine.
+      const bool reshaping = i < o_.print.reshaped_nets;
+      if (taken && !reshaping) return;
+      const std::vector<int> grown = leafless_halves(mesh_, topo_, rng);
+      if (grown.empty()) continue;  // every growth stranded a vertex
+      std::vector<std::vector<int>> tries;
+      if (reshaping) tries.push_back(reshaped(grown, rng));
+      tries.push_back(grown);
+      for (const std::vector<int>& halves : tries) {
+        const std::vector<int> split = split_leafless(halves, most_pieces);
+        // Bound 0: a sampled collision rejects it at the first one found.
+        if (split.empty() || !evaluate(split, 0).certified_free) continue;
+        best_parent_ = split;
+        taken = true;
+        const int pieces = static_cast<int>(std::count(split.begin(), split.end(), -1));
+        if (pieces <= 2) return;  // as few as halves can be
+        most_pieces = pieces - 1;
+        break;
+      }
     }
   }
   // The halves after ear moves (reshape_halves.hpp) towards two pieces that each fit the page

@@ -63,8 +63,9 @@ struct PrintFit {
   // eighth of them in a row that do not. 0: taken as grown. (On the organ kit's heart, 3,000
   // left three pieces where 20,000 reach two.)
   int reshape_moves = 20000;
-  // When the first net taken needs more than two pieces, nets in fewer are sought for this long.
-  double leafless_seconds = 3;
+  // The first this many such nets are each tried reshaped first; when the net taken needs more
+  // than two pieces, nets in fewer are sought among them.
+  std::int64_t reshaped_nets = 4;
 };
 
 struct UnfoldOptions {
