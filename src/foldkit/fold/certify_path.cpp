@@ -117,6 +117,7 @@ class Certifier {
     }
     if (order.group && static_cast<int>(order.group->size()) == n_) {
       group_ = order.group->data();
+      mark_outside_largest_side();
     }
     std::sort(colliding_.begin(), colliding_.end());
     if (group_)
@@ -547,6 +548,32 @@ class Certifier {
     std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
   }
 
+  // Incremental screening: outside_[f] = 1 unless f is in the side with the most faces. A
+  // pair within that side is never tested (group_), so every tested pair has an outside face.
+  void mark_outside_largest_side() {
+    std::vector<int> count(n_, 0);
+    int largest = -1;
+    for (int f = 0; f < n_; ++f) {
+      const int g = group_[f];
+      if (g < 0 || g >= n_) continue;
+      ++count[g];
+      if (largest < 0 || count[g] > count[largest]) largest = g;
+    }
+    outside_.assign(n_, 1);
+    for (int f = 0; f < n_; ++f)
+      if (largest >= 0 && group_[f] == largest) outside_[f] = 0;
+  }
+
+  // outside_at_: the positions in sweep_ of the faces outside the largest side, in order; a
+  // face of that side then sweeps only over these instead of over every box after it (the
+  // pairs within the side, most of the sweep's work at 1,000 faces, are skipped anyway). The
+  // pairs found, and their order, are the same as the full sweep's.
+  void index_outside_faces() {
+    outside_at_.clear();
+    for (int i = 0; i < n_; ++i)
+      if (outside_[sweep_[i].face]) outside_at_.push_back(i);
+  }
+
   // The sweep over sweep_: the pairs whose boxes overlap and that are not proven apart up to
   // t1 go to `out`; false when more than `limit` general pairs do.
   bool sweep_pairs(double t1, std::vector<int>& out, size_t limit) {
@@ -571,27 +598,42 @@ class Certifier {
       // pairs tell whether a smaller interval would prune better.
       return (s.info & 1) == 0 || ++general <= limit;
     };
+    // One box overlap along the sweep axis, A before B; false when the limit is exceeded.
+    auto visit = [&](const SweepBox& A, const SweepBox& B) {
+      if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) return true;
+      const int a = A.face, b = B.face;
+      // Incremental screening: pairs within one side are known already.
+      if (group_ && group_[a] >= 0 && group_[a] == group_[b]) return true;
+      // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
+      if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) return true;
+      const Queued q{key(a, b) + 1, a, b};
+      __builtin_prefetch(&slots_[slot_of(q.k, slots_.size() - 1)]);
+      if (queued < kQueue) {
+        queue[queued++] = q;
+        return true;
+      }
+      if (!look_up(queue[next])) return false;
+      queue[next] = q;
+      next = (next + 1) % kQueue;
+      return true;
+    };
+    if (group_) index_outside_faces();
+    size_t after = 0;  // with group_: the first entry of outside_at_ past i
     for (int i = 0; i < n_; ++i) {
       const SweepBox& A = sweep_[i];
-      const int a = A.face;
+      if (group_ && !outside_[A.face]) {
+        while (after < outside_at_.size() && outside_at_[after] <= i) ++after;
+        for (size_t k = after; k < outside_at_.size(); ++k) {
+          const SweepBox& B = sweep_[outside_at_[k]];
+          if (B.x0 > A.x1) break;
+          if (!visit(A, B)) return false;
+        }
+        continue;
+      }
       for (int j = i + 1; j < n_; ++j) {
         const SweepBox& B = sweep_[j];
         if (B.x0 > A.x1) break;
-        if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) continue;
-        const int b = B.face;
-        // Incremental screening: pairs within one side are known already.
-        if (group_ && group_[a] >= 0 && group_[a] == group_[b]) continue;
-        // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
-        if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
-        const Queued q{key(a, b) + 1, a, b};
-        __builtin_prefetch(&slots_[slot_of(q.k, slots_.size() - 1)]);
-        if (queued < kQueue) {
-          queue[queued++] = q;
-          continue;
-        }
-        if (!look_up(queue[next])) return false;
-        queue[next] = q;
-        next = (next + 1) % kQueue;
+        if (!visit(A, B)) return false;
       }
     }
     for (int k = 0; k < queued; ++k)
@@ -742,7 +784,9 @@ class Certifier {
   std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
   std::int64_t intervals_ = 0, pair_tests_ = 0;
   bool stop_now_ = false;
-  const int* group_ = nullptr;  // run_sampled with SampleOrder::group (never in certify)
+  const int* group_ = nullptr;   // run_sampled with SampleOrder::group (never in certify)
+  std::vector<char> outside_;    // with group_: per face, 1 unless in the largest side
+  std::vector<int> outside_at_;  // with group_: sweep_ positions of the outside faces
   std::string unknown_note_;
   std::pair<int, int> unknown_pair_{-1, -1};
   double unknown_time_ = -1;
