@@ -1,6 +1,7 @@
 #include "foldkit/fold/certify_path.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -169,6 +170,10 @@ class Certifier {
   }
 
  private:
+  struct BoxF {
+    float lo[3], hi[3];
+  };
+
   static std::uint64_t key(int a, int b) {
     if (a > b) std::swap(a, b);
     return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
@@ -414,10 +419,13 @@ class Certifier {
   }
 
   // Rounded towards -inf: the broad phase may skip a pair only when it is really proven apart.
+  // std::nextafter(f, -inf) by the bits (a libm call was 2 % of a search at 1,000 faces).
   static float float_below(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
+    const float f = static_cast<float>(x);
+    if (!(static_cast<double>(f) > x)) return f;
+    if (f == 0) return -std::numeric_limits<float>::denorm_min();
+    const auto bits = std::bit_cast<std::uint32_t>(f);
+    return std::bit_cast<float>(f > 0 ? bits - 1 : bits + 1);
   }
 
   // The slot of pair (a, b) with key k (= key(a, b) + 1), inserted and classified if new.
@@ -500,6 +508,18 @@ class Certifier {
   // Widens lo / hi to hold face f everywhere on the interval (h its half length).
   void swept_bounds(int f, double h, double (&lo)[3], double (&hi)[3]) const {
     const Triangle3 t = transform(world_[f], an_.rest[f]);
+    if (h == 0) {
+      // A sample: every bound below is then x -/+ 0, the corners themselves (the same values,
+      // without the velocities, which were most of a screening's box work).
+      for (const Vec3& q : t) {
+        const double x[3] = {q.x, q.y, q.z};
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k]);
+          hi[k] = std::max(hi[k], x[k]);
+        }
+      }
+      return;
+    }
     const double chain = speed_[f] * h;
     if (rates_constant_) {
       // Swept along each axis corner by corner: a corner's coordinate stays within |v_k| h +
@@ -540,12 +560,36 @@ class Certifier {
     int ay = (ax + 1) % 3, az = (ax + 2) % 3;
     if (hi_c[az] - lo_c[az] > hi_c[ay] - lo_c[ay]) std::swap(ay, az);
     // Copied in sweep order with the sweep axis first: the inner loop reads memory in order.
-    sweep_.resize(n_);
+    sweep_.clear();
+    const BoxF reach = outside_reach();
     for (int f = 0; f < n_; ++f) {
       const BoxF& B = boxes_[f];
-      sweep_[f] = {B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f};
+      // Incremental screening: a face of the largest side whose box misses every outside
+      // face's box meets no pair to test (the sweep tests only pairs with an outside face).
+      if (group_ && !outside_[f] && !boxes_meet(B, reach)) continue;
+      sweep_.push_back({B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f});
     }
     std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
+  }
+
+  // With group_: the box round the boxes of the faces outside the largest side.
+  BoxF outside_reach() const {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    BoxF reach{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+    if (!group_) return reach;
+    for (int f = 0; f < n_; ++f)
+      if (outside_[f])
+        for (int k = 0; k < 3; ++k) {
+          reach.lo[k] = std::min(reach.lo[k], boxes_[f].lo[k]);
+          reach.hi[k] = std::max(reach.hi[k], boxes_[f].hi[k]);
+        }
+    return reach;
+  }
+  // Closed boxes meet, as the sweep tests them.
+  static bool boxes_meet(const BoxF& a, const BoxF& b) {
+    for (int k = 0; k < 3; ++k)
+      if (a.lo[k] > b.hi[k] || b.lo[k] > a.hi[k]) return false;
+    return true;
   }
 
   // Incremental screening: outside_[f] = 1 unless f is in the side with the most faces. A
@@ -570,7 +614,7 @@ class Certifier {
   // pairs found, and their order, are the same as the full sweep's.
   void index_outside_faces() {
     outside_at_.clear();
-    for (int i = 0; i < n_; ++i)
+    for (int i = 0; i < static_cast<int>(sweep_.size()); ++i)
       if (outside_[sweep_[i].face]) outside_at_.push_back(i);
   }
 
@@ -618,8 +662,9 @@ class Certifier {
       return true;
     };
     if (group_) index_outside_faces();
+    const int m = static_cast<int>(sweep_.size());
     size_t after = 0;  // with group_: the first entry of outside_at_ past i
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < m; ++i) {
       const SweepBox& A = sweep_[i];
       if (group_ && !outside_[A.face]) {
         while (after < outside_at_.size() && outside_at_[after] <= i) ++after;
@@ -630,7 +675,7 @@ class Certifier {
         }
         continue;
       }
-      for (int j = i + 1; j < n_; ++j) {
+      for (int j = i + 1; j < m; ++j) {
         const SweepBox& B = sweep_[j];
         if (B.x0 > A.x1) break;
         if (!visit(A, B)) return false;
@@ -767,9 +812,6 @@ class Certifier {
   std::vector<Vec3> centre_;  // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
-  struct BoxF {
-    float lo[3], hi[3];
-  };
   std::vector<PairEntry> pairs_;
   std::vector<Slot> slots_;
   size_t slots_used_ = 0;
