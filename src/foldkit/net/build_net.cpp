@@ -109,13 +109,13 @@ void place_root(const TriangleMesh& mesh, int r, Net& net) {
   }
 }
 
-// Unfolds child c of the placed face p across their shared edge.
-inline void place_child(const TriangleMesh& mesh, const MeshTopology& topo, int p, int c, Net& net) {
-  const int e = net.parent_edge[c];
+// Unfolds child c of the placed face p across their shared edge e.
+inline void place_child(const TriangleMesh& mesh, const MeshTopology& topo, int p, int c, int e,
+                        std::vector<FlatTriangle>& flat) {
   const int kp = local_edge(topo, p, e), kc = local_edge(topo, c, e);
   const int a = mesh.faces[p][kp], b = mesh.faces[p][(kp + 1) % 3];
   const int rv = mesh.faces[c][(kc + 2) % 3];
-  const Vec2 A = net.flat[p][kp], B = net.flat[p][(kp + 1) % 3];
+  const Vec2 A = flat[p][kp], B = flat[p][(kp + 1) % 3];
   const Vec3 ab = mesh.vertices[b] - mesh.vertices[a];
   const Vec3 ar = mesh.vertices[rv] - mesh.vertices[a];
   const double len3 = norm(ab);
@@ -123,9 +123,9 @@ inline void place_child(const TriangleMesh& mesh, const MeshTopology& topo, int 
   const double perp = norm(ar - (along / len3) * ab);
   const Vec2 e2 = (1.0 / norm(B - A)) * (B - A);
   const Vec2 right{e2.y, -e2.x};  // the child lies right of a->b: left of its own b->a
-  net.flat[c][kc] = B;
-  net.flat[c][(kc + 1) % 3] = A;
-  net.flat[c][(kc + 2) % 3] = A + along * e2 + perp * right;
+  flat[c][kc] = B;
+  flat[c][(kc + 1) % 3] = A;
+  flat[c][(kc + 2) % 3] = A + along * e2 + perp * right;
 }
 
 // Places the faces below the placed root piece[0], breadth first, appending them to `piece`.
@@ -136,7 +136,7 @@ void unfold_piece(const TriangleMesh& mesh, const MeshTopology& topo, const Chil
     for (int i_c = children.start[p]; i_c < children.start[p + 1]; ++i_c) {
       const int c = children.list[i_c];
       if (placed[c]) throw InputError("", "parent links form a cycle at face " + std::to_string(c));
-      place_child(mesh, topo, p, c, net);
+      place_child(mesh, topo, p, c, net.parent_edge[c], net.flat);
       placed[c] = 1;
       piece.push_back(c);
     }
@@ -154,10 +154,55 @@ void shift_piece(const std::vector<int>& piece, double piece_gap_mm, Net& net, d
   next_x += (maxx - minx) + piece_gap_mm;
 }
 
+// Each face's piece root, the walks up memoised.
+std::vector<int> roots_of(const std::vector<int>& parent) {
+  const int nf = static_cast<int>(parent.size());
+  std::vector<int> root(nf, -1), path;
+  for (int f = 0; f < nf; ++f) {
+    int g = f;
+    path.clear();
+    while (root[g] < 0 && parent[g] >= 0) path.push_back(g), g = parent[g];
+    if (root[g] < 0) root[g] = g;
+    for (int h : path) root[h] = root[g];
+  }
+  return root;
+}
+
+// shift_piece for every piece at once, in build_net's order of pieces (roots in face order):
+// min and max do not depend on the order of the faces, and each corner is moved by the same
+// expression, so the layout is build_net's.
+std::vector<FlatTriangle> shift_pieces(const std::vector<int>& parent, const std::vector<FlatTriangle>& unshifted,
+                                       double piece_gap_mm) {
+  const int nf = static_cast<int>(parent.size());
+  const std::vector<int> root = roots_of(parent);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Extent {
+    double minx = kInf, maxx = -kInf, miny = kInf, shift_x = 0;
+  };
+  std::vector<Extent> extent(nf);  // by root
+  for (int f = 0; f < nf; ++f) {
+    Extent& x = extent[root[f]];
+    for (const Vec2& q : unshifted[f])
+      x.minx = std::min(x.minx, q.x), x.maxx = std::max(x.maxx, q.x), x.miny = std::min(x.miny, q.y);
+  }
+  double next_x = 0;
+  for (int r = 0; r < nf; ++r)
+    if (parent[r] < 0) {
+      extent[r].shift_x = next_x;
+      next_x += (extent[r].maxx - extent[r].minx) + piece_gap_mm;
+    }
+  std::vector<FlatTriangle> flat(nf);
+  for (int f = 0; f < nf; ++f) {
+    const Extent& x = extent[root[f]];
+    for (int k = 0; k < 3; ++k) flat[f][k] = Vec2{unshifted[f][k].x - x.minx + x.shift_x, unshifted[f][k].y - x.miny};
+  }
+  return flat;
+}
+
 }  // namespace
 
 Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& parent, double piece_gap_mm,
-              const std::vector<double>* fold_angles) {
+              const std::vector<double>* fold_angles, std::vector<FlatTriangle>* unshifted) {
   const int nf = mesh.num_faces();
   if (static_cast<int>(parent.size()) != nf)
     throw InputError(
@@ -175,17 +220,48 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
   fill_child_lists(parent, children);
 
   std::vector<char> placed(nf, 0);
-  double next_x = 0;
+  std::vector<std::vector<int>> pieces;
   for (int r : roots) {
     place_root(mesh, r, net);
     placed[r] = 1;
-    std::vector<int> piece{r};
-    unfold_piece(mesh, topo, children, net, placed, piece);
-    shift_piece(piece, piece_gap_mm, net, next_x);
+    pieces.push_back({r});
+    unfold_piece(mesh, topo, children, net, placed, pieces.back());
   }
   for (int f = 0; f < nf; ++f)
     if (!placed[f]) throw InputError("", "parent links form a cycle through face " + std::to_string(f));
+  // A piece is unfolded from its own faces only, so shifting them all afterwards is the same.
+  if (unshifted) *unshifted = net.flat;
+  double next_x = 0;
+  for (const std::vector<int>& piece : pieces) shift_piece(piece, piece_gap_mm, net, next_x);
   return net;
+}
+
+std::vector<FlatTriangle> relayout_after_swap(const TriangleMesh& mesh, const MeshTopology& topo,
+                                              const std::vector<int>& parent, const std::vector<int>& side,
+                                              std::vector<FlatTriangle>& unshifted, double piece_gap_mm) {
+  const int nf = mesh.num_faces();
+  if (static_cast<int>(parent.size()) != nf || static_cast<int>(side.size()) != nf ||
+      static_cast<int>(unshifted.size()) != nf)
+    throw InputError("", "relayout_after_swap: parent, side and layout must have one entry per face");
+  // The moved faces, each after its parent: walk up to a face already placed (or of the other
+  // side, which keeps its corners) and place the walk top down.
+  std::vector<char> fresh(nf, 0);
+  std::vector<int> path;
+  for (int f = 0; f < nf; ++f) {
+    path.clear();
+    for (int g = f; g >= 0 && side[g] == 1 && !fresh[g]; g = parent[g]) {
+      if (parent[g] < 0 || static_cast<int>(path.size()) >= nf)
+        throw InputError("", "relayout_after_swap: side 1 holds a root or a cycle");
+      path.push_back(g);
+    }
+    for (auto it = path.rbegin(); it != path.rend(); ++it) {
+      const int c = *it, e = shared_edge(topo, c, parent[c]);
+      if (e < 0) throw InputError("", "face " + std::to_string(c) + " and its parent share no edge");
+      place_child(mesh, topo, parent[c], c, e, unshifted);
+      fresh[c] = 1;
+    }
+  }
+  return shift_pieces(parent, unshifted, piece_gap_mm);
 }
 
 std::vector<bool> crease_mask(const Net& net, const MeshTopology& topo) {

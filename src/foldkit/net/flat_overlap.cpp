@@ -94,7 +94,13 @@ std::vector<std::pair<int, int>> flat_overlaps(const Net& net, const FlatOverlap
 
 std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std::vector<int>& side,
                                                       const FlatOverlapOptions& options) {
-  const int nf = net.num_faces();
+  if (static_cast<int>(net.flat.size()) != net.num_faces()) return {};
+  return flat_overlaps_across(net.flat, side, options);
+}
+
+std::vector<std::pair<int, int>> flat_overlaps_across(const std::vector<FlatTriangle>& flat,
+                                                      const std::vector<int>& side, const FlatOverlapOptions& options) {
+  const int nf = static_cast<int>(flat.size());
   std::vector<std::pair<int, int>> out;
   if (nf == 0 || static_cast<int>(side.size()) != nf) return out;
   struct Box {
@@ -109,7 +115,7 @@ std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std:
   std::array<Box, 2> extent;
   for (Box& b : extent) b = {minx, maxx, miny, maxy};
   for (int f = 0; f < nf; ++f) {
-    const Box b = box_of(net.flat[f]);
+    const Box b = box_of(flat[f]);
     minx = std::min(minx, b.x0), maxx = std::max(maxx, b.x1), miny = std::min(miny, b.y0), maxy = std::max(maxy, b.y1);
     const int s = side[f];
     if (s != 0 && s != 1) continue;
@@ -124,14 +130,14 @@ std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std:
   const Box& reach = extent[small];
   std::vector<int> candidates = faces[small];
   for (int f : faces[1 - small]) {
-    const Box b = box_of(net.flat[f]);
+    const Box b = box_of(flat[f]);
     if (b.x0 < reach.x1 && reach.x0 < b.x1 && b.y0 < reach.y1 && reach.y0 < b.y1) candidates.push_back(f);
   }
   const int n = static_cast<int>(candidates.size());
   std::vector<FlatTriangle> tri(n);
   std::vector<Box> box(n);
   for (int i = 0; i < n; ++i) {
-    const FlatTriangle& t = net.flat[candidates[i]];
+    const FlatTriangle& t = flat[candidates[i]];
     tri[i] = offset > 0 ? shrink_flat_triangle(t, offset) : t;
     box[i] = box_of(tri[i]);
   }

@@ -28,6 +28,10 @@ std::vector<std::pair<int, int>> flat_overlaps(const Net& net, const FlatOverlap
 // (from the whole layout's size) as flat_overlaps.
 std::vector<std::pair<int, int>> flat_overlaps_across(const Net& net, const std::vector<int>& side,
                                                       const FlatOverlapOptions& options = {});
+// The same on a flat layout alone (one triangle per face), without a net built around it.
+std::vector<std::pair<int, int>> flat_overlaps_across(const std::vector<FlatTriangle>& flat,
+                                                      const std::vector<int>& side,
+                                                      const FlatOverlapOptions& options = {});
 
 // Exact test on two counter-clockwise triangles: do their interiors intersect?
 bool flat_triangles_overlap(const FlatTriangle& a, const FlatTriangle& b);

@@ -60,49 +60,111 @@ std::vector<int> CreaseForest::path_edges(int a, int b) const {
   return left;
 }
 
-std::vector<int> CreaseForest::reconnecting_edges(int edge) const {
-  if (!crease_[edge]) return {};
+void CreaseForest::detached(int edge, std::vector<int>& faces, std::vector<char>& inside) const {
   const MeshEdge& me = topo_->edges[edge];
-  // The child side of the crease is the subtree that gets detached.
   const int child = parent_[me.f0] == me.f1 ? me.f0 : me.f1;
-  const int nf = static_cast<int>(parent_.size());
-  std::vector<char> inside(nf, 0);
-  std::vector<int> stack{child};
+  inside.assign(parent_.size(), 0);
+  faces.assign(1, child);
   inside[child] = 1;
-  while (!stack.empty()) {
-    const int f = stack.back();
-    stack.pop_back();
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const int f = faces[i];
     for (int k = 0; k < 3; ++k) {
       const int e = topo_->face_edges[f][k];
       const int g = topo_->neighbor(f, k);
       if (crease_[e] && e != edge && !inside[g]) {
         inside[g] = 1;
-        stack.push_back(g);
+        faces.push_back(g);
       }
     }
   }
+  // Face order, as a scan of every face would give: the candidates' order steers random picks.
+  // (Often most of the faces are cut off: then the scan is cheaper than a sort.)
+  const int nf = static_cast<int>(parent_.size());
+  if (faces.size() * 16 < parent_.size()) {
+    std::sort(faces.begin(), faces.end());
+  } else {
+    faces.clear();
+    for (int f = 0; f < nf; ++f)
+      if (inside[f]) faces.push_back(f);
+  }
+}
+
+std::vector<int> CreaseForest::reconnecting(int edge, const std::vector<int>& faces,
+                                            const std::vector<char>& inside) const {
   std::vector<int> candidates;
-  for (int f = 0; f < nf; ++f) {
-    if (!inside[f]) continue;
+  for (int f : faces)
     for (int k = 0; k < 3; ++k) {
       const int e = topo_->face_edges[f][k];
       if (e != edge && !crease_[e] && !inside[topo_->neighbor(f, k)]) candidates.push_back(e);
     }
-  }
   return candidates;
 }
 
-void CreaseForest::swap(int edge, int reconnect) {
+std::vector<int> CreaseForest::reconnecting_edges(int edge) const {
+  if (!crease_[edge]) return {};
+  std::vector<int> faces;
+  std::vector<char> inside;
+  detached(edge, faces, inside);
+  return reconnecting(edge, faces, inside);
+}
+
+void CreaseForest::reorient(int reconnect, const std::vector<int>& faces, const std::vector<char>& inside) {
+  const MeshEdge& me = topo_->edges[reconnect];
+  const int top = inside[me.f0] ? me.f0 : me.f1, above = top == me.f0 ? me.f1 : me.f0;
+  // Breadth first from the new top, within the faces cut off: a tree gives every face the same
+  // parent, edge and depth however it is walked, so this is orient()'s result.
+  for (int f : faces) parent_[f] = -2;
+  parent_[top] = above;
+  parent_edge_[top] = reconnect;
+  depth_[top] = depth_[above] + 1;
+  std::deque<int> q{top};
+  while (!q.empty()) {
+    const int f = q.front();
+    q.pop_front();
+    for (int k = 0; k < 3; ++k) {
+      const int e = topo_->face_edges[f][k];
+      const int g = topo_->neighbor(f, k);
+      if (!crease_[e] || g < 0 || !inside[g] || parent_[g] != -2) continue;
+      parent_[g] = f;
+      parent_edge_[g] = e;
+      depth_[g] = depth_[f] + 1;
+      q.push_back(g);
+    }
+  }
+}
+
+void CreaseForest::swap_detached(int edge, int reconnect, const std::vector<int>& faces,
+                                 const std::vector<char>& inside) {
   crease_[edge] = 0;
   crease_[reconnect] = 1;
-  orient();
+  const MeshEdge& me = topo_->edges[reconnect];
+  // A reconnecting edge has exactly one end among the faces cut off; anything else: orient all.
+  if (me.f0 < 0 || me.f1 < 0 || inside[me.f0] == inside[me.f1]) orient();
+  else reorient(reconnect, faces, inside);
+}
+
+void CreaseForest::swap(int edge, int reconnect) {
+  if (!crease_[edge]) {
+    crease_[edge] = 0;
+    crease_[reconnect] = 1;
+    orient();
+    return;
+  }
+  std::vector<int> faces;
+  std::vector<char> inside;
+  detached(edge, faces, inside);
+  swap_detached(edge, reconnect, faces, inside);
 }
 
 bool CreaseForest::swap_random(int edge, std::mt19937_64& rng) {
-  const std::vector<int> candidates = reconnecting_edges(edge);
+  if (!crease_[edge]) return false;
+  std::vector<int> faces;
+  std::vector<char> inside;
+  detached(edge, faces, inside);
+  const std::vector<int> candidates = reconnecting(edge, faces, inside);
   if (candidates.empty()) return false;
   std::uniform_int_distribution<size_t> pick(0, candidates.size() - 1);
-  swap(edge, candidates[pick(rng)]);
+  swap_detached(edge, candidates[pick(rng)], faces, inside);
   return true;
 }
 

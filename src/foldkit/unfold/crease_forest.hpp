@@ -35,6 +35,15 @@ class CreaseForest {
 
  private:
   void orient();
+  // The faces below crease `edge` (its child side, cut off when it is removed), in face order,
+  // and `inside` set for them.
+  void detached(int edge, std::vector<int>& faces, std::vector<char>& inside) const;
+  // reconnecting_edges(edge) from detached(edge).
+  std::vector<int> reconnecting(int edge, const std::vector<int>& faces, const std::vector<char>& inside) const;
+  // After a swap that cut off `faces` and made `reconnect` a crease: orients only them, from
+  // the end of `reconnect` among them (the tree above stays as it was).
+  void reorient(int reconnect, const std::vector<int>& faces, const std::vector<char>& inside);
+  void swap_detached(int edge, int reconnect, const std::vector<int>& faces, const std::vector<char>& inside);
 
   const MeshTopology* topo_;
   std::vector<int> roots_;

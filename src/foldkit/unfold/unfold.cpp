@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 #include <tuple>
@@ -70,6 +71,9 @@ struct Evaluation {
   // Its flat overlaps, all of them when `flat_exact` (for the flat check of its neighbours).
   std::vector<std::pair<int, int>> flat;
   bool flat_exact = false;
+  // Its flat layout before the pieces are placed side by side (build_net's `unshifted`): a
+  // neighbour's layout is this one with only the moved side unfolded again.
+  std::vector<FlatTriangle> unshifted;
   // Narrow slits of the net when the search weighs them (Search::slit_aware): included in
   // `score`, print.slit_weight each.
   int narrow = 0;
@@ -281,8 +285,23 @@ class Search {
     ++evaluations_;
     Evaluation ev;
     ev.parent = parent;
-    const Net net = build_net(mesh_, topo_, parent, 10.0, &fold_angles_);
-    if (score_flat_overlaps(net, parent, bound, near, ev)) return ev;
+    // One swap from `near`: only the moved side is unfolded again, and the net is built only
+    // when the layout has no flat overlap (most moves at 1,000 faces end at one).
+    const std::vector<int> side = near && near->flat_exact && near->unshifted.size() == parent.size()
+                                      ? swap_sides(near->parent, parent)
+                                      : std::vector<int>{};
+    std::optional<Net> built;
+    std::vector<FlatTriangle> moved_flat;
+    if (side.empty()) {
+      built.emplace(build_net(mesh_, topo_, parent, 10.0, &fold_angles_, &ev.unshifted));
+    } else {
+      ev.unshifted = near->unshifted;
+      moved_flat = relayout_after_swap(mesh_, topo_, parent, side, ev.unshifted);
+    }
+    if (score_flat_overlaps(built ? &*built : nullptr, built ? built->flat : moved_flat, side, bound, near, ev))
+      return ev;
+    if (!built) built.emplace(build_net(mesh_, topo_, parent, 10.0, &fold_angles_));
+    const Net& net = *built;
     CertifyOptions co = o_.certify;
     co.stop.cancel = cancel_;
     const ArticulatedNet an = articulated_net_for(net, co);
@@ -293,8 +312,9 @@ class Search {
 
   // evaluate()'s first step: the net's flat overlaps into ev; true when there are any (ev is
   // then scored).
-  bool score_flat_overlaps(const Net& net, const std::vector<int>& parent, double bound, const Evaluation* near,
-                           Evaluation& ev) {
+  // `net` (null when not built) for a full check, `flat` its layout, `side` swap_sides from near.
+  bool score_flat_overlaps(const Net* net, const std::vector<FlatTriangle>& flat, const std::vector<int>& side,
+                           double bound, const Evaluation* near, Evaluation& ev) {
     // Flat overlaps score 1000 k + 500: k <= (bound - 500) / 1000 may still be taken. Counted
     // in full otherwise: a cap (it was 200) makes every start tree of a 2,000-face mesh, with
     // more overlaps than that, score the same, and the search a random walk.
@@ -302,7 +322,7 @@ class Search {
     const bool flat_capped = flat_room < 1e8;
     FlatOverlapOptions fo;
     fo.max_pairs = flat_capped ? std::max(1, static_cast<int>(flat_room) + 1) : std::numeric_limits<int>::max();
-    const std::vector<std::pair<int, int>> overlaps = flat_overlaps_near(net, parent, near, fo);
+    const std::vector<std::pair<int, int>> overlaps = flat_overlaps_near(net, flat, side, near, fo);
     ev.flat = overlaps;
     ev.flat_exact = !(flat_capped && static_cast<int>(overlaps.size()) >= fo.max_pairs);
     if (overlaps.empty()) return false;
@@ -316,19 +336,21 @@ class Search {
   // The net's flat overlaps, at most fo.max_pairs. One swap from `near`, whose flat overlaps are
   // known: only the pairs across the swap's two sides can have changed (swap_sides.hpp), near's
   // pairs within a side still overlap.
-  std::vector<std::pair<int, int>> flat_overlaps_near(const Net& net, const std::vector<int>& parent,
-                                                      const Evaluation* near, const FlatOverlapOptions& fo) const {
-    const std::vector<int> side = near && near->flat_exact ? swap_sides(near->parent, parent) : std::vector<int>{};
+  // `side`: swap_sides(near->parent, the net's tree), empty when it is not one swap away; the
+  // net is then built (`net`).
+  std::vector<std::pair<int, int>> flat_overlaps_near(const Net* net, const std::vector<FlatTriangle>& flat,
+                                                      const std::vector<int>& side, const Evaluation* near,
+                                                      const FlatOverlapOptions& fo) const {
     std::vector<std::pair<int, int>> overlaps;
     if (side.empty()) {
-      overlaps = flat_overlaps(net, fo);
+      overlaps = flat_overlaps(*net, fo);
     } else {
       for (const auto& [a, b] : near->flat)
         if (side[a] == side[b]) overlaps.emplace_back(a, b);
       if (static_cast<int>(overlaps.size()) < fo.max_pairs) {
         FlatOverlapOptions across = fo;
         across.max_pairs = fo.max_pairs - static_cast<int>(overlaps.size());
-        for (const auto& ab : flat_overlaps_across(net, side, across)) overlaps.push_back(ab);
+        for (const auto& ab : flat_overlaps_across(flat, side, across)) overlaps.push_back(ab);
         std::sort(overlaps.begin(), overlaps.end());
       } else {
         overlaps.resize(fo.max_pairs);
