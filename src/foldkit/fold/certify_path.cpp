@@ -1,6 +1,7 @@
 #include "foldkit/fold/certify_path.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -117,6 +118,7 @@ class Certifier {
     }
     if (order.group && static_cast<int>(order.group->size()) == n_) {
       group_ = order.group->data();
+      mark_outside_largest_side();
     }
     std::sort(colliding_.begin(), colliding_.end());
     if (group_)
@@ -168,6 +170,10 @@ class Certifier {
   }
 
  private:
+  struct BoxF {
+    float lo[3], hi[3];
+  };
+
   static std::uint64_t key(int a, int b) {
     if (a > b) std::swap(a, b);
     return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
@@ -413,10 +419,13 @@ class Certifier {
   }
 
   // Rounded towards -inf: the broad phase may skip a pair only when it is really proven apart.
+  // std::nextafter(f, -inf) by the bits (a libm call was 2 % of a search at 1,000 faces).
   static float float_below(double x) {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    return f;
+    const float f = static_cast<float>(x);
+    if (!(static_cast<double>(f) > x)) return f;
+    if (f == 0) return -std::numeric_limits<float>::denorm_min();
+    const auto bits = std::bit_cast<std::uint32_t>(f);
+    return std::bit_cast<float>(f > 0 ? bits - 1 : bits + 1);
   }
 
   // The slot of pair (a, b) with key k (= key(a, b) + 1), inserted and classified if new.
@@ -499,6 +508,18 @@ class Certifier {
   // Widens lo / hi to hold face f everywhere on the interval (h its half length).
   void swept_bounds(int f, double h, double (&lo)[3], double (&hi)[3]) const {
     const Triangle3 t = transform(world_[f], an_.rest[f]);
+    if (h == 0) {
+      // A sample: every bound below is then x -/+ 0, the corners themselves (the same values,
+      // without the velocities, which were most of a screening's box work).
+      for (const Vec3& q : t) {
+        const double x[3] = {q.x, q.y, q.z};
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k]);
+          hi[k] = std::max(hi[k], x[k]);
+        }
+      }
+      return;
+    }
     const double chain = speed_[f] * h;
     if (rates_constant_) {
       // Swept along each axis corner by corner: a corner's coordinate stays within |v_k| h +
@@ -539,12 +560,62 @@ class Certifier {
     int ay = (ax + 1) % 3, az = (ax + 2) % 3;
     if (hi_c[az] - lo_c[az] > hi_c[ay] - lo_c[ay]) std::swap(ay, az);
     // Copied in sweep order with the sweep axis first: the inner loop reads memory in order.
-    sweep_.resize(n_);
+    sweep_.clear();
+    const BoxF reach = outside_reach();
     for (int f = 0; f < n_; ++f) {
       const BoxF& B = boxes_[f];
-      sweep_[f] = {B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f};
+      // Incremental screening: a face of the largest side whose box misses every outside
+      // face's box meets no pair to test (the sweep tests only pairs with an outside face).
+      if (group_ && !outside_[f] && !boxes_meet(B, reach)) continue;
+      sweep_.push_back({B.lo[ax], B.hi[ax], B.lo[ay], B.hi[ay], B.lo[az], B.hi[az], f});
     }
     std::sort(sweep_.begin(), sweep_.end(), [](const SweepBox& a, const SweepBox& b) { return a.x0 < b.x0; });
+  }
+
+  // With group_: the box round the boxes of the faces outside the largest side.
+  BoxF outside_reach() const {
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    BoxF reach{{kInf, kInf, kInf}, {-kInf, -kInf, -kInf}};
+    if (!group_) return reach;
+    for (int f = 0; f < n_; ++f)
+      if (outside_[f])
+        for (int k = 0; k < 3; ++k) {
+          reach.lo[k] = std::min(reach.lo[k], boxes_[f].lo[k]);
+          reach.hi[k] = std::max(reach.hi[k], boxes_[f].hi[k]);
+        }
+    return reach;
+  }
+  // Closed boxes meet, as the sweep tests them.
+  static bool boxes_meet(const BoxF& a, const BoxF& b) {
+    for (int k = 0; k < 3; ++k)
+      if (a.lo[k] > b.hi[k] || b.lo[k] > a.hi[k]) return false;
+    return true;
+  }
+
+  // Incremental screening: outside_[f] = 1 unless f is in the side with the most faces. A
+  // pair within that side is never tested (group_), so every tested pair has an outside face.
+  void mark_outside_largest_side() {
+    std::vector<int> count(n_, 0);
+    int largest = -1;
+    for (int f = 0; f < n_; ++f) {
+      const int g = group_[f];
+      if (g < 0 || g >= n_) continue;
+      ++count[g];
+      if (largest < 0 || count[g] > count[largest]) largest = g;
+    }
+    outside_.assign(n_, 1);
+    for (int f = 0; f < n_; ++f)
+      if (largest >= 0 && group_[f] == largest) outside_[f] = 0;
+  }
+
+  // outside_at_: the positions in sweep_ of the faces outside the largest side, in order; a
+  // face of that side then sweeps only over these instead of over every box after it (the
+  // pairs within the side, most of the sweep's work at 1,000 faces, are skipped anyway). The
+  // pairs found, and their order, are the same as the full sweep's.
+  void index_outside_faces() {
+    outside_at_.clear();
+    for (int i = 0; i < static_cast<int>(sweep_.size()); ++i)
+      if (outside_[sweep_[i].face]) outside_at_.push_back(i);
   }
 
   // The sweep over sweep_: the pairs whose boxes overlap and that are not proven apart up to
@@ -571,27 +642,43 @@ class Certifier {
       // pairs tell whether a smaller interval would prune better.
       return (s.info & 1) == 0 || ++general <= limit;
     };
-    for (int i = 0; i < n_; ++i) {
+    // One box overlap along the sweep axis, A before B; false when the limit is exceeded.
+    auto visit = [&](const SweepBox& A, const SweepBox& B) {
+      if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) return true;
+      const int a = A.face, b = B.face;
+      // Incremental screening: pairs within one side are known already.
+      if (group_ && group_[a] >= 0 && group_[a] == group_[b]) return true;
+      // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
+      if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) return true;
+      const Queued q{key(a, b) + 1, a, b};
+      __builtin_prefetch(&slots_[slot_of(q.k, slots_.size() - 1)]);
+      if (queued < kQueue) {
+        queue[queued++] = q;
+        return true;
+      }
+      if (!look_up(queue[next])) return false;
+      queue[next] = q;
+      next = (next + 1) % kQueue;
+      return true;
+    };
+    if (group_) index_outside_faces();
+    const int m = static_cast<int>(sweep_.size());
+    size_t after = 0;  // with group_: the first entry of outside_at_ past i
+    for (int i = 0; i < m; ++i) {
       const SweepBox& A = sweep_[i];
-      const int a = A.face;
-      for (int j = i + 1; j < n_; ++j) {
+      if (group_ && !outside_[A.face]) {
+        while (after < outside_at_.size() && outside_at_[after] <= i) ++after;
+        for (size_t k = after; k < outside_at_.size(); ++k) {
+          const SweepBox& B = sweep_[outside_at_[k]];
+          if (B.x0 > A.x1) break;
+          if (!visit(A, B)) return false;
+        }
+        continue;
+      }
+      for (int j = i + 1; j < m; ++j) {
         const SweepBox& B = sweep_[j];
         if (B.x0 > A.x1) break;
-        if (B.y0 > A.y1 || A.y0 > B.y1 || B.z0 > A.z1 || A.z0 > B.z1) continue;
-        const int b = B.face;
-        // Incremental screening: pairs within one side are known already.
-        if (group_ && group_[a] >= 0 && group_[a] == group_[b]) continue;
-        // Hinge neighbours meet only at +-pi and other pieces never: no table lookup.
-        if (an_.parent[a] == b || an_.parent[b] == a || an_.piece[a] != an_.piece[b]) continue;
-        const Queued q{key(a, b) + 1, a, b};
-        __builtin_prefetch(&slots_[slot_of(q.k, slots_.size() - 1)]);
-        if (queued < kQueue) {
-          queue[queued++] = q;
-          continue;
-        }
-        if (!look_up(queue[next])) return false;
-        queue[next] = q;
-        next = (next + 1) % kQueue;
+        if (!visit(A, B)) return false;
       }
     }
     for (int k = 0; k < queued; ++k)
@@ -725,9 +812,6 @@ class Certifier {
   std::vector<Vec3> centre_;  // bounding sphere of each face (local frame)
   std::vector<double> radius_;
   std::vector<std::array<Vec3, 3>> arc_u_, arc_w_;  // shortened corner arcs, local frame
-  struct BoxF {
-    float lo[3], hi[3];
-  };
   std::vector<PairEntry> pairs_;
   std::vector<Slot> slots_;
   size_t slots_used_ = 0;
@@ -742,7 +826,9 @@ class Certifier {
   std::vector<std::uint64_t> colliding_;  // sorted keys of pairs already found colliding
   std::int64_t intervals_ = 0, pair_tests_ = 0;
   bool stop_now_ = false;
-  const int* group_ = nullptr;  // run_sampled with SampleOrder::group (never in certify)
+  const int* group_ = nullptr;   // run_sampled with SampleOrder::group (never in certify)
+  std::vector<char> outside_;    // with group_: per face, 1 unless in the largest side
+  std::vector<int> outside_at_;  // with group_: sweep_ positions of the outside faces
   std::string unknown_note_;
   std::pair<int, int> unknown_pair_{-1, -1};
   double unknown_time_ = -1;
