@@ -521,12 +521,38 @@ class Search {
     }
   }
 
+  // A worker's best tree so far (over its restarts) and its evaluation.
+  struct WorkerBest {
+    std::vector<int> parent;
+    Evaluation ev;
+  };
+
+  // The tree a (re)start begins from, evaluated into `cur`: a fresh start_tree, or (issue 19:
+  // restart_kick_swaps > 0, except every fresh_restart_every-th restart) the worker's best tree
+  // so far with that many random swaps, so that a stalled worker keeps its progress.
+  std::vector<int> restart_tree(std::mt19937_64& rng, std::uint64_t seed, std::int64_t restart, const WorkerBest& best,
+                                Evaluation& cur) {
+    const int every = std::max(1, o_.fresh_restart_every);
+    if (!kicks() || best.parent.empty() || restart % every == 0) return start_tree(rng, seed, cur);
+    CreaseForest forest(topo_, best.parent);
+    const std::vector<int> creases = crease_edges(forest);
+    if (creases.empty()) return start_tree(rng, seed, cur);
+    std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
+    for (int k = 0; k < o_.restart_kick_swaps; ++k) forest.swap_random(creases[pick(rng)], rng);
+    cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr);
+    consider(forest.parent(), cur, seed);
+    return forest.parent();
+  }
+
+  bool kicks() const { return o_.restart_kick_swaps > 0 && mesh_.num_faces() >= o_.restart_kick_min_faces; }
+
   void worker(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    while (!stop()) {
+    WorkerBest best;
+    for (std::int64_t restart = 0; !stop(); ++restart) {
       ++restarts_;
       Evaluation cur;
-      std::vector<int> start = start_tree(rng, seed, cur);
+      std::vector<int> start = restart_tree(rng, seed, restart, best, cur);
       if (start.empty() || stop()) return;
       CreaseForest forest(topo_, start);
       int stall = 0;
@@ -554,7 +580,9 @@ class Search {
         } else {
           ++stall;
         }
+        if (kicks() && (best.parent.empty() || cur.score < best.ev.score)) best.parent = forest.parent(), best.ev = cur;
       }
+      if (kicks() && (best.parent.empty() || cur.score <= best.ev.score)) best.parent = forest.parent(), best.ev = cur;
     }
   }
 

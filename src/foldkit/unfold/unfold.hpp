@@ -80,6 +80,14 @@ struct UnfoldOptions {
   int start_candidates = 8;    // trees tried for each (re)start
   int screening_samples = 24;  // samples of the cheap collision count used as fitness
   int stall_moves = 300;       // restart after this many moves without improvement
+  // A restart (issue 19) begins from the worker's best tree so far with this many random swaps
+  // (CreaseForest::swap_random), except every fresh_restart_every-th, which begins from a fresh
+  // start tree. 0: every restart is fresh. Only on meshes of at least restart_kick_min_faces
+  // faces: below it restarts are rare and a fresh start is cheap, and the nets stay as they were
+  // (the organ kit's models, 100-260 faces, keep their nets to the byte).
+  int restart_kick_swaps = 8;
+  int fresh_restart_every = 2;
+  int restart_kick_min_faces = 500;
   // After success, first: swaps that keep the net certified free and turn its narrow slits
   // (cut-tree leaves with no room for a glue tab, slit_leaves.hpp) into wide ones, for at
   // most this long (0: keep the slits the search left, and let polishing add more).

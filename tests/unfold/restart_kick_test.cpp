@@ -1,0 +1,62 @@
+// Restarts that keep progress (issue 19): a stalled worker restarts from its best tree so far
+// with a few random swaps (UnfoldOptions::restart_kick_swaps), every fresh_restart_every-th
+// restart from a fresh start tree. With restarts made frequent (a short stall limit), fresh
+// restarts throw the progress away and need more nets; kicked restarts keep it. Statistical
+// over seeds (deterministic: one worker, a count budget); every net found is certified again.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "foldkit/mesh/load_mesh.hpp"
+#include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/simplify_mesh.hpp"
+#include "foldkit/unfold/unfold.hpp"
+
+namespace foldkit {
+namespace {
+
+struct Tally {
+  int found = 0;
+  std::int64_t nets = 0;  // all seeds; a seed not found counts the whole budget
+};
+
+Tally search(const TriangleMesh& mesh, int kick_swaps, int seeds, std::int64_t budget) {
+  Tally t;
+  for (int s = 1; s <= seeds; ++s) {
+    UnfoldOptions o;
+    o.seed = static_cast<std::uint64_t>(s);
+    o.jobs = 1;
+    o.stop = Stop::limits(120, budget);
+    o.stall_moves = 30;
+    o.restart_kick_swaps = kick_swaps;
+    o.restart_kick_min_faces = 0;  // the default leaves meshes under 500 faces as they were
+    o.polish_seconds = 0;
+    o.slit_seconds = 0;
+    const UnfoldResult r = unfold_mesh(mesh, o);
+    t.nets += r.evaluations;
+    if (r.status != Outcome::Found) continue;
+    ++t.found;
+    EXPECT_EQ(certify_path(r.net, o.path).verdict.status, PathVerdict::Status::Free) << "seed " << s;
+  }
+  return t;
+}
+
+TEST(UnfoldRestarts, KickedRestartsFromTheBestTreeNeedFewerNetsThanFreshOnes) {
+  const std::string path = std::string(FOLDKIT_SHARED_MODELS) + "/organs/kidney_left.obj";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
+  SimplifyOptions so;
+  so.target_faces = 300;
+  const TriangleMesh mesh = simplify_mesh(prepare_closed_mesh(load_mesh(path), path), so).mesh;
+  const Tally fresh = search(mesh, 0, 8, 6000);
+  const Tally kicked = search(mesh, 8, 8, 6000);
+  std::printf("fresh restarts: %d of 8 found, %lld nets; kicked: %d of 8, %lld nets\n", fresh.found,
+              static_cast<long long>(fresh.nets), kicked.found, static_cast<long long>(kicked.nets));
+  EXPECT_GE(kicked.found, fresh.found);
+  EXPECT_GE(kicked.found, 7);
+  EXPECT_LT(2 * kicked.nets, fresh.nets);
+}
+
+}  // namespace
+}  // namespace foldkit
