@@ -6,13 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <string>
+#include <optional>
 
-#include "foldkit/mesh/load_mesh.hpp"
-#include "foldkit/mesh/prepare_mesh.hpp"
-#include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/unfold/unfold.hpp"
+#include "shared_model.hpp"
 
 namespace foldkit {
 namespace {
@@ -44,11 +41,9 @@ Tally search(const TriangleMesh& mesh, int kick_swaps, int seeds, std::int64_t b
 }
 
 TEST(UnfoldRestarts, KickedRestartsFromTheBestTreeNeedFewerNetsThanFreshOnes) {
-  const std::string path = std::string(FOLDKIT_SHARED_MODELS) + "/organs/kidney_left.obj";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
-  SimplifyOptions so;
-  so.target_faces = 300;
-  const TriangleMesh mesh = simplify_mesh(prepare_closed_mesh(load_mesh(path), path), so).mesh;
+  const std::optional<TriangleMesh> organ = test::simplified_shared_model("organs/kidney_left.obj", 300);
+  if (!organ) GTEST_SKIP() << "organs/kidney_left.obj not present";
+  const TriangleMesh& mesh = *organ;
   const Tally fresh = search(mesh, 0, 8, 6000);
   const Tally kicked = search(mesh, 8, 8, 6000);
   std::printf("fresh restarts: %d of 8 found, %lld nets; kicked: %d of 8, %lld nets\n", fresh.found,

@@ -3,17 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <numeric>
+#include <optional>
 #include <random>
 
-#include "foldkit/mesh/load_mesh.hpp"
-#include "foldkit/mesh/prepare_mesh.hpp"
 #include "foldkit/mesh/shape_generators.hpp"
-#include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "foldkit/unfold/unfold.hpp"
+#include "shared_model.hpp"
 
 namespace foldkit {
 namespace {
@@ -101,11 +99,9 @@ TEST(SlitCounter, OnACubeEveryCornerTakesATab) {
 // On a smooth organ most leaves of the search's cut tree are narrow slits; widening must leave
 // far fewer, and the net must stay certified. Statistical over seeds.
 TEST(Unfold, WideningSlitsLeavesFewerNarrowSlitsAndKeepsTheNetCertified) {
-  const std::string path = std::string(FOLDKIT_SHARED_MODELS) + "/organs/kidney_left.obj";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not present";
-  SimplifyOptions so;
-  so.target_faces = 150;
-  const TriangleMesh mesh = simplify_mesh(prepare_closed_mesh(load_mesh(path), path), so).mesh;
+  const std::optional<TriangleMesh> organ = test::simplified_shared_model("organs/kidney_left.obj", 150);
+  if (!organ) GTEST_SKIP() << "organs/kidney_left.obj not present";
+  const TriangleMesh& mesh = *organ;
   int found = 0, before = 0, after = 0;
   for (int seed = 1; seed <= 4; ++seed) {
     UnfoldOptions o;

@@ -143,17 +143,6 @@ void unfold_piece(const TriangleMesh& mesh, const MeshTopology& topo, const Chil
   }
 }
 
-// Moves the piece to the right of the previous ones (next_x: where the next piece starts).
-void shift_piece(const std::vector<int>& piece, double piece_gap_mm, Net& net, double& next_x) {
-  double minx = std::numeric_limits<double>::infinity(), maxx = -minx, miny = minx;
-  for (int f : piece)
-    for (const Vec2& q : net.flat[f])
-      minx = std::min(minx, q.x), maxx = std::max(maxx, q.x), miny = std::min(miny, q.y);
-  for (int f : piece)
-    for (Vec2& q : net.flat[f]) q = Vec2{q.x - minx + next_x, q.y - miny};
-  next_x += (maxx - minx) + piece_gap_mm;
-}
-
 // Each face's piece root, the walks up memoised.
 std::vector<int> roots_of(const std::vector<int>& parent) {
   const int nf = static_cast<int>(parent.size());
@@ -168,9 +157,9 @@ std::vector<int> roots_of(const std::vector<int>& parent) {
   return root;
 }
 
-// shift_piece for every piece at once, in build_net's order of pieces (roots in face order):
-// min and max do not depend on the order of the faces, and each corner is moved by the same
-// expression, so the layout is build_net's.
+// Places the pieces side by side along +x in the order of their roots (face order), each moved
+// so that its box starts at the previous piece's end plus the gap, at y = 0. build_net and
+// relayout_after_swap both end here, so their layouts agree to the bit.
 std::vector<FlatTriangle> shift_pieces(const std::vector<int>& parent, const std::vector<FlatTriangle>& unshifted,
                                        double piece_gap_mm) {
   const int nf = static_cast<int>(parent.size());
@@ -220,19 +209,17 @@ Net build_net(const TriangleMesh& mesh, const MeshTopology& topo, const std::vec
   fill_child_lists(parent, children);
 
   std::vector<char> placed(nf, 0);
-  std::vector<std::vector<int>> pieces;
   for (int r : roots) {
     place_root(mesh, r, net);
     placed[r] = 1;
-    pieces.push_back({r});
-    unfold_piece(mesh, topo, children, net, placed, pieces.back());
+    std::vector<int> piece{r};
+    unfold_piece(mesh, topo, children, net, placed, piece);
   }
   for (int f = 0; f < nf; ++f)
     if (!placed[f]) throw InputError("", "parent links form a cycle through face " + std::to_string(f));
-  // A piece is unfolded from its own faces only, so shifting them all afterwards is the same.
+  // A piece is unfolded from its own faces only, so the pieces are shifted apart afterwards.
   if (unshifted) *unshifted = net.flat;
-  double next_x = 0;
-  for (const std::vector<int>& piece : pieces) shift_piece(piece, piece_gap_mm, net, next_x);
+  net.flat = shift_pieces(parent, net.flat, piece_gap_mm);
   return net;
 }
 

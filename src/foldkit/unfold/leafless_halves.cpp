@@ -75,29 +75,27 @@ class HalfGrowth {
   int vertices_in_ = 0;
 };
 
-// The other half's faces as a breadth-first tree from its first face (into `parent`); false
-// unless it reaches all of them across exactly one edge each (a disk with every vertex on its
-// rim, as it is when the first half holds every vertex).
-bool link_other_half(const MeshTopology& topo, const std::vector<char>& in_half, std::vector<int>& parent) {
+}  // namespace
+
+bool link_half(const MeshTopology& topo, const std::vector<char>& in_half, char side, std::vector<int>& parent) {
   const int num_faces = static_cast<int>(in_half.size());
-  const int root = static_cast<int>(std::find(in_half.begin(), in_half.end(), 0) - in_half.begin());
+  const int root = static_cast<int>(std::find(in_half.begin(), in_half.end(), side) - in_half.begin());
   if (root >= num_faces) return false;
   std::vector<char> seen(num_faces, 0);
   std::vector<int> queue{root};
   seen[root] = 1;
+  parent[root] = -1;
   int inner_sides = 0;  // each inner edge of the half, counted from both of its faces
   for (std::size_t i = 0; i < queue.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       const int g = topo.neighbor(queue[i], k);
-      if (in_half[g]) continue;
+      if (in_half[g] != side) continue;
       ++inner_sides;
       if (!seen[g]) seen[g] = 1, parent[g] = queue[i], queue.push_back(g);
     }
-  const int faces = static_cast<int>(std::count(in_half.begin(), in_half.end(), 0));
+  const int faces = static_cast<int>(std::count(in_half.begin(), in_half.end(), side));
   return static_cast<int>(queue.size()) == faces && inner_sides == 2 * (faces - 1);
 }
-
-}  // namespace
 
 bool can_cut_into_leafless_halves(const TriangleMesh& mesh) {
   const int num_faces = static_cast<int>(mesh.faces.size());
@@ -110,7 +108,7 @@ std::vector<int> leafless_halves(const TriangleMesh& mesh, const MeshTopology& t
   for (int attempt = 0; attempt < attempts; ++attempt) {
     HalfGrowth growth(mesh, topo, rng);
     std::vector<int> parent = growth.grow();
-    if (!parent.empty() && link_other_half(topo, growth.in_half(), parent)) return parent;
+    if (!parent.empty() && link_half(topo, growth.in_half(), 0, parent)) return parent;
   }
   return {};
 }

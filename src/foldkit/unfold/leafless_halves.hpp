@@ -23,6 +23,11 @@ namespace foldkit {
 // faces, as a sphere's triangulation has). A torus has none: its halves could not be disks.
 bool can_cut_into_leafless_halves(const TriangleMesh& mesh);
 
+// The faces `in_half` marks `side` as a breadth-first tree (into `parent`, the first such face
+// its root); false unless it reaches all of them across exactly one edge each (a disk whose
+// faces' adjacency is a tree, as each leafless half is). The other entries of `parent` stay.
+bool link_half(const MeshTopology& topo, const std::vector<char>& in_half, char side, std::vector<int>& parent);
+
 // A random such forest (parent per face, -1 at the two roots), grown as one half from a random
 // face: each step glues on a face across the half's boundary whose third vertex is not yet in
 // it, until the half holds every vertex; the other half is the rest. Tries up to `attempts`

@@ -2,32 +2,9 @@
 
 #include <algorithm>
 
+#include "foldkit/unfold/leafless_halves.hpp"
+
 namespace foldkit {
-namespace {
-
-// The faces marked `side` as a breadth-first tree (into `parent`); false unless it reaches all
-// of them across exactly one edge each (a disk whose faces' adjacency is a tree).
-bool link_half(const MeshTopology& topo, const std::vector<char>& in_half, char side, std::vector<int>& parent) {
-  const int num_faces = static_cast<int>(in_half.size());
-  const int root = static_cast<int>(std::find(in_half.begin(), in_half.end(), side) - in_half.begin());
-  if (root >= num_faces) return false;
-  std::vector<char> seen(num_faces, 0);
-  std::vector<int> queue{root};
-  seen[root] = 1;
-  parent[root] = -1;
-  int inner_sides = 0;  // each inner edge of the half, counted from both of its faces
-  for (std::size_t i = 0; i < queue.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      const int g = topo.neighbor(queue[i], k);
-      if (in_half[g] != side) continue;
-      ++inner_sides;
-      if (!seen[g]) seen[g] = 1, parent[g] = queue[i], queue.push_back(g);
-    }
-  const int faces = static_cast<int>(std::count(in_half.begin(), in_half.end(), side));
-  return static_cast<int>(queue.size()) == faces && inner_sides == 2 * (faces - 1);
-}
-
-}  // namespace
 
 std::vector<char> first_half_of(const std::vector<int>& halves) {
   const int n = static_cast<int>(halves.size());

@@ -521,10 +521,11 @@ class Search {
     }
   }
 
-  // A worker's best tree so far (over its restarts) and its evaluation.
+  // A worker's best tree so far (over its restarts) and its score.
   struct WorkerBest {
     std::vector<int> parent;
-    Evaluation ev;
+    double score = std::numeric_limits<double>::infinity();
+    void keep(const std::vector<int>& tree, double tree_score) { parent = tree, score = tree_score; }
   };
 
   // The tree a (re)start begins from, evaluated into `cur`: a fresh start_tree, or (issue 19:
@@ -580,9 +581,9 @@ class Search {
         } else {
           ++stall;
         }
-        if (kicks() && (best.parent.empty() || cur.score < best.ev.score)) best.parent = forest.parent(), best.ev = cur;
+        if (kicks() && (best.parent.empty() || cur.score < best.score)) best.keep(forest.parent(), cur.score);
       }
-      if (kicks() && (best.parent.empty() || cur.score <= best.ev.score)) best.parent = forest.parent(), best.ev = cur;
+      if (kicks() && (best.parent.empty() || cur.score <= best.score)) best.keep(forest.parent(), cur.score);
     }
   }
 
