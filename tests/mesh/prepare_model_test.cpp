@@ -88,6 +88,46 @@ TEST(PrepareModel, RepairModeNames) {
   EXPECT_EQ(to_string(RepairMode::Wrap), "wrap");
 }
 
+// Two spheres as one mesh: a large one and a small one, placed at `small_centre`.
+TriangleMesh sphere_and_small_sphere(Vec3 small_centre) {
+  TriangleMesh m = make_icosphere(3, 30.0);
+  const TriangleMesh small = make_icosphere(1, 3.0);
+  const int base = m.num_vertices();
+  for (const Vec3& v : small.vertices) m.vertices.push_back(v + small_centre);
+  for (const Face& f : small.faces) m.faces.push_back({f[0] + base, f[1] + base, f[2] + base});
+  return m;
+}
+
+// The largest part is folded alone only when it hides the others inside its closed volume; a
+// part that merely sits in its bounding box (in a cup, or here in a sphere's box corner) shows.
+TEST(PrepareModel, DefaultPartIsTheLargestOnlyWhenItHidesTheOthers) {
+  for (const bool inside : {true, false}) {
+    const TriangleMesh m = repair_mesh(sphere_and_small_sphere(inside ? Vec3{5, 0, 0} : Vec3{22, 22, 22}));
+    const auto parts = list_parts(m);
+    ASSERT_EQ(parts.size(), 2u);
+    std::string note;
+    EXPECT_EQ(resolve_part_selector(m, parts, "", &note), inside ? "largest" : "all") << note;
+    EXPECT_NE(note.find(inside ? "which encloses the others" : "show through the largest"), std::string::npos) << note;
+    EXPECT_EQ(resolve_part_selector(m, parts, "2"), "2");
+  }
+}
+
+// The atlas kidney's capsule is a thin closed membrane shaped as a cup, open at the hilum, with
+// the renal column and pyramids in the cup. Folded alone it wrapped into a shell 0.3-0.7 mm
+// thick (volume 5,600-10,800 mm^3 at 200-1,000 faces); all parts together give the solid organ.
+TEST(PrepareModel, AtlasKidneyIsFoldedAsTheSolidOrganItLooksLike) {
+  LoadOptions lo;
+  lo.unit_mm = 1000;
+  const TriangleMesh raw = load_mesh(test::model("atlas/VH_M_Kidney_R.glb"), lo);
+  PrepareOptions o;
+  o.target_faces = 500;
+  const PreparedModel p = prepare_model(raw, "kidney", o);
+  expect_foldable(p, "kidney");
+  EXPECT_EQ(p.parts.size(), 14u);
+  const MeshReport r = analyze_mesh(p.mesh);
+  EXPECT_GT(2 * r.volume_mm3 / r.area_mm2, 10.0) << r.volume_mm3 << " mm^3, " << r.area_mm2 << " mm^2";
+}
+
 // Every atlas organ (several parts, open borders, non-manifold edges, or a spleen that
 // simplifies into itself) becomes a foldable 200-face mesh with the default settings.
 TEST(PrepareModel, AtlasOrgansBecomeFoldable) {

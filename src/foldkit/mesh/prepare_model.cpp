@@ -1,12 +1,14 @@
 #include "foldkit/mesh/prepare_model.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "foldkit/error.hpp"
 #include "foldkit/mesh/select_part.hpp"
 #include "foldkit/mesh/triangle_angles.hpp"
+#include "foldkit/mesh/winding_number.hpp"
 
 namespace foldkit {
 
@@ -35,6 +37,35 @@ std::string defects_in(const PreparedModel& m) {
   return s;
 }
 
+// Whether the largest part's bounding box holds every other part's (with 5 % of the diagonal
+// to spare): the quick test before the exact one.
+bool largest_boxes_the_others(const TriangleMesh& welded) {
+  Vec3 whole_lo, whole_hi, outer_lo, outer_hi;
+  bounding_box(welded, whole_lo, whole_hi);
+  bounding_box(select_part(welded, "largest").mesh, outer_lo, outer_hi);
+  const double slack = 0.05 * norm(whole_hi - whole_lo);
+  const Vec3 lo = outer_lo - whole_lo, hi = whole_hi - outer_hi;
+  return std::max({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) <= slack;
+}
+
+// Whether every other part lies inside the largest part's closed volume: most of up to 16 of
+// each one's vertices have a winding number above 1/2 (its sign aside: the shell's orientation
+// does not matter). A bounding box is not enough: a cup's box holds what sits in the cup.
+bool largest_hides_the_others(const TriangleMesh& welded, const std::vector<PartInfo>& parts, const PartInfo& big) {
+  if (!big.closed) return false;
+  const TriangleMesh outer = select_part(welded, std::to_string(big.index)).mesh;
+  for (const PartInfo& part : parts) {
+    if (part.index == big.index) continue;
+    const TriangleMesh inner = select_part(welded, std::to_string(part.index)).mesh;
+    const int n = inner.num_vertices(), samples = std::min(16, n);
+    int inside = 0;
+    for (int k = 0; k < samples; ++k)
+      inside += std::abs(winding_number(outer, inner.vertices[static_cast<std::size_t>(k) * n / samples])) > 0.5;
+    if (2 * inside <= samples) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RepairMode repair_mode_from_string(const std::string& s) {
@@ -57,23 +88,24 @@ std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<
                                   const std::string& selector, std::string* note) {
   if (!(selector.empty() || selector == "default")) return selector;
   if (parts.size() <= 1) return "all";
-  // Fold what the model looks like from outside: the largest part when it envelops the others
-  // (a kidney's capsule around its cortex, medulla and pelvis), otherwise all of them together
-  // (a heart's chambers, atria and vessels side by side), wrapped into one shell.
-  Vec3 whole_lo, whole_hi, outer_lo, outer_hi;
-  bounding_box(welded, whole_lo, whole_hi);
-  bounding_box(select_part(welded, "largest").mesh, outer_lo, outer_hi);
-  const double slack = 0.05 * norm(whole_hi - whole_lo);
-  const Vec3 lo = outer_lo - whole_lo, hi = whole_hi - outer_hi;
-  const bool envelops = std::max({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) <= slack;
+  // Fold what the model looks like from outside: the largest part when it hides the others (a
+  // closed shell around them), otherwise all of them together (a heart's chambers, atria and
+  // vessels side by side; a kidney's capsule, a cup open at the hilum, with the renal column
+  // and pyramids in the cup), wrapped into one shell: the wrap sees only their outside.
   const auto big = std::max_element(parts.begin(), parts.end(),
                                     [](const PartInfo& a, const PartInfo& b) { return a.area_mm2 < b.area_mm2; });
-  if (note)
-    *note = std::to_string(parts.size()) + " parts; " +
-            (envelops ? "folding the largest, '" + big->name + "', which encloses the others"
-                      : std::string("folding them all together (none encloses the others)")) +
-            "; the part option (a name, an index, largest or all) chooses";
-  return envelops ? "largest" : "all";
+  const bool in_box = largest_boxes_the_others(welded);
+  const bool hides = in_box && largest_hides_the_others(welded, parts, *big);
+  if (note) {
+    *note = std::to_string(parts.size()) + " parts; ";
+    if (hides) *note += "folding the largest, '" + big->name + "', which encloses the others";
+    else if (in_box)
+      *note += "folding them all together as seen from outside (the others show through the largest, '" + big->name +
+               "', which does not close around them)";
+    else *note += "folding them all together (none encloses the others)";
+    *note += "; the part option (a name, an index, largest or all) chooses";
+  }
+  return hides ? "largest" : "all";
 }
 
 void require_no_self_intersections(const TriangleMesh& mesh, const std::string& where) {

@@ -65,8 +65,10 @@ PreparedModel prepare_model(const TriangleMesh& raw, const std::string& where, c
                             const ProgressCallback& progress = {});
 
 // The selector `prepare_model` uses for `selector` ("" or "default" resolved: "all" for one
-// part; "largest" when the largest part's bounding box holds the others' (within 5 % of the
-// diagonal: an outer surface around inner parts); otherwise "all"), with the note saying so.
+// part; "largest" when the largest part is closed and hides the others inside its volume (an
+// outer surface around inner parts: its bounding box holds theirs within 5 % of the diagonal,
+// and their vertices have winding number 1 in it); otherwise "all", which a wrap then sees
+// only from outside), with the note saying so.
 // `parts` = list_parts(welded).
 std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<PartInfo>& parts,
                                   const std::string& selector, std::string* note = nullptr);
