@@ -16,6 +16,7 @@
 #include "foldkit/io/atomic_file.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/prepare_mesh.hpp"
+#include "foldkit/mesh/prepare_model.hpp"
 #include "foldkit/mesh/simplify_mesh.hpp"
 #include "foldkit/unfold/unfold.hpp"
 
@@ -123,22 +124,91 @@ RunMeasure run_here(const TriangleMesh& mesh, const BenchLargeArgs& a, std::uint
   return m;
 }
 
+// A model of the table and how `unfold MODEL --faces N` prepares it.
+struct Source {
+  const char* label;
+  const char* rel;
+  bool atlas;  // an anatomy-atlas GLB (metres, several parts, open, self-intersecting): prepare_model wraps it
+};
+
+constexpr Source kSources[] = {{"stomach", "organs/stomach.obj", false},
+                               {"kidney_left", "organs/kidney_left.obj", false},
+                               {"heart_left_ventricle", "organs/heart_left_ventricle.obj", false},
+                               {"bunny-3674", "classic/bunny-3674.obj", false},
+                               {"atlas-kidney", "atlas/VH_M_Kidney_R.glb", true},
+                               {"atlas-heart", "atlas/VH_F_Heart.glb", true},
+                               {"atlas-spleen", "atlas/VH_M_Spleen.glb", true},
+                               {"atlas-pancreas", "atlas/VH_F_Pancreas.glb", true},
+                               {"atlas-bladder", "atlas/VH_F_Urinary_Bladder.glb", true},
+                               {"atlas-uterus", "atlas/VH_F_Uterus.glb", true}};
+
+// The model at `size` faces, prepared as `unfold --faces size` would: a clean closed mesh (the
+// shared organs, the bunny) simplified by foldkit's own simplify, an atlas organ through
+// prepare_model (its parts wrapped into one shell at that size's detail, then simplified).
+TriangleMesh prepared_at(const Source& src, const TriangleMesh& loaded, int size, const std::string& path) {
+  if (src.atlas) {
+    PrepareOptions po;
+    po.target_faces = size;
+    return prepare_model(loaded, path, po).mesh;
+  }
+  TriangleMesh mesh = loaded;
+  if (loaded.num_faces() > size) {
+    SimplifyOptions so;
+    so.target_faces = size;
+    mesh = simplify_mesh(loaded, so).mesh;
+  }
+  return mesh;
+}
+
+// Runs one model at one size over the seeds; prints its row and returns it as JSON.
+nlohmann::json measure_row(const std::string& label, const TriangleMesh& mesh, const BenchLargeArgs& a,
+                           CommandContext& ctx) {
+  std::vector<double> times, nets, peaks, cpus;
+  int ok = 0;
+  for (int s = 1; s <= a.seeds; ++s) {
+    if (ctx.cancel->requested()) return nullptr;
+    const RunMeasure m = a.in_process ? run_here(mesh, a, static_cast<std::uint64_t>(s), ctx)
+                                      : run_in_child(mesh, a, static_cast<std::uint64_t>(s), ctx);
+    if (!m.out.ok) std::fprintf(stderr, "bench: %s seed %d: the run failed\n", label.c_str(), s);
+    ok += m.out.found;
+    // A failed run counts at the time limit: the table must not look faster for it.
+    times.push_back(m.out.ok ? m.out.seconds : a.time_limit);
+    nets.push_back(static_cast<double>(m.out.evaluations));
+    peaks.push_back(m.peak_mib);
+    cpus.push_back(m.cpu_s);
+  }
+  const double med = percentile(times, 0.5), worst = *std::max_element(times.begin(), times.end());
+  const double med_nets = percentile(nets, 0.5), peak = *std::max_element(peaks.begin(), peaks.end());
+  const double med_cpu = percentile(cpus, 0.5);
+  std::printf("%-28s %6d %6d/%-2d %9.2f %9.2f %12.0f %9.1f %9.2f\n", label.c_str(), mesh.num_faces(), ok, a.seeds, med,
+              worst, med_nets, peak, med_cpu);
+  std::fflush(stdout);
+  return {{"model", label},
+          {"faces", mesh.num_faces()},
+          {"successes", ok},
+          {"seeds", a.seeds},
+          {"median_s", med},
+          {"worst_s", worst},
+          {"median_nets", med_nets},
+          {"peak_mib", peak},
+          {"median_cpu_s", med_cpu},
+          {"times_s", times},
+          {"nets", nets},
+          {"peaks_mib", peaks},
+          {"cpu_s", cpus},
+          {"time_limit_s", a.time_limit},
+          {"jobs", a.jobs},
+          {"per_run_peak", !a.in_process}};
+}
+
 }  // namespace
 
 void bench_unfold_large(const BenchLargeArgs& a, CommandContext& ctx) {
   const std::string dir = a.models.empty() ? std::string(FOLDKIT_SHARED_MODELS) : a.models;
-  struct Source {
-    const char* label;
-    const char* rel;
-  };
-  const Source sources[] = {{"stomach", "organs/stomach.obj"},
-                            {"kidney_left", "organs/kidney_left.obj"},
-                            {"heart_left_ventricle", "organs/heart_left_ventricle.obj"},
-                            {"bunny-3674", "classic/bunny-3674.obj"}};
   std::printf("%-28s %6s %9s %9s %9s %12s %9s %9s\n", "model", "faces", "success", "median s", "worst s", "nets",
               "peak MiB", "cpu s");
   nlohmann::json rows = nlohmann::json::array();
-  for (const Source& src : sources) {
+  for (const Source& src : kSources) {
     const std::string path = dir + "/" + src.rel;
     bool loaded = false;
     TriangleMesh full;
@@ -151,52 +221,14 @@ void bench_unfold_large(const BenchLargeArgs& a, CommandContext& ctx) {
           std::fprintf(stderr, "bench: skipping %s (%s not found)\n", src.label, path.c_str());
           break;
         }
-        full = prepare_closed_mesh(load_mesh(path), path);
+        LoadOptions lo;
+        if (src.atlas) lo.unit_mm = 1000;  // glTF is in metres
+        full = src.atlas ? load_mesh(path, lo) : prepare_closed_mesh(load_mesh(path), path);
         loaded = true;
       }
-      // The same preparation as `bench unfold` and `unfold --faces N`: foldkit's own simplify.
-      TriangleMesh mesh = full;
-      if (full.num_faces() > size) {
-        SimplifyOptions so;
-        so.target_faces = size;
-        mesh = simplify_mesh(full, so).mesh;
-      }
-      std::vector<double> times, nets, peaks, cpus;
-      int ok = 0;
-      for (int s = 1; s <= a.seeds; ++s) {
-        if (ctx.cancel->requested()) return;
-        const RunMeasure m = a.in_process ? run_here(mesh, a, static_cast<std::uint64_t>(s), ctx)
-                                          : run_in_child(mesh, a, static_cast<std::uint64_t>(s), ctx);
-        if (!m.out.ok) std::fprintf(stderr, "bench: %s seed %d: the run failed\n", label.c_str(), s);
-        ok += m.out.found;
-        // A failed run counts at the time limit: the table must not look faster for it.
-        times.push_back(m.out.ok ? m.out.seconds : a.time_limit);
-        nets.push_back(static_cast<double>(m.out.evaluations));
-        peaks.push_back(m.peak_mib);
-        cpus.push_back(m.cpu_s);
-      }
-      const double med = percentile(times, 0.5), worst = *std::max_element(times.begin(), times.end());
-      const double med_nets = percentile(nets, 0.5), peak = *std::max_element(peaks.begin(), peaks.end());
-      const double med_cpu = percentile(cpus, 0.5);
-      std::printf("%-28s %6d %6d/%-2d %9.2f %9.2f %12.0f %9.1f %9.2f\n", label.c_str(), mesh.num_faces(), ok, a.seeds,
-                  med, worst, med_nets, peak, med_cpu);
-      std::fflush(stdout);
-      rows.push_back({{"model", label},
-                      {"faces", mesh.num_faces()},
-                      {"successes", ok},
-                      {"seeds", a.seeds},
-                      {"median_s", med},
-                      {"worst_s", worst},
-                      {"median_nets", med_nets},
-                      {"peak_mib", peak},
-                      {"median_cpu_s", med_cpu},
-                      {"times_s", times},
-                      {"nets", nets},
-                      {"peaks_mib", peaks},
-                      {"cpu_s", cpus},
-                      {"time_limit_s", a.time_limit},
-                      {"jobs", a.jobs},
-                      {"per_run_peak", !a.in_process}});
+      nlohmann::json row = measure_row(label, prepared_at(src, full, size, path), a, ctx);
+      if (row.is_null()) return;
+      rows.push_back(std::move(row));
     }
   }
   std::printf(

@@ -1,6 +1,8 @@
 // `foldkit bench unfold --large` (issue 19): detailed models (the three organs and the Stanford
-// bunny of ../shared/models, simplified by foldkit's own simplify to 500, 1,000 and 2,000 faces)
-// over several seeds: successes, median and worst seconds, nets evaluated and peak memory.
+// bunny of ../shared/models, simplified by foldkit's own simplify to 500, 1,000 and 2,000 faces,
+// and the six anatomy-atlas organs, prepared as `unfold --faces N` prepares them: wrapped into
+// one shell, then simplified) over several seeds: successes, median and worst seconds, nets
+// evaluated and peak memory. `--only` picks rows by label ("atlas", "bunny-3674@2000").
 //
 // Each run is unfolded in a child process (fork) and its peak resident set is read from
 // wait4's rusage, so one run's peak is never attributed to another (ru_maxrss of a long-lived

@@ -235,7 +235,7 @@ CommandRegistrar reg(200, [](CLI::App& app, CommandContext& ctx) {
   // --large (issue 19): the detailed-model table, each run in its own process for its peak memory.
   auto large = std::make_shared<BenchLargeArgs>();
   u->add_flag("--large", a->large,
-              "The detailed models (three organs, bunny-3674) at 500/1,000/2,000 faces: "
+              "The detailed models (three organs, bunny-3674, six atlas organs) at 500/1,000/2,000 faces: "
               "successes, median/worst s, nets evaluated, peak MiB per run");
   u->add_option("--sizes", large->sizes, "With --large: face counts to simplify to")
       ->delimiter(',')

@@ -31,4 +31,21 @@ TEST(BenchLarge, ReportsEachRunsOwnPeakMemoryAndTheSimplifiedFaceCount) {
   EXPECT_LE(row["successes"].get<int>(), 2);
 }
 
+// An atlas organ is prepared as `unfold --faces N` prepares it: wrapped into one shell, then
+// simplified to about N faces (the wrap stops short of N when the shell has fewer).
+TEST(BenchLarge, PreparesAnAtlasOrganAsUnfoldDoes) {
+  const std::string out = foldkit::test::cli_tmp("bench-large-atlas.json");
+  const foldkit::test::CliRun r = foldkit::test::run_cli(
+      "bench unfold --large --only atlas-bladder@200 --sizes 200 --seeds 1 --time-limit 20 --json " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["unfold_large"].size(), 1u);
+  const auto& row = j["unfold_large"][0];
+  EXPECT_EQ(row["model"], "atlas-bladder@200");
+  EXPECT_LE(row["faces"].get<int>(), 200);
+  EXPECT_GE(row["faces"].get<int>(), 150);
+  EXPECT_GT(row["nets"][0].get<double>(), 0.0);
+}
+
 }  // namespace
