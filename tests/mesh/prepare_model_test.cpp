@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "foldkit/error.hpp"
 #include "foldkit/mesh/load_mesh.hpp"
 #include "foldkit/mesh/shape_generators.hpp"
@@ -126,6 +128,24 @@ TEST(PrepareModel, AtlasKidneyIsFoldedAsTheSolidOrganItLooksLike) {
   EXPECT_EQ(p.parts.size(), 14u);
   const MeshReport r = analyze_mesh(p.mesh);
   EXPECT_GT(2 * r.volume_mm3 / r.area_mm2, 10.0) << r.volume_mm3 << " mm^3, " << r.area_mm2 << " mm^2";
+}
+
+// A wrap coarser than the face count asked (its alpha raised for wide open borders) says so.
+TEST(PrepareModel, AWrapWithFewerFacesThanAskedSaysSo) {
+  LoadOptions lo;
+  lo.unit_mm = 1000;
+  const TriangleMesh raw = load_mesh(test::model("atlas/VH_F_Urinary_Bladder.glb"), lo);
+  PrepareOptions o;
+  o.target_faces = 2000;
+  const PreparedModel p = prepare_model(raw, "bladder", o);
+  ASSERT_LT(p.mesh.num_faces(), 2000);
+  const std::string held = "the wrap holds " + std::to_string(p.mesh.num_faces()) + " faces, fewer than the 2000 asked";
+  EXPECT_TRUE(std::any_of(p.notes.begin(), p.notes.end(),
+                          [&](const std::string& n) { return n.find(held) != std::string::npos; }));
+  o.target_faces = 200;  // the same wrap, simplified: no such note
+  const PreparedModel q = prepare_model(raw, "bladder", o);
+  EXPECT_TRUE(std::none_of(q.notes.begin(), q.notes.end(),
+                           [](const std::string& n) { return n.find("the wrap holds") != std::string::npos; }));
 }
 
 // Every atlas organ (several parts, open borders, non-manifold edges, or a spleen that

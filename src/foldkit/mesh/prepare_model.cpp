@@ -150,6 +150,16 @@ TriangleMesh wrap_part(const TriangleMesh& part, const std::string& where, const
     throw InputError(where, "wrapping did not give a closed 2-manifold (" + shell_report.first_problem +
                                 "); try a larger wrap alpha");
   out.wrapped = true;
+  // The wrap's detail is its alpha; a coarse one (raised to seal a wide open border) can hold
+  // fewer faces than asked, and simplifying never adds any: say so rather than fall short silently.
+  if (options.target_faces > 0 && mesh.num_faces() < options.target_faces)
+    out.notes.push_back(
+        "the wrap holds " + std::to_string(mesh.num_faces()) + " faces, fewer than the " +
+        std::to_string(options.target_faces) + " asked: its alpha (" + fixed(out.wrap.alpha_mm, 2) + " mm) " +
+        (out.wrap.widest_border_mm > 0
+             ? "is raised for the open borders (the widest " + fixed(out.wrap.widest_border_mm, 1) + " mm across)"
+             : std::string("is the finest this size allows")) +
+        "; a smaller wrap alpha gives more detail");
   return mesh;
 }
 
