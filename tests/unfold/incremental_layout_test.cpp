@@ -1,7 +1,8 @@
 // Incremental flat layout and orientation (issue 19): a search move re-lays out only the side
 // of the swap below the new crease (relayout_after_swap) and re-orients only the faces it cut
-// off (CreaseForest::swap_random). Both must give what a fresh build gives, to the bit, so
-// that the search evaluates the same nets as before.
+// off (CreaseForest::swap_random), and those faces are swap_sides' side 1 (CreaseForest::moved).
+// All must give what a fresh build gives, to the bit, so that the search evaluates the same nets
+// as before.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,6 +50,12 @@ int compare_over_swaps(const TriangleMesh& mesh, std::uint64_t seed, int trials,
     EXPECT_EQ(next.parent_edge(), fresh.parent_edge());
     const std::vector<int> side = swap_sides(forest.parent(), next.parent());
     if (side.empty()) continue;  // the swap changed a root (not a search move)
+    // The faces the swap moved (which the search takes instead of swap_sides on one tree) are
+    // side 1, in face order.
+    std::vector<int> below;
+    for (int f = 0; f < static_cast<int>(side.size()); ++f)
+      if (side[f] == 1) below.push_back(f);
+    EXPECT_EQ(next.moved(), below) << "swap " << compared;
     std::vector<FlatTriangle> relaid = unshifted, next_unshifted;
     const std::vector<FlatTriangle> flat = relayout_after_swap(mesh, topo, next.parent(), side, relaid);
     Net after = build_net(mesh, topo, next.parent(), 10.0, nullptr, &next_unshifted);

@@ -157,12 +157,27 @@ std::vector<int> roots_of(const std::vector<int>& parent) {
   return root;
 }
 
+// shift_pieces for a forest of one tree (a search's net): the same operations on the same
+// values (the piece's box starts at x = 0 + 0, y = 0), without the walks to the root.
+std::vector<FlatTriangle> shift_one_piece(const std::vector<FlatTriangle>& unshifted) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double minx = kInf, miny = kInf;
+  for (const FlatTriangle& t : unshifted)
+    for (const Vec2& q : t) minx = std::min(minx, q.x), miny = std::min(miny, q.y);
+  const double shift_x = 0;  // the first piece's, as shift_pieces adds it
+  std::vector<FlatTriangle> flat(unshifted.size());
+  for (size_t f = 0; f < unshifted.size(); ++f)
+    for (int k = 0; k < 3; ++k) flat[f][k] = Vec2{unshifted[f][k].x - minx + shift_x, unshifted[f][k].y - miny};
+  return flat;
+}
+
 // Places the pieces side by side along +x in the order of their roots (face order), each moved
 // so that its box starts at the previous piece's end plus the gap, at y = 0. build_net and
 // relayout_after_swap both end here, so their layouts agree to the bit.
 std::vector<FlatTriangle> shift_pieces(const std::vector<int>& parent, const std::vector<FlatTriangle>& unshifted,
                                        double piece_gap_mm) {
   const int nf = static_cast<int>(parent.size());
+  if (std::count_if(parent.begin(), parent.end(), [](int p) { return p < 0; }) == 1) return shift_one_piece(unshifted);
   const std::vector<int> root = roots_of(parent);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   struct Extent {

@@ -139,8 +139,13 @@ void CreaseForest::swap_detached(int edge, int reconnect, const std::vector<int>
   crease_[reconnect] = 1;
   const MeshEdge& me = topo_->edges[reconnect];
   // A reconnecting edge has exactly one end among the faces cut off; anything else: orient all.
-  if (me.f0 < 0 || me.f1 < 0 || inside[me.f0] == inside[me.f1]) orient();
-  else reorient(reconnect, faces, inside);
+  if (me.f0 < 0 || me.f1 < 0 || inside[me.f0] == inside[me.f1]) {
+    orient();
+    moved_.clear();
+  } else {
+    reorient(reconnect, faces, inside);
+    moved_ = faces;
+  }
 }
 
 void CreaseForest::swap(int edge, int reconnect) {
@@ -148,6 +153,7 @@ void CreaseForest::swap(int edge, int reconnect) {
     crease_[edge] = 0;
     crease_[reconnect] = 1;
     orient();
+    moved_.clear();
     return;
   }
   std::vector<int> faces;

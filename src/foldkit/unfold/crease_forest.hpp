@@ -33,6 +33,12 @@ class CreaseForest {
   // Removes crease `edge` and makes `reconnect` (one of reconnecting_edges(edge)) a crease.
   void swap(int edge, int reconnect);
 
+  // The faces the last swap cut off and hung from its new crease, in face order (the side 1 of
+  // swap_sides(tree before, tree after), issue 19); empty before any swap or when the last one
+  // re-oriented the whole forest.
+  const std::vector<int>& moved() const { return moved_; }
+  int num_roots() const { return static_cast<int>(roots_.size()); }
+
  private:
   void orient();
   // The faces below crease `edge` (its child side, cut off when it is removed), in face order,
@@ -49,6 +55,7 @@ class CreaseForest {
   std::vector<int> roots_;
   std::vector<char> crease_;
   std::vector<int> parent_, parent_edge_, depth_;
+  std::vector<int> moved_;
 };
 
 }  // namespace foldkit

@@ -294,21 +294,23 @@ class Search {
   // tab on paper) and while slits are to be widened at all.
   bool slit_aware() const { return fitting() && o_.print.slit_weight > 0 && o_.slit_seconds > 0; }
 
-  // evaluate() with the net's narrow slits in its score when the search weighs them (`creases`:
-  // the net's crease flags when the caller has them). A net whose slits alone exceed `bound` is
-  // not evaluated (score: a lower bound).
+  // evaluate() with the net's narrow slits in its score when the search weighs them. `swapped`:
+  // the net's forest when the caller has it, one swap from `near`'s (its creases and the faces
+  // that swap moved are then not found again). A net whose slits alone exceed `bound` is not
+  // evaluated (score: a lower bound).
   Evaluation evaluate_with_slits(const std::vector<int>& parent, double bound, const Evaluation* near,
-                                 const std::vector<char>* creases = nullptr) {
-    if (!slit_aware()) return evaluate(parent, bound, near);
+                                 const CreaseForest* swapped = nullptr) {
+    const std::vector<int>* moved = swapped && swapped->num_roots() == 1 ? &swapped->moved() : nullptr;
+    if (!slit_aware()) return evaluate(parent, bound, near, moved);
     const int narrow =
-        creases ? slits_.count_narrow(*creases) : slits_.count_narrow(CreaseForest(topo_, parent).creases());
+        swapped ? slits_.count_narrow(swapped->creases()) : slits_.count_narrow(CreaseForest(topo_, parent).creases());
     const double slit_score = o_.print.slit_weight * narrow;
     Evaluation ev;
     if (slit_score > bound) {
       ev.score = slit_score;
       ev.truncated = true;
     } else {
-      ev = evaluate(parent, bound - slit_score, near);
+      ev = evaluate(parent, bound - slit_score, near, moved);
       ev.score += slit_score;
     }
     ev.narrow = narrow;
@@ -320,15 +322,16 @@ class Search {
   // flat and sampled counts stop early (issue 19: most moves of a search at 1,000 faces are
   // rejected, and a rejection needs only bound + 1 pairs). The certified check is never cut.
   // `near`: the evaluation of a net one swap away, whose collision times are screened first.
+  // `moved`: when known, the faces that swap moved, of a forest of one tree (CreaseForest::moved).
   Evaluation evaluate(const std::vector<int>& parent, double bound = std::numeric_limits<double>::infinity(),
-                      const Evaluation* near = nullptr) {
+                      const Evaluation* near = nullptr, const std::vector<int>* moved = nullptr) {
     ++evaluations_;
     Evaluation ev;
     ev.parent = parent;
     // One swap from `near`: only the moved side is unfolded again, and the net is built only
     // when the layout has no flat overlap (most moves at 1,000 faces end at one).
     const std::vector<int> side = near && near->flat_exact && near->unshifted.size() == parent.size()
-                                      ? swap_sides(near->parent, parent)
+                                      ? swap_sides_of(near->parent, parent, moved)
                                       : std::vector<int>{};
     std::optional<Net> built;
     std::vector<FlatTriangle> moved_flat;
@@ -348,6 +351,16 @@ class Search {
     if (score_sampled_collisions(net, an, parent, bound, near, co, ev)) return ev;
     certify_unsampled(net, an, co, ev);
     return ev;
+  }
+
+  // swap_sides(before, after); with `moved` (the faces the swap moved, of one tree) without
+  // walking the tree: side 1 is the faces moved, side 0 every other.
+  static std::vector<int> swap_sides_of(const std::vector<int>& before, const std::vector<int>& after,
+                                        const std::vector<int>* moved) {
+    if (!moved || moved->empty()) return swap_sides(before, after);
+    std::vector<int> side(after.size(), 0);
+    for (int f : *moved) side[f] = 1;
+    return side;
   }
 
   // evaluate()'s first step: the net's flat overlaps into ev; true when there are any (ev is
@@ -521,16 +534,20 @@ class Search {
     }
   }
 
-  // A worker's best tree so far (over its restarts) and its score.
+  // A worker's best tree so far (over its restarts), its score and the pairs it collides in.
   struct WorkerBest {
     std::vector<int> parent;
     double score = std::numeric_limits<double>::infinity();
-    void keep(const std::vector<int>& tree, double tree_score) { parent = tree, score = tree_score; }
+    std::vector<std::pair<int, int>> conflicts;
+    void keep(const std::vector<int>& tree, const Evaluation& ev) {
+      parent = tree, score = ev.score, conflicts = ev.conflicts;
+    }
   };
 
   // The tree a (re)start begins from, evaluated into `cur`: a fresh start_tree, or (issue 19:
   // restart_kick_swaps > 0, except every fresh_restart_every-th restart) the worker's best tree
-  // so far with that many random swaps, so that a stalled worker keeps its progress.
+  // so far with that many random swaps, so that a stalled worker keeps its progress. With
+  // restart_kick_aimed each swap is one the search would make on that tree's colliding pairs.
   std::vector<int> restart_tree(std::mt19937_64& rng, std::uint64_t seed, std::int64_t restart, const WorkerBest& best,
                                 Evaluation& cur) {
     const int every = std::max(1, o_.fresh_restart_every);
@@ -539,7 +556,10 @@ class Search {
     const std::vector<int> creases = crease_edges(forest);
     if (creases.empty()) return start_tree(rng, seed, cur);
     std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
-    for (int k = 0; k < o_.restart_kick_swaps; ++k) forest.swap_random(creases[pick(rng)], rng);
+    for (int k = 0; k < o_.restart_kick_swaps; ++k) {
+      if (o_.restart_kick_aimed && !best.conflicts.empty()) swap_on_conflict(forest, best.conflicts, rng);
+      else forest.swap_random(creases[pick(rng)], rng);
+    }
     cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr);
     consider(forest.parent(), cur, seed);
     return forest.parent();
@@ -569,7 +589,7 @@ class Search {
           continue;
         }
         // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
-        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next.creases());
+        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next);
         consider(next.parent(), ev, seed);
         if (ev.score <= cur.score) {
           forest = std::move(next);
@@ -581,9 +601,9 @@ class Search {
         } else {
           ++stall;
         }
-        if (kicks() && (best.parent.empty() || cur.score < best.score)) best.keep(forest.parent(), cur.score);
+        if (kicks() && (best.parent.empty() || cur.score < best.score)) best.keep(forest.parent(), cur);
       }
-      if (kicks() && (best.parent.empty() || cur.score <= best.score)) best.keep(forest.parent(), cur.score);
+      if (kicks() && (best.parent.empty() || cur.score <= best.score)) best.keep(forest.parent(), cur);
     }
   }
 
