@@ -32,6 +32,7 @@ Tally search(const TriangleMesh& mesh, int kick_swaps, int seeds, std::int64_t b
     o.restart_kick_swaps = kick_swaps;
     o.restart_kick_min_faces = 0;  // the default leaves meshes under 500 faces as they were
     o.restart_kick_aimed = aimed;
+    o.restart_kick_aimed_min_faces = 0;  // the default aims them from 1,500 faces on
     o.polish_seconds = 0;
     o.slit_seconds = 0;
     const UnfoldResult r = unfold_mesh(mesh, o);
@@ -57,8 +58,8 @@ TEST(UnfoldRestarts, KickedRestartsFromTheBestTreeNeedFewerNetsThanFreshOnes) {
 }
 
 // Kicks aimed at the best tree's colliding pairs (UnfoldOptions::restart_kick_aimed) against
-// kicks on random creases: the same seeds and budget, at 500 faces (where kicks begin) with the
-// default stall limit.
+// kicks on random creases: the same seeds and budget, at 500 faces (where kicks begin; the default
+// aims them from 1,500 faces, too slow for a test) with the default stall limit.
 TEST(UnfoldRestarts, KicksAimedAtTheCollidingPairsNeedFewerNetsThanRandomOnes) {
   const std::optional<TriangleMesh> organ = test::simplified_shared_model("organs/kidney_left.obj", 500);
   if (!organ) GTEST_SKIP() << "organs/kidney_left.obj not present";

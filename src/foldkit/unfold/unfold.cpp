@@ -556,8 +556,9 @@ class Search {
     const std::vector<int> creases = crease_edges(forest);
     if (creases.empty()) return start_tree(rng, seed, cur);
     std::uniform_int_distribution<size_t> pick(0, creases.size() - 1);
+    const bool aimed = o_.restart_kick_aimed && mesh_.num_faces() >= o_.restart_kick_aimed_min_faces;
     for (int k = 0; k < o_.restart_kick_swaps; ++k) {
-      if (o_.restart_kick_aimed && !best.conflicts.empty()) swap_on_conflict(forest, best.conflicts, rng);
+      if (aimed && !best.conflicts.empty()) swap_on_conflict(forest, best.conflicts, rng);
       else forest.swap_random(creases[pick(rng)], rng);
     }
     cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr);

@@ -88,13 +88,16 @@ struct UnfoldOptions {
   int restart_kick_swaps = 8;
   int fresh_restart_every = 2;
   int restart_kick_min_faces = 500;
-  // Each kick's swap is one the search itself would make on the best tree's colliding pairs (a
-  // crease on the tree path between the faces of a random one of them, swapped for a random
-  // reconnecting edge), not one on a random crease anywhere: the kick shakes the tree where it
-  // collides and leaves the rest, which already folds, as it was (issue 19, session 11: at 2,000
-  // faces the organs' nets took fewer nets on 6 of 6 seeds; a best tree without collisions left
-  // (only narrow slits) is kicked at random).
+  // On meshes of at least restart_kick_aimed_min_faces faces, each kick's swap is one the search
+  // itself would make on the best tree's colliding pairs (a crease on the tree path between the
+  // faces of a random one of them, swapped for a random reconnecting edge) rather than one on a
+  // random crease anywhere: the kick shakes the tree where it collides and leaves the rest, which
+  // already folds, as it was; a best tree with no colliding pair left is kicked at random.
+  // (Session 11, one worker: at 2,000 faces the organs took less CPU on 7 of 8 seeds, the same
+  // on the eighth, 1.5x less in all; at 500 and 1,000 faces better on some models and worse on
+  // others, the bunny's 1,000-face median 2.4x worse, hence the floor.)
   bool restart_kick_aimed = true;
+  int restart_kick_aimed_min_faces = 1500;
   // After success, first: swaps that keep the net certified free and turn its narrow slits
   // (cut-tree leaves with no room for a glue tab, slit_leaves.hpp) into wide ones, for at
   // most this long (0: keep the slits the search left, and let polishing add more).
