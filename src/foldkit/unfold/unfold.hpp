@@ -93,9 +93,9 @@ struct UnfoldOptions {
   // faces of a random one of them, swapped for a random reconnecting edge) rather than one on a
   // random crease anywhere: the kick shakes the tree where it collides and leaves the rest, which
   // already folds, as it was; a best tree with no colliding pair left is kicked at random.
-  // (Session 11, one worker: at 2,000 faces the organs took less CPU on 7 of 8 seeds, the same
-  // on the eighth, 1.5x less in all; at 500 and 1,000 faces better on some models and worse on
-  // others, the bunny's 1,000-face median 2.4x worse, hence the floor.)
+  // (Session 11, one worker at 2,000 faces, docs/benchmarks.md: the stomach took 2.9x and the
+  // kidney 1.4x less CPU, the heart 2x more; at 500 and 1,000 faces better on some models and
+  // worse on others, the bunny's 1,000-face median 2.4x worse, hence the floor.)
   bool restart_kick_aimed = true;
   int restart_kick_aimed_min_faces = 1500;
   // After success, first: swaps that keep the net certified free and turn its narrow slits
