@@ -117,13 +117,21 @@ TEST(PrepareModel, DefaultPartIsTheLargestOnlyWhenItHidesTheOthers) {
 // The atlas kidney's capsule is a thin closed membrane shaped as a cup, open at the hilum, with
 // the renal column and pyramids in the cup. Folded alone it wrapped into a shell 0.3-0.7 mm
 // thick (volume 5,600-10,800 mm^3 at 200-1,000 faces); all parts together give the solid organ.
-TEST(PrepareModel, AtlasKidneyIsFoldedAsTheSolidOrganItLooksLike) {
+// An atlas GLB (metres) prepared with the default settings at `faces` faces.
+PreparedModel prepared_atlas(const TriangleMesh& raw, int faces) {
+  PrepareOptions o;
+  o.target_faces = faces;
+  return prepare_model(raw, raw.name, o);
+}
+
+TriangleMesh load_atlas(const std::string& rel) {
   LoadOptions lo;
   lo.unit_mm = 1000;
-  const TriangleMesh raw = load_mesh(test::model("atlas/VH_M_Kidney_R.glb"), lo);
-  PrepareOptions o;
-  o.target_faces = 500;
-  const PreparedModel p = prepare_model(raw, "kidney", o);
+  return load_mesh(test::model(rel), lo);
+}
+
+TEST(PrepareModel, AtlasKidneyIsFoldedAsTheSolidOrganItLooksLike) {
+  const PreparedModel p = prepared_atlas(load_atlas("atlas/VH_M_Kidney_R.glb"), 500);
   expect_foldable(p, "kidney");
   EXPECT_EQ(p.parts.size(), 14u);
   const MeshReport r = analyze_mesh(p.mesh);
@@ -132,18 +140,13 @@ TEST(PrepareModel, AtlasKidneyIsFoldedAsTheSolidOrganItLooksLike) {
 
 // A wrap coarser than the face count asked (its alpha raised for wide open borders) says so.
 TEST(PrepareModel, AWrapWithFewerFacesThanAskedSaysSo) {
-  LoadOptions lo;
-  lo.unit_mm = 1000;
-  const TriangleMesh raw = load_mesh(test::model("atlas/VH_F_Urinary_Bladder.glb"), lo);
-  PrepareOptions o;
-  o.target_faces = 2000;
-  const PreparedModel p = prepare_model(raw, "bladder", o);
+  const TriangleMesh raw = load_atlas("atlas/VH_F_Urinary_Bladder.glb");
+  const PreparedModel p = prepared_atlas(raw, 2000);
   ASSERT_LT(p.mesh.num_faces(), 2000);
   const std::string held = "the wrap holds " + std::to_string(p.mesh.num_faces()) + " faces, fewer than the 2000 asked";
   EXPECT_TRUE(std::any_of(p.notes.begin(), p.notes.end(),
                           [&](const std::string& n) { return n.find(held) != std::string::npos; }));
-  o.target_faces = 200;  // the same wrap, simplified: no such note
-  const PreparedModel q = prepare_model(raw, "bladder", o);
+  const PreparedModel q = prepared_atlas(raw, 200);  // the same wrap, simplified: no such note
   EXPECT_TRUE(std::none_of(q.notes.begin(), q.notes.end(),
                            [](const std::string& n) { return n.find("the wrap holds") != std::string::npos; }));
 }
