@@ -39,10 +39,10 @@ std::string defects_in(const PreparedModel& m) {
 
 // Whether the largest part's bounding box holds every other part's (with 5 % of the diagonal
 // to spare): the quick test before the exact one.
-bool largest_boxes_the_others(const TriangleMesh& welded) {
+bool largest_boxes_the_others(const TriangleMesh& welded, const TriangleMesh& largest) {
   Vec3 whole_lo, whole_hi, outer_lo, outer_hi;
   bounding_box(welded, whole_lo, whole_hi);
-  bounding_box(select_part(welded, "largest").mesh, outer_lo, outer_hi);
+  bounding_box(largest, outer_lo, outer_hi);
   const double slack = 0.05 * norm(whole_hi - whole_lo);
   const Vec3 lo = outer_lo - whole_lo, hi = whole_hi - outer_hi;
   return std::max({lo.x, lo.y, lo.z, hi.x, hi.y, hi.z}) <= slack;
@@ -51,12 +51,12 @@ bool largest_boxes_the_others(const TriangleMesh& welded) {
 // Whether every other part lies inside the largest part's closed volume: most of up to 16 of
 // each one's vertices have a winding number above 1/2 (its sign aside: the shell's orientation
 // does not matter). A bounding box is not enough: a cup's box holds what sits in the cup.
-bool largest_hides_the_others(const TriangleMesh& welded, const std::vector<PartInfo>& parts, const PartInfo& big) {
+// `meshes`: the parts as split_components gives them (part index - 1).
+bool largest_hides_the_others(const std::vector<TriangleMesh>& meshes, const PartInfo& big) {
   if (!big.closed) return false;
-  const TriangleMesh outer = select_part(welded, std::to_string(big.index)).mesh;
-  for (const PartInfo& part : parts) {
-    if (part.index == big.index) continue;
-    const TriangleMesh inner = select_part(welded, std::to_string(part.index)).mesh;
+  const TriangleMesh& outer = meshes[big.index - 1];
+  for (const TriangleMesh& inner : meshes) {
+    if (&inner == &outer) continue;
     const int n = inner.num_vertices(), samples = std::min(16, n);
     int inside = 0;
     for (int k = 0; k < samples; ++k)
@@ -94,8 +94,10 @@ std::string resolve_part_selector(const TriangleMesh& welded, const std::vector<
   // and pyramids in the cup), wrapped into one shell: the wrap sees only their outside.
   const auto big = std::max_element(parts.begin(), parts.end(),
                                     [](const PartInfo& a, const PartInfo& b) { return a.area_mm2 < b.area_mm2; });
-  const bool in_box = largest_boxes_the_others(welded);
-  const bool hides = in_box && largest_hides_the_others(welded, parts, *big);
+  // Every part's mesh at once (one pass; the same order as `parts`, list_parts' contract).
+  const std::vector<TriangleMesh> meshes = split_components(welded);
+  const bool in_box = meshes.size() == parts.size() && largest_boxes_the_others(welded, meshes[big->index - 1]);
+  const bool hides = in_box && largest_hides_the_others(meshes, *big);
   if (note) {
     *note = std::to_string(parts.size()) + " parts; ";
     if (hides) *note += "folding the largest, '" + big->name + "', which encloses the others";
