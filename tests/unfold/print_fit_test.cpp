@@ -117,6 +117,34 @@ TEST(PrintFit, SearchingForThePageNeedsNoMorePiecesThanSplittingAfterwards) {
   std::printf("pieces over 4 seeds: searched for the page %d, split afterwards %d\n", with_page, afterwards);
 }
 
+// Merging split pieces (merge_pieces.hpp, issue 16): bunny-128 printed 200 mm tall on A4 is split
+// into 9-10 pieces; merged, 7-8 that still each fit and fold (4 seeds: 38 pieces split only,
+// 29 merged), and never more on any seed.
+TEST(PrintFit, MergingSplitPiecesLeavesFewerPiecesThatStillFitAndFold) {
+  const TriangleMesh mesh = bunny128();
+  if (mesh.num_faces() == 0) GTEST_SKIP() << "bunny-128 not present";
+  const LayoutOptions lo = a4_at(200);
+  int merged_pieces = 0, split_pieces = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    UnfoldOptions o = fitted(mesh, lo, seed);
+    const UnfoldResult merged = unfold_mesh(mesh, o);
+    o.print.merge_moves = 0;
+    const UnfoldResult split = unfold_mesh(mesh, o);
+    ASSERT_EQ(merged.status, Outcome::Found) << "seed " << seed;
+    EXPECT_EQ(certify_path(merged.net, FoldPath::Linear).verdict.status, PathVerdict::Status::Free);
+    expect_every_piece_fits(merged, fitted(mesh, lo, seed));
+    EXPECT_EQ(merged.pieces, 1 + merged.fit_pieces);
+    EXPECT_LE(merged.pieces, split.pieces) << "seed " << seed;
+    EXPECT_LE(merged.narrow_slits, split.narrow_slits) << "seed " << seed;
+    merged_pieces += merged.pieces;
+    split_pieces += split.pieces;
+    std::printf("seed %llu: merged %d pieces, split only %d\n", static_cast<unsigned long long>(seed), merged.pieces,
+                split.pieces);
+  }
+  EXPECT_LT(merged_pieces, split_pieces);
+  std::printf("pieces over 4 seeds: merged %d, split only %d\n", merged_pieces, split_pieces);
+}
+
 // Narrow slits weighed inside the search, then a search in one more piece (issue 16): on a smooth
 // organ printed small, where few vertices can take a leaf's tab, the nets leave fewer narrow
 // slits than widening them after the search alone, stay certified and fit the page, with at

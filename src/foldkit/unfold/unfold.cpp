@@ -1,6 +1,7 @@
 #include "foldkit/unfold/unfold.hpp"
 
 #include <algorithm>
+#include <set>
 #include <iterator>
 #include <atomic>
 #include <chrono>
@@ -22,6 +23,7 @@
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "foldkit/unfold/leafless_halves.hpp"
+#include "foldkit/unfold/merge_pieces.hpp"
 #include "foldkit/unfold/reshape_halves.hpp"
 #include "foldkit/unfold/net_quality.hpp"
 #include "foldkit/unfold/swap_sides.hpp"
@@ -121,6 +123,7 @@ class Search {
     res.winning_seed = best_seed_;
     if (!found_ && o_.max_pieces > 1) split_best_into_pieces(res.net);
     if (fitting()) split_to_fit_page(res);
+    if (fitting()) merge_for_page(res);
     // The verdict written into the net is always a fresh certified check of the final net.
     CertifyOptions co = o_.certify;
     co.stop.cancel = nullptr;
@@ -878,6 +881,78 @@ class Search {
         res.net.parent, [&](const std::vector<int>& faces) { return fits_page(res.net, faces); }, &cuts);
     res.fit_pieces = cuts;
     res.net = build_net(mesh_, topo_, parent);
+  }
+
+  // A split net offered one piece fewer, then one fewer still (merge_pieces.hpp), while it is
+  // certified free and every piece fits the page with no flat overlap and no narrow slit more.
+  void merge_for_page(UnfoldResult& res) {
+    if (o_.print.merge_moves <= 0 || res.fit_pieces <= 0) return;
+    std::mt19937_64 rng(best_seed_ ^ 0x2545f4914f6cdd1dULL);
+    const int narrow = slits_.count_narrow(CreaseForest(topo_, res.net.parent).creases());
+    while (res.fit_pieces > 0 && !(cancel_ && cancel_->cancelled())) {
+      const std::vector<int> fewer = one_piece_fewer(res.net.parent, narrow, rng);
+      if (fewer.empty()) return;
+      res.net = build_net(mesh_, topo_, fewer);
+      --res.fit_pieces;
+    }
+  }
+  std::vector<int> one_piece_fewer(const std::vector<int>& forest, int narrow, std::mt19937_64& rng) {
+    const int goal = static_cast<int>(std::count(forest.begin(), forest.end(), -1)) - 1;
+    const auto cost = [&](const std::vector<int>& f) { return merge_cost(f, narrow, nullptr); };
+    const auto focus = [&](const std::vector<int>& f) {
+      std::vector<int> faces;
+      merge_cost(f, narrow, &faces);
+      return faces;
+    };
+    const auto accepted = [&](const std::vector<int>& f) {
+      ++evaluations_;
+      return still_certified(build_net(mesh_, topo_, f));
+    };
+    // The joins whose union overshoots least first: one per pair of neighbouring pieces.
+    std::vector<std::pair<double, std::vector<int>>> joins;
+    std::set<std::pair<int, int>> pairs;
+    const std::vector<int> piece = build_net(mesh_, topo_, forest).piece_of_face();
+    for (int e : edges_between_pieces(topo_, forest)) {
+      const MeshEdge& me = topo_.edges[e];
+      if (!pairs.insert(std::minmax(piece[me.f0], piece[me.f1])).second) continue;
+      std::vector<int> joined = join_pieces(topo_, forest, me.f0, me.f1);
+      if (!joined.empty()) joins.emplace_back(cost(joined), std::move(joined));
+    }
+    std::stable_sort(joins.begin(), joins.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    MergeClimbOptions mo;
+    mo.max_moves = o_.print.merge_moves;
+    mo.stall_moves = std::max(1, o_.print.merge_moves / 4);
+    mo.goal = goal;
+    mo.stop.cancel = cancel_;
+    for (std::size_t i = 0; i < joins.size() && static_cast<int>(i) < o_.print.merge_joins; ++i) {
+      std::vector<int> fewer = climb_to_goal(topo_, joins[i].second, cost, focus, accepted, rng, mo);
+      if (!fewer.empty()) return fewer;
+    }
+    return {};
+  }
+  // Each piece's overshoot of the page (1 when it fits), plus a quarter for each flat overlap and
+  // one for each narrow slit more than `narrow`; with `focus`, the faces of the pieces that
+  // overshoot or overlap.
+  double merge_cost(const std::vector<int>& forest, int narrow, std::vector<int>* focus) const {
+    const Net net = build_net(mesh_, topo_, forest);
+    const auto overlaps = flat_overlaps(net);
+    double c = 0.25 * static_cast<double>(overlaps.size());
+    c += std::max(0, slits_.count_narrow(CreaseForest(topo_, forest).creases()) - narrow);
+    const std::vector<int> piece = net.piece_of_face();
+    std::vector<char> hot(net.roots().size(), 0);
+    for (const auto& [a, b] : overlaps) hot[piece[a]] = 1;
+    const std::vector<std::vector<int>> pieces = faces_by_piece(net);
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const double fit_scale =
+          max_scale_rotation(flat_points(net, pieces[p]), box_w(), box_h(), o_.print.rotation_step_deg).scale;
+      const double over = o_.print.scale / fit_scale;
+      c += std::max(1.0, over);
+      if (over > 1) hot[p] = 1;
+    }
+    if (focus)
+      for (std::size_t p = 0; p < pieces.size(); ++p)
+        if (hot[p]) focus->insert(focus->end(), pieces[p].begin(), pieces[p].end());
+    return c;
   }
 
   static std::uint64_t hash_creases(const std::vector<char>& crease) {

@@ -66,6 +66,14 @@ struct PrintFit {
   // The first this many such nets are each tried reshaped first; when the net taken needs more
   // than two pieces, nets in fewer are sought among them.
   std::int64_t reshaped_nets = 4;
+  // A net split into pieces to fit the page is then offered fewer pieces (merge_pieces.hpp): two
+  // neighbouring pieces joined, then up to merge_moves swaps that move faces across the pieces'
+  // borders (stopping after a quarter of them in a row that do not help) until every piece fits
+  // with no flat overlap and no narrow slit more; kept when certified, then tried again for one
+  // piece fewer still. The merge_joins neighbouring pairs whose union overshoots least are tried
+  // in turn. A count, not a time: the same seed gives the same net. 0: never.
+  int merge_moves = 4000;
+  int merge_joins = 3;
 };
 
 struct UnfoldOptions {
