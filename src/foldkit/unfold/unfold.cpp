@@ -886,15 +886,34 @@ class Search {
   // A split net offered one piece fewer, then one fewer still (merge_pieces.hpp), while it is
   // certified free and every piece fits the page with no flat overlap and no narrow slit more.
   void merge_for_page(UnfoldResult& res) {
-    if (o_.print.merge_moves <= 0 || res.fit_pieces <= 0) return;
+    if (o_.print.merge_moves <= 0) return;
     std::mt19937_64 rng(best_seed_ ^ 0x2545f4914f6cdd1dULL);
     const int narrow = slits_.count_narrow(CreaseForest(topo_, res.net.parent).creases());
-    while (res.fit_pieces > 0 && !(cancel_ && cancel_->cancelled())) {
+    const int parts = components(topo_, static_cast<int>(mesh_.faces.size()));
+    while (static_cast<int>(res.net.roots().size()) > parts && !(cancel_ && cancel_->cancelled())) {
       const std::vector<int> fewer = one_piece_fewer(res.net.parent, narrow, rng);
       if (fewer.empty()) return;
       res.net = build_net(mesh_, topo_, fewer);
-      --res.fit_pieces;
+      if (res.fit_pieces > 0) --res.fit_pieces;
     }
+  }
+  // Connected parts of the mesh: no net has fewer pieces.
+  static int components(const MeshTopology& topo, int faces) {
+    std::vector<char> seen(faces, 0);
+    int parts = 0;
+    for (int start = 0; start < faces; ++start) {
+      if (seen[start]) continue;
+      ++parts;
+      std::vector<int> stack{start};
+      seen[start] = 1;
+      while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        for (int k = 0; k < 3; ++k)
+          if (const int g = topo.neighbor(f, k); !seen[g]) seen[g] = 1, stack.push_back(g);
+      }
+    }
+    return parts;
   }
   std::vector<int> one_piece_fewer(const std::vector<int>& forest, int narrow, std::mt19937_64& rng) {
     const int goal = static_cast<int>(std::count(forest.begin(), forest.end(), -1)) - 1;
