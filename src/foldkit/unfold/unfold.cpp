@@ -943,6 +943,9 @@ class Search {
     mo.stall_moves = std::max(1, o_.print.merge_moves / 4);
     mo.goal = goal;
     mo.stop.cancel = cancel_;
+    // The run's own end (not the search's, which kept half of the time for what follows it).
+    if (const Clock::time_point end = o_.stop.deadline_from(start_); end != Clock::time_point::max())
+      mo.stop.deadline = end;
     for (std::size_t i = 0; i < joins.size() && static_cast<int>(i) < o_.print.merge_joins; ++i) {
       std::vector<int> fewer = climb_to_goal(topo_, joins[i].second, cost, focus, accepted, rng, mo);
       if (!fewer.empty()) return fewer;
