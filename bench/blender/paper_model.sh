@@ -14,14 +14,10 @@ BLENDER=${BLENDER:-blender}
 SHARED=${SHARED:-$ROOT/../shared/models}
 OUT=${1:-$(mktemp -d)}
 mkdir -p "$OUT"
-rows=(
-  "examples/organs/heart.obj 110" "examples/organs/kidney.obj 100" "examples/organs/stomach.obj 110"
-  "examples/organs/lung.obj 110" "examples/organs/liver.obj 60" "examples/organs/brain.obj 90"
-  "shared:paper/bunny-128.off 120" "shared:classic/sphere.off 120" "shared:classic/star.off 120"
-  "shared:paper/bunny-128.off 200"
-)
+# shellcheck source=../sheets/table_rows.sh
+source "$ROOT/bench/sheets/table_rows.sh"
 printf '| model (size) | islands | pages | tabs | under 1 mm | under 2 mm | lowest tab | s |\n|---|---|---|---|---|---|---|---|\n'
-for row in "${rows[@]}"; do
+for row in "${table_rows[@]}"; do
   read -r model size <<<"$row"
   case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
   name=$(basename "$model" | sed 's/\.[^.]*$//')-$size

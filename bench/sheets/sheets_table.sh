@@ -14,15 +14,11 @@ shift || true
 print_size=0
 if [ "${1:-}" = "--print-size" ]; then print_size=1; shift; fi
 mkdir -p "$OUT"
-rows=(
-  "examples/organs/heart.obj 110" "examples/organs/kidney.obj 100" "examples/organs/stomach.obj 110"
-  "examples/organs/lung.obj 110" "examples/organs/liver.obj 60" "examples/organs/brain.obj 90"
-  "shared:paper/bunny-128.off 120" "shared:classic/sphere.off 120" "shared:classic/star.off 120"
-  "shared:paper/bunny-128.off 200"
-)
+# shellcheck source=table_rows.sh
+source "$ROOT/bench/sheets/table_rows.sh"
 printf '| model (size) | pages / pieces | seams without a tab | glue strips | narrow slits (found → kept) | unfold s |\n'
 printf '|---|---|---|---|---|---|\n'
-for row in "${rows[@]}"; do
+for row in "${table_rows[@]}"; do
   read -r model size <<<"$row"
   case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
   name=$(basename "$model" | sed 's/\.[^.]*$//')-$size
