@@ -18,9 +18,7 @@ mkdir -p "$OUT"
 source "$ROOT/bench/sheets/table_rows.sh"
 printf '| model (size) | islands | pages | tabs | under 1 mm | under 2 mm | lowest tab | s |\n|---|---|---|---|---|---|---|---|\n'
 for row in "${table_rows[@]}"; do
-  read -r model size <<<"$row"
-  case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
-  name=$(basename "$model" | sed 's/\.[^.]*$//')-$size
+  read_table_row "$row"
   start=$(date +%s.%N)
   "$BLENDER" -b --factory-startup -P "$ROOT/bench/blender/paper_model.py" -- "$path" "$size" "$OUT/$name.svg" \
     >"$OUT/$name.log" 2>&1 || true

@@ -19,9 +19,7 @@ source "$ROOT/bench/sheets/table_rows.sh"
 printf '| model (size) | pages / pieces | seams without a tab | glue strips | narrow slits (found → kept) | unfold s |\n'
 printf '|---|---|---|---|---|---|\n'
 for row in "${table_rows[@]}"; do
-  read -r model size <<<"$row"
-  case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
-  name=$(basename "$model" | sed 's/\.[^.]*$//')-$size
+  read_table_row "$row"
   extent=$("$FOLDKIT" info "$path" --json | python3 -c 'import json,sys; b=json.load(sys.stdin)["bbox_size_mm"]; print(max(b))')
   scale=$(python3 -c "print($size / $extent)")
   start=$(date +%s.%N)

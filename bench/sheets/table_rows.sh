@@ -8,3 +8,11 @@ table_rows=(
   "shared:paper/bunny-128.off 120" "shared:classic/sphere.off 120" "shared:classic/star.off 120"
   "shared:paper/bunny-128.off 200"
 )
+
+# Sets `model`, `size`, `path` (the file; ROOT and SHARED must be set) and `name` (for outputs)
+# from one row.
+read_table_row() {
+  read -r model size <<<"$1"
+  case $model in shared:*) path=$SHARED/${model#shared:} ;; *) path=$ROOT/$model ;; esac
+  name=$(basename "$model" | sed 's/\.[^.]*$//')-$size
+}
