@@ -132,9 +132,9 @@ class Certifier {
     std::vector<int> ks;
     std::vector<char> taken(static_cast<size_t>(std::max(samples, 1)), 0);
     for (int k : order.first)
-      if (k >= 1 && k < samples && !taken[k]) taken[k] = 1, ks.push_back(k);
+      if (k >= 1 && k < samples && !taken[k] && order.tests(k)) taken[k] = 1, ks.push_back(k);
     for (int k = 1; k < samples; ++k)
-      if (!taken[k]) ks.push_back(k);
+      if (!taken[k] && order.tests(k)) ks.push_back(k);
     const size_t cap = static_cast<size_t>(std::max(1, o_.max_colliding_pairs));
     auto full = [&] { return res.collisions.size() >= cap || (!res.collisions.empty() && o_.stop_at_first_collision); };
     std::vector<int> candidates;

@@ -80,6 +80,12 @@ struct SampleOrder {
   bool flat_known_free = false;             // the caller has already found no flat overlap: skip that test
   const std::vector<int>* group = nullptr;  // per face; null: test every pair
   std::vector<Collision> known;             // with `group`: collisions within one side, taken as found
+  // Only some of the samples (issue 19, the endgame at 2,000 faces): k is tested when it is a
+  // multiple of coarse_step or k >= dense_from, i.e. every coarse_step-th sample up to dense_from
+  // and every sample from there to t = 1. 1: every k.
+  int coarse_step = 1;
+  int dense_from = 0;
+  bool tests(int k) const { return coarse_step <= 1 || k % coarse_step == 0 || k >= dense_from; }
 };
 CertifyResult sample_path(const Net& net, const ArticulatedNet& an, FoldPath path, int samples,
                           const CertifyOptions& options, const SampleOrder& order);

@@ -113,6 +113,8 @@ class Search {
     }
     res.evaluations = searched_;  // the searches' nets, not the re-cuts after them
     res.restarts = restarts_.load();
+    res.certified_checks = certified_checks_.load();
+    res.screening_misses = screening_misses_.load();
     if (best_parent_.empty()) {  // nothing evaluated (cancelled at once): a plain BFS net
       best_parent_ = spanning_tree(mesh_, topo_, {});
       best_seed_ = o_.seed;
@@ -433,7 +435,11 @@ class Search {
       for (const Collision& c : near->sampled)
         if (group[c.face_a] >= 0 && group[c.face_a] == group[c.face_b]) order.known.push_back(c);
     }
-    const CertifyResult sampled = sample_path(net, an, o_.path, o_.screening_samples, co, order);
+    if (end_refined()) {
+      order.coarse_step = o_.screening_end_refine;
+      order.dense_from = static_cast<int>(std::ceil(o_.screening_end_from * screening_grid()));
+    }
+    const CertifyResult sampled = sample_path(net, an, o_.path, screening_grid(), co, order);
     ev.max_abs_theta = an.max_abs_theta;
     ev.sampled = sampled.collisions;
     if (sampled.collisions.empty()) {
@@ -451,11 +457,19 @@ class Search {
     return true;
   }
 
+  // The screening samples t = k / screening_grid(): screening_samples of them, or on meshes of at
+  // least screening_end_min_faces faces screening_end_refine times as many, of which only every
+  // screening_end_refine-th is tested before t = screening_end_from (SampleOrder::coarse_step).
+  bool end_refined() const { return o_.screening_end_refine > 1 && mesh_.num_faces() >= o_.screening_end_min_faces; }
+  int screening_grid() const {
+    return end_refined() ? o_.screening_samples * o_.screening_end_refine : o_.screening_samples;
+  }
+
   // Appends the sample indices of `collisions` to `hot`, those with the most collisions first.
   void rank_hot_samples(const std::vector<Collision>& collisions, std::vector<int>& hot) const {
     std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
     for (const Collision& c : collisions) {
-      const int k = static_cast<int>(std::lround(c.time * o_.screening_samples));
+      const int k = static_cast<int>(std::lround(c.time * screening_grid()));
       auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
       if (it == hits.end()) hits.emplace_back(1, k);
       else ++it->first;
@@ -471,11 +485,13 @@ class Search {
     co.max_colliding_pairs = std::numeric_limits<int>::max();
     const CertifyResult cert = certify_path(net, an, o_.path, co);
     ev.verdict = cert.verdict;
+    ++certified_checks_;
     if (cert.verdict.status == PathVerdict::Status::Free) {
       ev.certified_free = true;
       ev.score = 0;
       return;
     }
+    ++screening_misses_;
     // Sampling missed it: a thin collision between samples (or an uncertifiable contact).
     if (cert.verdict.face_a >= 0) ev.conflicts.emplace_back(cert.verdict.face_a, cert.verdict.face_b);
     ev.colliding_pairs = 1;
@@ -1009,7 +1025,7 @@ class Search {
   const CancelToken* cancel_;
   Clock::time_point start_, deadline_, last_report_{};
   std::atomic<bool> found_{false};
-  std::atomic<std::int64_t> evaluations_{0}, restarts_{0};
+  std::atomic<std::int64_t> evaluations_{0}, restarts_{0}, certified_checks_{0}, screening_misses_{0};
   std::mutex mutex_;
   double best_score_ = std::numeric_limits<double>::infinity();
   std::vector<int> best_parent_;

@@ -80,6 +80,13 @@ struct UnfoldOptions {
   int start_candidates = 8;    // trees tried for each (re)start
   int screening_samples = 24;  // samples of the cheap collision count used as fitness
   int stall_moves = 300;       // restart after this many moves without improvement
+  // Near the folded end (issue 19): on meshes of at least screening_end_min_faces faces the
+  // screening also samples t in [screening_end_from, 1) screening_end_refine times as densely
+  // (there, on a 2,000-face bunny, faces that meet at t = 1 across a cut pass through each other
+  // for a hundredth of the path, between two of the 24 samples; 0 or 1: no extra samples).
+  int screening_end_refine = 8;
+  double screening_end_from = 0.875;
+  int screening_end_min_faces = 1500;
   // A restart (issue 19) begins from the worker's best tree so far with this many random swaps
   // (CreaseForest::swap_random), except every fresh_restart_every-th, which begins from a fresh
   // start tree. 0: every restart is fresh. Only on meshes of at least restart_kick_min_faces
@@ -123,6 +130,10 @@ struct UnfoldResult {
   double seconds = 0;
   std::int64_t evaluations = 0;  // nets evaluated, all workers
   std::int64_t restarts = 0;
+  // Nets that reached the certified check (no sampled collision) in the searches, and of them
+  // those the check found colliding (a collision every screening sample missed).
+  std::int64_t certified_checks = 0;
+  std::int64_t screening_misses = 0;
   std::uint64_t winning_seed = 0;  // worker seed that produced `net` (reproduce with --jobs 1)
   int best_colliding_pairs = 0;    // of `net` (0 when found)
   int pieces = 1;
