@@ -66,7 +66,8 @@ struct Tally {
   std::int64_t nets = 0, checks = 0, misses = 0;
 };
 
-Tally search(const TriangleMesh& mesh, int refine, int seeds, std::int64_t budget) {
+// `from_pairs`: UnfoldOptions::screening_end_pairs.
+Tally search(const TriangleMesh& mesh, int refine, int seeds, std::int64_t budget, int from_pairs = 0) {
   Tally t;
   for (int s = 1; s <= seeds; ++s) {
     UnfoldOptions o;
@@ -74,6 +75,7 @@ Tally search(const TriangleMesh& mesh, int refine, int seeds, std::int64_t budge
     o.jobs = 1;
     o.stop = Stop::limits(120, budget);
     o.screening_end_refine = refine;
+    o.screening_end_pairs = from_pairs;
     o.screening_end_min_faces = 0;  // the default refines from 1,500 faces on, too slow for a test
     o.polish_seconds = 0;
     o.slit_seconds = 0;
@@ -89,20 +91,30 @@ Tally search(const TriangleMesh& mesh, int refine, int seeds, std::int64_t budge
 }
 
 // Over seeds of one search each way, the denser end screening leaves fewer collisions for the
-// certified check to find (it sees them itself), and finds no fewer nets.
+// certified check to find (it sees them itself), and finds no fewer nets: on every net, and (the
+// default) once a net has at most 2 sampled pairs.
+void expect_fewer_misses(const Tally& coarse, const Tally& dense) {
+  EXPECT_GE(dense.found, coarse.found);
+  EXPECT_LT(dense.misses * coarse.checks, coarse.misses * dense.checks);  // a smaller share of misses
+}
+
 TEST(UnfoldEndScreening, DenserEndSamplesLeaveTheCertifiedCheckFewerMisses) {
   const std::optional<TriangleMesh> model = test::simplified_shared_model("classic/bunny-3674.obj", 500);
   if (!model) GTEST_SKIP() << "classic/bunny-3674.obj not present";
   const Tally coarse = search(*model, 1, 6, 20000);
-  const Tally dense = search(*model, 8, 6, 20000);
+  const Tally dense = search(*model, 8, 6, 20000, 0);
+  const Tally late = search(*model, 8, 6, 20000, UnfoldOptions{}.screening_end_pairs);
   std::printf(
       "24 samples: %d of 6 found, %lld nets, %lld of %lld certified checks collided; dense end: %d, %lld, "
       "%lld of %lld\n",
       coarse.found, static_cast<long long>(coarse.nets), static_cast<long long>(coarse.misses),
       static_cast<long long>(coarse.checks), dense.found, static_cast<long long>(dense.nets),
       static_cast<long long>(dense.misses), static_cast<long long>(dense.checks));
-  EXPECT_GE(dense.found, coarse.found);
-  EXPECT_LT(dense.misses * coarse.checks, coarse.misses * dense.checks);  // a smaller share of misses
+  std::printf("dense end from %d pairs: %d found, %lld nets, %lld of %lld\n", UnfoldOptions{}.screening_end_pairs,
+              late.found, static_cast<long long>(late.nets), static_cast<long long>(late.misses),
+              static_cast<long long>(late.checks));
+  expect_fewer_misses(coarse, dense);
+  expect_fewer_misses(coarse, late);
 }
 
 // Below screening_end_min_faces the search is the one without extra samples, net for net.

@@ -78,6 +78,10 @@ struct Evaluation {
   // Narrow slits of the net when the search weighs them (Search::slit_aware): included in
   // `score`, print.slit_weight each.
   int narrow = 0;
+  // Screened with the dense end (Search::end_refined; with screening_end_pairs > 0 only once
+  // the worker's net had that few pairs): compared, and screened incrementally, only with nets
+  // screened the same way.
+  bool dense_end = false;
   bool done() const { return certified_free && narrow == 0; }
 };
 
@@ -301,9 +305,9 @@ class Search {
   // that swap moved are then not found again). A net whose slits alone exceed `bound` is not
   // evaluated (score: a lower bound).
   Evaluation evaluate_with_slits(const std::vector<int>& parent, double bound, const Evaluation* near,
-                                 const CreaseForest* swapped = nullptr) {
+                                 const CreaseForest* swapped = nullptr, bool dense_end = false) {
     const std::vector<int>* moved = swapped && swapped->num_roots() == 1 ? &swapped->moved() : nullptr;
-    if (!slit_aware()) return evaluate(parent, bound, near, moved);
+    if (!slit_aware()) return evaluate(parent, bound, near, moved, dense_end);
     const int narrow =
         swapped ? slits_.count_narrow(swapped->creases()) : slits_.count_narrow(CreaseForest(topo_, parent).creases());
     const double slit_score = o_.print.slit_weight * narrow;
@@ -312,7 +316,7 @@ class Search {
       ev.score = slit_score;
       ev.truncated = true;
     } else {
-      ev = evaluate(parent, bound - slit_score, near, moved);
+      ev = evaluate(parent, bound - slit_score, near, moved, dense_end);
       ev.score += slit_score;
     }
     ev.narrow = narrow;
@@ -326,10 +330,12 @@ class Search {
   // `near`: the evaluation of a net one swap away, whose collision times are screened first.
   // `moved`: when known, the faces that swap moved, of a forest of one tree (CreaseForest::moved).
   Evaluation evaluate(const std::vector<int>& parent, double bound = std::numeric_limits<double>::infinity(),
-                      const Evaluation* near = nullptr, const std::vector<int>* moved = nullptr) {
+                      const Evaluation* near = nullptr, const std::vector<int>* moved = nullptr,
+                      bool dense_end = false) {
     ++evaluations_;
     Evaluation ev;
     ev.parent = parent;
+    ev.dense_end = end_refined() && (dense_end || o_.screening_end_pairs <= 0);
     // One swap from `near`: only the moved side is unfolded again, and the net is built only
     // when the layout has no flat overlap (most moves at 1,000 faces end at one).
     const std::vector<int> side = near && near->flat_exact && near->unshifted.size() == parent.size()
@@ -424,22 +430,24 @@ class Search {
     co.max_colliding_pairs = capped ? static_cast<int>(std::floor(bound)) + 1 : std::numeric_limits<int>::max();
     SampleOrder order;
     order.flat_known_free = true;  // just tested above, with the same options
-    if (near) order.first = near->hot_samples;
+    const bool same_grid = near && near->dense_end == ev.dense_end;
+    if (same_grid) order.first = near->hot_samples;
     // Incremental screening of a neighbour (certify_path.hpp SampleOrder): only pairs across
     // the swap are posed and tested; the neighbour's collisions within one side still count.
     std::vector<int> group;
-    if (near && near->sampled_exact && near->parent.size() == parent.size() &&
+    if (same_grid && near->sampled_exact && near->parent.size() == parent.size() &&
         (o_.path == FoldPath::Linear || near->max_abs_theta == an.max_abs_theta)) {
       group = screening_groups(mesh_, vertex_faces_, near->parent, an);
       order.group = &group;
       for (const Collision& c : near->sampled)
         if (group[c.face_a] >= 0 && group[c.face_a] == group[c.face_b]) order.known.push_back(c);
     }
-    if (end_refined()) {
+    const int samples = screening_grid(ev.dense_end);
+    if (ev.dense_end) {
       order.coarse_step = o_.screening_end_refine;
-      order.dense_from = static_cast<int>(std::ceil(o_.screening_end_from * screening_grid()));
+      order.dense_from = static_cast<int>(std::ceil(o_.screening_end_from * samples));
     }
-    const CertifyResult sampled = sample_path(net, an, o_.path, screening_grid(), co, order);
+    const CertifyResult sampled = sample_path(net, an, o_.path, samples, co, order);
     ev.max_abs_theta = an.max_abs_theta;
     ev.sampled = sampled.collisions;
     if (sampled.collisions.empty()) {
@@ -453,7 +461,7 @@ class Search {
     ev.score = static_cast<double>(ev.colliding_pairs);
     ev.truncated = capped && ev.colliding_pairs >= co.max_colliding_pairs;
     ev.sampled_exact = !ev.truncated;
-    rank_hot_samples(sampled.collisions, ev.hot_samples);
+    rank_hot_samples(sampled.collisions, samples, ev.hot_samples);
     return true;
   }
 
@@ -461,15 +469,15 @@ class Search {
   // least screening_end_min_faces faces screening_end_refine times as many, of which only every
   // screening_end_refine-th is tested before t = screening_end_from (SampleOrder::coarse_step).
   bool end_refined() const { return o_.screening_end_refine > 1 && mesh_.num_faces() >= o_.screening_end_min_faces; }
-  int screening_grid() const {
-    return end_refined() ? o_.screening_samples * o_.screening_end_refine : o_.screening_samples;
+  int screening_grid(bool dense_end) const {
+    return dense_end ? o_.screening_samples * o_.screening_end_refine : o_.screening_samples;
   }
 
   // Appends the sample indices of `collisions` to `hot`, those with the most collisions first.
-  void rank_hot_samples(const std::vector<Collision>& collisions, std::vector<int>& hot) const {
+  void rank_hot_samples(const std::vector<Collision>& collisions, int samples, std::vector<int>& hot) const {
     std::vector<std::pair<int, int>> hits;  // (collisions, sample index)
     for (const Collision& c : collisions) {
-      const int k = static_cast<int>(std::lround(c.time * screening_grid()));
+      const int k = static_cast<int>(std::lround(c.time * samples));
       auto it = std::find_if(hits.begin(), hits.end(), [&](const auto& h) { return h.second == k; });
       if (it == hits.end()) hits.emplace_back(1, k);
       else ++it->first;
@@ -582,6 +590,16 @@ class Search {
     return forest.parent();
   }
 
+  // With screening_end_pairs > 0: once the worker's net (screened without the dense end) has at
+  // most that many sampled pairs and no flat overlap, it is screened again with it, and so are
+  // its descendants until the next restart. True when it switched.
+  bool switch_to_dense_end(const CreaseForest& forest, Evaluation& cur, std::uint64_t seed) {
+    if (cur.dense_end || !end_refined() || cur.score >= 500 || cur.score > o_.screening_end_pairs) return false;
+    cur = evaluate_with_slits(forest.parent(), std::numeric_limits<double>::infinity(), nullptr, nullptr, true);
+    consider(forest.parent(), cur, seed);
+    return true;
+  }
+
   bool kicks() const { return o_.restart_kick_swaps > 0 && mesh_.num_faces() >= o_.restart_kick_min_faces; }
 
   void worker(std::uint64_t seed) {
@@ -596,6 +614,7 @@ class Search {
       int stall = 0;
       double best_here = cur.score;
       while (!stop() && !cur.done() && stall < o_.stall_moves) {
+        if (switch_to_dense_end(forest, cur, seed)) best_here = cur.score, stall = 0;
         // A collision to re-route around, or (with slits weighed: when none is left, else one
         // move in four) a narrow slit to widen.
         const bool widen = cur.narrow > 0 && (cur.conflicts.empty() || rng() % 4 == 0);
@@ -606,7 +625,7 @@ class Search {
           continue;
         }
         // Taken when not worse than `cur`: beyond cur.score only "worse" matters.
-        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next);
+        Evaluation ev = evaluate_with_slits(next.parent(), cur.score, &cur, &next, cur.dense_end);
         consider(next.parent(), ev, seed);
         if (ev.score <= cur.score) {
           forest = std::move(next);

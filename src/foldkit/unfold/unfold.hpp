@@ -87,6 +87,11 @@ struct UnfoldOptions {
   int screening_end_refine = 8;
   double screening_end_from = 0.875;
   int screening_end_min_faces = 1500;
+  // > 0: only once a worker's net has at most this many sampled pairs (screened without the
+  // dense end) is it, and every net after it until the next restart, screened with it; 0: every
+  // net. (Session 12, one worker, heart_left_ventricle@2000 seeds 1-3 within 150,000 nets: 1/3
+  // found with the dense end on every net, 3/3 from 2 pairs on, 2/3 without it.)
+  int screening_end_pairs = 2;
   // A restart (issue 19) begins from the worker's best tree so far with this many random swaps
   // (CreaseForest::swap_random), except every fresh_restart_every-th, which begins from a fresh
   // start tree. 0: every restart is fresh. Only on meshes of at least restart_kick_min_faces
