@@ -7,6 +7,7 @@
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "learn_test_models.hpp"
+#include "search_tests.hpp"
 
 namespace foldkit {
 namespace {
@@ -104,10 +105,7 @@ TEST(NetFeatures, CubeCutLengthNormalisation) {
   ASSERT_EQ(topo.num_edges(), 18);
   const double lo = 14, hi = 6 * 2 * std::sqrt(2.0) + 2;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    SpanningTreeOptions so;
-    so.kind = TreeKind::Random;
-    so.seed = seed;
-    const Net net = build_net(m, topo, spanning_tree(m, topo, so));
+    const Net net = test::random_tree_net(m, topo, seed);
     const NetFeatures f = compute_net_features(net, topo);
     EXPECT_EQ(f.cut_edges, 7);
     EXPECT_NEAR(f.fitness[kCutLength], (f.cut_length_mm - lo) / (hi - lo), 1e-9);

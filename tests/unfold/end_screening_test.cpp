@@ -15,16 +15,13 @@
 #include "foldkit/net/build_net.hpp"
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/unfold.hpp"
+#include "search_tests.hpp"
 #include "shared_model.hpp"
 
 namespace foldkit {
 namespace {
 
-std::set<std::pair<int, int>> pairs_of(const CertifyResult& r) {
-  std::set<std::pair<int, int>> out;
-  for (const Collision& c : r.collisions) out.emplace(std::min(c.face_a, c.face_b), std::max(c.face_a, c.face_b));
-  return out;
-}
+using test::pairs_of;
 
 // SampleOrder::coarse_step / dense_from test exactly the coarse grid's samples plus every sample
 // of the fine grid from dense_from on: the pairs found are those of the 24 coarse samples and of
@@ -36,10 +33,7 @@ TEST(UnfoldEndScreening, SamplesTheCoarseGridAndTheDenseEndExactly) {
   co.stop_at_first_collision = false;
   int more_than_coarse = 0, trials = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    SpanningTreeOptions so;
-    so.kind = TreeKind::Random;
-    so.seed = seed;
-    const Net net = build_net(mesh, topo, spanning_tree(mesh, topo, so));
+    const Net net = test::random_tree_net(mesh, topo, seed);
     const ArticulatedNet an = articulated_net_for(net, co);
     SampleOrder order;
     order.flat_known_free = true;  // flat overlaps are not what is compared here
@@ -70,15 +64,10 @@ struct Tally {
 Tally search(const TriangleMesh& mesh, int refine, int seeds, std::int64_t budget, int from_pairs = 0) {
   Tally t;
   for (int s = 1; s <= seeds; ++s) {
-    UnfoldOptions o;
-    o.seed = static_cast<std::uint64_t>(s);
-    o.jobs = 1;
-    o.stop = Stop::limits(120, budget);
+    UnfoldOptions o = test::budgeted_search(static_cast<std::uint64_t>(s), budget);
     o.screening_end_refine = refine;
     o.screening_end_pairs = from_pairs;
     o.screening_end_min_faces = 0;  // the default refines from 1,500 faces on, too slow for a test
-    o.polish_seconds = 0;
-    o.slit_seconds = 0;
     const UnfoldResult r = unfold_mesh(mesh, o);
     t.nets += r.evaluations;
     t.checks += r.certified_checks;

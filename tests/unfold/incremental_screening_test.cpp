@@ -14,15 +14,12 @@
 #include "foldkit/net/spanning_tree.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 #include "search_swap.hpp"
+#include "search_tests.hpp"
 
 namespace foldkit {
 namespace {
 
-std::set<std::pair<int, int>> pairs_of(const CertifyResult& r) {
-  std::set<std::pair<int, int>> out;
-  for (const Collision& c : r.collisions) out.emplace(std::min(c.face_a, c.face_b), std::max(c.face_a, c.face_b));
-  return out;
-}
+using test::pairs_of;
 
 struct Tally {
   int trials = 0, same = 0, with_collisions = 0;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "foldkit/unfold/unfold.hpp"
+#include "search_tests.hpp"
 #include "shared_model.hpp"
 
 namespace foldkit {
@@ -24,17 +25,12 @@ Tally search(const TriangleMesh& mesh, int kick_swaps, int seeds, std::int64_t b
              int stall_moves = 30) {
   Tally t;
   for (int s = 1; s <= seeds; ++s) {
-    UnfoldOptions o;
-    o.seed = static_cast<std::uint64_t>(s);
-    o.jobs = 1;
-    o.stop = Stop::limits(120, budget);
+    UnfoldOptions o = test::budgeted_search(static_cast<std::uint64_t>(s), budget);
     if (stall_moves > 0) o.stall_moves = stall_moves;
     o.restart_kick_swaps = kick_swaps;
     o.restart_kick_min_faces = 0;  // the default leaves meshes under 500 faces as they were
     o.restart_kick_aimed = aimed;
     o.restart_kick_aimed_min_faces = 0;  // the default aims them from 1,500 faces on
-    o.polish_seconds = 0;
-    o.slit_seconds = 0;
     const UnfoldResult r = unfold_mesh(mesh, o);
     t.nets += r.evaluations;
     if (r.status != Outcome::Found) continue;
