@@ -88,10 +88,11 @@ TEST(MergePieces, TheClimbReachesTheGoalOnlyWhereTheCheckAccepts) {
     const std::vector<int> root = root_of_each(forest);
     return static_cast<double>(std::count(root.begin(), root.end(), root[0]));
   };
-  const auto all_faces = [](const std::vector<int>& forest) {
-    std::vector<int> faces(forest.size());
-    for (std::size_t f = 0; f < faces.size(); ++f) faces[f] = static_cast<int>(f);
-    return faces;
+  // ... with every face in the climb's focus.
+  const auto cost = [&](const std::vector<int>& forest, std::vector<int>& focus) {
+    focus.resize(forest.size());
+    for (std::size_t f = 0; f < focus.size(); ++f) focus[f] = static_cast<int>(f);
+    return piece_of_face_0(forest);
   };
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const std::vector<int> forest = cut_tree(mesh, topo, 2, seed);
@@ -101,13 +102,13 @@ TEST(MergePieces, TheClimbReachesTheGoalOnlyWhereTheCheckAccepts) {
     std::mt19937_64 rng(seed);
     int checked = 0;
     const std::vector<int> reached = climb_to_goal(
-        topo, forest, piece_of_face_0, all_faces, [&](const std::vector<int>&) { return ++checked > 0; }, rng, mo);
+        topo, forest, cost, [&](const std::vector<int>&) { return ++checked > 0; }, rng, mo);
     ASSERT_EQ(reached.size(), forest.size()) << "seed " << seed << ": from " << start << " to " << mo.goal;
     EXPECT_LE(piece_of_face_0(reached), mo.goal);
     EXPECT_EQ(pieces(reached), pieces(forest));
     EXPECT_EQ(checked, 1);
     const std::vector<int> refused = climb_to_goal(
-        topo, forest, piece_of_face_0, all_faces, [](const std::vector<int>&) { return false; }, rng, mo);
+        topo, forest, cost, [](const std::vector<int>&) { return false; }, rng, mo);
     EXPECT_TRUE(refused.empty());
   }
 }

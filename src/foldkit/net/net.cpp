@@ -30,7 +30,9 @@ std::vector<int> Net::roots() const {
   return r;
 }
 
-std::vector<int> Net::piece_of_face() const {
+std::vector<int> Net::piece_of_face() const { return piece_of_forest(parent); }
+
+std::vector<int> piece_of_forest(const std::vector<int>& parent) {
   const int n = static_cast<int>(parent.size());
   std::vector<int> piece(n, -1);
   int next = 0;

@@ -66,6 +66,10 @@ struct Net {
   std::vector<int> piece_of_face() const;
 };
 
+// piece_of_face() of a forest alone (parent per face, -1 at roots): each face's piece index, in
+// the order of its roots, as the searches need it for forests they have not built a net of.
+std::vector<int> piece_of_forest(const std::vector<int>& parent);
+
 // Net vertex of every face corner, indexed 3 * face + corner: corners of faces joined by a
 // crease through the same mesh vertex are one point of the flat net and share a label.
 std::vector<int> net_vertex_labels(const Net& net);

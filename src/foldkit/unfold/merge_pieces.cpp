@@ -2,23 +2,12 @@
 
 #include <deque>
 
+#include "foldkit/net/net.hpp"
 #include "foldkit/unfold/crease_forest.hpp"
 
 namespace foldkit {
 
 namespace {
-
-// The root of each face's tree.
-std::vector<int> roots_of(const std::vector<int>& forest) {
-  const int n = static_cast<int>(forest.size());
-  std::vector<int> root(n, -1);
-  for (int f = 0; f < n; ++f) {
-    int up = f;
-    for (int steps = 0; forest[up] >= 0 && steps <= n; ++steps) up = forest[up];
-    root[f] = up;
-  }
-  return root;
-}
 
 // The forest oriented from `roots` over the creases of `forest` plus `extra` (an edge index, or
 // -1): parent per face, breadth first.
@@ -47,34 +36,33 @@ std::vector<int> oriented(const MeshTopology& topo, const std::vector<int>& fore
 }  // namespace
 
 std::vector<int> edges_between_pieces(const MeshTopology& topo, const std::vector<int>& forest) {
-  const std::vector<int> root = roots_of(forest);
+  const std::vector<int> piece = piece_of_forest(forest);
   std::vector<int> edges;
   for (int e = 0; e < topo.num_edges(); ++e)
-    if (root[topo.edges[e].f0] != root[topo.edges[e].f1]) edges.push_back(e);
+    if (piece[topo.edges[e].f0] != piece[topo.edges[e].f1]) edges.push_back(e);
   return edges;
 }
 
 std::vector<int> join_pieces(const MeshTopology& topo, const std::vector<int>& forest, int a, int b) {
-  const std::vector<int> root = roots_of(forest);
+  const std::vector<int> piece = piece_of_forest(forest);
   int edge = -1;
   for (int k = 0; k < 3; ++k)
     if (topo.neighbor(a, k) == b) edge = topo.face_edges[a][k];
-  if (edge < 0 || root[a] == root[b]) return {};
-  std::vector<int> roots;
+  if (edge < 0 || piece[a] == piece[b]) return {};
+  std::vector<int> roots;  // every root but b's
   for (int f = 0; f < static_cast<int>(forest.size()); ++f)
-    if (forest[f] < 0 && f != root[b]) roots.push_back(f);
+    if (forest[f] < 0 && piece[f] != piece[b]) roots.push_back(f);
   return oriented(topo, forest, roots, edge);
 }
 
 std::vector<int> climb_to_goal(const MeshTopology& topo, const std::vector<int>& forest,
-                               const std::function<double(const std::vector<int>&)>& cost,
-                               const std::function<std::vector<int>(const std::vector<int>&)>& focus,
+                               const std::function<double(const std::vector<int>&, std::vector<int>&)>& cost,
                                const std::function<bool(const std::vector<int>&)>& accepted, std::mt19937_64& rng,
                                const MergeClimbOptions& options) {
   const auto until = options.stop.deadline_from(Stop::Clock::now());
   CreaseForest current(topo, forest);
-  double current_cost = cost(forest);
-  std::vector<int> faces = focus(forest);
+  std::vector<int> faces, next_faces;
+  double current_cost = cost(forest, faces);
   const int n = static_cast<int>(forest.size());
   int stalled = 0;
   for (int m = 0; m < options.max_moves && stalled < options.stall_moves; ++m) {
@@ -86,7 +74,8 @@ std::vector<int> climb_to_goal(const MeshTopology& topo, const std::vector<int>&
     if (up < 0) continue;  // a root: no crease above it
     CreaseForest next = current;
     if (!next.swap_random(up, rng)) continue;
-    const double c = cost(next.parent());
+    next_faces.clear();
+    const double c = cost(next.parent(), next_faces);
     if (c > current_cost) {
       ++stalled;
       continue;
@@ -99,7 +88,7 @@ std::vector<int> climb_to_goal(const MeshTopology& topo, const std::vector<int>&
     current = std::move(next);
     current_cost = c;
     if (current_cost <= options.goal) return current.parent();
-    faces = focus(current.parent());
+    faces.swap(next_faces);
   }
   return {};
 }

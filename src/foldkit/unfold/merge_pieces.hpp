@@ -34,15 +34,14 @@ struct MergeClimbOptions {
   Stop stop;               // cancel and time (the budget is not used)
 };
 
-// Hill climbing over swaps from `forest`: the crease above a random face (of the faces `focus`
-// returns for the forest, three times in four, else of any face) is swapped for a random cut edge
+// Hill climbing over swaps from `forest`: the crease above a random face (of the faces `cost` puts
+// in its second argument for the forest, three times in four, else of any face) is swapped for a random cut edge
 // that reconnects what it cut off (to its own piece or to another), and kept when the forest's
 // `cost` does not rise (so the climb crosses plateaus). A forest whose cost reaches `goal` is
 // kept only when `accepted` (the caller's certified check) says so; the climb ends at the first
 // one. Returns that forest, or an empty one when none was reached.
 std::vector<int> climb_to_goal(const MeshTopology& topo, const std::vector<int>& forest,
-                               const std::function<double(const std::vector<int>&)>& cost,
-                               const std::function<std::vector<int>(const std::vector<int>&)>& focus,
+                               const std::function<double(const std::vector<int>&, std::vector<int>&)>& cost,
                                const std::function<bool(const std::vector<int>&)>& accepted, std::mt19937_64& rng,
                                const MergeClimbOptions& options = {});
 

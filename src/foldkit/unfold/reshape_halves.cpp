@@ -2,19 +2,15 @@
 
 #include <algorithm>
 
+#include "foldkit/net/net.hpp"
 #include "foldkit/unfold/leafless_halves.hpp"
 
 namespace foldkit {
 
 std::vector<char> first_half_of(const std::vector<int>& halves) {
-  const int n = static_cast<int>(halves.size());
-  const int first_root = static_cast<int>(std::find(halves.begin(), halves.end(), -1) - halves.begin());
-  std::vector<char> in_half(n, 0);
-  for (int f = 0; f < n; ++f) {
-    int up = f;
-    for (int steps = 0; halves[up] >= 0 && steps <= n; ++steps) up = halves[up];
-    in_half[f] = up == first_root;
-  }
+  const std::vector<int> piece = piece_of_forest(halves);
+  std::vector<char> in_half(halves.size(), 0);
+  for (std::size_t f = 0; f < halves.size(); ++f) in_half[f] = piece[f] == 0;  // the first root's piece
   return in_half;
 }
 

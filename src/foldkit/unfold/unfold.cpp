@@ -924,7 +924,9 @@ class Search {
     if (o_.print.merge_moves <= 0) return;
     std::mt19937_64 rng(best_seed_ ^ 0x2545f4914f6cdd1dULL);
     const int narrow = slits_.count_narrow(CreaseForest(topo_, res.net.parent).creases());
-    const int parts = components(topo_, static_cast<int>(mesh_.faces.size()));
+    // A spanning forest has one tree per connected part of the mesh: no net has fewer pieces.
+    const std::vector<int> one_per_part = spanning_tree(mesh_, topo_, {});
+    const int parts = static_cast<int>(std::count(one_per_part.begin(), one_per_part.end(), -1));
     while (static_cast<int>(res.net.roots().size()) > parts && !(cancel_ && cancel_->cancelled())) {
       const std::vector<int> fewer = one_piece_fewer(res.net.parent, narrow, rng);
       if (fewer.empty()) return;
@@ -932,32 +934,9 @@ class Search {
       if (res.fit_pieces > 0) --res.fit_pieces;
     }
   }
-  // Connected parts of the mesh: no net has fewer pieces.
-  static int components(const MeshTopology& topo, int faces) {
-    std::vector<char> seen(faces, 0);
-    int parts = 0;
-    for (int start = 0; start < faces; ++start) {
-      if (seen[start]) continue;
-      ++parts;
-      std::vector<int> stack{start};
-      seen[start] = 1;
-      while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k)
-          if (const int g = topo.neighbor(f, k); !seen[g]) seen[g] = 1, stack.push_back(g);
-      }
-    }
-    return parts;
-  }
   std::vector<int> one_piece_fewer(const std::vector<int>& forest, int narrow, std::mt19937_64& rng) {
     const int goal = static_cast<int>(std::count(forest.begin(), forest.end(), -1)) - 1;
-    const auto cost = [&](const std::vector<int>& f) { return merge_cost(f, narrow, nullptr); };
-    const auto focus = [&](const std::vector<int>& f) {
-      std::vector<int> faces;
-      merge_cost(f, narrow, &faces);
-      return faces;
-    };
+    const auto cost = [&](const std::vector<int>& f, std::vector<int>& focus) { return merge_cost(f, narrow, &focus); };
     const auto accepted = [&](const std::vector<int>& f) {
       ++evaluations_;
       return still_certified(build_net(mesh_, topo_, f));
@@ -965,12 +944,12 @@ class Search {
     // The joins whose union overshoots least first: one per pair of neighbouring pieces.
     std::vector<std::pair<double, std::vector<int>>> joins;
     std::set<std::pair<int, int>> pairs;
-    const std::vector<int> piece = build_net(mesh_, topo_, forest).piece_of_face();
+    const std::vector<int> piece = piece_of_forest(forest);
     for (int e : edges_between_pieces(topo_, forest)) {
       const MeshEdge& me = topo_.edges[e];
       if (!pairs.insert(std::minmax(piece[me.f0], piece[me.f1])).second) continue;
       std::vector<int> joined = join_pieces(topo_, forest, me.f0, me.f1);
-      if (!joined.empty()) joins.emplace_back(cost(joined), std::move(joined));
+      if (!joined.empty()) joins.emplace_back(merge_cost(joined, narrow, nullptr), std::move(joined));
     }
     std::stable_sort(joins.begin(), joins.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
     MergeClimbOptions mo;
@@ -982,7 +961,7 @@ class Search {
     if (const Clock::time_point end = o_.stop.deadline_from(start_); end != Clock::time_point::max())
       mo.stop.deadline = end;
     for (std::size_t i = 0; i < joins.size() && static_cast<int>(i) < o_.print.merge_joins; ++i) {
-      std::vector<int> fewer = climb_to_goal(topo_, joins[i].second, cost, focus, accepted, rng, mo);
+      std::vector<int> fewer = climb_to_goal(topo_, joins[i].second, cost, accepted, rng, mo);
       if (!fewer.empty()) return fewer;
     }
     return {};
