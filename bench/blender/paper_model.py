@@ -66,11 +66,6 @@ def main():
 
     margin, tab = 0.005, 0.005  # the add-on's defaults
     cage = M.Vector((paper_w - 2 * (margin + tab), paper_h - 2 * (margin + tab)))
-    unfolder = pm.Unfolder(obj)
-    unfolder.prepare(cage, scale=1, limit_by_page=True)
-    islands = len(unfolder.mesh.islands)
-    bpy.ops.object.mode_set(mode="OBJECT")
-    bpy.ops.object.mode_set(mode="EDIT")
     sce = bpy.context.scene
     sce.paper_model.limit_by_page = True
     sce.paper_model.output_size_x, sce.paper_model.output_size_y = cage.x, cage.y
@@ -79,7 +74,8 @@ def main():
     result = bpy.ops.export_mesh.paper_model(
         filepath=out, file_format="SVG", output_size_x=paper_w, output_size_y=paper_h, output_margin=margin,
         sticker_width=tab, scale=1, do_create_stickers=True, do_create_numbers=True)
-    # The tabs the export drew: recompute them the add-on's way on a fresh unfolder.
+    # The islands and tabs the export drew, made again the add-on's way on a fresh unfolder (the
+    # operator keeps its own).
     check = pm.Unfolder(obj)
     check.prepare(cage, scale=1, limit_by_page=True)
     check.mesh.scale_islands(1)
@@ -95,7 +91,7 @@ def main():
     check.mesh.finalize_islands(M.Vector((paper_w - 2 * margin, paper_h - 2 * margin)), title_height=tab * 1.2)
     check.mesh.fit_islands(M.Vector((paper_w - 2 * margin, paper_h - 2 * margin)))
     print("PAPER_MODEL " + json.dumps({
-        "result": sorted(result), "islands": islands, "check_islands": len(check.mesh.islands),
+        "result": sorted(result), "islands": len(check.mesh.islands),
         "pages": len(check.mesh.pages), "tabs": len(heights),
         "tabs_under_1mm": sum(1 for h in heights if h < 1.0), "tabs_under_2mm": sum(1 for h in heights if h < 2.0),
         "lowest_tab_mm": round(min(heights), 2) if heights else None}))
